@@ -1,0 +1,69 @@
+cmake_minimum_required(VERSION 3.16)
+# C is required: ParaView's FindHDF5 runs a C test compile while VTK's config is loaded.
+project(PolycubeLayout VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(POLYCUBE_ENABLE_TESTING "Build the ctest suite" ON)
+option(POLYCUBE_SANITIZE "Build the VTK-free core and its tests with ASan+UBSan" OFF)
+
+# ParaView 5.11's SDK brings its own VTK 9.2 (module system, Python wrapping, plugin macros).
+find_package(ParaView 5.11 REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+include(GNUInstallDirs)
+set(BUILD_SHARED_LIBS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+
+if(POLYCUBE_ENABLE_TESTING)
+  enable_testing()
+endif()
+
+# The VTK-free algorithm library (plain C++17): unit-tested on its own.
+add_subdirectory(Filters/Core)
+
+# The VTK module with the filters (thin wrappers over the core).
+vtk_module_scan(
+  MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Filters/vtk.module"
+  REQUEST_MODULES PolycubeLayout::Filters
+  PROVIDES_MODULES polycube_modules
+  ENABLE_TESTS OFF)
+vtk_module_build(MODULES ${polycube_modules}
+  INSTALL_HEADERS OFF)
+
+# Python wrapping: `import polycubelayout` from pvpython or /usr/bin/python3.
+vtk_module_python_default_destination(polycube_python_destination)
+vtk_module_wrap_python(
+  MODULES ${polycube_modules}
+  PYTHON_PACKAGE "polycubelayout"
+  MODULE_DESTINATION "${polycube_python_destination}"
+  BUILD_STATIC OFF
+  INSTALL_HEADERS OFF
+  TARGET PolycubeLayout::Python)
+set(POLYCUBE_PYTHON_DIR "${CMAKE_BINARY_DIR}/${polycube_python_destination}")
+configure_file(Filters/polycubelayout_init.py
+  "${POLYCUBE_PYTHON_DIR}/polycubelayout/__init__.py" COPYONLY)
+
+# The ParaView plugin (server-manager XML, menu "Polycube Layout").
+paraview_plugin_scan(
+  PLUGIN_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/paraview.plugin"
+  PROVIDES_PLUGINS polycube_plugins
+  ENABLE_BY_DEFAULT ON)
+paraview_plugin_build(
+  PLUGINS ${polycube_plugins}
+  RUNTIME_DESTINATION ${CMAKE_INSTALL_BINDIR}
+  LIBRARY_DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY_SUBDIRECTORY "paraview-plugins")
+set(POLYCUBE_PLUGIN_FILE
+  "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/paraview-plugins/PolycubeLayout/PolycubeLayout.so")
+
+if(POLYCUBE_ENABLE_TESTING)
+  add_subdirectory(Testing)
+endif()

@@ -1,0 +1,13 @@
+# The VTK module: thin vtkAlgorithm wrappers over the VTK-free core (Filters/Core), which is linked
+# privately so no Eigen/CGAL/TetGen type reaches a wrapped header.
+set(classes
+  vtkPolycubeExtract
+  vtkPolycubeOFFReader
+  vtkVoxelPolycube)
+
+vtk_module_add_module(PolycubeLayout::Filters
+  CLASSES ${classes}
+  HEADERS PolycubeArrayNames.h
+  SOURCES PolycubeVTKConversion.cxx
+  PRIVATE_HEADERS PolycubeVTKConversion.h)
+vtk_module_link(PolycubeLayout::Filters PRIVATE PolycubeCore)

@@ -1,0 +1,19 @@
+# PolycubeCore: the VTK-free algorithm library (C++17; Eigen, CGAL and TetGen are private to it).
+# The VTK filters link it privately, so none of its dependencies leak into wrapped headers.
+add_library(PolycubeCore STATIC
+  Vec3.cpp
+  SurfaceMesh.cpp
+  GridMapping.cpp
+  PolycubeExtraction.cpp
+  VoxelPolycube.cpp
+  SurfaceIO.cpp)
+target_include_directories(PolycubeCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_compile_features(PolycubeCore PUBLIC cxx_std_17)
+target_link_libraries(PolycubeCore PRIVATE Eigen3::Eigen)
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(PolycubeCore PRIVATE -Wall -Wextra)
+endif()
+if(POLYCUBE_SANITIZE)
+  target_compile_options(PolycubeCore PUBLIC -fsanitize=address,undefined -fno-omit-frame-pointer)
+  target_link_options(PolycubeCore PUBLIC -fsanitize=address,undefined)
+endif()

@@ -1,0 +1,50 @@
+// The names of the arrays PolycubeLayout filters read and write: part of the interface, documented once
+// here (and in README.md, "Arrays"). Every filter uses these constants; scripts use the same strings.
+#ifndef PolycubeArrayNames_h
+#define PolycubeArrayNames_h
+
+namespace PolycubeArrays
+{
+// ---- polycube structure (port 0 of PolycubeExtract, passed down the chain) ----
+// Point data (one point per corner)
+constexpr const char* CornerId = "CornerId";                   // int: corner index
+constexpr const char* CornerType = "CornerType";               // int: 0 other, 1 three convex, 2 three concave,
+                                                               //      3 two convex + one concave, 4 one convex + two concave
+constexpr const char* GridCoordinates = "GridCoordinates";     // double[3]: current position on the grid
+constexpr const char* InputGridCoordinates = "InputGridCoordinates"; // double[3]: input polycube's position on the grid
+constexpr const char* SurfacePointId = "SurfacePointId";       // int: the corner's point in the dense surface
+// Cell data (lines: polycube edges; polygons: face loops)
+constexpr const char* ElementType = "ElementType";             // int: see ElementTypes below
+constexpr const char* EdgeAxis = "EdgeAxis";                   // int: 0 x, 1 y, 2 z for edges, -1 otherwise
+constexpr const char* EdgeFaces = "EdgeFaces";                 // int[2]: the two faces of an edge, -1 otherwise
+constexpr const char* EdgeConvex = "EdgeConvex";               // int: 1 convex, 0 concave, -1 not an edge
+constexpr const char* FaceId = "FaceId";                       // int: the face of a loop (also on the surface)
+constexpr const char* FaceLabel = "FaceLabel";                 // int: 0 +x, 1 -x, 2 +y, 3 -y, 4 +z, 5 -z
+constexpr const char* LoopRole = "LoopRole";                   // int: 0 outer loop, 1 hole, -1 not a loop
+// Field data
+constexpr const char* GridOrigin = "GridOrigin";               // double[3]: world = origin + spacing * grid
+constexpr const char* GridSpacing = "GridSpacing";             // double: world units per grid cell
+constexpr const char* Genus = "Genus";                         // int
+constexpr const char* FaceCoordinates = "FaceCoordinates";     // double per face: its plane (world units)
+constexpr const char* FaceLabels = "FaceLabels";               // int per face
+constexpr const char* MaxSnapDistance = "MaxSnapDistance";     // double: largest corner move onto its planes
+constexpr const char* Warnings = "Warnings";                   // string per warning of the filter
+
+// ---- dense surface (port 1 of PolycubeExtract) ----
+constexpr const char* InputCellId = "InputCellId";             // int: the input cell a surface cell came from
+constexpr const char* InputPointId = "InputPointId";           // int: the input point a surface point came from
+
+// ---- VoxelPolycube field data ----
+constexpr const char* VoxelGridSize = "VoxelGridSize";         // int[3]
+constexpr const char* SolidVoxels = "SolidVoxels";             // int
+constexpr const char* RepairVoxels = "RepairVoxels";           // int: voxels added to make it manifold
+constexpr const char* JitterPlanes = "JitterPlanes";           // int: planes given an independent offset
+}
+
+namespace PolycubeElementTypes
+{
+constexpr int Edge = 1;      // a polycube edge (line between two corners)
+constexpr int FaceLoop = 2;  // a boundary loop of a polycube face (polygon of corners)
+}
+
+#endif

@@ -1,0 +1,208 @@
+#include "PolycubeVTKConversion.h"
+
+#include "Error.h"
+#include "PolycubeArrayNames.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkIdList.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkStringArray.h>
+
+namespace PolycubeVTK
+{
+namespace
+{
+vtkIntArray* NewIntArray(vtkIdType tuples, int components, const char* name, int fill)
+{
+  vtkIntArray* a = vtkIntArray::New();
+  a->SetName(name);
+  a->SetNumberOfComponents(components);
+  a->SetNumberOfTuples(tuples);
+  a->Fill(fill);
+  return a;
+}
+}
+
+polycube::SurfaceMesh ToSurfaceMesh(vtkPolyData* input, int* ignoredCells)
+{
+  polycube::SurfaceMesh mesh;
+  if (ignoredCells)
+    *ignoredCells = static_cast<int>(input->GetNumberOfVerts() + input->GetNumberOfLines());
+  const vtkIdType nPoints = input->GetNumberOfPoints();
+  if (input->GetNumberOfPolys() + input->GetNumberOfStrips() == 0)
+  {
+    throw polycube::InputError(polycube::Message("the input has no polygons (", nPoints, " points, ",
+      input->GetNumberOfCells(), " cells of other kinds)"));
+  }
+  mesh.points.resize(nPoints);
+  for (vtkIdType i = 0; i < nPoints; ++i)
+    input->GetPoint(i, mesh.points[i].data());
+  vtkNew<vtkIdList> ids;
+  vtkCellArray* polys = input->GetPolys();
+  for (polys->InitTraversal(); polys->GetNextCell(ids);)
+  {
+    std::vector<int> poly(ids->GetNumberOfIds());
+    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+      poly[k] = static_cast<int>(ids->GetId(k));
+    mesh.polygons.push_back(std::move(poly));
+  }
+  vtkCellArray* strips = input->GetStrips();
+  for (strips->InitTraversal(); strips->GetNextCell(ids);)
+  {
+    // Strip triangle t is (t, t+1, t+2), every other one reversed to keep the orientation.
+    for (vtkIdType t = 0; t + 2 < ids->GetNumberOfIds(); ++t)
+    {
+      const int a = static_cast<int>(ids->GetId(t)), b = static_cast<int>(ids->GetId(t + 1)),
+                c = static_cast<int>(ids->GetId(t + 2));
+      mesh.polygons.push_back(t % 2 == 0 ? std::vector<int>{ a, b, c } : std::vector<int>{ b, a, c });
+    }
+  }
+  return mesh;
+}
+
+void FromSurfaceMesh(const polycube::SurfaceMesh& mesh, vtkPolyData* output)
+{
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(static_cast<vtkIdType>(mesh.points.size()));
+  for (size_t i = 0; i < mesh.points.size(); ++i)
+    points->SetPoint(static_cast<vtkIdType>(i), mesh.points[i].data());
+  vtkNew<vtkCellArray> polys;
+  for (const auto& poly : mesh.polygons)
+  {
+    polys->InsertNextCell(static_cast<vtkIdType>(poly.size()));
+    for (int id : poly)
+      polys->InsertCellPoint(id);
+  }
+  output->SetPoints(points);
+  output->SetPolys(polys);
+}
+
+void WriteStructure(const polycube::Polycube& pc, const polycube::GridMapping& grid,
+  const std::vector<polycube::Vec3>* inputGrid, const std::vector<std::string>& warnings, vtkPolyData* output)
+{
+  namespace A = PolycubeArrays;
+  const vtkIdType nCorners = static_cast<vtkIdType>(pc.corners.size());
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(nCorners);
+  vtkNew<vtkDoubleArray> gridCoords, inputCoords;
+  gridCoords->SetName(A::GridCoordinates);
+  inputCoords->SetName(A::InputGridCoordinates);
+  for (auto* a : { gridCoords.Get(), inputCoords.Get() })
+  {
+    a->SetNumberOfComponents(3);
+    a->SetNumberOfTuples(nCorners);
+  }
+  vtkIntArray* cornerId = NewIntArray(nCorners, 1, A::CornerId, -1);
+  vtkIntArray* cornerType = NewIntArray(nCorners, 1, A::CornerType, 0);
+  vtkIntArray* surfacePoint = NewIntArray(nCorners, 1, A::SurfacePointId, -1);
+  for (vtkIdType i = 0; i < nCorners; ++i)
+  {
+    const auto& c = pc.corners[i];
+    points->SetPoint(i, c.position.data());
+    const polycube::Vec3 g = grid.ToGrid(c.position);
+    gridCoords->SetTuple(i, g.data());
+    inputCoords->SetTuple(i, inputGrid ? (*inputGrid)[i].data() : g.data());
+    cornerId->SetValue(i, static_cast<int>(i));
+    cornerType->SetValue(i, static_cast<int>(c.type));
+    surfacePoint->SetValue(i, c.surfacePoint);
+  }
+  output->SetPoints(points);
+  vtkPointData* pd = output->GetPointData();
+  pd->Initialize();
+  pd->AddArray(cornerId);
+  pd->AddArray(cornerType);
+  pd->AddArray(gridCoords);
+  pd->AddArray(inputCoords);
+  pd->AddArray(surfacePoint);
+  for (vtkIntArray* a : { cornerId, cornerType, surfacePoint })
+    a->Delete();
+
+  // Lines first (edges), then polygons (loops): VTK orders cell ids that way.
+  vtkNew<vtkCellArray> lines, polys;
+  vtkIdType nLoops = 0;
+  for (const auto& f : pc.faces)
+    nLoops += static_cast<vtkIdType>(f.loops.size());
+  const vtkIdType nEdges = static_cast<vtkIdType>(pc.edges.size());
+  const vtkIdType nCells = nEdges + nLoops;
+  vtkIntArray* elementType = NewIntArray(nCells, 1, A::ElementType, 0);
+  vtkIntArray* edgeAxis = NewIntArray(nCells, 1, A::EdgeAxis, -1);
+  vtkIntArray* edgeFaces = NewIntArray(nCells, 2, A::EdgeFaces, -1);
+  vtkIntArray* edgeConvex = NewIntArray(nCells, 1, A::EdgeConvex, -1);
+  vtkIntArray* faceId = NewIntArray(nCells, 1, A::FaceId, -1);
+  vtkIntArray* faceLabel = NewIntArray(nCells, 1, A::FaceLabel, -1);
+  vtkIntArray* loopRole = NewIntArray(nCells, 1, A::LoopRole, -1);
+  for (vtkIdType e = 0; e < nEdges; ++e)
+  {
+    const auto& edge = pc.edges[e];
+    const vtkIdType ends[2] = { edge.corners[0], edge.corners[1] };
+    lines->InsertNextCell(2, ends);
+    elementType->SetValue(e, PolycubeElementTypes::Edge);
+    edgeAxis->SetValue(e, edge.axis);
+    edgeFaces->SetTypedComponent(e, 0, edge.faces[0]);
+    edgeFaces->SetTypedComponent(e, 1, edge.faces[1]);
+    edgeConvex->SetValue(e, edge.convex ? 1 : 0);
+  }
+  vtkIdType cell = nEdges;
+  vtkNew<vtkDoubleArray> faceCoordinates;
+  faceCoordinates->SetName(A::FaceCoordinates);
+  vtkNew<vtkIntArray> faceLabels;
+  faceLabels->SetName(A::FaceLabels);
+  for (size_t f = 0; f < pc.faces.size(); ++f)
+  {
+    const auto& face = pc.faces[f];
+    faceCoordinates->InsertNextValue(face.coordinate);
+    faceLabels->InsertNextValue(face.label);
+    for (size_t l = 0; l < face.loops.size(); ++l, ++cell)
+    {
+      polys->InsertNextCell(static_cast<vtkIdType>(face.loops[l].size()));
+      for (int c : face.loops[l])
+        polys->InsertCellPoint(c);
+      elementType->SetValue(cell, PolycubeElementTypes::FaceLoop);
+      faceId->SetValue(cell, static_cast<int>(f));
+      faceLabel->SetValue(cell, face.label);
+      loopRole->SetValue(cell, l == 0 ? 0 : 1);
+    }
+  }
+  output->SetLines(lines);
+  output->SetPolys(polys);
+  vtkCellData* cd = output->GetCellData();
+  cd->Initialize();
+  for (vtkIntArray* a : { elementType, edgeAxis, edgeFaces, edgeConvex, faceId, faceLabel, loopRole })
+  {
+    cd->AddArray(a);
+    a->Delete();
+  }
+
+  vtkFieldData* fd = output->GetFieldData();
+  fd->Initialize();
+  vtkNew<vtkDoubleArray> origin;
+  origin->SetName(A::GridOrigin);
+  origin->SetNumberOfComponents(3);
+  origin->InsertNextTuple(grid.origin.data());
+  vtkNew<vtkDoubleArray> spacing;
+  spacing->SetName(A::GridSpacing);
+  spacing->InsertNextValue(grid.spacing);
+  vtkNew<vtkIntArray> genus;
+  genus->SetName(A::Genus);
+  genus->InsertNextValue(pc.genus);
+  vtkNew<vtkStringArray> messages;
+  messages->SetName(A::Warnings);
+  for (const auto& w : warnings)
+    messages->InsertNextValue(w);
+  fd->AddArray(origin);
+  fd->AddArray(spacing);
+  fd->AddArray(genus);
+  fd->AddArray(faceCoordinates);
+  fd->AddArray(faceLabels);
+  fd->AddArray(messages);
+}
+}

@@ -1,0 +1,131 @@
+#include "vtkPolycubeExtract.h"
+
+#include "Error.h"
+#include "GridMapping.h"
+#include "PolycubeArrayNames.h"
+#include "PolycubeExtraction.h"
+#include "PolycubeVTKConversion.h"
+
+#include <vtkCellData.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+
+vtkStandardNewMacro(vtkPolycubeExtract);
+
+vtkPolycubeExtract::vtkPolycubeExtract()
+{
+  this->SetNumberOfInputPorts(1);
+  this->SetNumberOfOutputPorts(2);
+}
+
+void vtkPolycubeExtract::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "AngleTolerance: " << this->AngleTolerance << "\n";
+  os << indent << "MergeTolerance: " << this->MergeTolerance << "\n";
+  os << indent << "PlanarityTolerance: " << this->PlanarityTolerance << "\n";
+  os << indent << "GridSpacing: " << this->GridSpacing << "\n";
+  os << indent << "GridResolution: " << this->GridResolution << "\n";
+}
+
+int vtkPolycubeExtract::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  return 1;
+}
+
+int vtkPolycubeExtract::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* structure = vtkPolyData::GetData(outputVector, 0);
+  vtkPolyData* surface = vtkPolyData::GetData(outputVector, 1);
+  structure->Initialize();
+  surface->Initialize();
+  if (!input)
+  {
+    vtkErrorMacro("no input polydata");
+    return 0;
+  }
+  namespace A = PolycubeArrays;
+  try
+  {
+    int ignored = 0;
+    const polycube::SurfaceMesh mesh = PolycubeVTK::ToSurfaceMesh(input, &ignored);
+    this->UpdateProgress(0.1);
+    polycube::ExtractionOptions options;
+    options.angleToleranceDegrees = this->AngleTolerance;
+    options.mergeTolerance = this->MergeTolerance;
+    options.planarityTolerance = this->PlanarityTolerance;
+    polycube::ExtractionResult result = polycube::ExtractPolycube(mesh, options);
+    this->UpdateProgress(0.8);
+    const polycube::GridMapping grid = polycube::MakeGridMapping(
+      polycube::ComputeBounds(result.surface.points), this->GridSpacing, this->GridResolution);
+    if (ignored > 0)
+      result.warnings.push_back(polycube::Message(ignored, " vertex and line cells of the input were ignored"));
+
+    PolycubeVTK::WriteStructure(result.polycube, grid, nullptr, result.warnings, structure);
+    vtkNew<vtkDoubleArray> snap;
+    snap->SetName(A::MaxSnapDistance);
+    snap->InsertNextValue(result.maxSnapDistance);
+    structure->GetFieldData()->AddArray(snap);
+
+    PolycubeVTK::FromSurfaceMesh(result.surface, surface);
+    const vtkIdType nCells = static_cast<vtkIdType>(result.surface.polygons.size());
+    vtkNew<vtkIntArray> faceId, faceLabel, inputCell;
+    faceId->SetName(A::FaceId);
+    faceLabel->SetName(A::FaceLabel);
+    inputCell->SetName(A::InputCellId);
+    for (auto* a : { faceId.Get(), faceLabel.Get(), inputCell.Get() })
+      a->SetNumberOfTuples(nCells);
+    for (vtkIdType c = 0; c < nCells; ++c)
+    {
+      faceId->SetValue(c, result.cellFace[c]);
+      faceLabel->SetValue(c, result.polycube.faces[result.cellFace[c]].label);
+      inputCell->SetValue(c, result.clean.sourceCell[c]);
+    }
+    surface->GetCellData()->AddArray(faceId);
+    surface->GetCellData()->AddArray(faceLabel);
+    surface->GetCellData()->AddArray(inputCell);
+    surface->GetCellData()->SetActiveScalars(A::FaceId);
+    const vtkIdType nPoints = static_cast<vtkIdType>(result.surface.points.size());
+    vtkNew<vtkIntArray> cornerId, inputPoint;
+    cornerId->SetName(A::CornerId);
+    inputPoint->SetName(A::InputPointId);
+    cornerId->SetNumberOfTuples(nPoints);
+    inputPoint->SetNumberOfTuples(nPoints);
+    for (vtkIdType p = 0; p < nPoints; ++p)
+    {
+      cornerId->SetValue(p, result.pointCorner[p]);
+      inputPoint->SetValue(p, result.clean.sourcePoint[p]);
+    }
+    surface->GetPointData()->AddArray(cornerId);
+    surface->GetPointData()->AddArray(inputPoint);
+    surface->GetFieldData()->PassData(structure->GetFieldData());
+    for (const auto& w : result.warnings)
+      vtkWarningMacro(<< w);
+  }
+  catch (const polycube::InputError& e)
+  {
+    structure->Initialize();
+    surface->Initialize();
+    vtkErrorMacro(<< "not a valid polycube: " << e.what());
+    return 0;
+  }
+  catch (const std::exception& e)
+  {
+    structure->Initialize();
+    surface->Initialize();
+    vtkErrorMacro(<< "extraction failed: " << e.what());
+    return 0;
+  }
+  this->UpdateProgress(1.0);
+  return 1;
+}

@@ -1,0 +1,83 @@
+/**
+ * @class   vtkPolycubeExtract
+ * @brief   Extracts the polycube structure (corners, edges, face loops) from a dense polycube surface.
+ *
+ * The first filter of the PolycubeLayout chain (thesis section 5.1, loadPolyCube). The input is any surface
+ * whose cells are within AngleTolerance degrees of an axis: it is cleaned (coincident points merged,
+ * degenerate cells dropped), checked to be one closed, manifold, consistently oriented surface (an inverted
+ * one is reoriented, with a warning), and split into faces: edge-connected cells of one axis-and-sign label.
+ * Corners are points where three or more faces meet; edges are the straight chains between them; each face
+ * is bounded by an outer loop and hole loops of corners.
+ *
+ * Output port 0: the polycube structure (corners as points, edges as lines, face loops as polygons) with the
+ * arrays of PolycubeArrayNames.h, and the grid mapping (GridSpacing, or GridResolution cells along the
+ * longest side when GridSpacing is 0) that the later filters optimise on.
+ * Output port 1: the cleaned surface with FaceId and FaceLabel per cell (colour it by FaceId).
+ *
+ * Input that is not a polycube fails with an error naming the problem and where; both outputs are then
+ * empty, never half-valid.
+ */
+#ifndef vtkPolycubeExtract_h
+#define vtkPolycubeExtract_h
+
+#include "PolycubeLayoutFiltersModule.h"
+#include "vtkPolyDataAlgorithm.h"
+
+class POLYCUBELAYOUTFILTERS_EXPORT vtkPolycubeExtract : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkPolycubeExtract* New();
+  vtkTypeMacro(vtkPolycubeExtract, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// Largest angle, in degrees, between a cell's normal and the nearest axis. Range (0, 45); default 5.
+  vtkSetMacro(AngleTolerance, double);
+  vtkGetMacro(AngleTolerance, double);
+  ///@}
+
+  ///@{
+  /// Points closer than this fraction of the bounding-box diagonal are merged. Range [0, 0.1]; default 1e-6.
+  vtkSetMacro(MergeTolerance, double);
+  vtkGetMacro(MergeTolerance, double);
+  ///@}
+
+  ///@{
+  /// Largest distance of a face's point from its plane, as a fraction of the diagonal. Range [0, 0.1];
+  /// default 1e-3.
+  vtkSetMacro(PlanarityTolerance, double);
+  vtkGetMacro(PlanarityTolerance, double);
+  ///@}
+
+  ///@{
+  /// World units per grid cell of the integer grid; 0 (default) derives it from GridResolution.
+  vtkSetMacro(GridSpacing, double);
+  vtkGetMacro(GridSpacing, double);
+  ///@}
+
+  ///@{
+  /// Grid cells along the longest side of the bounding box, used when GridSpacing is 0. Range [1, 2^20];
+  /// default 32.
+  vtkSetMacro(GridResolution, int);
+  vtkGetMacro(GridResolution, int);
+  ///@}
+
+protected:
+  vtkPolycubeExtract();
+  ~vtkPolycubeExtract() override = default;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  double AngleTolerance = 5.0;
+  double MergeTolerance = 1e-6;
+  double PlanarityTolerance = 1e-3;
+  double GridSpacing = 0.0;
+  int GridResolution = 32;
+
+private:
+  vtkPolycubeExtract(const vtkPolycubeExtract&) = delete;
+  void operator=(const vtkPolycubeExtract&) = delete;
+};
+
+#endif

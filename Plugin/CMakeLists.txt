@@ -1,0 +1,9 @@
+# One XML file per filter; all appear under the "Polycube Layout" filters menu.
+paraview_add_plugin(PolycubeLayout
+  REQUIRED_ON_SERVER
+  VERSION "${PROJECT_VERSION}"
+  MODULES PolycubeLayout::Filters
+  SERVER_MANAGER_XML
+    PolycubeExtract.xml
+    VoxelPolycube.xml
+    OFFReader.xml)
