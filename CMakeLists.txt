@@ -48,8 +48,10 @@ vtk_module_wrap_python(
   INSTALL_HEADERS OFF
   TARGET PolycubeLayout::Python)
 set(POLYCUBE_PYTHON_DIR "${CMAKE_BINARY_DIR}/${polycube_python_destination}")
-configure_file(Filters/polycubelayout_init.py
-  "${POLYCUBE_PYTHON_DIR}/polycubelayout/__init__.py" COPYONLY)
+# Pure-Python parts of the package (rendering helpers, the pipeline builder) beside the wrapped module.
+foreach(py_file __init__.py rendering.py io.py)
+  configure_file("Filters/Python/${py_file}" "${POLYCUBE_PYTHON_DIR}/polycubelayout/${py_file}" COPYONLY)
+endforeach()
 
 # The ParaView plugin (server-manager XML, menu "Polycube Layout").
 paraview_plugin_scan(

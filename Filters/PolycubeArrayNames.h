@@ -31,6 +31,7 @@ constexpr const char* MaxSnapDistance = "MaxSnapDistance";     // double: larges
 constexpr const char* Warnings = "Warnings";                   // string per warning of the filter
 
 // ---- dense surface (port 1 of PolycubeExtract) ----
+constexpr const char* FaceColor = "FaceColor";                 // int: greedy colour, adjacent faces differ
 constexpr const char* InputCellId = "InputCellId";             // int: the input cell a surface cell came from
 constexpr const char* InputPointId = "InputPointId";           // int: the input point a surface point came from
 

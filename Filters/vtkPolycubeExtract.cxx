@@ -1,6 +1,7 @@
 #include "vtkPolycubeExtract.h"
 
 #include "Error.h"
+#include "GraphColoring.h"
 #include "GridMapping.h"
 #include "PolycubeArrayNames.h"
 #include "PolycubeExtraction.h"
@@ -79,21 +80,30 @@ int vtkPolycubeExtract::RequestData(
 
     PolycubeVTK::FromSurfaceMesh(result.surface, surface);
     const vtkIdType nCells = static_cast<vtkIdType>(result.surface.polygons.size());
-    vtkNew<vtkIntArray> faceId, faceLabel, inputCell;
+    std::vector<std::vector<int>> faceNeighbors(result.polycube.faces.size());
+    for (const auto& edge : result.polycube.edges)
+    {
+      faceNeighbors[edge.faces[0]].push_back(edge.faces[1]);
+      faceNeighbors[edge.faces[1]].push_back(edge.faces[0]);
+    }
+    const std::vector<int> faceColor = polycube::GreedyColoring(faceNeighbors);
+    vtkNew<vtkIntArray> faceId, faceLabel, faceColors, inputCell;
     faceId->SetName(A::FaceId);
     faceLabel->SetName(A::FaceLabel);
+    faceColors->SetName(A::FaceColor);
     inputCell->SetName(A::InputCellId);
-    for (auto* a : { faceId.Get(), faceLabel.Get(), inputCell.Get() })
+    for (auto* a : { faceId.Get(), faceLabel.Get(), faceColors.Get(), inputCell.Get() })
       a->SetNumberOfTuples(nCells);
     for (vtkIdType c = 0; c < nCells; ++c)
     {
-      faceId->SetValue(c, result.cellFace[c]);
-      faceLabel->SetValue(c, result.polycube.faces[result.cellFace[c]].label);
+      const int f = result.cellFace[c];
+      faceId->SetValue(c, f);
+      faceLabel->SetValue(c, result.polycube.faces[f].label);
+      faceColors->SetValue(c, faceColor[f]);
       inputCell->SetValue(c, result.clean.sourceCell[c]);
     }
-    surface->GetCellData()->AddArray(faceId);
-    surface->GetCellData()->AddArray(faceLabel);
-    surface->GetCellData()->AddArray(inputCell);
+    for (auto* a : { faceId.Get(), faceLabel.Get(), faceColors.Get(), inputCell.Get() })
+      surface->GetCellData()->AddArray(a);
     surface->GetCellData()->SetActiveScalars(A::FaceId);
     const vtkIdType nPoints = static_cast<vtkIdType>(result.surface.points.size());
     vtkNew<vtkIntArray> cornerId, inputPoint;

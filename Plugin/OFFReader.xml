@@ -1,6 +1,6 @@
 <ServerManagerConfiguration>
   <ProxyGroup name="sources">
-    <SourceProxy name="PolycubeOFFReader" class="vtkPolycubeOFFReader" label="OFF Reader (PolycubeLayout)">
+    <SourceProxy name="PolycubeOFFReader" class="vtkPolycubeOFFReader" label="Polycube OFF Reader">
       <Documentation short_help="Reads an OFF polygon surface.">
         Reads plain OFF surface files (such as the CGAL demo meshes) as polydata.
       </Documentation>

@@ -6,7 +6,8 @@ add_library(PolycubeCore STATIC
   GridMapping.cpp
   PolycubeExtraction.cpp
   VoxelPolycube.cpp
-  SurfaceIO.cpp)
+  SurfaceIO.cpp
+  GraphColoring.cpp)
 target_include_directories(PolycubeCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_features(PolycubeCore PUBLIC cxx_std_17)
 target_link_libraries(PolycubeCore PRIVATE Eigen3::Eigen)

@@ -1,1 +1,36 @@
-# Python tests (added below)
+# Python tests, each run by the interpreters a user has: Debian's /usr/bin/python3 (python3-paraview),
+# pvpython and pvbatch. The build tree's package dir goes on PYTHONPATH; ctest is run under Xvfb.
+find_program(POLYCUBE_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+find_program(POLYCUBE_PVPYTHON NAMES pvpython REQUIRED)
+find_program(POLYCUBE_PVBATCH NAMES pvbatch REQUIRED)
+
+set(POLYCUBE_PYTHON_TEST_ENV
+  "PYTHONPATH=${POLYCUBE_PYTHON_DIR}:${CMAKE_CURRENT_SOURCE_DIR}"
+  "POLYCUBE_DATA_DIR=${POLYCUBE_DATA_DIR}"
+  "POLYCUBE_MESH_DIR=${POLYCUBE_MESH_DIR}"
+  "POLYCUBE_PLUGIN_FILE=${POLYCUBE_PLUGIN_FILE}"
+  "POLYCUBE_BASELINE_DIR=${PROJECT_SOURCE_DIR}/Testing/Data/Baseline"
+  "POLYCUBE_TEST_OUTPUT_DIR=${CMAKE_BINARY_DIR}/Testing/Output"
+  "PYTHONDONTWRITEBYTECODE=1")
+file(MAKE_DIRECTORY "${CMAKE_BINARY_DIR}/Testing/Output")
+
+# polycube_python_test(<name> <script> <interpreter>... [LABELS ...])
+function(polycube_python_test name script)
+  cmake_parse_arguments(arg "" "" "INTERPRETERS;LABELS" ${ARGN})
+  foreach(interpreter IN LISTS arg_INTERPRETERS)
+    get_filename_component(tag "${interpreter}" NAME)
+    add_test(NAME "${tag}.${name}"
+      COMMAND "${interpreter}" "${CMAKE_CURRENT_SOURCE_DIR}/${script}")
+    set_tests_properties("${tag}.${name}" PROPERTIES
+      ENVIRONMENT "${POLYCUBE_PYTHON_TEST_ENV}"
+      LABELS "python;${arg_LABELS}"
+      TIMEOUT 600)
+  endforeach()
+endfunction()
+
+polycube_python_test(filters test_filters.py
+  INTERPRETERS "${POLYCUBE_SYSTEM_PYTHON}" "${POLYCUBE_PVPYTHON}")
+polycube_python_test(plugin test_plugin.py
+  INTERPRETERS "${POLYCUBE_PVPYTHON}" "${POLYCUBE_PVBATCH}" "${POLYCUBE_SYSTEM_PYTHON}")
+polycube_python_test(image.bunny_faces test_image_bunny_faces.py
+  INTERPRETERS "${POLYCUBE_SYSTEM_PYTHON}" LABELS "image")

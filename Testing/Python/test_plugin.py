@@ -1,0 +1,61 @@
+"""The ParaView plugin through paraview.simple (run by pvpython and pvbatch): the proxies exist under their
+XML names, chain, report errors without crashing, and give the same counts as the wrapped filters."""
+import os
+import unittest
+
+from polycube_testing import HANDMADE, MESH_DIR, PLUGIN_FILE, data
+from paraview import servermanager
+from paraview import simple
+
+# The plugin adds its proxies (PolycubeExtract, VoxelPolycube, PolycubeOFFReader) to this namespace.
+simple.LoadPlugin(PLUGIN_FILE, remote=False, ns=globals())
+
+
+class PluginTest(unittest.TestCase):
+    def test_extract_through_paraview_simple(self):
+        for name, (corners, edges, faces, loops, genus) in HANDMADE.items():
+            reader = simple.OpenDataFile(data(name))
+            extract = PolycubeExtract(Input=reader)
+            extract.GridResolution = 16
+            extract.UpdatePipeline()
+            structure = servermanager.Fetch(extract, idx=0)
+            self.assertEqual(structure.GetNumberOfPoints(), corners, name)
+            self.assertEqual(structure.GetNumberOfLines(), edges, name)
+            self.assertEqual(structure.GetNumberOfPolys(), loops, name)
+            self.assertEqual(structure.GetFieldData().GetArray("Genus").GetValue(0), genus, name)
+            surface = servermanager.Fetch(extract, idx=1)
+            self.assertIsNotNone(surface.GetCellData().GetArray("FaceId"))
+            simple.Delete(extract)
+            simple.Delete(reader)
+
+    def test_properties_have_the_documented_defaults(self):
+        reader = simple.OpenDataFile(data("cube.obj"))
+        extract = PolycubeExtract(Input=reader)
+        self.assertEqual(extract.AngleTolerance, 5.0)
+        self.assertEqual(extract.GridSpacing, 0.0)
+        self.assertEqual(extract.GridResolution, 32)
+        voxel = VoxelPolycube(Input=reader)
+        self.assertEqual(voxel.Resolution, 12)
+        self.assertEqual(voxel.PlaneJitter, 0.0)
+
+    @unittest.skipUnless(os.path.isdir(MESH_DIR), "shared meshes not found")
+    def test_off_reader_voxel_and_extract_chain(self):
+        reader = PolycubeOFFReader(FileName=os.path.join(MESH_DIR, "eight.off"))
+        voxel = VoxelPolycube(Input=reader, Resolution=16, PlaneJitter=0.25, RandomSeed=3)
+        extract = PolycubeExtract(Input=voxel)
+        extract.UpdatePipeline()
+        structure = servermanager.Fetch(extract, idx=0)
+        self.assertEqual(structure.GetFieldData().GetArray("Genus").GetValue(0), 2)
+        self.assertGreater(structure.GetNumberOfPoints(), 8)
+
+    def test_bad_input_gives_empty_output_not_a_crash(self):
+        # A sphere is closed and manifold but its cells are not axis-aligned.
+        sphere = simple.Sphere(ThetaResolution=16, PhiResolution=16)
+        extract = PolycubeExtract(Input=sphere)
+        extract.UpdatePipeline()
+        self.assertEqual(servermanager.Fetch(extract, idx=0).GetNumberOfPoints(), 0)
+        self.assertEqual(servermanager.Fetch(extract, idx=1).GetNumberOfPoints(), 0)
+
+
+if __name__ == "__main__":
+    unittest.main(verbosity=2)

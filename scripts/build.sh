@@ -1,0 +1,11 @@
+#!/usr/bin/env bash
+# Installs what is missing (Debian packages), then configures and builds PolycubeLayout in build/.
+# Idempotent and quick when everything is already there. BUILD_DIR overrides the build folder.
+set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build_dir="${BUILD_DIR:-$here/build}"
+bash "$here/scripts/install-deps.sh"
+if [ ! -f "$build_dir/build.ninja" ]; then
+  cmake -G Ninja -S "$here" -B "$build_dir" -DCMAKE_BUILD_TYPE=Release ${POLYCUBE_CMAKE_ARGS:-}
+fi
+cmake --build "$build_dir" --parallel "$(nproc)"
