@@ -2,7 +2,9 @@
 # privately so no Eigen/CGAL/TetGen type reaches a wrapped header.
 set(classes
   vtkPolycubeExtract
+  vtkPolycubeOBJWriter
   vtkPolycubeOFFReader
+  vtkQuadGrid
   vtkVoxelPolycube)
 
 vtk_module_add_module(PolycubeLayout::Filters

@@ -35,6 +35,17 @@ constexpr const char* FaceColor = "FaceColor";                 // int: greedy co
 constexpr const char* InputCellId = "InputCellId";             // int: the input cell a surface cell came from
 constexpr const char* InputPointId = "InputPointId";           // int: the input point a surface point came from
 
+// ---- quad mesh and layout (vtkQuadGrid) ----
+constexpr const char* PatchId = "PatchId";                     // int per quad: its layout patch
+constexpr const char* PatchColor = "PatchColor";               // int per quad: greedy colour, neighbours differ
+constexpr const char* Valence = "Valence";                     // int per point: incident edges
+constexpr const char* Singular = "Singular";                   // int per point: 1 when valence != 4
+constexpr const char* SeparatrixId = "SeparatrixId";           // int per separatrix polyline (port 1)
+constexpr const char* NumberOfPatches = "NumberOfPatches";     // int (field): the thesis's "# quad"
+constexpr const char* NumberOfSingularVertices = "NumberOfSingularVertices"; // int (field)
+constexpr const char* NumberOfQuads = "NumberOfQuads";         // int (field)
+constexpr const char* NonRectangularPatches = "NonRectangularPatches"; // int (field): 0 for a valid layout
+
 // ---- VoxelPolycube field data ----
 constexpr const char* VoxelGridSize = "VoxelGridSize";         // int[3]
 constexpr const char* SolidVoxels = "SolidVoxels";             // int

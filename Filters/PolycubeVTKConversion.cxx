@@ -15,6 +15,8 @@
 #include <vtkPolyData.h>
 #include <vtkStringArray.h>
 
+#include <algorithm>
+
 namespace PolycubeVTK
 {
 namespace
@@ -204,5 +206,127 @@ void WriteStructure(const polycube::Polycube& pc, const polycube::GridMapping& g
   fd->AddArray(faceCoordinates);
   fd->AddArray(faceLabels);
   fd->AddArray(messages);
+}
+
+namespace
+{
+template <typename ArrayT>
+ArrayT* Required(vtkFieldData* data, const char* name, const char* where)
+{
+  ArrayT* a = ArrayT::SafeDownCast(data->GetAbstractArray(name));
+  if (!a)
+  {
+    throw polycube::InputError(polycube::Message("the input is not a polycube structure: its ", where,
+      " array '", name, "' is missing (connect the first output of PolycubeExtract or a later filter)"));
+  }
+  return a;
+}
+}
+
+void ReadStructure(vtkPolyData* input, polycube::Polycube& pc, polycube::GridMapping& grid,
+  std::vector<polycube::Vec3>* inputGrid)
+{
+  namespace A = PolycubeArrays;
+  if (!input || input->GetNumberOfPoints() == 0)
+    throw polycube::InputError("the input polycube structure is empty (did the previous filter fail?)");
+  vtkFieldData* fd = input->GetFieldData();
+  vtkDataArray* origin = Required<vtkDataArray>(fd, A::GridOrigin, "field");
+  vtkDataArray* spacing = Required<vtkDataArray>(fd, A::GridSpacing, "field");
+  vtkDataArray* labels = Required<vtkDataArray>(fd, A::FaceLabels, "field");
+  vtkDataArray* coordinates = Required<vtkDataArray>(fd, A::FaceCoordinates, "field");
+  vtkDataArray* genus = Required<vtkDataArray>(fd, A::Genus, "field");
+  vtkPointData* pd = input->GetPointData();
+  vtkDataArray* gridCoords = Required<vtkDataArray>(pd, A::GridCoordinates, "point");
+  vtkDataArray* inputCoords = Required<vtkDataArray>(pd, A::InputGridCoordinates, "point");
+  vtkDataArray* cornerType = Required<vtkDataArray>(pd, A::CornerType, "point");
+  vtkDataArray* surfacePoint = pd->GetArray(A::SurfacePointId);
+  vtkCellData* cd = input->GetCellData();
+  vtkDataArray* elementType = Required<vtkDataArray>(cd, A::ElementType, "cell");
+  vtkDataArray* edgeAxis = Required<vtkDataArray>(cd, A::EdgeAxis, "cell");
+  vtkDataArray* edgeFaces = Required<vtkDataArray>(cd, A::EdgeFaces, "cell");
+  vtkDataArray* edgeConvex = Required<vtkDataArray>(cd, A::EdgeConvex, "cell");
+  vtkDataArray* faceId = Required<vtkDataArray>(cd, A::FaceId, "cell");
+  vtkDataArray* loopRole = Required<vtkDataArray>(cd, A::LoopRole, "cell");
+
+  grid.origin = { origin->GetComponent(0, 0), origin->GetComponent(0, 1), origin->GetComponent(0, 2) };
+  grid.spacing = spacing->GetComponent(0, 0);
+  if (!(grid.spacing > 0))
+    throw polycube::InputError("the input's GridSpacing is not positive");
+  pc = polycube::Polycube();
+  pc.genus = static_cast<int>(genus->GetComponent(0, 0));
+  const vtkIdType nCorners = input->GetNumberOfPoints();
+  pc.corners.resize(nCorners);
+  if (inputGrid)
+    inputGrid->resize(nCorners);
+  for (vtkIdType i = 0; i < nCorners; ++i)
+  {
+    auto& c = pc.corners[i];
+    gridCoords->GetTuple(i, c.position.data());
+    if (inputGrid)
+      inputCoords->GetTuple(i, (*inputGrid)[i].data());
+    c.type = static_cast<polycube::CornerType>(static_cast<int>(cornerType->GetComponent(i, 0)));
+    c.surfacePoint = surfacePoint ? static_cast<int>(surfacePoint->GetComponent(i, 0)) : -1;
+  }
+  const vtkIdType nFaces = labels->GetNumberOfTuples();
+  pc.faces.resize(nFaces);
+  for (vtkIdType f = 0; f < nFaces; ++f)
+  {
+    pc.faces[f].label = static_cast<int>(labels->GetComponent(f, 0));
+    const int axis = polycube::LabelAxis(pc.faces[f].label);
+    pc.faces[f].coordinate = (coordinates->GetComponent(f, 0) - grid.origin[axis]) / grid.spacing;
+  }
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType cell = 0; cell < input->GetNumberOfCells(); ++cell)
+  {
+    const int type = static_cast<int>(elementType->GetComponent(cell, 0));
+    if (type != PolycubeElementTypes::Edge && type != PolycubeElementTypes::FaceLoop)
+      continue;
+    input->GetCellPoints(cell, ids);
+    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+      if (ids->GetId(k) < 0 || ids->GetId(k) >= nCorners)
+        throw polycube::InputError(polycube::Message("cell ", cell, " refers to a point that is not a corner"));
+    if (type == PolycubeElementTypes::Edge)
+    {
+      if (ids->GetNumberOfIds() != 2)
+        throw polycube::InputError(polycube::Message("edge cell ", cell, " does not have two corners"));
+      polycube::PolycubeEdge e;
+      e.corners[0] = static_cast<int>(ids->GetId(0));
+      e.corners[1] = static_cast<int>(ids->GetId(1));
+      e.axis = static_cast<int>(edgeAxis->GetComponent(cell, 0));
+      e.faces[0] = static_cast<int>(edgeFaces->GetComponent(cell, 0));
+      e.faces[1] = static_cast<int>(edgeFaces->GetComponent(cell, 1));
+      e.convex = edgeConvex->GetComponent(cell, 0) > 0;
+      const int id = static_cast<int>(pc.edges.size());
+      pc.corners[e.corners[0]].edges.push_back(id);
+      pc.corners[e.corners[1]].edges.push_back(id);
+      pc.edges.push_back(e);
+    }
+    else
+    {
+      const int f = static_cast<int>(faceId->GetComponent(cell, 0));
+      if (f < 0 || f >= nFaces)
+        throw polycube::InputError(polycube::Message("loop cell ", cell, " names face ", f, ", which does not exist"));
+      std::vector<int> loop(ids->GetNumberOfIds());
+      for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+        loop[k] = static_cast<int>(ids->GetId(k));
+      auto& loops = pc.faces[f].loops;
+      if (loopRole->GetComponent(cell, 0) == 0)
+        loops.insert(loops.begin(), std::move(loop));
+      else
+        loops.push_back(std::move(loop));
+    }
+  }
+  for (vtkIdType f = 0; f < nFaces; ++f)
+  {
+    if (pc.faces[f].loops.empty())
+      throw polycube::InputError(polycube::Message("face ", f, " has no loop cell in the input"));
+    for (const auto& loop : pc.faces[f].loops)
+      for (int c : loop)
+      {
+        auto& faces = pc.corners[c].faces;
+        if (std::find(faces.begin(), faces.end(), static_cast<int>(f)) == faces.end())
+          faces.push_back(static_cast<int>(f));
+      }
+  }
 }
 }

@@ -24,6 +24,13 @@ void FromSurfaceMesh(const polycube::SurfaceMesh& mesh, vtkPolyData* output);
 // PolycubeArrayNames.h. `inputGrid`, when given, are the input polycube's grid coordinates (else = current).
 void WriteStructure(const polycube::Polycube& polycube, const polycube::GridMapping& grid,
   const std::vector<polycube::Vec3>* inputGrid, const std::vector<std::string>& warnings, vtkPolyData* output);
+
+// Reads a polycube structure written by WriteStructure (or a later filter that keeps its arrays). Corner
+// positions and face coordinates come back in grid coordinates (GridCoordinates); `inputGrid`, when given,
+// receives InputGridCoordinates. Cells of other element types (pairs, dummy edges) are skipped. Throws
+// polycube::InputError naming the missing array when `input` is not a polycube structure.
+void ReadStructure(vtkPolyData* input, polycube::Polycube& polycube, polycube::GridMapping& grid,
+  std::vector<polycube::Vec3>* inputGrid);
 }
 
 #endif

@@ -6,4 +6,5 @@ paraview_add_plugin(PolycubeLayout
   SERVER_MANAGER_XML
     PolycubeExtract.xml
     VoxelPolycube.xml
-    OFFReader.xml)
+    OFFReader.xml
+    QuadGrid.xml)

@@ -9,7 +9,8 @@ set(POLYCUBE_MESH_DIR "${PROJECT_SOURCE_DIR}/../shared/data/meshes" CACHE PATH "
 add_executable(PolycubeCoreTests
   Cxx/TestExtraction.cxx
   Cxx/TestBadInput.cxx
-  Cxx/TestVoxelPolycube.cxx)
+  Cxx/TestVoxelPolycube.cxx
+  Cxx/TestQuadLayout.cxx)
 target_link_libraries(PolycubeCoreTests PRIVATE PolycubeCore GTest::gtest GTest::gtest_main)
 target_compile_definitions(PolycubeCoreTests PRIVATE
   POLYCUBE_DATA_DIR="${POLYCUBE_DATA_DIR}"

@@ -7,7 +7,9 @@ add_library(PolycubeCore STATIC
   PolycubeExtraction.cpp
   VoxelPolycube.cpp
   SurfaceIO.cpp
-  GraphColoring.cpp)
+  GraphColoring.cpp
+  QuadMesh.cpp
+  QuadLayout.cpp)
 target_include_directories(PolycubeCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_features(PolycubeCore PUBLIC cxx_std_17)
 target_link_libraries(PolycubeCore PRIVATE Eigen3::Eigen)

@@ -194,6 +194,7 @@ private:
       sum[f] += this->CellArea[c] * centroid;
       weight[f] += this->CellArea[c];
     }
+    this->FaceArea = weight;
     for (size_t f = 0; f < faces.size(); ++f)
       faces[f].coordinate = sum[f] / weight[f];
     const double tolerance = this->Options.planarityTolerance * this->Diagonal;
@@ -260,44 +261,66 @@ private:
     return faces;
   }
 
-  // 4. Corners: points where three or more faces meet, moved onto their faces' planes.
+  // 4. Corners: points where three or more faces meet, moved onto their faces' planes. Faces of one axis
+  //    that touch at a point are one plane (within tolerance): they get one coordinate, so every corner
+  //    of a face lies exactly on it.
   void FindCorners()
   {
     auto& corners = this->R.polycube.corners;
-    const auto& faces = this->R.polycube.faces;
+    auto& faces = this->R.polycube.faces;
     this->R.pointCorner.assign(this->Mesh.points.size(), -1);
     const double tolerance = 2.0 * this->Options.planarityTolerance * this->Diagonal;
+    std::vector<int> plane(faces.size());
+    for (size_t f = 0; f < faces.size(); ++f)
+      plane[f] = static_cast<int>(f);
+    auto find = [&](int f) {
+      while (plane[f] != f)
+        f = plane[f] = plane[plane[f]];
+      return f;
+    };
+    std::vector<std::vector<int>> around(this->Mesh.points.size());
     for (int p = 0; p < static_cast<int>(this->Mesh.points.size()); ++p)
     {
-      const std::vector<int> around = this->FacesAround(p);
-      if (around.size() < 3)
+      around[p] = this->FacesAround(p);
+      if (around[p].size() < 3)
+        continue;
+      for (size_t i = 0; i < around[p].size(); ++i)
+        for (size_t j = i + 1; j < around[p].size(); ++j)
+        {
+          const int a = around[p][i], b = around[p][j];
+          if (a == b || LabelAxis(faces[a].label) != LabelAxis(faces[b].label))
+            continue;
+          if (std::abs(faces[a].coordinate - faces[b].coordinate) > tolerance)
+          {
+            throw InputError(Message("point ", this->PointName(p), " lies on two ", AxisName(LabelAxis(faces[a].label)),
+              "-faces at different planes (faces ", a, " and ", b, " at ", faces[a].coordinate, " and ",
+              faces[b].coordinate, ")"));
+          }
+          plane[find(a)] = find(b);
+        }
+    }
+    std::vector<double> sum(faces.size(), 0.0), weight(faces.size(), 0.0);
+    for (size_t f = 0; f < faces.size(); ++f)
+    {
+      sum[find(static_cast<int>(f))] += this->FaceArea[f] * faces[f].coordinate;
+      weight[find(static_cast<int>(f))] += this->FaceArea[f];
+    }
+    for (size_t f = 0; f < faces.size(); ++f)
+    {
+      const int root = find(static_cast<int>(f));
+      if (root != static_cast<int>(f) || weight[f] != this->FaceArea[f])
+        faces[f].coordinate = sum[root] / weight[root];
+    }
+    for (int p = 0; p < static_cast<int>(this->Mesh.points.size()); ++p)
+    {
+      if (around[p].size() < 3)
         continue;
       PolycubeCorner corner;
       corner.surfacePoint = p;
-      corner.faces = around;
+      corner.faces = around[p];
       corner.position = this->Mesh.points[p];
-      for (int axis = 0; axis < 3; ++axis)
-      {
-        double lo = 0, hi = 0;
-        bool any = false;
-        for (int f : around)
-        {
-          if (LabelAxis(faces[f].label) != axis)
-            continue;
-          const double v = faces[f].coordinate;
-          lo = any ? std::min(lo, v) : v;
-          hi = any ? std::max(hi, v) : v;
-          any = true;
-        }
-        if (!any)
-          continue;
-        if (hi - lo > tolerance)
-        {
-          throw InputError(Message("point ", this->PointName(p), " lies on two ", AxisName(axis),
-            "-faces at different planes (", lo, " and ", hi, ")"));
-        }
-        corner.position[axis] = 0.5 * (lo + hi);
-      }
+      for (int f : around[p])
+        corner.position[LabelAxis(faces[f].label)] = faces[f].coordinate;
       this->R.maxSnapDistance = std::max(this->R.maxSnapDistance, Norm(corner.position - this->Mesh.points[p]));
       this->R.pointCorner[p] = static_cast<int>(corners.size());
       corners.push_back(corner);
@@ -586,6 +609,7 @@ private:
   double Diagonal = 0.0;
   std::vector<int> CellLabel;
   std::vector<double> CellArea;
+  std::vector<double> FaceArea;
   std::vector<std::vector<int>> FanCells, FanIndex;
   std::vector<int> SlotStart;
   std::vector<int> HalfEdgeToEdge;

@@ -41,27 +41,13 @@ def write_vtp(polydata, path):
         raise IOError("could not write %s" % path)
 
 
-def write_obj(polydata, path, group_array=None, group_prefix="patch_"):
-    """OBJ of the polygons of `polydata`; with `group_array` (an integer cell array), one `g` group per value
-    so Blender/MeshLab keep the regions apart."""
-    points = polydata.GetPoints()
-    groups = {}
-    values = polydata.GetCellData().GetArray(group_array) if group_array else None
-    ids = polydata.GetPolys().GetData()
-    k, cell = 0, polydata.GetNumberOfVerts() + polydata.GetNumberOfLines()
-    while k < ids.GetNumberOfTuples():
-        n = int(ids.GetValue(k))
-        face = [int(ids.GetValue(k + 1 + j)) + 1 for j in range(n)]
-        key = int(values.GetValue(cell)) if values is not None else 0
-        groups.setdefault(key, []).append(face)
-        k += n + 1
-        cell += 1
-    with open(path, "w") as out:
-        out.write("# written by PolycubeLayout\n")
-        for i in range(points.GetNumberOfPoints()):
-            out.write("v %.17g %.17g %.17g\n" % points.GetPoint(i))
-        for key in sorted(groups):
-            if values is not None:
-                out.write("g %s%d\n" % (group_prefix, key))
-            for face in groups[key]:
-                out.write("f " + " ".join(map(str, face)) + "\n")
+def write_obj(polydata, path, group_array="PatchId", group_prefix="patch_"):
+    """OBJ of the polygons, one `g` group per value of `group_array` (see vtkPolycubeOBJWriter)."""
+    from .PolycubeLayoutFilters import vtkPolycubeOBJWriter
+    writer = vtkPolycubeOBJWriter()
+    writer.SetFileName(path)
+    writer.SetGroupArray(group_array or "")
+    writer.SetGroupPrefix(group_prefix)
+    writer.SetInputData(polydata)
+    if not writer.Write():
+        raise IOError("could not write %s" % path)
