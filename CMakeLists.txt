@@ -49,7 +49,7 @@ vtk_module_wrap_python(
   TARGET PolycubeLayout::Python)
 set(POLYCUBE_PYTHON_DIR "${CMAKE_BINARY_DIR}/${polycube_python_destination}")
 # Pure-Python parts of the package (rendering helpers, the pipeline builder) beside the wrapped module.
-foreach(py_file __init__.py rendering.py io.py)
+foreach(py_file __init__.py rendering.py io.py cli.py pipeline.py)
   configure_file("Filters/Python/${py_file}" "${POLYCUBE_PYTHON_DIR}/polycubelayout/${py_file}" COPYONLY)
 endforeach()
 

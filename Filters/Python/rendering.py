@@ -4,6 +4,8 @@ The camera depends only on the bounds given, so a before/after pair rendered wit
 from the same place. Regions (faces, patches) are coloured by a categorical palette indexed by an integer
 cell array such as FaceColor (a greedy colouring, so neighbours differ).
 """
+import os
+
 from vtkmodules.vtkCommonCore import vtkLookupTable
 from vtkmodules.vtkFiltersCore import vtkFeatureEdges
 from vtkmodules.vtkIOImage import vtkPNGReader, vtkPNGWriter
@@ -143,3 +145,38 @@ def image_difference(png_a, png_b, tolerance=24):
         return 1.0
     differing = (abs(a - b).max(axis=1) > tolerance).sum()
     return differing / float(len(a))
+
+
+def render_vtp_in_subprocess(vtp_path, color_array, png_path, bounds=None, lines_vtp=None, timeout=300):
+    """Renders in a child process, so a failing OpenGL context (no X server, broken driver) is a reported
+    error instead of an abort of the caller. Raises RuntimeError with the child's message."""
+    import json
+    import subprocess
+    import sys
+    spec = {"vtp": vtp_path, "array": color_array, "png": png_path, "bounds": bounds, "lines": lines_vtp}
+    child = subprocess.run([sys.executable, "-m", "polycubelayout.rendering", json.dumps(spec)],
+                           capture_output=True, text=True, timeout=timeout)
+    if child.returncode != 0 or not os.path.exists(png_path):
+        detail = (child.stderr or child.stdout).strip().splitlines()
+        raise RuntimeError("rendering %s failed: %s" % (os.path.basename(png_path),
+                                                        detail[-1] if detail else "exit %d" % child.returncode))
+
+
+def _main(argv):
+    import json
+    from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+    spec = json.loads(argv[1])
+
+    def load(path):
+        reader = vtkXMLPolyDataReader()
+        reader.SetFileName(path)
+        reader.Update()
+        return reader.GetOutput()
+
+    lines = [(load(spec["lines"]), (0.05, 0.05, 0.05), 2.0)] if spec.get("lines") else None
+    render_regions(load(spec["vtp"]), spec["array"], spec["png"], bounds=spec.get("bounds"), lines=lines)
+
+
+if __name__ == "__main__":
+    import sys
+    _main(sys.argv)

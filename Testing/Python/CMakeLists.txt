@@ -11,7 +11,8 @@ set(POLYCUBE_PYTHON_TEST_ENV
   "POLYCUBE_PLUGIN_FILE=${POLYCUBE_PLUGIN_FILE}"
   "POLYCUBE_BASELINE_DIR=${PROJECT_SOURCE_DIR}/Testing/Data/Baseline"
   "POLYCUBE_TEST_OUTPUT_DIR=${CMAKE_BINARY_DIR}/Testing/Output"
-  "PYTHONDONTWRITEBYTECODE=1")
+  "PYTHONDONTWRITEBYTECODE=1"
+  "BUILD_DIR=${CMAKE_BINARY_DIR}")
 file(MAKE_DIRECTORY "${CMAKE_BINARY_DIR}/Testing/Output")
 
 # polycube_python_test(<name> <script> <interpreter>... [LABELS ...])
@@ -38,3 +39,4 @@ polycube_python_test(quad_grid test_quad_grid.py INTERPRETERS "${POLYCUBE_SYSTEM
 polycube_python_test(counts test_counts.py INTERPRETERS "${POLYCUBE_SYSTEM_PYTHON}" LABELS "counts")
 polycube_python_test(image.bunny_layout test_image_bunny_layout.py
   INTERPRETERS "${POLYCUBE_SYSTEM_PYTHON}" LABELS "image")
+polycube_python_test(cli test_cli.py INTERPRETERS "${POLYCUBE_SYSTEM_PYTHON}" LABELS "cli")

@@ -1,0 +1,75 @@
+"""polycube-layout: one command from a polycube file to its optimised quad layout.
+
+    ./polycube-layout [INPUT] [-o DIR] [options]
+
+Runs PolycubeExtract -> VoronoiAdjacency -> DummyEdges -> AlignmentSolve -> QuadGrid and writes, into DIR
+(default out/), files with fixed names (see README.md, "Outputs"). Everything is written to a temporary
+folder first and moved into DIR only when the whole run succeeded: a failure leaves nothing half-written.
+Exit status: 0 on success, 1 on bad input or a failed stage (the message says what and where), 2 on usage.
+"""
+import argparse
+import os
+import shutil
+import sys
+import tempfile
+import time
+
+from . import pipeline
+
+
+def parse_arguments(argv):
+    p = argparse.ArgumentParser(
+        prog="polycube-layout",
+        description="Align a polycube's corners (integer QP) and extract a coarse quad layout.",
+        epilog="With no INPUT, runs on the bundled Data/bunny_polycube.obj. Outputs: optimized_polycube.obj, "
+               "quadmesh.obj (one group per patch), report.json, report.md, before.png, after.png, and VTP "
+               "files with every array.")
+    p.add_argument("input", nargs="?", default=os.environ.get("POLYCUBE_DEFAULT_INPUT"),
+                   help="polycube surface (OBJ, PLY, STL, VTP, VTK or OFF)")
+    p.add_argument("-o", "--output", default="out", metavar="DIR", help="output folder (default: out)")
+    p.add_argument("--alpha", type=float, default=0.1, help="weight of E_shape in the alignment steps (default 0.1)")
+    p.add_argument("--beta", type=float, default=1.0, help="weight of E_align in the alignment steps (default 1)")
+    p.add_argument("--grid-spacing", type=float, default=0.0,
+                   help="world units per grid cell; 0 (default) uses --grid-resolution")
+    p.add_argument("--grid-resolution", type=int, default=32,
+                   help="grid cells along the longest side when --grid-spacing is 0 (default 32)")
+    p.add_argument("--max-iterations", type=int, default=10, help="alignment steps at most (default 10)")
+    p.add_argument("--angle-tolerance", type=float, default=5.0,
+                   help="largest angle of a cell normal from its axis, degrees (default 5)")
+    p.add_argument("--no-pictures", action="store_true", help="do not render before.png and after.png")
+    p.add_argument("--save-models", metavar="DIR", help="write each step's model as an LP file into DIR")
+    p.add_argument("-q", "--quiet", action="store_true", help="print only errors")
+    args = p.parse_args(argv)
+    if not args.input:
+        p.error("no INPUT given and no bundled default")
+    return args
+
+
+def main(argv=None):
+    args = parse_arguments(sys.argv[1:] if argv is None else argv)
+    say = (lambda *a: None) if args.quiet else (lambda *a: print(*a, flush=True))
+    output = os.path.abspath(args.output)
+    parent = os.path.dirname(output)
+    os.makedirs(parent, exist_ok=True)
+    staging = tempfile.mkdtemp(prefix=".polycube-layout-", dir=parent)
+    started = time.time()
+    try:
+        params = pipeline.Parameters(alpha=args.alpha, beta=args.beta, grid_spacing=args.grid_spacing,
+                                     grid_resolution=args.grid_resolution, max_iterations=args.max_iterations,
+                                     angle_tolerance=args.angle_tolerance)
+        result = pipeline.run(args.input, params, log=say, models_dir=args.save_models)
+        pipeline.write_outputs(result, staging, pictures=not args.no_pictures, log=say)
+        os.makedirs(output, exist_ok=True)
+        for name in sorted(os.listdir(staging)):
+            os.replace(os.path.join(staging, name), os.path.join(output, name))
+        say("wrote %s (%.2f s)" % (os.path.relpath(output), time.time() - started))
+        return 0
+    except pipeline.PipelineError as e:
+        print("polycube-layout: error: %s" % e, file=sys.stderr)
+        return 1
+    finally:
+        shutil.rmtree(staging, ignore_errors=True)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
