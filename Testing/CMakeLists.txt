@@ -10,7 +10,8 @@ add_executable(PolycubeCoreTests
   Cxx/TestExtraction.cxx
   Cxx/TestBadInput.cxx
   Cxx/TestVoxelPolycube.cxx
-  Cxx/TestQuadLayout.cxx)
+  Cxx/TestQuadLayout.cxx
+  Cxx/TestIntegerQP.cxx)
 target_link_libraries(PolycubeCoreTests PRIVATE PolycubeCore GTest::gtest GTest::gtest_main)
 target_compile_definitions(PolycubeCoreTests PRIVATE
   POLYCUBE_DATA_DIR="${POLYCUBE_DATA_DIR}"

@@ -9,10 +9,13 @@ add_library(PolycubeCore STATIC
   SurfaceIO.cpp
   GraphColoring.cpp
   QuadMesh.cpp
-  QuadLayout.cpp)
+  QuadLayout.cpp
+  DualSimplex.cpp
+  IntegerQP.cpp
+  LPFormat.cpp)
 target_include_directories(PolycubeCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_features(PolycubeCore PUBLIC cxx_std_17)
-target_link_libraries(PolycubeCore PRIVATE Eigen3::Eigen)
+target_link_libraries(PolycubeCore PUBLIC Eigen3::Eigen)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(PolycubeCore PRIVATE -Wall -Wextra)
 endif()
@@ -20,3 +23,7 @@ if(POLYCUBE_SANITIZE)
   target_compile_options(PolycubeCore PUBLIC -fsanitize=address,undefined -fno-omit-frame-pointer)
   target_link_options(PolycubeCore PUBLIC -fsanitize=address,undefined)
 endif()
+
+# The solver's command line: polycube-solve MODEL.lp
+add_executable(polycube-solve SolveCommand.cpp)
+target_link_libraries(polycube-solve PRIVATE PolycubeCore)

@@ -1,0 +1,364 @@
+// The exact integer QP solver: brute-force enumeration on random small models, the edge cases, the LP
+// format round trip, limits and determinism.
+#include "Error.h"
+#include "IntegerQP.h"
+#include "LPFormat.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <cstdlib>
+#include <random>
+
+using namespace polycube;
+using namespace polycube::qp;
+
+namespace
+{
+
+struct BruteForce
+{
+  bool feasible = false;
+  double best = kInfinity;
+};
+
+// Enumerates every integer point of the box [lo, hi]^n.
+BruteForce Enumerate(const Model& m, int lo, int hi)
+{
+  BruteForce r;
+  const size_t n = m.variables.size();
+  std::vector<long long> x(n, lo);
+  std::function<void(size_t)> visit = [&](size_t k) {
+    if (k == n)
+    {
+      if (m.FirstViolation(x).empty())
+      {
+        r.feasible = true;
+        r.best = std::min(r.best, m.Objective(x));
+      }
+      return;
+    }
+    for (long long v = lo; v <= hi; ++v)
+    {
+      x[k] = v;
+      visit(k + 1);
+    }
+  };
+  visit(0);
+  return r;
+}
+
+Model RandomModel(std::mt19937& rng, int n, int box)
+{
+  std::uniform_int_distribution<int> coin(0, 9), small(-3, 3), var(0, n - 1);
+  std::uniform_real_distribution<double> real(-box, box), weight(0.05, 2.0);
+  Model m;
+  for (int i = 0; i < n; ++i)
+  {
+    m.AddVariable("x" + std::to_string(i), -box, box);
+    if (coin(rng) < 8)
+      m.AddTarget(i, weight(rng), real(rng));
+    if (coin(rng) < 2)
+      m.variables[i].linear += real(rng) * 0.5;
+  }
+  const int pairs = n;
+  for (int p = 0; p < pairs; ++p)
+  {
+    const int i = var(rng), j = var(rng);
+    if (i != j && coin(rng) < 6)
+      m.AddPair(i, j, weight(rng));
+  }
+  const int rows = 1 + coin(rng) % 4;
+  for (int r = 0; r < rows; ++r)
+  {
+    const int kind = coin(rng);
+    const int i = var(rng), j = var(rng);
+    if (kind < 4 && i != j) // difference row
+      m.AddRow("d" + std::to_string(r), { { j, 1.0 }, { i, -1.0 } }, Sense::GreaterEqual, small(rng));
+    else if (kind < 5 && i != j) // equality
+      m.AddRow("e" + std::to_string(r), { { i, 1.0 }, { j, -1.0 } }, Sense::Equal, 0.0);
+    else // a coupling row with small integer coefficients
+    {
+      std::vector<std::pair<int, double>> terms;
+      for (int k = 0; k < n; ++k)
+        if (coin(rng) < 5)
+          terms.push_back({ k, static_cast<double>(small(rng)) });
+      if (terms.empty())
+        terms.push_back({ i, 1.0 });
+      m.AddRow("c" + std::to_string(r), terms, coin(rng) < 5 ? Sense::LessEqual : Sense::GreaterEqual,
+        small(rng) * 2.0);
+    }
+  }
+  m.constant = real(rng);
+  return m;
+}
+
+} // namespace
+
+TEST(IntegerQP, MatchesBruteForceOnRandomModels)
+{
+  std::mt19937 rng(20261212);
+  int feasible = 0, infeasible = 0;
+  for (int trial = 0; trial < 600; ++trial)
+  {
+    const int n = 1 + trial % 4;
+    const int box = 3;
+    const Model m = RandomModel(rng, n, box);
+    const BruteForce expected = Enumerate(m, -box, box);
+    const Result r = Solve(m);
+    if (!expected.feasible)
+    {
+      ++infeasible;
+      EXPECT_EQ(r.status, Status::Infeasible) << "trial " << trial << "\n" << WriteLP(m);
+      continue;
+    }
+    ++feasible;
+    ASSERT_EQ(r.status, Status::Optimal) << "trial " << trial << " " << r.message << "\n" << WriteLP(m);
+    EXPECT_NEAR(r.objective, expected.best, 1e-9 * std::max(1.0, std::abs(expected.best)))
+      << "trial " << trial << "\n" << WriteLP(m);
+    EXPECT_LE(r.gap, 1e-9);
+    EXPECT_LE(r.bound, r.objective + 1e-12);
+    EXPECT_EQ(m.FirstViolation(r.x), "");
+  }
+  EXPECT_GT(feasible, 300);
+  EXPECT_GT(infeasible, 10);
+}
+
+TEST(IntegerQP, PositiveCycleIsInfeasibleWithTheCycleNamed)
+{
+  Model m;
+  const int x = m.AddVariable("x"), y = m.AddVariable("y"), z = m.AddVariable("z");
+  m.AddTarget(x, 1, 0);
+  m.AddRow("xy", { { y, 1 }, { x, -1 } }, Sense::GreaterEqual, 1);
+  m.AddRow("yz", { { z, 1 }, { y, -1 } }, Sense::GreaterEqual, 1);
+  m.AddRow("zx", { { x, 1 }, { z, -1 } }, Sense::GreaterEqual, -1);
+  const Result r = Solve(m);
+  EXPECT_EQ(r.status, Status::Infeasible);
+  EXPECT_NE(r.message.find("cycle"), std::string::npos) << r.message;
+  for (const char* name : { "xy", "yz", "zx" })
+    EXPECT_NE(r.message.find(name), std::string::npos) << r.message;
+}
+
+TEST(IntegerQP, EqualityContradictingALengthRow)
+{
+  Model m;
+  const int a = m.AddVariable("a"), b = m.AddVariable("b"), c = m.AddVariable("c");
+  m.AddTarget(a, 1, 0.3);
+  m.AddRow("aligned_ab", { { a, 1 }, { b, -1 } }, Sense::Equal, 0);
+  m.AddRow("aligned_bc", { { b, 1 }, { c, -1 } }, Sense::Equal, 0);
+  m.AddRow("edge_length", { { c, 1 }, { a, -1 } }, Sense::GreaterEqual, 1);
+  const Result r = Solve(m);
+  EXPECT_EQ(r.status, Status::Infeasible);
+  EXPECT_NE(r.message.find("edge_length"), std::string::npos) << r.message;
+}
+
+TEST(IntegerQP, UnboundedLookingButBounded)
+{
+  // Free variables, no bounds at all: the squares keep the optimum finite.
+  Model m;
+  for (int i = 0; i < 6; ++i)
+    m.AddVariable("x" + std::to_string(i));
+  for (int i = 0; i < 6; ++i)
+    m.AddTarget(i, 0.1, 1000.4 + i * 0.5);
+  for (int i = 0; i + 1 < 6; ++i)
+    m.AddRow("step" + std::to_string(i), { { i + 1, 1 }, { i, -1 } }, Sense::GreaterEqual, 3);
+  const Result r = Solve(m);
+  ASSERT_EQ(r.status, Status::Optimal) << r.message;
+  for (int i = 0; i + 1 < 6; ++i)
+    EXPECT_GE(r.x[i + 1] - r.x[i], 3);
+  EXPECT_NEAR(r.x[0], 995, 2);
+}
+
+TEST(IntegerQP, ReallyUnbounded)
+{
+  Model m;
+  const int x = m.AddVariable("x", 0);
+  m.variables[x].linear = -1.0; // min -x with x >= 0
+  const Result r = Solve(m);
+  EXPECT_EQ(r.status, Status::Unbounded);
+}
+
+TEST(IntegerQP, AllFixedAndEmpty)
+{
+  Model m;
+  m.AddVariable("a", 3, 3);
+  m.AddVariable("b", -2, -2);
+  m.AddTarget(0, 2.0, 1.0);
+  m.AddPair(0, 1, 0.5);
+  m.constant = 1.5;
+  const Result r = Solve(m);
+  ASSERT_EQ(r.status, Status::Optimal);
+  EXPECT_DOUBLE_EQ(r.objective, 2.0 * 4 + 0.5 * 25 + 1.5); // 2 (3 - 1)^2 + 0.5 (3 + 2)^2 + 1.5
+  Model empty;
+  empty.constant = 7.0;
+  const Result e = Solve(empty);
+  ASSERT_EQ(e.status, Status::Optimal);
+  EXPECT_DOUBLE_EQ(e.objective, 7.0);
+}
+
+TEST(IntegerQP, HugeCoordinates)
+{
+  Model m;
+  const int x = m.AddVariable("x"), y = m.AddVariable("y");
+  m.AddTarget(x, 1, 3.0e8 + 0.3);
+  m.AddTarget(y, 1, 3.0e8 + 0.6);
+  m.AddRow("gap", { { y, 1 }, { x, -1 } }, Sense::GreaterEqual, 2);
+  const Result r = Solve(m);
+  ASSERT_EQ(r.status, Status::Optimal) << r.message;
+  EXPECT_EQ(r.x[1] - r.x[0], 2);
+  EXPECT_EQ(r.x[0], 300000000 - 1); // (x, y) = (3e8 - 1, 3e8 + 1): 1.69 + 0.16 beats 0.09 + 1.96
+  EXPECT_NEAR(r.objective, 1.85, 1e-6);
+  EXPECT_LE(r.gap, 1e-9);
+}
+
+TEST(IntegerQP, LongCyclicChainOfDifferences)
+{
+  // x0 < x1 < ... < x199 (each step >= 1) and x0 >= x199 - 199: the cycle is tight, forcing unit steps.
+  const int n = 200;
+  Model m;
+  for (int i = 0; i < n; ++i)
+  {
+    m.AddVariable("x" + std::to_string(i));
+    m.AddTarget(i, 1.0, 0.37 * i);
+  }
+  for (int i = 0; i + 1 < n; ++i)
+    m.AddRow("s" + std::to_string(i), { { i + 1, 1 }, { i, -1 } }, Sense::GreaterEqual, 1);
+  m.AddRow("close", { { 0, 1 }, { n - 1, -1 } }, Sense::GreaterEqual, -(n - 1));
+  const Result r = Solve(m);
+  ASSERT_EQ(r.status, Status::Optimal) << r.message;
+  for (int i = 0; i + 1 < n; ++i)
+    EXPECT_EQ(r.x[i + 1] - r.x[i], 1);
+  EXPECT_EQ(r.nodes, 1) << "a network matrix: the root relaxation is integral";
+}
+
+TEST(IntegerQP, StrictRowsBecomeExactIntegerRows)
+{
+  Model m;
+  const int x = m.AddVariable("x"), y = m.AddVariable("y");
+  m.AddTarget(x, 1, 2.0);
+  m.AddTarget(y, 1, 2.0);
+  // 0.5 x + 0.25 y < 1.5  ->  2 x + y < 6  ->  2 x + y <= 5
+  m.AddStrictRow("half", { { x, 0.5 }, { y, 0.25 } }, true, 1.5);
+  ASSERT_EQ(m.rows.back().sense, Sense::LessEqual);
+  EXPECT_EQ(m.rows.back().rhs, 5.0);
+  EXPECT_EQ(m.rows.back().terms[0].second, 2.0);
+  const Result r = Solve(m);
+  ASSERT_EQ(r.status, Status::Optimal);
+  EXPECT_LE(2 * r.x[0] + r.x[1], 5);
+  // > with an integer right-hand side: x + y > 3 -> x + y >= 4
+  Model g;
+  g.AddVariable("x");
+  g.AddStrictRow("gt", { { 0, 1.0 } }, false, 3.0);
+  EXPECT_EQ(g.rows.back().rhs, 4.0);
+}
+
+TEST(IntegerQP, CouplingRowsNeedBranchingAndStayExact)
+{
+  // Three variables pulled to 0.5 and a row 2x + 2y + 2z <= 1 (so x + y + z <= 0 for integers).
+  Model m;
+  for (int i = 0; i < 3; ++i)
+  {
+    m.AddVariable("v" + std::to_string(i), -5, 5);
+    m.AddTarget(i, 1.0 + i, 0.5);
+  }
+  m.AddRow("plane", { { 0, 2 }, { 1, 2 }, { 2, 2 } }, Sense::LessEqual, 1);
+  const Result r = Solve(m);
+  ASSERT_EQ(r.status, Status::Optimal);
+  const BruteForce b = Enumerate(m, -5, 5);
+  EXPECT_NEAR(r.objective, b.best, 1e-12);
+}
+
+TEST(IntegerQP, NodeLimitIsReportedAsNotProven)
+{
+  // Many coupled variables with fractional targets: more than one node is needed.
+  std::mt19937 rng(5);
+  Model m;
+  const int n = 30;
+  std::uniform_real_distribution<double> t(-3, 3);
+  for (int i = 0; i < n; ++i)
+  {
+    m.AddVariable("x" + std::to_string(i), -10, 10);
+    m.AddTarget(i, 1.0, t(rng) + 0.5);
+  }
+  for (int r = 0; r < n; ++r)
+    m.AddRow("c" + std::to_string(r), { { r, 3 }, { (r + 1) % n, 2 }, { (r + 7) % n, -2 } }, Sense::LessEqual, 1);
+  Options limited;
+  limited.maxNodes = 2;
+  const Result r = Solve(m, limited);
+  if (r.nodes >= 2 && r.status != Status::Optimal)
+  {
+    EXPECT_EQ(r.status, Status::NodeLimit);
+    EXPECT_FALSE(r.Proven());
+    if (r.hasSolution)
+      EXPECT_GE(r.gap, 0.0);
+  }
+  const Result full = Solve(m);
+  ASSERT_EQ(full.status, Status::Optimal);
+  if (r.hasSolution)
+    EXPECT_GE(r.objective, full.objective - 1e-9);
+  EXPECT_LE(r.bound, full.objective + 1e-9);
+}
+
+TEST(IntegerQP, DeterministicAndRoundTripsThroughLPFormat)
+{
+  std::mt19937 rng(77);
+  for (int trial = 0; trial < 50; ++trial)
+  {
+    const Model m = RandomModel(rng, 4, 4);
+    if (std::getenv("POLYCUBE_DUMP_LP"))
+      WriteLPFile(m, "/tmp/roundtrip_" + std::to_string(trial) + ".lp");
+    const Result a = Solve(m);
+    const Result b = Solve(m);
+    EXPECT_EQ(a.status, b.status);
+    EXPECT_EQ(a.x, b.x);
+    const Model back = ParseLP(WriteLP(m, "round trip"), "roundtrip.lp");
+    const Result c = Solve(back);
+    EXPECT_EQ(c.status, a.status) << WriteLP(m);
+    if (a.status == Status::Optimal)
+    {
+      EXPECT_NEAR(c.objective, a.objective, 1e-9 * std::max(1.0, std::abs(a.objective))) << WriteLP(m);
+      EXPECT_EQ(c.x.size(), a.x.size() + 1); // plus the fixed __constant variable
+    }
+  }
+}
+
+TEST(IntegerQP, LPReaderErrors)
+{
+  auto error = [](const std::string& text) {
+    try
+    {
+      ParseLP(text, "m.lp");
+    }
+    catch (const InputError& e)
+    {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(error("Maximize\n obj: x\nEnd\n").find("maximization"), std::string::npos);
+  EXPECT_NE(error("Minimize\n obj: x\nEnd\n").find("continuous"), std::string::npos);
+  EXPECT_NE(error("Minimize\n obj: [ 2 x * y ] / 2\nGenerals\n x y\nEnd\n").find("positive coefficient"), std::string::npos);
+  EXPECT_NE(error("Minimize\n obj: [ x ^ 2 ]\nEnd\n").find("/ 2"), std::string::npos);
+  EXPECT_NE(error("Minimize\n obj: x\nSubject To\n c: x >= y\nEnd\n").find("m.lp:4: expected a finite right-hand side in row c"),
+    std::string::npos);
+  EXPECT_NE(error("garbage").find("expected 'Minimize'"), std::string::npos);
+  // Default LP bounds are [0, inf): x is pushed to 0, not to its target -2.
+  const Model m = ParseLP("Minimize\n obj: [ 2 x ^ 2 ] / 2 + 4 x\nGenerals\n x\nEnd\n", "m.lp");
+  const Result r = Solve(m);
+  ASSERT_EQ(r.status, Status::Optimal);
+  EXPECT_EQ(r.x[0], 0);
+}
+
+TEST(IntegerQP, InvalidModels)
+{
+  Model m;
+  m.AddVariable("x");
+  m.variables[0].quadratic = -1;
+  EXPECT_THROW(Solve(m), InputError);
+  Model p;
+  p.AddVariable("a");
+  p.AddVariable("b");
+  p.AddPair(0, 1, -2);
+  EXPECT_THROW(Solve(p), InputError);
+}
