@@ -25,6 +25,8 @@ packages=(
   libcgal-dev libgmp-dev libmpfr-dev libeigen3-dev libtet1.5-dev libboost-dev
   # headless rendering and image checks
   xvfb xauth
+  # the reference solvers' virtual environment (scripts/setup-venv.sh)
+  python3-venv python3-pip
 )
 
 missing=()

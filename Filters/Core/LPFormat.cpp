@@ -116,7 +116,7 @@ std::string WriteLP(const Model& input, const std::string& title)
     out << (linear.Count > 0 ? " +" : "") << " [";
     TermWriter quadratic(out);
     for (const auto& d : diagonal)
-      quadratic.Add(d.second, names[d.first] + " ^ 2");
+      quadratic.Add(d.second, names[d.first] + " ^2"); // "x ^2": SCIP's reader wants no space after ^
     for (const auto& o : offDiagonal)
       quadratic.Add(o.second, names[o.first.first] + " * " + names[o.first.second]);
     out << " ] / 2";

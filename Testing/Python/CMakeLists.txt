@@ -40,3 +40,13 @@ polycube_python_test(counts test_counts.py INTERPRETERS "${POLYCUBE_SYSTEM_PYTHO
 polycube_python_test(image.bunny_layout test_image_bunny_layout.py
   INTERPRETERS "${POLYCUBE_SYSTEM_PYTHON}" LABELS "image")
 polycube_python_test(cli test_cli.py INTERPRETERS "${POLYCUBE_SYSTEM_PYTHON}" LABELS "cli")
+
+# Solver cross-check against SCIP and Gurobi, in the reference virtual environment (scripts/setup-venv.sh,
+# created by scripts/build.sh).
+set(POLYCUBE_REFERENCE_PYTHON "${CMAKE_BINARY_DIR}/venv/bin/python" CACHE FILEPATH
+  "Python of the virtual environment with pyscipopt and gurobipy")
+add_test(NAME reference.solver_vs_scip_gurobi
+  COMMAND "${POLYCUBE_REFERENCE_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/test_solver_vs_reference.py")
+set_tests_properties(reference.solver_vs_scip_gurobi PROPERTIES
+  ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR};POLYCUBE_SOLVE=$<TARGET_FILE:polycube-solve>;POLYCUBE_MODEL_DIR=${CMAKE_BINARY_DIR}/Testing/Models"
+  LABELS "solver;reference" TIMEOUT 1200)

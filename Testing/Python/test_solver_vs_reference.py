@@ -1,0 +1,115 @@
+"""Cross-check of the integer QP solver against SCIP (pyscipopt) and, on models of at most 200 variables,
+Gurobi (gurobipy's size-limited licence). Run with the reference virtual environment's python
+(scripts/setup-venv.sh).
+
+- Small polycube-like models (tens of variables): both references prove optimality; the objectives must be
+  equal (argmins may differ on ties).
+- Polycube-like models with hundreds of variables: SCIP and Gurobi do not prove these within minutes (the
+  continuous relaxation they branch on is weak on chains of difference rows; ours proves them in about a
+  second), so within a time limit their best solution must be no better than our proven optimum and their
+  bound no higher.
+- Every model in POLYCUBE_MODEL_DIR (the alignment filter's LP files), when set: as for small models when
+  the references prove them, else as for large ones."""
+import glob
+import os
+import re
+import subprocess
+import tempfile
+import unittest
+
+from polycube_models import polycube_like_lp
+
+SOLVE = os.environ["POLYCUBE_SOLVE"]
+TOLERANCE = 1e-6  # relative; both sides are proven optimal
+
+
+def ours(path):
+    out = subprocess.run([SOLVE, "--quiet", path], capture_output=True, text=True, timeout=600)
+    if out.returncode != 0:
+        raise RuntimeError(out.stderr)
+    fields = dict(re.findall(r"^(\w[\w ]*): (.*)$", out.stdout, re.M))
+    return fields
+
+
+def scip(path, seconds):
+    """(proven, status, best objective or None, bound)"""
+    import pyscipopt
+    m = pyscipopt.Model()
+    m.hideOutput()
+    m.readProblem(path)
+    m.setParam("limits/gap", 0.0)
+    m.setParam("limits/time", seconds)
+    m.optimize()
+    status = m.getStatus()
+    return (status in ("optimal", "infeasible"), status, m.getObjVal() if m.getNSols() > 0 else None,
+            m.getDualbound())
+
+
+def gurobi(path, seconds):
+    import gurobipy
+    env = gurobipy.Env(empty=True)
+    env.setParam("OutputFlag", 0)
+    env.start()
+    m = gurobipy.read(path, env)
+    if m.NumVars > 200:
+        return None
+    m.setParam("MIPGap", 0.0)
+    m.setParam("TimeLimit", seconds)
+    m.optimize()
+    status = {2: "optimal", 3: "infeasible"}.get(m.Status, "limit")
+    return (status != "limit", status, m.ObjVal if m.SolCount > 0 else None,
+            m.ObjBound if m.SolCount > 0 or m.Status == 2 else None)
+
+
+class SolverVersusReference(unittest.TestCase):
+    def compare(self, path, seconds=60, require_proof=False):
+        mine = ours(path)
+        for name, reference in (("SCIP", scip), ("Gurobi", gurobi)):
+            answer = reference(path, seconds)
+            if answer is None:
+                continue  # over Gurobi's size limit
+            proven, status, value, bound = answer
+            if require_proof:
+                self.assertTrue(proven, "%s did not prove %s in %d s" % (name, path, seconds))
+            if status == "infeasible":
+                self.assertTrue(mine["status"].startswith("infeasible"), (name, path, mine))
+                continue
+            self.assertTrue(mine["status"].startswith("optimal (proven)"), (path, mine))
+            objective = float(mine["objective"])
+            tolerance = TOLERANCE * max(1.0, abs(objective))
+            if proven:
+                self.assertAlmostEqual(objective, value, delta=tolerance, msg="%s on %s" % (name, path))
+            else:
+                if value is not None:
+                    self.assertGreaterEqual(value, objective - tolerance, "%s found better on %s" % (name, path))
+                if bound is not None:
+                    self.assertLessEqual(bound, objective + tolerance, "%s bound above ours on %s" % (name, path))
+
+    def write(self, folder, seed, planes, coupling):
+        path = os.path.join(folder, "model_%d_%d.lp" % (seed, planes))
+        with open(path, "w") as f:
+            f.write(polycube_like_lp(seed, planes_per_axis=planes, pairs=planes // 2, coupling=coupling))
+        return path
+
+    def test_small_models_are_proven_equal(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            for seed in range(8):
+                planes = (8, 12, 16, 20)[seed % 4]
+                self.compare(self.write(tmp, seed, planes, planes // 2), seconds=120, require_proof=True)
+
+    def test_large_models_have_nothing_better(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            for seed, planes in ((101, 60), (102, 120)):
+                self.compare(self.write(tmp, seed, planes, planes // 4), seconds=15)
+
+    def test_models_written_by_the_alignment_filter(self):
+        folder = os.environ.get("POLYCUBE_MODEL_DIR", "")
+        files = sorted(glob.glob(os.path.join(folder, "*.lp"))) if folder else []
+        if not files:
+            self.skipTest("no alignment models given (POLYCUBE_MODEL_DIR)")
+        for path in files:
+            self.compare(path, seconds=20)
+
+
+if __name__ == "__main__":
+    unittest.main(verbosity=2)
