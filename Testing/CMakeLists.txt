@@ -11,7 +11,8 @@ add_executable(PolycubeCoreTests
   Cxx/TestBadInput.cxx
   Cxx/TestVoxelPolycube.cxx
   Cxx/TestQuadLayout.cxx
-  Cxx/TestIntegerQP.cxx)
+  Cxx/TestIntegerQP.cxx
+  Cxx/TestCandidatesAndDummies.cxx)
 target_link_libraries(PolycubeCoreTests PRIVATE PolycubeCore GTest::gtest GTest::gtest_main)
 target_compile_definitions(PolycubeCoreTests PRIVATE
   POLYCUBE_DATA_DIR="${POLYCUBE_DATA_DIR}"

@@ -12,10 +12,15 @@ add_library(PolycubeCore STATIC
   QuadLayout.cpp
   DualSimplex.cpp
   IntegerQP.cpp
-  LPFormat.cpp)
+  LPFormat.cpp
+  PolycubeGeometry.cpp
+  CornerLUT.cpp
+  CandidatePairs.cpp
+  DummyEdges.cpp)
 target_include_directories(PolycubeCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_features(PolycubeCore PUBLIC cxx_std_17)
-target_link_libraries(PolycubeCore PUBLIC Eigen3::Eigen)
+find_package(CGAL REQUIRED)
+target_link_libraries(PolycubeCore PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(PolycubeCore PRIVATE -Wall -Wextra)
 endif()
