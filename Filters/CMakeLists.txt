@@ -5,6 +5,8 @@ set(classes
   vtkPolycubeOBJWriter
   vtkPolycubeOFFReader
   vtkQuadGrid
+  vtkVoronoiAdjacency
+  vtkDummyEdges
   vtkVoxelPolycube)
 
 vtk_module_add_module(PolycubeLayout::Filters

@@ -13,6 +13,7 @@ constexpr const char* CornerType = "CornerType";               // int: 0 other, 
 constexpr const char* GridCoordinates = "GridCoordinates";     // double[3]: current position on the grid
 constexpr const char* InputGridCoordinates = "InputGridCoordinates"; // double[3]: input polycube's position on the grid
 constexpr const char* SurfacePointId = "SurfacePointId";       // int: the corner's point in the dense surface
+constexpr const char* PointKind = "PointKind";                 // int: 0 corner, 1 dummy vertex (DummyEdges)
 // Cell data (lines: polycube edges; polygons: face loops)
 constexpr const char* ElementType = "ElementType";             // int: see ElementTypes below
 constexpr const char* EdgeAxis = "EdgeAxis";                   // int: 0 x, 1 y, 2 z for edges, -1 otherwise
@@ -21,6 +22,20 @@ constexpr const char* EdgeConvex = "EdgeConvex";               // int: 1 convex,
 constexpr const char* FaceId = "FaceId";                       // int: the face of a loop (also on the surface)
 constexpr const char* FaceLabel = "FaceLabel";                 // int: 0 +x, 1 -x, 2 +y, 3 -y, 4 +z, 5 -z
 constexpr const char* LoopRole = "LoopRole";                   // int: 0 outer loop, 1 hole, -1 not a loop
+constexpr const char* PairState = "PairState";                 // int: 0 attract, 1 already aligned, 2 not chosen,
+                                                               //      3 dropped: edge, 4 dropped: shared neighbour,
+                                                               //      5 dropped: external; -1 not a pair
+constexpr const char* PairAxis = "PairAxis";                   // int: axis of the smallest non-zero delta, -1 none
+constexpr const char* PairDelta = "PairDelta";                 // double: |delta| on PairAxis (grid units)
+constexpr const char* PairAlignedAxes = "PairAlignedAxes";     // int: bit k set when the pair is level on axis k
+constexpr const char* DummyAxis = "DummyAxis";                 // int: axis of a dummy edge, -1 otherwise
+constexpr const char* DummySign = "DummySign";                 // int: +1/-1 direction from its corner
+constexpr const char* DummyFace = "DummyFace";                 // int: the face its dummy vertex lies on
+constexpr const char* DummyOnEdge = "DummyOnEdge";             // int: the edge it lies on (face boundary), or -1
+constexpr const char* DummySourceEdge = "DummySourceEdge";     // int: the polycube edge that was extended
+constexpr const char* ThesisColor = "ThesisColor";             // uchar[3]: the thesis's colours: pairs x red,
+                                                               //   y blue, z green, aligned/ignored orange;
+                                                               //   dummy edges black; edges grey
 // Field data
 constexpr const char* GridOrigin = "GridOrigin";               // double[3]: world = origin + spacing * grid
 constexpr const char* GridSpacing = "GridSpacing";             // double: world units per grid cell
@@ -29,6 +44,11 @@ constexpr const char* FaceCoordinates = "FaceCoordinates";     // double per fac
 constexpr const char* FaceLabels = "FaceLabels";               // int per face
 constexpr const char* MaxSnapDistance = "MaxSnapDistance";     // double: largest corner move onto its planes
 constexpr const char* Warnings = "Warnings";                   // string per warning of the filter
+constexpr const char* NumberOfPairs = "NumberOfPairs";         // int: Voronoi adjacencies kept (all states)
+constexpr const char* AttractPairs = "AttractPairs";           // int[3]: pairs attracting on x, y, z
+constexpr const char* AlignedPairs = "AlignedPairs";           // int: pairs level on some axis (A')
+constexpr const char* ZeroAreaDuals = "ZeroAreaDuals";         // int: Delaunay edges dropped (zero-area face)
+constexpr const char* NumberOfDummies = "NumberOfDummies";     // int
 
 // ---- dense surface (port 1 of PolycubeExtract) ----
 constexpr const char* FaceColor = "FaceColor";                 // int: greedy colour, adjacent faces differ
@@ -57,6 +77,8 @@ namespace PolycubeElementTypes
 {
 constexpr int Edge = 1;      // a polycube edge (line between two corners)
 constexpr int FaceLoop = 2;  // a boundary loop of a polycube face (polygon of corners)
+constexpr int Pair = 3;      // a Voronoi adjacency (candidate alignment) between two corners
+constexpr int DummyEdge = 4; // from a corner to its dummy vertex
 }
 
 #endif

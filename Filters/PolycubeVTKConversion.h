@@ -2,6 +2,8 @@
 #ifndef PolycubeVTKConversion_h
 #define PolycubeVTKConversion_h
 
+#include "CandidatePairs.h"
+#include "DummyEdges.h"
 #include "GridMapping.h"
 #include "Polycube.h"
 #include "SurfaceMesh.h"
@@ -22,8 +24,18 @@ void FromSurfaceMesh(const polycube::SurfaceMesh& mesh, vtkPolyData* output);
 
 // The polycube structure: corners as points, edges as lines, face loops as polygons, with the arrays of
 // PolycubeArrayNames.h. `inputGrid`, when given, are the input polycube's grid coordinates (else = current).
+// `pairs` and `dummies`, when given, are appended (ElementType 3 and 4, dummy vertices as points with
+// PointKind 1). Positions are the structure's grid coordinates; points are written in world coordinates.
 void WriteStructure(const polycube::Polycube& polycube, const polycube::GridMapping& grid,
-  const std::vector<polycube::Vec3>* inputGrid, const std::vector<std::string>& warnings, vtkPolyData* output);
+  const std::vector<polycube::Vec3>* inputGrid, const std::vector<std::string>& warnings, vtkPolyData* output,
+  const std::vector<polycube::CandidatePair>* pairs = nullptr,
+  const std::vector<polycube::DummyVertex>* dummies = nullptr);
+
+// The pairs and dummies a structure carries (empty when it has none). Throws on inconsistent arrays.
+std::vector<polycube::CandidatePair> ReadPairs(vtkPolyData* input);
+std::vector<polycube::DummyVertex> ReadDummies(vtkPolyData* input);
+// The Warnings strings of a structure.
+std::vector<std::string> ReadWarnings(vtkPolyData* input);
 
 // Reads a polycube structure written by WriteStructure (or a later filter that keeps its arrays). Corner
 // positions and face coordinates come back in grid coordinates (GridCoordinates); `inputGrid`, when given,

@@ -72,7 +72,13 @@ int vtkPolycubeExtract::RequestData(
     if (ignored > 0)
       result.warnings.push_back(polycube::Message(ignored, " vertex and line cells of the input were ignored"));
 
-    PolycubeVTK::WriteStructure(result.polycube, grid, nullptr, result.warnings, structure);
+    // The structure is stored on the grid (the positions every later filter optimises).
+    polycube::Polycube onGrid = result.polycube;
+    for (auto& c : onGrid.corners)
+      c.position = grid.ToGrid(c.position);
+    for (auto& f : onGrid.faces)
+      f.coordinate = (f.coordinate - grid.origin[polycube::LabelAxis(f.label)]) / grid.spacing;
+    PolycubeVTK::WriteStructure(onGrid, grid, nullptr, result.warnings, structure);
     vtkNew<vtkDoubleArray> snap;
     snap->SetName(A::MaxSnapDistance);
     snap->InsertNextValue(result.maxSnapDistance);

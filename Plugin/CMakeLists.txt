@@ -7,4 +7,6 @@ paraview_add_plugin(PolycubeLayout
     PolycubeExtract.xml
     VoxelPolycube.xml
     OFFReader.xml
-    QuadGrid.xml)
+    QuadGrid.xml
+    VoronoiAdjacency.xml
+    DummyEdges.xml)

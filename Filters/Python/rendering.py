@@ -47,11 +47,36 @@ def camera_for(bounds, renderer):
     renderer.ResetCameraClippingRange()
 
 
-def render_regions(surface, color_array, png_path, bounds=None, size=(800, 600), edges=None, lines=None):
-    """Writes a PNG of `surface` coloured by the integer cell array `color_array` (mod the palette).
+def select_cells(polydata, array, values):
+    """The cells of `polydata` whose integer cell array `array` is one of `values`, as polydata."""
+    from vtkmodules.vtkFiltersCore import vtkThreshold
+    from vtkmodules.vtkFiltersGeometry import vtkGeometryFilter
+    from vtkmodules.vtkFiltersCore import vtkAppendPolyData
+    append = vtkAppendPolyData()
+    for value in values:
+        threshold = vtkThreshold()
+        threshold.SetInputData(polydata)
+        threshold.SetInputArrayToProcess(0, 0, 0, 1, array)  # 1: cell data
+        threshold.SetLowerThreshold(value - 0.5)
+        threshold.SetUpperThreshold(value + 0.5)
+        threshold.SetThresholdFunction(vtkThreshold.THRESHOLD_BETWEEN)
+        geometry = vtkGeometryFilter()
+        geometry.SetInputConnection(threshold.GetOutputPort())
+        geometry.Update()
+        append.AddInputData(geometry.GetOutput())
+    append.Update()
+    return append.GetOutput()
+
+
+def render_regions(surface, color_array, png_path, bounds=None, size=(800, 600), edges=None, lines=None,
+                   opacity=1.0, flat_color=None):
+    """Writes a PNG of `surface` coloured by the integer cell array `color_array` (mod the palette), or in
+    `flat_color` (rgb) when color_array is None.
 
     edges: draw the surface's feature edges (region outlines) in dark grey when True.
-    lines: optional list of (polydata, rgb, width) drawn on top (e.g. separatrices, polycube edges).
+    lines: optional list of (polydata, colour, width) drawn on top (separatrices, pairs, dummy edges); colour is
+        an rgb tuple, or the name of a uchar[3] cell array of direct colours (e.g. "ThesisColor").
+    opacity: of the surface (below 1 to show what is inside, such as pairs).
     """
     renderer = vtkRenderer()
     renderer.SetBackground(1, 1, 1)
@@ -67,9 +92,13 @@ def render_regions(surface, color_array, png_path, bounds=None, size=(800, 600),
     actor.SetMapper(mapper)
     actor.GetProperty().SetAmbient(0.35)
     actor.GetProperty().SetDiffuse(0.7)
+    actor.GetProperty().SetOpacity(opacity)
+    if color_array is None:
+        mapper.ScalarVisibilityOff()
+        actor.GetProperty().SetColor(*(flat_color or (0.85, 0.85, 0.85)))
     lut = mapper.GetLookupTable()
     # Categorical: map colour index c to table entry c mod 12.
-    values = surface.GetCellData().GetArray(color_array)
+    values = surface.GetCellData().GetArray(color_array) if color_array else None
     if values is not None:
         lut.SetIndexedLookup(False)
         array = values.NewInstance()
@@ -99,10 +128,16 @@ def render_regions(surface, color_array, png_path, bounds=None, size=(800, 600),
             m.SetInputConnection(data.GetOutputPort())
         else:
             m.SetInputData(data)
-        m.ScalarVisibilityOff()
         a = vtkActor()
         a.SetMapper(m)
-        a.GetProperty().SetColor(*rgb)
+        if isinstance(rgb, str):
+            m.SetScalarModeToUseCellFieldData()
+            m.SelectColorArray(rgb)
+            m.SetColorModeToDirectScalars()
+            m.ScalarVisibilityOn()
+        else:
+            m.ScalarVisibilityOff()
+            a.GetProperty().SetColor(*rgb)
         a.GetProperty().SetLineWidth(width)
         a.GetProperty().SetLighting(False)
         renderer.AddActor(a)

@@ -50,3 +50,4 @@ add_test(NAME reference.solver_vs_scip_gurobi
 set_tests_properties(reference.solver_vs_scip_gurobi PROPERTIES
   ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR};POLYCUBE_SOLVE=$<TARGET_FILE:polycube-solve>;POLYCUBE_MODEL_DIR=${CMAKE_BINARY_DIR}/Testing/Models"
   LABELS "solver;reference" TIMEOUT 1200)
+polycube_python_test(voronoi_dummies test_voronoi_dummies.py INTERPRETERS "${POLYCUBE_SYSTEM_PYTHON}" LABELS "image")

@@ -1,0 +1,110 @@
+#include "vtkVoronoiAdjacency.h"
+
+#include "CandidatePairs.h"
+#include "PolycubeArrayNames.h"
+#include "PolycubeVTKConversion.h"
+
+#include <vtkCellArray.h>
+#include <vtkFieldData.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
+#include <vtkObjectFactory.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+
+vtkStandardNewMacro(vtkVoronoiAdjacency);
+
+vtkVoronoiAdjacency::vtkVoronoiAdjacency()
+{
+  this->SetNumberOfOutputPorts(2);
+}
+
+void vtkVoronoiAdjacency::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "BoxPadding: " << this->BoxPadding << "\n";
+}
+
+int vtkVoronoiAdjacency::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  return 1;
+}
+
+namespace
+{
+void AddInt(vtkFieldData* fd, const char* name, std::initializer_list<int> values)
+{
+  vtkNew<vtkIntArray> a;
+  a->SetName(name);
+  a->SetNumberOfComponents(static_cast<int>(values.size()));
+  a->SetNumberOfTuples(1);
+  int k = 0;
+  for (int v : values)
+    a->SetTypedComponent(0, k++, v);
+  fd->AddArray(a);
+}
+}
+
+int vtkVoronoiAdjacency::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  vtkPolyData* voronoi = vtkPolyData::GetData(outputVector, 1);
+  output->Initialize();
+  voronoi->Initialize();
+  namespace A = PolycubeArrays;
+  try
+  {
+    polycube::Polycube pc;
+    polycube::GridMapping grid;
+    std::vector<polycube::Vec3> inputGrid;
+    PolycubeVTK::ReadStructure(input, pc, grid, &inputGrid);
+    const std::vector<polycube::DummyVertex> dummies = PolycubeVTK::ReadDummies(input);
+    this->UpdateProgress(0.1);
+    const polycube::VoronoiResult v = polycube::ComputeCandidatePairs(pc, this->BoxPadding);
+    this->UpdateProgress(0.8);
+    PolycubeVTK::WriteStructure(pc, grid, &inputGrid, PolycubeVTK::ReadWarnings(input), output, &v.pairs,
+      dummies.empty() ? nullptr : &dummies);
+    int attract[3] = { 0, 0, 0 }, aligned = 0;
+    for (const auto& p : v.pairs)
+    {
+      if (p.state == polycube::PairState::Attract)
+        ++attract[p.axis];
+      if ((p.state == polycube::PairState::Attract || p.state == polycube::PairState::Aligned) && p.alignedAxes)
+        ++aligned;
+    }
+    vtkFieldData* fd = output->GetFieldData();
+    AddInt(fd, A::NumberOfPairs, { static_cast<int>(v.pairs.size()) });
+    AddInt(fd, A::AttractPairs, { attract[0], attract[1], attract[2] });
+    AddInt(fd, A::AlignedPairs, { aligned });
+    AddInt(fd, A::ZeroAreaDuals, { v.zeroAreaDuals });
+    if (!dummies.empty())
+      AddInt(fd, A::NumberOfDummies, { static_cast<int>(dummies.size()) });
+
+    vtkNew<vtkPoints> points;
+    points->SetDataTypeToDouble();
+    vtkNew<vtkCellArray> lines;
+    for (const auto& e : v.voronoiEdges)
+    {
+      const vtkIdType a = points->InsertNextPoint(grid.ToWorld(e.first).data());
+      const vtkIdType b = points->InsertNextPoint(grid.ToWorld(e.second).data());
+      const vtkIdType ends[2] = { a, b };
+      lines->InsertNextCell(2, ends);
+    }
+    voronoi->SetPoints(points);
+    voronoi->SetLines(lines);
+  }
+  catch (const std::exception& e)
+  {
+    output->Initialize();
+    voronoi->Initialize();
+    vtkErrorMacro(<< "Voronoi adjacency failed: " << e.what());
+    return 0;
+  }
+  this->UpdateProgress(1.0);
+  return 1;
+}
