@@ -7,6 +7,7 @@ set(classes
   vtkQuadGrid
   vtkVoronoiAdjacency
   vtkDummyEdges
+  vtkAlignmentSolve
   vtkVoxelPolycube)
 
 vtk_module_add_module(PolycubeLayout::Filters

@@ -9,4 +9,5 @@ paraview_add_plugin(PolycubeLayout
     OFFReader.xml
     QuadGrid.xml
     VoronoiAdjacency.xml
-    DummyEdges.xml)
+    DummyEdges.xml
+    AlignmentSolve.xml)

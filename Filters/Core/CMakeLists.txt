@@ -16,11 +16,14 @@ add_library(PolycubeCore STATIC
   PolycubeGeometry.cpp
   CornerLUT.cpp
   CandidatePairs.cpp
-  DummyEdges.cpp)
+  DummyEdges.cpp
+  AlignmentModel.cpp
+  PolycubeValidation.cpp
+  AlignmentOptimizer.cpp)
 target_include_directories(PolycubeCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_features(PolycubeCore PUBLIC cxx_std_17)
 find_package(CGAL REQUIRED)
-target_link_libraries(PolycubeCore PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL)
+target_link_libraries(PolycubeCore PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL tet)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(PolycubeCore PRIVATE -Wall -Wextra)
 endif()

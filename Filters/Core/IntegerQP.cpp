@@ -559,6 +559,46 @@ struct Node
   double bound;
   long id;
   int depth;
+  int branchVariable = -1; // how this node was made from its parent (for the pseudo-costs)
+  bool branchUp = false;
+  double branchDistance = 0; // how far the parent's value moved to the new bound
+};
+
+// Pseudo-costs: per variable, the average LP bound increase per unit of rounding down and up, learnt from
+// the children solved so far; the branching variable maximises the product of the two estimated gains.
+struct PseudoCosts
+{
+  std::vector<double> sum[2];
+  std::vector<int> count[2];
+  explicit PseudoCosts(int n)
+  {
+    for (int d = 0; d < 2; ++d)
+    {
+      sum[d].assign(n, 0.0);
+      count[d].assign(n, 0);
+    }
+  }
+  void Update(int k, bool up, double distance, double gain)
+  {
+    if (distance <= 1e-9 || !std::isfinite(gain))
+      return;
+    sum[up][k] += std::max(0.0, gain) / distance;
+    ++count[up][k];
+  }
+  double Estimate(int k, bool up) const
+  {
+    if (count[up][k] > 0)
+      return sum[up][k] / count[up][k];
+    double total = 0;
+    int n = 0;
+    for (size_t i = 0; i < sum[up].size(); ++i)
+      if (count[up][i] > 0)
+      {
+        total += sum[up][i] / count[up][i];
+        ++n;
+      }
+    return n > 0 ? total / n : 1.0;
+  }
 };
 
 struct NodeOrder
@@ -692,6 +732,7 @@ Result Solve(const Model& model, const Options& options)
     };
 
     Node root{ lower, upper, {}, -kInfinity, 0, 0 };
+    PseudoCosts pseudo(red.n);
     engine.SetBounds(lower, upper);
     root.basis = engine.InitialBasis();
     Node current = root;
@@ -747,6 +788,8 @@ Result Solve(const Model& model, const Options& options)
         continue;
       }
       const double value = engine.Objective() + red.constant;
+      if (current.branchVariable >= 0)
+        pseudo.Update(current.branchVariable, current.branchUp, current.branchDistance, value - current.bound);
       if (value >= incumbentValue - tolerance())
       {
         closedBound = std::min(closedBound, value);
@@ -755,14 +798,19 @@ Result Solve(const Model& model, const Options& options)
       const Eigen::VectorXd& x = engine.X();
       std::vector<double> rounded(red.n);
       int branch = -1;
-      double mostFractional = 0.0;
+      double bestScore = -1.0;
       for (int k = 0; k < red.n; ++k)
       {
         rounded[k] = std::round(x[k]);
-        const double fraction = std::abs(x[k] - rounded[k]);
-        if (fraction > 1e-7 && fraction > mostFractional + 1e-12)
+        const double fraction = x[k] - std::floor(x[k]);
+        if (std::abs(x[k] - rounded[k]) <= 1e-7)
+          continue;
+        const double down = std::max(1e-6, pseudo.Estimate(k, false) * fraction);
+        const double up = std::max(1e-6, pseudo.Estimate(k, true) * (1.0 - fraction));
+        const double score = down * up;
+        if (score > bestScore * (1.0 + 1e-12))
         {
-          mostFractional = fraction;
+          bestScore = score;
           branch = k;
         }
       }
@@ -792,6 +840,11 @@ Result Solve(const Model& model, const Options& options)
       down.depth = up.depth = current.depth + 1;
       down.id = nextId++;
       up.id = nextId++;
+      down.branchVariable = up.branchVariable = branch;
+      down.branchUp = false;
+      up.branchUp = true;
+      down.branchDistance = v - std::floor(v);
+      up.branchDistance = std::ceil(v) - v;
       const bool diveUp = (v - std::floor(v)) >= 0.5;
       open.push(diveUp ? down : up);
       current = diveUp ? up : down;

@@ -1,0 +1,74 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="filters">
+    <SourceProxy name="AlignmentSolve" class="vtkAlignmentSolve" label="Alignment Solve">
+      <Documentation
+        long_help="Aligns the polycube's corners with the thesis's iterative integer QP, keeping the polycube valid."
+        short_help="Polycube corner alignment (integer QP).">
+        Repeats optimisation steps (E_shape weighted by Alpha against the input polycube, E_align weighted by
+        Beta, all constraints of the thesis's chapter 4) until no new alignment, then the final step (Alpha 1,
+        Beta 0). Every result is validated (TetGen). Output 0: the optimised structure; 1: its surface; 2: the
+        quantization-only structure. Field data holds the results table; progress shows per step.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>A polycube structure (PolycubeExtract, VoronoiAdjacency or DummyEdges output).</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="Alpha" command="SetAlpha" number_of_elements="1" default_values="0.1">
+        <DoubleRangeDomain name="range" min="0.001" max="1"/>
+        <Documentation>Weight of E_shape in the alignment steps (thesis: 0.1).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Beta" command="SetBeta" number_of_elements="1" default_values="1">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>Weight of E_align in the alignment steps (thesis: 1).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="MaxIterations" command="SetMaxIterations" number_of_elements="1" default_values="10">
+        <IntRangeDomain name="range" min="1" max="100"/>
+        <Documentation>Alignment steps at most.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Iterations" command="SetIterations" number_of_elements="1" default_values="0">
+        <IntRangeDomain name="range" min="0" max="100"/>
+        <Documentation>When above 0, run exactly this many steps (to look at each step).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="RunFinalStep" command="SetRunFinalStep" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Run the final optimisation (Alpha 1, Beta 0) after the steps.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="QuantizationReference" command="SetQuantizationReference" number_of_elements="1"
+                         default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Also solve the quantization-only model (output 2).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="ValidateWithTetGen" command="SetValidateWithTetGen" number_of_elements="1"
+                         default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Check every result's volume with TetGen.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="SolverNodeLimit" command="SetSolverNodeLimit" number_of_elements="1"
+                         default_values="1000000" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1" max="1000000000"/>
+        <Documentation>Branch-and-bound nodes per solve (reached: best solution, reported not proven).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="SolverTimeLimit" command="SetSolverTimeLimit" number_of_elements="1"
+                            default_values="0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Seconds per solve; 0 for no limit.</Documentation>
+      </DoubleVectorProperty>
+      <StringVectorProperty name="ModelFileName" command="SetModelFileName" number_of_elements="1"
+                            default_values="" panel_visibility="advanced">
+        <Documentation>When set, each step's model is written as an LP file: prefix + step1.lp, ..., final.lp.</Documentation>
+      </StringVectorProperty>
+      <OutputPort name="Optimized Structure" index="0"/>
+      <OutputPort name="Optimized Surface" index="1"/>
+      <OutputPort name="Quantized Structure" index="2"/>
+      <Hints>
+        <ShowInMenu category="Polycube Layout"/>
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>
