@@ -6,6 +6,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <functional>
 #include <cmath>
 #include <set>
 
@@ -25,6 +28,32 @@ double ShapeDistance(const Polycube& pc, const std::vector<Vec3>& target)
 
 namespace
 {
+
+// Solves; when the solver fails internally, the model is saved as an LP file and the error names it, so it
+// can be attached to a bug report.
+qp::Result SolveOrReport(const qp::Model& model, const qp::Options& options)
+{
+  try
+  {
+    return qp::Solve(model, options);
+  }
+  catch (const std::runtime_error& e)
+  {
+    if (dynamic_cast<const InputError*>(&e))
+      throw;
+    std::error_code ignored;
+    const std::filesystem::path file = std::filesystem::temp_directory_path(ignored) /
+      ("polycube-failed-model-" + std::to_string(std::hash<std::string>()(qp::WriteLP(model)) % 1000000007) + ".lp");
+    try
+    {
+      qp::WriteLPFile(model, file.string(), "model on which the solver failed");
+    }
+    catch (...)
+    {
+    }
+    throw std::runtime_error(std::string(e.what()) + " (model saved to " + file.string() + ")");
+  }
+}
 
 // The polycube with the solution's coordinates (faces follow their first corner).
 Polycube Apply(const Polycube& pc, const AlignmentModel& m, const qp::Result& r)
@@ -77,7 +106,7 @@ public:
     s.model = BuildAlignmentModel(in);
     if (!this->Options.modelPrefix.empty())
       qp::WriteLPFile(s.model.model, this->Options.modelPrefix + name + ".lp", "PolycubeLayout step " + name);
-    s.result = qp::Solve(s.model.model, this->SolverOptions);
+    s.result = SolveOrReport(s.model.model, this->SolverOptions);
     if (s.result.status != qp::Status::Infeasible)
       return s;
     // Which attempts? First: is the model feasible with none of them?
@@ -89,11 +118,11 @@ public:
     auto feasibleWith = [&](const std::vector<char>& enabled) {
       AlignmentModelInput test = in;
       test.attemptEnabled = enabled;
-      // Feasibility only: a small shape weight anchors every variable (a zero objective leaves the
-      // solver's artificial bounds as the only anchor), no attraction.
-      test.alpha = 1e-3;
+      // Feasibility only: the shape term anchors every variable (a zero objective leaves the solver's
+      // artificial bounds as the only anchor) and keeps the LP well conditioned; no attraction.
+      test.alpha = 1.0;
       test.beta = 0.0;
-      return qp::Solve(BuildAlignmentModel(test).model, feasibility).status != qp::Status::Infeasible;
+      return SolveOrReport(BuildAlignmentModel(test).model, feasibility).status != qp::Status::Infeasible;
     };
     std::vector<char> none(pairs.size(), 0);
     if (!feasibleWith(none))
@@ -102,36 +131,57 @@ public:
         s.result.message, "); use a finer grid (GridResolution or GridSpacing)"));
     }
     std::vector<char> enabled(pairs.size(), 1);
+    // The solver names the rows of the contradiction (a cycle, or the LP's Farkas certificate): drop the
+    // attempts among them. When it names none (the LP is feasible, no integer point is), a deletion filter
+    // finds a minimal set of attempts that cannot hold together with the rest.
+    qp::Result last = s.result;
     while (true)
     {
-      // Deletion filter: drop attempts one by one while the rest stays infeasible; what is left conflicts.
-      std::vector<char> conflict = enabled;
-      for (int p : attempts)
-      {
-        if (!conflict[p])
-          continue;
-        conflict[p] = 0;
-        if (feasibleWith(conflict))
-          conflict[p] = 1; // needed for the infeasibility
-      }
       int removed = 0;
-      for (int p : attempts)
-        if (conflict[p] && enabled[p])
+      for (const std::string& row : last.conflict)
+      {
+        int p = -1;
+        if (std::sscanf(row.c_str(), "halfspace_p%d_", &p) == 1 && p >= 0 && p < static_cast<int>(pairs.size()) && enabled[p])
         {
           enabled[p] = 0;
           ++removed;
           ++s.dropped;
         }
+      }
       if (removed == 0)
-        throw std::logic_error("deletion filter found no conflicting attempt");
-      if (feasibleWith(enabled))
+      {
+        std::vector<char> conflict = enabled;
+        for (int p : attempts)
+        {
+          if (!conflict[p])
+            continue;
+          conflict[p] = 0;
+          if (feasibleWith(conflict))
+            conflict[p] = 1; // needed for the infeasibility
+        }
+        for (int p : attempts)
+          if (conflict[p] && enabled[p])
+          {
+            enabled[p] = 0;
+            ++removed;
+            ++s.dropped;
+          }
+        if (removed == 0)
+          throw std::logic_error("deletion filter found no conflicting attempt");
+      }
+      AlignmentModelInput test = in;
+      test.attemptEnabled = enabled;
+      test.alpha = 1.0;
+      test.beta = 0.0;
+      last = SolveOrReport(BuildAlignmentModel(test).model, feasibility);
+      if (last.status != qp::Status::Infeasible)
         break;
     }
     in.attemptEnabled = enabled;
     s.model = BuildAlignmentModel(in);
     if (!this->Options.modelPrefix.empty())
       qp::WriteLPFile(s.model.model, this->Options.modelPrefix + name + ".lp", "PolycubeLayout step " + name);
-    s.result = qp::Solve(s.model.model, this->SolverOptions);
+    s.result = SolveOrReport(s.model.model, this->SolverOptions);
     for (size_t p = 0; p < pairs.size(); ++p)
       if (!enabled[p] && pairs[p].state == PairState::Attract)
         this->DroppedThisStep.push_back(static_cast<int>(p));

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace polycube
 {
@@ -12,6 +13,7 @@ namespace
 {
 constexpr double kFeasibilityTolerance = 1e-9;
 constexpr double kPivotTolerance = 1e-9;
+constexpr double kDualTolerance = 1e-9;
 // Refactor (O(n^3)) about every n pivots, so it costs no more than the O(n^2) updates in between.
 constexpr int kMinRefactorInterval = 100;
 
@@ -132,6 +134,8 @@ void DualSimplex::Refactor()
     c[j] = this->P.cost[j];
   this->Dual = this->Inverse.transpose() * c;
   this->SinceRefactor = 0;
+  if (!this->Primal.allFinite() || !this->Dual.allFinite())
+    throw std::runtime_error("the LP basis is numerically singular (non-finite values after refactoring); please report this model");
 }
 
 double DualSimplex::Objective() const
@@ -223,25 +227,22 @@ LPStatus DualSimplex::Solve(long maxIterations)
     Eigen::VectorXd w = Eigen::VectorXd::Zero(n);
     for (size_t k = 0; k < cols.size(); ++k)
       w += vals[k] * this->Inverse.row(cols[k]).transpose();
-    // Dual ratio test: keep lambda - theta w >= 0.
+    // Dual ratio test (Harris, two passes): keep lambda - theta w >= 0, allowing each lambda a tolerance of
+    // kDualTolerance; among the rows that reach the bound first within it, take the largest pivot w_i —
+    // small pivots make the basis ill-conditioned.
+    double thetaMax = INFINITY;
+    for (int i = 0; i < n; ++i)
+      if (w[i] > kPivotTolerance)
+        thetaMax = std::min(thetaMax, (std::max(0.0, this->Dual[i]) + kDualTolerance) / w[i]);
     int leaving = -1;
-    double theta = INFINITY;
     for (int i = 0; i < n; ++i)
     {
-      if (w[i] <= kPivotTolerance)
+      if (w[i] <= kPivotTolerance || std::max(0.0, this->Dual[i]) / w[i] > thetaMax)
         continue;
-      const double ratio = std::max(0.0, this->Dual[i]) / w[i];
-      bool better = ratio < theta - 1e-12;
-      if (!better && ratio <= theta + 1e-12 && leaving >= 0)
-      {
-        better = this->Bland ? (this->BasisRows[i] < this->BasisRows[leaving]) : (w[i] > w[leaving]);
-      }
-      if (better)
-      {
-        theta = ratio;
+      if (leaving < 0 || (this->Bland ? this->BasisRows[i] < this->BasisRows[leaving] : w[i] > w[leaving]))
         leaving = i;
-      }
     }
+    const double theta = leaving >= 0 ? std::max(0.0, this->Dual[leaving]) / w[leaving] : 0.0;
     if (leaving < 0)
     {
       // g = sum w_i g_Bi with all w_i <= 0: the entering row contradicts the active rows (Farkas).

@@ -233,10 +233,12 @@ struct Reduced
 class Infeasible : public std::runtime_error
 {
 public:
-  explicit Infeasible(const std::string& why)
+  explicit Infeasible(const std::string& why, std::vector<std::string> rows = {})
     : std::runtime_error(why)
+    , Rows(std::move(rows))
   {
   }
+  std::vector<std::string> Rows; // the rows of the contradiction
 };
 
 bool IsIntegral(double v)
@@ -290,7 +292,8 @@ Reduced Presolve(const Model& model)
       if (oi - oj != k)
       {
         throw Infeasible(Message("row ", row.name, " asks ", model.variables[i].name, " - ",
-          model.variables[j].name, " = ", k, " but rows ", explainPath(i, j), " already make it ", oi - oj));
+          model.variables[j].name, " = ", k, " but rows ", explainPath(i, j), " already make it ", oi - oj),
+          { row.name });
       }
     }
     else
@@ -431,7 +434,7 @@ Reduced Presolve(const Model& model)
         if (0.0 < value - 1e-9 * (1.0 + std::abs(value)))
         {
           throw Infeasible(Message("row ", row.name, " reduces to 0 >= ", value,
-            " once the equal variables are merged (its variables are made equal by other rows)"));
+            " once the equal variables are merged (its variables are made equal by other rows)"), { row.name });
         }
         continue;
       }
@@ -534,7 +537,11 @@ Reduced Presolve(const Model& model)
       list += (k ? ", " : "") + names[k];
     if (names.size() > 12)
       list += Message(", ... (", names.size(), " in all)");
-    throw Infeasible("a cycle of difference constraints asks for a positive total: " + list);
+    std::vector<std::string> rows;
+    for (const auto& why : names)
+      if (why.rfind("row ", 0) == 0)
+        rows.push_back(why.substr(4));
+    throw Infeasible("a cycle of difference constraints asks for a positive total: " + list, rows);
   }
   // Move bounds, rows and pair offsets into the centred variables.
   for (int k = 0; k < red.n; ++k)
@@ -632,6 +639,7 @@ Result Solve(const Model& model, const Options& options)
   {
     result.status = Status::Infeasible;
     result.message = e.what();
+    result.conflict = e.Rows;
     result.seconds = elapsed();
     return result;
   }
@@ -653,11 +661,10 @@ Result Solve(const Model& model, const Options& options)
         targetHigh = std::max(targetHigh, v);
       }
   }
-  for (const auto& row : red.rows)
-    pushes += std::abs(row.rhs);
-  for (const auto& p : red.pairs)
-    pushes += std::abs(p.offset);
-  double margin = std::min(pushes, 1e6);
+  // Unit-step chains through every variable reach at most ~n beyond the targets; a solution that touches
+  // the box makes it 16 times wider and solves again. A tight box keeps the LP's numbers small.
+  pushes += 2.0 * red.n;
+  double margin = pushes;
 
   for (int widening = 0;; ++widening)
   {
@@ -784,6 +791,7 @@ Result Solve(const Model& model, const Options& options)
             rows += (rows.empty() ? "" : ", ") + name;
           infeasibleWhy = "the rows " + (rows.empty() ? std::string("and bounds") : rows) +
             " cannot hold together (LP relaxation infeasible)";
+          result.conflict = engine.Certificate();
         }
         continue;
       }

@@ -118,6 +118,7 @@ struct Result
   long lpIterations = 0;
   double seconds = 0.0;
   std::string message;      // for Infeasible/Unbounded: the reason; for limits: what stopped it
+  std::vector<std::string> conflict; // Infeasible: names of rows that cannot hold together, when known
 
   bool Proven() const { return this->status == Status::Optimal || this->status == Status::Infeasible; }
 };
