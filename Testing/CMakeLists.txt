@@ -12,7 +12,8 @@ add_executable(PolycubeCoreTests
   Cxx/TestVoxelPolycube.cxx
   Cxx/TestQuadLayout.cxx
   Cxx/TestIntegerQP.cxx
-  Cxx/TestCandidatesAndDummies.cxx)
+  Cxx/TestCandidatesAndDummies.cxx
+  Cxx/TestAlignment.cxx)
 target_link_libraries(PolycubeCoreTests PRIVATE PolycubeCore GTest::gtest GTest::gtest_main)
 target_compile_definitions(PolycubeCoreTests PRIVATE
   POLYCUBE_DATA_DIR="${POLYCUBE_DATA_DIR}"

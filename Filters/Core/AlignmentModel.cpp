@@ -88,7 +88,7 @@ AlignmentModel BuildAlignmentModel(const AlignmentModelInput& in)
       qp::Sense::GreaterEqual, 1.0);
   }
   // Every corner of a face (holes included) on the face's plane.
-  for (size_t f = 0; f < pc.faces.size(); ++f)
+  for (size_t f = 0; f < pc.faces.size() && in.facePlaneRows; ++f)
   {
     const int axis = LabelAxis(pc.faces[f].label);
     const int first = pc.faces[f].loops[0][0];

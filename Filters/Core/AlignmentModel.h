@@ -43,6 +43,7 @@ struct AlignmentModelInput
   // Corner pairs that collapsed in an earlier solve of this step: they get the half-space rows of 4.2.4
   // too (without attraction). The thesis guards only attracting pairs; see AlignmentOptimizer.
   const std::vector<std::pair<int, int>>* guards = nullptr;
+  bool facePlaneRows = true; // false only to show (in a test) why they are needed
 };
 
 struct AlignmentModel

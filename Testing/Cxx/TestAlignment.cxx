@@ -1,0 +1,184 @@
+// The alignment optimisation: expected alignments on hand-made cases, the face-plane rows, an infeasible
+// step resolved, and validity, real alignments, kept input alignments and distances on every Data model.
+#include "AlignmentModel.h"
+#include "AlignmentOptimizer.h"
+#include "Error.h"
+#include "GridMapping.h"
+#include "PolycubeExtraction.h"
+#include "PolycubeValidation.h"
+#include "QuadLayout.h"
+#include "QuadMesh.h"
+#include "SurfaceIO.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace polycube;
+
+namespace
+{
+
+// A Data polycube on its grid: spacing > 0, or `resolution` cells along the longest side.
+Polycube OnGrid(const std::string& name, double spacing, int resolution)
+{
+  const ExtractionResult r = ExtractPolycube(ReadOBJ(std::string(POLYCUBE_DATA_DIR) + "/" + name), ExtractionOptions());
+  const GridMapping grid = MakeGridMapping(ComputeBounds(r.surface.points), spacing, resolution);
+  Polycube pc = r.polycube;
+  for (auto& c : pc.corners)
+  {
+    c.position = grid.ToGrid(c.position);
+    for (double& v : c.position)
+      if (std::abs(v - std::round(v)) < 1e-9)
+        v = std::round(v);
+  }
+  for (auto& f : pc.faces)
+    f.coordinate = pc.corners[f.loops[0][0]].position[LabelAxis(f.label)];
+  return pc;
+}
+
+int Patches(const Polycube& pc, GridMode mode)
+{
+  return ComputeQuadLayout(BuildQuadMesh(pc, mode)).numberOfPatches;
+}
+
+const StepReport* Step(const AlignmentResult& r, const std::string& name)
+{
+  for (const auto& s : r.steps)
+    if (s.step == name)
+      return &s;
+  return nullptr;
+}
+
+} // namespace
+
+TEST(Alignment, TowerStepsAlign)
+{
+  const Polycube pc = OnGrid("tower_misaligned.obj", 0.2, 0);
+  const AlignmentResult r = OptimizeAlignment(pc, nullptr, nullptr, AlignmentOptions());
+  ASSERT_TRUE(r.valid);
+  EXPECT_EQ(r.totalAlignments, 2); // the two caps' step corners, on z
+  EXPECT_EQ(Patches(pc, GridMode::CornerPlanes), 24);
+  EXPECT_EQ(Patches(r.polycube, GridMode::UnitGrid), 18); // worked out by hand in TestQuadLayout
+  ASSERT_NE(Step(r, "1"), nullptr);
+  EXPECT_EQ(Step(r, "1")->alignments, 2);
+  EXPECT_TRUE(Step(r, "1")->proven);
+  ASSERT_NE(Step(r, "f"), nullptr);
+  EXPECT_TRUE(Step(r, "f")->accepted);
+}
+
+TEST(Alignment, AFaceWithAHoleStaysOnItsFace)
+{
+  // Pull the hole's corners (the small block's feet, on the large block's top face) up by 0.9 cells: without
+  // the face-plane rows nothing ties the hole loop to its face, and it drifts off.
+  const Polycube pc = OnGrid("two_block_tower.obj", 1.0, 0);
+  std::vector<Vec3> target;
+  for (const auto& c : pc.corners)
+    target.push_back(c.position);
+  int feet = 0;
+  for (size_t i = 0; i < pc.corners.size(); ++i)
+    if (pc.corners[i].type == CornerType::OneConvexTwoConcave)
+    {
+      target[i][2] += 0.9;
+      ++feet;
+    }
+  ASSERT_EQ(feet, 4);
+  const std::vector<CandidatePair> pairs;
+  const std::vector<DummyVertex> dummies;
+  const std::vector<KeptAlignment> kept;
+  for (bool rows : { false, true })
+  {
+    AlignmentModelInput in;
+    in.current = &pc;
+    in.target = &target;
+    in.alpha = 1.0;
+    in.beta = 0.0;
+    in.pairs = &pairs;
+    in.dummies = &dummies;
+    in.kept = &kept;
+    in.facePlaneRows = rows;
+    const AlignmentModel m = BuildAlignmentModel(in);
+    const qp::Result r = qp::Solve(m.model);
+    ASSERT_EQ(r.status, qp::Status::Optimal);
+    Polycube out = pc;
+    for (size_t i = 0; i < out.corners.size(); ++i)
+      for (int k = 0; k < 3; ++k)
+        out.corners[i].position[k] = static_cast<double>(r.x[m.cornerVariable[i][k]]);
+    const ValidationResult v = ValidatePolycube(out, pc);
+    EXPECT_EQ(v.valid, rows) << (rows ? "with" : "without") << " face-plane rows: " << v.failedCheck;
+  }
+}
+
+TEST(Alignment, InfeasibleStepIsResolvedByDroppingAttempts)
+{
+  // On an 8-cell grid the fandisk's half-space rows contradict each other in step 1.
+  const Polycube pc = OnGrid("fandisk_polycube.obj", 0.0, 8);
+  const AlignmentResult r = OptimizeAlignment(pc, nullptr, nullptr, AlignmentOptions());
+  ASSERT_NE(Step(r, "1"), nullptr);
+  EXPECT_GT(Step(r, "1")->droppedAttempts, 0);
+  EXPECT_TRUE(Step(r, "1")->accepted);
+  EXPECT_TRUE(r.valid);
+  EXPECT_TRUE(ValidatePolycube(r.polycube, pc).valid);
+}
+
+TEST(Alignment, BadParameters)
+{
+  const Polycube pc = OnGrid("cube.obj", 0.25, 0);
+  AlignmentOptions o;
+  o.alpha = -1;
+  EXPECT_THROW(OptimizeAlignment(pc, nullptr, nullptr, o), InputError);
+  o = AlignmentOptions();
+  o.maxIterations = 0;
+  EXPECT_THROW(OptimizeAlignment(pc, nullptr, nullptr, o), InputError);
+  o = AlignmentOptions();
+  o.beta = std::nan("");
+  EXPECT_THROW(OptimizeAlignment(pc, nullptr, nullptr, o), InputError);
+}
+
+class DataAlignment : public ::testing::TestWithParam<const char*>
+{
+};
+
+TEST_P(DataAlignment, ValidRealKeptAndNoFartherThanStepOne)
+{
+  const Polycube pc = OnGrid(GetParam(), 0.0, 32);
+  const std::vector<CandidatePair> inputPairs = ComputeCandidatePairs(pc).pairs;
+  const AlignmentResult r = OptimizeAlignment(pc, &inputPairs, nullptr, AlignmentOptions());
+  ASSERT_TRUE(r.valid);
+  EXPECT_TRUE(ValidatePolycube(r.polycube, pc).valid);
+  for (const auto& c : r.polycube.corners)
+    for (double v : c.position)
+      EXPECT_EQ(v, std::round(v));
+  // Every alignment counted or kept is real.
+  for (const auto& k : r.kept)
+    EXPECT_EQ(r.polycube.corners[k.a].position[k.axis], r.polycube.corners[k.b].position[k.axis]);
+  int counted = 0;
+  for (const auto& s : r.steps)
+    if (s.step != "f" && s.step != "q")
+      counted += s.alignments;
+  EXPECT_EQ(counted, r.totalAlignments);
+  // No alignment present in the input is lost.
+  for (const auto& p : inputPairs)
+    if (p.state == PairState::Attract || p.state == PairState::Aligned || p.state == PairState::NotChosen)
+      for (int k = 0; k < 3; ++k)
+        if ((p.alignedAxes >> k) & 1)
+          EXPECT_EQ(r.polycube.corners[p.a].position[k], r.polycube.corners[p.b].position[k]);
+  // The final step brings the shape back at least as close as step 1 left it.
+  const StepReport* first = Step(r, "1");
+  const StepReport* final = Step(r, "f");
+  ASSERT_TRUE(first && final);
+  EXPECT_TRUE(final->accepted) << final->validation;
+  EXPECT_LE(final->distance, first->distance + 1e-9);
+  // Every solve proven.
+  for (const auto& s : r.steps)
+    EXPECT_TRUE(s.proven) << GetParam() << " step " << s.step << ": " << s.status;
+}
+
+INSTANTIATE_TEST_SUITE_P(Data, DataAlignment,
+  ::testing::Values("cube.obj", "l_prism.obj", "t_prism.obj", "u_prism.obj", "stairs.obj", "tower_misaligned.obj",
+    "two_block_tower.obj", "ring.obj", "fandisk_polycube.obj", "eight_polycube.obj", "handle_polycube.obj",
+    "bear_polycube.obj", "man_polycube.obj", "double_torus_polycube.obj", "bunny_polycube.obj"),
+  [](const ::testing::TestParamInfo<const char*>& info) {
+    std::string name = info.param;
+    return name.substr(0, name.find('.'));
+  });
