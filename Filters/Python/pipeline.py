@@ -16,7 +16,8 @@ from vtkmodules.util.misc import calldata_type
 from vtkmodules.util.vtkConstants import VTK_STRING
 
 from . import io
-from .PolycubeLayoutFilters import vtkPolycubeExtract, vtkQuadGrid
+from .PolycubeLayoutFilters import (vtkAlignmentSolve, vtkDummyEdges, vtkPolycubeExtract, vtkQuadGrid,
+                                    vtkVoronoiAdjacency)
 
 
 class PipelineError(Exception):
@@ -76,8 +77,27 @@ def _field(polydata, name):
     return None if array is None else array.GetValue(0)
 
 
+def _watch_progress(algorithm, log):
+    """Prints the filter's progress text each time it changes (one line per optimisation step)."""
+    seen = {"text": None}
+
+    def on_progress(caller, event):
+        text = caller.GetProgressText()
+        if text and text != seen["text"]:
+            seen["text"] = text
+            log("  " + text)
+
+    algorithm.AddObserver("ProgressEvent", on_progress)
+    return on_progress
+
+
+def _column(fd, name):
+    a = fd.GetAbstractArray(name)
+    return [a.GetValue(i) for i in range(a.GetNumberOfValues())] if a is not None else []
+
+
 def run(input_path, params, log=print, models_dir=None):
-    """Runs the chain on `input_path`; returns a dict of outputs (VTK data) and the report."""
+    """Runs the whole chain on `input_path`; returns the outputs (VTK data) and the report (a dict)."""
     if not os.path.isfile(input_path):
         raise PipelineError("cannot read '%s': no such file" % input_path)
     log("input: %s" % input_path)
@@ -97,10 +117,10 @@ def run(input_path, params, log=print, models_dir=None):
     extract.SetGridResolution(params.grid_resolution)
     timings["extract"] = _update(extract, "PolycubeExtract", log)
     structure = extract.GetOutput(0)
-    log("extract: %d corners, %d edges, %d faces, genus %d (%.3f s)" % (
+    log("extract: %d corners, %d edges, %d faces, genus %d, grid spacing %g (%.3f s)" % (
         structure.GetNumberOfPoints(), structure.GetNumberOfLines(),
         structure.GetFieldData().GetArray("FaceLabels").GetNumberOfTuples(), _field(structure, "Genus"),
-        timings["extract"]))
+        _field(structure, "GridSpacing"), timings["extract"]))
 
     input_layout = vtkQuadGrid()
     input_layout.SetGridModeToCornerPlanes()  # the input's own layout, not quantized
@@ -109,43 +129,142 @@ def run(input_path, params, log=print, models_dir=None):
     input_patches = _field(input_layout.GetOutput(0), "NumberOfPatches")
     log("input layout: %d patches" % input_patches)
 
+    voronoi = vtkVoronoiAdjacency()
+    voronoi.SetInputConnection(extract.GetOutputPort(0))
+    timings["adjacency"] = _update(voronoi, "VoronoiAdjacency", log)
+    attract = voronoi.GetOutput(0).GetFieldData().GetArray("AttractPairs").GetTuple3(0)
+    log("adjacency: %d pairs, attracting x %d, y %d, z %d (%.3f s)" % (
+        _field(voronoi.GetOutput(0), "NumberOfPairs"), attract[0], attract[1], attract[2], timings["adjacency"]))
+    dummies = vtkDummyEdges()
+    dummies.SetInputConnection(voronoi.GetOutputPort(0))
+    timings["dummies"] = _update(dummies, "DummyEdges", log)
+    log("dummies: %d (%.3f s)" % (_field(dummies.GetOutput(), "NumberOfDummies"), timings["dummies"]))
+
+    solve = vtkAlignmentSolve()
+    solve.SetInputConnection(dummies.GetOutputPort(0))
+    solve.SetAlpha(params.alpha)
+    solve.SetBeta(params.beta)
+    solve.SetMaxIterations(params.max_iterations)
+    if models_dir:
+        os.makedirs(models_dir, exist_ok=True)
+        solve.SetModelFileName(os.path.join(os.path.abspath(models_dir), ""))
+    watcher = _watch_progress(solve, log)
+    timings["alignment"] = _update(solve, "AlignmentSolve", log)
+    fd = solve.GetOutput(0).GetFieldData()
+
+    output_layout = vtkQuadGrid()
+    output_layout.SetInputConnection(solve.GetOutputPort(0))  # unit grid of the integer polycube
+    timings["output_layout"] = _update(output_layout, "QuadGrid (output)", log)
+    output_patches = _field(output_layout.GetOutput(0), "NumberOfPatches")
+    quantized_patches = int(fd.GetArray("QuantizedPatches").GetValue(0)) if fd.GetArray("QuantizedPatches") else None
+
+    steps = []
+    names = _column(fd, "StepName")
+    for i, name in enumerate(names):
+        steps.append({
+            "step": name if name in ("f", "q") else int(name),
+            "alpha": _column(fd, "StepAlpha")[i], "beta": _column(fd, "StepBeta")[i],
+            "alignments": _column(fd, "StepAlignments")[i], "attempts": _column(fd, "StepAttempts")[i],
+            "dropped_attempts": _column(fd, "StepDroppedAttempts")[i],
+            "objective": _column(fd, "StepObjective")[i], "bound": _column(fd, "StepBound")[i],
+            "status": _column(fd, "StepStatus")[i], "gap": _column(fd, "StepGap")[i],
+            "nodes": _column(fd, "StepNodes")[i], "time_s": _column(fd, "StepSeconds")[i],
+            "distance": _column(fd, "StepDistance")[i], "accepted": bool(_column(fd, "StepAccepted")[i]),
+        })
+    total_time = sum(timings.values())
     report = {
         "input": os.path.abspath(input_path),
-        "parameters": asdict(params),
+        "parameters": {"alpha": params.alpha, "beta": params.beta, "grid_spacing": _field(structure, "GridSpacing"),
+                       "grid_resolution": params.grid_resolution if not params.grid_spacing else None,
+                       "max_iterations": params.max_iterations, "angle_tolerance": params.angle_tolerance},
+        "grid_origin": list(structure.GetFieldData().GetArray("GridOrigin").GetTuple3(0)),
         "corners": structure.GetNumberOfPoints(),
         "edges": structure.GetNumberOfLines(),
         "faces": structure.GetFieldData().GetArray("FaceLabels").GetNumberOfTuples(),
         "genus": _field(structure, "Genus"),
-        "grid_spacing": _field(structure, "GridSpacing"),
-        "grid_origin": list(structure.GetFieldData().GetArray("GridOrigin").GetTuple3(0)),
+        "pairs": _field(voronoi.GetOutput(0), "NumberOfPairs"),
+        "attracting_pairs": list(attract),
+        "dummies": _field(dummies.GetOutput(), "NumberOfDummies"),
+        "steps": steps,
         "input_patches": input_patches,
+        "quantized_patches": quantized_patches,
+        "output_patches": output_patches,
+        "reduction_percent": round(100.0 * (input_patches - output_patches) / input_patches, 2) if input_patches else 0.0,
+        "total_alignments": int(fd.GetArray("TotalAlignments").GetValue(0)),
+        "total_time_s": total_time,
         "timings_s": timings,
+        "valid": bool(fd.GetArray("Valid").GetValue(0)),
     }
+    log("layout: %d patches in the input, %s by quantization alone, %d optimised (%.2f%% fewer), %d alignments" % (
+        input_patches, quantized_patches, output_patches, report["reduction_percent"], report["total_alignments"]))
     return {
         "report": report,
         "structure": structure,
         "surface": extract.GetOutput(1),
         "input_quadmesh": input_layout.GetOutput(0),
         "input_separatrices": input_layout.GetOutput(1),
-        "_keep": (reader, extract, input_layout),
+        "first_step": dummies.GetOutput(),
+        "voronoi_edges": voronoi.GetOutput(1),
+        "optimized_structure": solve.GetOutput(0),
+        "optimized_surface": solve.GetOutput(1),
+        "quadmesh": output_layout.GetOutput(0),
+        "separatrices": output_layout.GetOutput(1),
+        "_keep": (reader, extract, input_layout, voronoi, dummies, solve, output_layout, watcher),
     }
+
+
+def report_markdown(report):
+    """The thesis's results table (chapter 6) as Markdown."""
+    lines = ["# PolycubeLayout report", "", "Input: `%s`" % report["input"], "",
+             "| step | E_shape (alpha) | E_align (beta) | # align. | objective | status | nodes | time (s) |",
+             "|---|---|---|---|---|---|---|---|"]
+    for s in report["steps"]:
+        if s["step"] == "q":
+            continue
+        lines.append("| %s | %g | %g | %s | %.6g | %s | %d | %.6f |" % (
+            s["step"], s["alpha"], s["beta"], "/" if s["step"] == "f" else s["alignments"], s["objective"],
+            s["status"], s["nodes"], s["time_s"]))
+    lines += ["", "| # orig. quad | # quantized quad | # opt. quad | tot. align. | % red. | tot. time (s) |",
+              "|---|---|---|---|---|---|",
+              "| %d | %s | %d | %d | %.2f | %.6f |" % (
+                  report["input_patches"], report["quantized_patches"], report["output_patches"],
+                  report["total_alignments"], report["reduction_percent"], report["total_time_s"]),
+              "", "Corners %d, edges %d, faces %d, genus %d; grid spacing %g (world units per cell); %d Voronoi "
+              "pairs (attracting x/y/z: %d/%d/%d), %d dummy edges. Result valid: %s." % (
+                  report["corners"], report["edges"], report["faces"], report["genus"],
+                  report["parameters"]["grid_spacing"], report["pairs"], *report["attracting_pairs"],
+                  report["dummies"], "yes" if report["valid"] else "no"),
+              "", "\"# quantized quad\" is the quantization-only reference (alpha = 1, beta = 0 from the start, same "
+              "grid and constraints): how much of the reduction rounding alone gives."]
+    return "\n".join(lines) + "\n"
 
 
 def write_outputs(result, folder, pictures=True, log=print):
     os.makedirs(folder, exist_ok=True)
-    io.write_vtp(result["structure"], os.path.join(folder, "input_structure.vtp"))
-    io.write_vtp(result["surface"], os.path.join(folder, "input_surface.vtp"))
-    io.write_vtp(result["input_quadmesh"], os.path.join(folder, "input_quadmesh.vtp"))
-    io.write_vtp(result["input_separatrices"], os.path.join(folder, "input_separatrices.vtp"))
-    io.write_obj(result["input_quadmesh"], os.path.join(folder, "input_quadmesh.obj"))
+    out = lambda name: os.path.join(folder, name)  # noqa: E731
+    io.write_vtp(result["optimized_structure"], out("optimized_structure.vtp"))
+    io.write_vtp(result["optimized_surface"], out("optimized_polycube.vtp"))
+    io.write_obj(result["optimized_surface"], out("optimized_polycube.obj"), group_array=None)
+    io.write_vtp(result["quadmesh"], out("quadmesh.vtp"))
+    io.write_vtp(result["separatrices"], out("separatrices.vtp"))
+    io.write_obj(result["quadmesh"], out("quadmesh.obj"))
+    io.write_vtp(result["first_step"], out("first_step_pairs_dummies.vtp"))
+    io.write_vtp(result["voronoi_edges"], out("first_step_voronoi.vtp"))
+    io.write_vtp(result["structure"], out("input_structure.vtp"))
+    io.write_vtp(result["input_quadmesh"], out("input_quadmesh.vtp"))
+    io.write_vtp(result["input_separatrices"], out("input_separatrices.vtp"))
     if pictures:
         from .rendering import render_vtp_in_subprocess
+        bounds = list(result["surface"].GetBounds())  # the same camera for both pictures
         try:
-            render_vtp_in_subprocess(os.path.join(folder, "input_quadmesh.vtp"), "PatchColor",
-                                     os.path.join(folder, "before.png"),
-                                     lines_vtp=os.path.join(folder, "input_separatrices.vtp"))
+            render_vtp_in_subprocess(out("input_quadmesh.vtp"), "PatchColor", out("before.png"), bounds=bounds,
+                                     lines_vtp=out("input_separatrices.vtp"))
+            render_vtp_in_subprocess(out("quadmesh.vtp"), "PatchColor", out("after.png"), bounds=bounds,
+                                     lines_vtp=out("separatrices.vtp"))
         except (RuntimeError, OSError) as e:
             raise PipelineError("%s (use --no-pictures to skip the pictures)" % e)
-    with open(os.path.join(folder, "report.json"), "w") as out:
-        json.dump(result["report"], out, indent=1)
-        out.write("\n")
+    with open(out("report.json"), "w") as f:
+        json.dump(result["report"], f, indent=1)
+        f.write("\n")
+    with open(out("report.md"), "w") as f:
+        f.write(report_markdown(result["report"]))

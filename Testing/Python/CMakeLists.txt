@@ -51,3 +51,17 @@ set_tests_properties(reference.solver_vs_scip_gurobi PROPERTIES
   ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR};POLYCUBE_SOLVE=$<TARGET_FILE:polycube-solve>;POLYCUBE_MODEL_DIR=${CMAKE_BINARY_DIR}/Testing/Models"
   LABELS "solver;reference" TIMEOUT 1200)
 polycube_python_test(voronoi_dummies test_voronoi_dummies.py INTERPRETERS "${POLYCUBE_SYSTEM_PYTHON}" LABELS "image")
+polycube_python_test(image.bunny_before_after test_image_bunny_after.py
+  INTERPRETERS "${POLYCUBE_SYSTEM_PYTHON}" LABELS "image")
+
+# The alignment filter's LP models of three Data polycubes (with the objectives it reports), re-solved by the
+# reference solvers in reference.solver_vs_scip_gurobi.
+foreach(model fandisk eight handle)
+  add_test(NAME models.${model}
+    COMMAND "${PROJECT_SOURCE_DIR}/polycube-layout" "${POLYCUBE_DATA_DIR}/${model}_polycube.obj"
+      -o "${CMAKE_BINARY_DIR}/Testing/Models/${model}" --save-models "${CMAKE_BINARY_DIR}/Testing/Models/${model}"
+      --no-pictures -q)
+  set_tests_properties(models.${model} PROPERTIES FIXTURES_SETUP alignment_models
+    ENVIRONMENT "BUILD_DIR=${CMAKE_BINARY_DIR}" LABELS "solver" TIMEOUT 600)
+endforeach()
+set_tests_properties(reference.solver_vs_scip_gurobi PROPERTIES FIXTURES_REQUIRED alignment_models)

@@ -24,13 +24,34 @@ class CommandLineTest(unittest.TestCase):
     def test_runs_and_writes_report(self):
         with tempfile.TemporaryDirectory() as tmp:
             out = os.path.join(tmp, "result")
-            r = run(data("two_block_tower.obj"), "-o", out)
+            models = os.path.join(tmp, "models")
+            r = run(data("tower_misaligned.obj"), "-o", out, "--grid-spacing", "0.2", "--save-models", models)
             self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertIn("step 1: 2 alignments", r.stdout)  # one line per step, as it runs
+            for name in ("optimized_polycube.obj", "quadmesh.obj", "report.json", "report.md", "before.png",
+                         "after.png", "optimized_polycube.vtp", "quadmesh.vtp", "first_step_pairs_dummies.vtp",
+                         "first_step_voronoi.vtp"):
+                self.assertTrue(os.path.getsize(os.path.join(out, name)) > 0, name)
             with open(os.path.join(out, "report.json")) as f:
                 report = json.load(f)
+            for key in ("input", "parameters", "steps", "corners", "input_patches", "quantized_patches",
+                        "output_patches", "reduction_percent", "total_alignments", "total_time_s", "valid"):
+                self.assertIn(key, report)
+            for key in ("alpha", "beta", "grid_spacing", "max_iterations"):
+                self.assertIn(key, report["parameters"])
+            for step in report["steps"]:
+                for key in ("step", "alpha", "beta", "alignments", "objective", "status", "gap", "nodes", "time_s"):
+                    self.assertIn(key, step)
             self.assertEqual(report["corners"], 16)
-            self.assertEqual(report["input_patches"], 34)
-            self.assertTrue(os.path.getsize(os.path.join(out, "before.png")) > 1000)
+            self.assertEqual(report["input_patches"], 24)
+            self.assertEqual(report["output_patches"], 18)
+            self.assertEqual(report["total_alignments"], 2)
+            self.assertAlmostEqual(report["reduction_percent"], 25.0)
+            self.assertTrue(report["valid"])
+            self.assertEqual(sorted(os.listdir(models)), ["final.lp", "quantized.lp", "step1.lp", "step2.lp"])
+            with open(os.path.join(out, "quadmesh.obj")) as f:
+                groups = [l for l in f if l.startswith("g ")]
+            self.assertEqual(len(groups), 18)  # one group per patch
             self.assertEqual([n for n in os.listdir(tmp) if n.startswith(".polycube-layout-")], [])
 
     def test_bad_input_fails_cleanly(self):
@@ -50,6 +71,10 @@ class CommandLineTest(unittest.TestCase):
             r = run(data("cube.obj"), "--grid-resolution", "0", "-o", out)
             self.assertEqual(r.returncode, 1)
             self.assertIn("GridResolution must be in", r.stderr)
+            r = run(data("cube.obj"), "--alpha", "-1", "-o", out)
+            self.assertEqual(r.returncode, 1)
+            self.assertIn("Alpha must be in", r.stderr)
+            self.assertFalse(os.path.exists(out))
 
 
 if __name__ == "__main__":

@@ -103,12 +103,21 @@ class SolverVersusReference(unittest.TestCase):
                 self.compare(self.write(tmp, seed, planes, planes // 4), seconds=15)
 
     def test_models_written_by_the_alignment_filter(self):
+        import json
         folder = os.environ.get("POLYCUBE_MODEL_DIR", "")
-        files = sorted(glob.glob(os.path.join(folder, "*.lp"))) if folder else []
+        files = sorted(glob.glob(os.path.join(folder, "*", "*.lp"))) if folder else []
         if not files:
             self.skipTest("no alignment models given (POLYCUBE_MODEL_DIR)")
         for path in files:
             self.compare(path, seconds=20)
+            # The model the filter wrote has the objective the filter reported.
+            with open(os.path.join(os.path.dirname(path), "report.json")) as f:
+                steps = {str(s["step"]): s for s in json.load(f)["steps"]}
+            name = os.path.basename(path)[:-3]
+            key = {"final": "f", "quantized": "q"}.get(name, name.replace("step", ""))
+            reported = steps[key]["objective"]
+            self.assertAlmostEqual(float(ours(path)["objective"]), reported,
+                                   delta=1e-9 * max(1.0, abs(reported)), msg=path)
 
 
 if __name__ == "__main__":
