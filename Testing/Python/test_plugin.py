@@ -4,6 +4,9 @@ import os
 import unittest
 
 from polycube_testing import HANDMADE, MESH_DIR, PLUGIN_FILE, data
+
+PLUGIN_FILE_SOURCE = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))),
+                                  "Plugin", "paraview.plugin")
 from paraview import servermanager
 from paraview import simple
 
@@ -47,6 +50,35 @@ class PluginTest(unittest.TestCase):
         structure = servermanager.Fetch(extract, idx=0)
         self.assertEqual(structure.GetFieldData().GetArray("Genus").GetValue(0), 2)
         self.assertGreater(structure.GetNumberOfPoints(), 8)
+
+    def test_whole_chain_through_paraview_simple(self):
+        reader = simple.OpenDataFile(data("tower_misaligned.obj"))
+        extract = PolycubeExtract(Input=reader, GridSpacing=0.2)
+        voronoi = VoronoiAdjacency(Input=extract)
+        dummies = DummyEdges(Input=voronoi)
+        solve = AlignmentSolve(Input=dummies)
+        self.assertEqual(solve.Alpha, 0.1)
+        self.assertEqual(solve.Beta, 1.0)
+        layout = QuadGrid(Input=solve)
+        layout.UpdatePipeline()
+        mesh = servermanager.Fetch(layout, idx=0)
+        self.assertEqual(mesh.GetFieldData().GetArray("NumberOfPatches").GetValue(0), 18)
+        optimized = servermanager.Fetch(solve, idx=0)
+        self.assertEqual(optimized.GetFieldData().GetArray("TotalAlignments").GetValue(0), 2)
+        self.assertEqual(optimized.GetFieldData().GetArray("InputPatches").GetValue(0), 24)
+
+    def test_macro_builds_the_pipeline_on_the_active_source(self):
+        macro = os.path.join(os.path.dirname(PLUGIN_FILE_SOURCE), "Macros", "PolycubeLayoutPipeline.py")
+        reader = simple.OpenDataFile(data("two_block_tower.obj"))
+        simple.SetActiveSource(reader)
+        namespace = {"__name__": "__main__", "POLYCUBE_MACRO_SHOW": False}  # no render view in batch tests
+        with open(macro) as f:
+            exec(compile(f.read(), macro, "exec"), namespace)
+        layout = simple.GetActiveSource()
+        layout.UpdatePipeline()
+        mesh = servermanager.Fetch(layout, idx=0)
+        self.assertGreater(mesh.GetFieldData().GetArray("NumberOfPatches").GetValue(0), 0)
+        self.assertIsNotNone(simple.FindSource("AlignmentSolve"))
 
     def test_bad_input_gives_empty_output_not_a_crash(self):
         # A sphere is closed and manifold but its cells are not axis-aligned.
