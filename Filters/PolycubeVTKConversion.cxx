@@ -492,4 +492,24 @@ std::vector<std::string> ReadWarnings(vtkPolyData* input)
       warnings.push_back(w->GetValue(i));
   return warnings;
 }
+
+void AddFieldInts(vtkFieldData* fd, const char* name, std::initializer_list<int> values)
+{
+  vtkNew<vtkIntArray> a;
+  a->SetName(name);
+  a->SetNumberOfComponents(static_cast<int>(values.size()));
+  a->SetNumberOfTuples(1);
+  int k = 0;
+  for (int v : values)
+    a->SetTypedComponent(0, k++, v);
+  fd->AddArray(a);
+}
+
+void AddFieldDouble(vtkFieldData* fd, const char* name, double value)
+{
+  vtkNew<vtkDoubleArray> a;
+  a->SetName(name);
+  a->InsertNextValue(value);
+  fd->AddArray(a);
+}
 }

@@ -8,9 +8,11 @@
 #include "Polycube.h"
 #include "SurfaceMesh.h"
 
+#include <initializer_list>
 #include <string>
 #include <vector>
 
+class vtkFieldData;
 class vtkPolyData;
 
 namespace PolycubeVTK
@@ -34,6 +36,10 @@ void WriteStructure(const polycube::Polycube& polycube, const polycube::GridMapp
 // The pairs and dummies a structure carries (empty when it has none). Throws on inconsistent arrays.
 std::vector<polycube::CandidatePair> ReadPairs(vtkPolyData* input);
 std::vector<polycube::DummyVertex> ReadDummies(vtkPolyData* input);
+// A one-tuple field array (int or double components), replacing one of the same name.
+void AddFieldInts(vtkFieldData* fd, const char* name, std::initializer_list<int> values);
+void AddFieldDouble(vtkFieldData* fd, const char* name, double value);
+
 // The Warnings strings of a structure.
 std::vector<std::string> ReadWarnings(vtkPolyData* input);
 

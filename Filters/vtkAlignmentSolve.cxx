@@ -61,14 +61,6 @@ void AddColumn(vtkFieldData* fd, const char* name, const std::vector<polycube::S
   fd->AddArray(a);
 }
 
-void AddScalar(vtkFieldData* fd, const char* name, double value)
-{
-  vtkNew<vtkDoubleArray> a;
-  a->SetName(name);
-  a->InsertNextValue(value);
-  fd->AddArray(a);
-}
-
 int Patches(const polycube::Polycube& pc, polycube::GridMode mode)
 {
   return polycube::ComputeQuadLayout(polycube::BuildQuadMesh(pc, mode)).numberOfPatches;
@@ -147,14 +139,14 @@ int vtkAlignmentSolve::RequestData(vtkInformation*, vtkInformationVector** input
     AddColumn<vtkDoubleArray>(fd, "StepDistance", steps, [](const polycube::StepReport& s) { return s.distance; });
     AddColumn<vtkIntArray>(fd, "StepAccepted", steps, [](const polycube::StepReport& s) { return s.accepted ? 1 : 0; });
     AddColumn<vtkStringArray>(fd, "StepValidation", steps, [](const polycube::StepReport& s) { return s.validation; });
-    AddScalar(fd, "TotalAlignments", result.totalAlignments);
-    AddScalar(fd, "TotalSeconds", result.totalSeconds);
-    AddScalar(fd, "Valid", result.valid ? 1 : 0);
-    AddScalar(fd, "KeptAlignments", static_cast<double>(result.kept.size()));
-    AddScalar(fd, "InputPatches", Patches(pc, polycube::GridMode::CornerPlanes));
-    AddScalar(fd, "OutputPatches", Patches(result.polycube, polycube::GridMode::UnitGrid));
+    PolycubeVTK::AddFieldDouble(fd, "TotalAlignments", result.totalAlignments);
+    PolycubeVTK::AddFieldDouble(fd, "TotalSeconds", result.totalSeconds);
+    PolycubeVTK::AddFieldDouble(fd, "Valid", result.valid ? 1 : 0);
+    PolycubeVTK::AddFieldDouble(fd, "KeptAlignments", static_cast<double>(result.kept.size()));
+    PolycubeVTK::AddFieldDouble(fd, "InputPatches", Patches(pc, polycube::GridMode::CornerPlanes));
+    PolycubeVTK::AddFieldDouble(fd, "OutputPatches", Patches(result.polycube, polycube::GridMode::UnitGrid));
     if (result.hasQuantized)
-      AddScalar(fd, "QuantizedPatches", Patches(result.quantized, polycube::GridMode::UnitGrid));
+      PolycubeVTK::AddFieldDouble(fd, "QuantizedPatches", Patches(result.quantized, polycube::GridMode::UnitGrid));
     surface->GetFieldData()->PassData(fd);
     for (const auto& w : result.warnings)
       vtkWarningMacro(<< w);

@@ -48,10 +48,7 @@ int vtkDummyEdges::RequestData(vtkInformation*, vtkInformationVector** inputVect
            PolycubeArrays::AlignedPairs, PolycubeArrays::ZeroAreaDuals })
       if (vtkAbstractArray* a = in->GetAbstractArray(name))
         output->GetFieldData()->AddArray(a);
-    vtkNew<vtkIntArray> count;
-    count->SetName(PolycubeArrays::NumberOfDummies);
-    count->InsertNextValue(static_cast<int>(dummies.size()));
-    output->GetFieldData()->AddArray(count);
+    PolycubeVTK::AddFieldInts(output->GetFieldData(), PolycubeArrays::NumberOfDummies, { static_cast<int>(dummies.size()) });
   }
   catch (const std::exception& e)
   {

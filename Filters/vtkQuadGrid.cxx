@@ -37,17 +37,6 @@ int vtkQuadGrid::FillInputPortInformation(int, vtkInformation* info)
   return 1;
 }
 
-namespace
-{
-void AddCount(vtkFieldData* fd, const char* name, int value)
-{
-  vtkNew<vtkIntArray> a;
-  a->SetName(name);
-  a->InsertNextValue(value);
-  fd->AddArray(a);
-}
-}
-
 int vtkQuadGrid::RequestData(vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
@@ -111,10 +100,10 @@ int vtkQuadGrid::RequestData(vtkInformation*, vtkInformationVector** inputVector
     quads->GetPointData()->AddArray(singular);
     vtkFieldData* fd = quads->GetFieldData();
     fd->PassData(input->GetFieldData());
-    AddCount(fd, A::NumberOfPatches, layout.numberOfPatches);
-    AddCount(fd, A::NumberOfSingularVertices, layout.numberOfSingular);
-    AddCount(fd, A::NumberOfQuads, static_cast<int>(nQuads));
-    AddCount(fd, A::NonRectangularPatches, layout.nonRectangularPatches);
+    PolycubeVTK::AddFieldInts(fd, A::NumberOfPatches, { layout.numberOfPatches });
+    PolycubeVTK::AddFieldInts(fd, A::NumberOfSingularVertices, { layout.numberOfSingular });
+    PolycubeVTK::AddFieldInts(fd, A::NumberOfQuads, { static_cast<int>(nQuads) });
+    PolycubeVTK::AddFieldInts(fd, A::NonRectangularPatches, { layout.nonRectangularPatches });
 
     vtkNew<vtkCellArray> lines;
     vtkNew<vtkIntArray> separatrixId;

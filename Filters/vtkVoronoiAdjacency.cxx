@@ -33,21 +33,6 @@ int vtkVoronoiAdjacency::FillInputPortInformation(int, vtkInformation* info)
   return 1;
 }
 
-namespace
-{
-void AddInt(vtkFieldData* fd, const char* name, std::initializer_list<int> values)
-{
-  vtkNew<vtkIntArray> a;
-  a->SetName(name);
-  a->SetNumberOfComponents(static_cast<int>(values.size()));
-  a->SetNumberOfTuples(1);
-  int k = 0;
-  for (int v : values)
-    a->SetTypedComponent(0, k++, v);
-  fd->AddArray(a);
-}
-}
-
 int vtkVoronoiAdjacency::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -78,12 +63,12 @@ int vtkVoronoiAdjacency::RequestData(
         ++aligned;
     }
     vtkFieldData* fd = output->GetFieldData();
-    AddInt(fd, A::NumberOfPairs, { static_cast<int>(v.pairs.size()) });
-    AddInt(fd, A::AttractPairs, { attract[0], attract[1], attract[2] });
-    AddInt(fd, A::AlignedPairs, { aligned });
-    AddInt(fd, A::ZeroAreaDuals, { v.zeroAreaDuals });
+    PolycubeVTK::AddFieldInts(fd, A::NumberOfPairs, { static_cast<int>(v.pairs.size()) });
+    PolycubeVTK::AddFieldInts(fd, A::AttractPairs, { attract[0], attract[1], attract[2] });
+    PolycubeVTK::AddFieldInts(fd, A::AlignedPairs, { aligned });
+    PolycubeVTK::AddFieldInts(fd, A::ZeroAreaDuals, { v.zeroAreaDuals });
     if (!dummies.empty())
-      AddInt(fd, A::NumberOfDummies, { static_cast<int>(dummies.size()) });
+      PolycubeVTK::AddFieldInts(fd, A::NumberOfDummies, { static_cast<int>(dummies.size()) });
 
     vtkNew<vtkPoints> points;
     points->SetDataTypeToDouble();

@@ -266,6 +266,31 @@ StepSolve SolveGuarded(Optimizer& opt, const Polycube& current, double alpha, do
   }
 }
 
+// A shape-only step (alpha = 1, beta = 0: the final step, and the quantization-only reference): solves,
+// validates against `input`, fills `report`; `out` gets the result when it is accepted.
+StepReport ShapeOnlyStep(Optimizer& opt, const Polycube& from, const std::vector<CandidatePair>& pairs,
+  const std::vector<DummyVertex>& dummies, const std::string& model, const std::string& step, const Polycube& input,
+  bool useTetGen, Polycube& out)
+{
+  int guards = 0;
+  const StepSolve s = SolveGuarded(opt, from, 1.0, 0.0, pairs, dummies, model, guards);
+  StepReport report = opt.Report(step, 1.0, 0.0, s);
+  report.guards = guards;
+  if (!s.result.hasSolution)
+  {
+    report.validation = "no solution: " + s.result.message;
+    return report;
+  }
+  const Polycube next = Apply(from, s.model, s.result);
+  const ValidationResult v = ValidatePolycube(next, input, useTetGen);
+  report.distance = ShapeDistance(next, opt.Target);
+  report.accepted = v.valid;
+  report.validation = v.failedCheck;
+  if (v.valid)
+    out = next;
+  return report;
+}
+
 } // namespace
 
 AlignmentResult OptimizeAlignment(const Polycube& input, const std::vector<CandidatePair>* firstPairs,
@@ -368,31 +393,9 @@ AlignmentResult OptimizeAlignment(const Polycube& input, const std::vector<Candi
     const std::vector<DummyVertex> dummies = ComputeDummies(current);
     opt.KeepLevelPairs(pairs);
     // beta = 0: no attraction; the pairs' half-space rows still guard against collapse.
-    int guards = 0;
-    const StepSolve s = SolveGuarded(opt, current, 1.0, 0.0, pairs, dummies, "final", guards);
-    StepReport report = opt.Report("f", 1.0, 0.0, s);
-    report.guards = guards;
-    if (s.result.hasSolution)
-    {
-      const Polycube next = Apply(current, s.model, s.result);
-      const ValidationResult v = ValidatePolycube(next, input, options.useTetGen);
-      report.distance = ShapeDistance(next, opt.Target);
-      if (v.valid)
-      {
-        report.accepted = true;
-        current = next;
-      }
-      else
-      {
-        report.validation = v.failedCheck;
-        result.warnings.push_back("the final step was not accepted: " + v.failedCheck);
-      }
-    }
-    else
-    {
-      report.validation = "no solution: " + s.result.message;
-      result.warnings.push_back("the final step found no solution: " + s.result.message);
-    }
+    const StepReport report = ShapeOnlyStep(opt, current, pairs, dummies, "final", "f", input, options.useTetGen, current);
+    if (!report.accepted)
+      result.warnings.push_back("the final step was not accepted: " + report.validation);
     result.steps.push_back(report);
   }
   result.polycube = current;
@@ -407,23 +410,9 @@ AlignmentResult OptimizeAlignment(const Polycube& input, const std::vector<Candi
     q.KeepLevelPairs(stepOnePairs);
     try
     {
-      int guards = 0;
-      const StepSolve s = SolveGuarded(q, input, 1.0, 0.0, stepOnePairs, stepOneDummies, "quantized", guards);
-      StepReport report = q.Report("q", 1.0, 0.0, s);
-      report.guards = guards;
-      if (s.result.hasSolution)
-      {
-        const Polycube quantized = Apply(input, s.model, s.result);
-        const ValidationResult v = ValidatePolycube(quantized, input, options.useTetGen);
-        report.distance = ShapeDistance(quantized, q.Target);
-        report.accepted = v.valid;
-        report.validation = v.failedCheck;
-        if (v.valid)
-        {
-          result.hasQuantized = true;
-          result.quantized = quantized;
-        }
-      }
+      const StepReport report = ShapeOnlyStep(q, input, stepOnePairs, stepOneDummies, "quantized", "q", input,
+        options.useTetGen, result.quantized);
+      result.hasQuantized = report.accepted;
       result.steps.push_back(report);
     }
     catch (const InputError& e)

@@ -9,6 +9,7 @@
 #include "QuadLayout.h"
 #include "QuadMesh.h"
 #include "SurfaceIO.h"
+#include "TestMeshes.h"
 
 #include <gtest/gtest.h>
 
@@ -19,22 +20,9 @@ using namespace polycube;
 namespace
 {
 
-// A Data polycube on its grid: spacing > 0, or `resolution` cells along the longest side.
 Polycube OnGrid(const std::string& name, double spacing, int resolution)
 {
-  const ExtractionResult r = ExtractPolycube(ReadOBJ(std::string(POLYCUBE_DATA_DIR) + "/" + name), ExtractionOptions());
-  const GridMapping grid = MakeGridMapping(ComputeBounds(r.surface.points), spacing, resolution);
-  Polycube pc = r.polycube;
-  for (auto& c : pc.corners)
-  {
-    c.position = grid.ToGrid(c.position);
-    for (double& v : c.position)
-      if (std::abs(v - std::round(v)) < 1e-9)
-        v = std::round(v);
-  }
-  for (auto& f : pc.faces)
-    f.coordinate = pc.corners[f.loops[0][0]].position[LabelAxis(f.label)];
-  return pc;
+  return polycube::testing::DataPolycubeOnGrid(name, spacing, resolution);
 }
 
 int Patches(const Polycube& pc, GridMode mode)
@@ -169,6 +157,8 @@ TEST_P(DataAlignment, ValidRealKeptAndNoFartherThanStepOne)
   ASSERT_TRUE(first && final);
   EXPECT_TRUE(final->accepted) << final->validation;
   EXPECT_LE(final->distance, first->distance + 1e-9);
+  // Both grid modes give the same layout on the (integer) result.
+  EXPECT_EQ(Patches(r.polycube, GridMode::UnitGrid), Patches(r.polycube, GridMode::CornerPlanes));
   // Every solve proven.
   for (const auto& s : r.steps)
     EXPECT_TRUE(s.proven) << GetParam() << " step " << s.step << ": " << s.status;

@@ -6,6 +6,7 @@
 #include "PolycubeExtraction.h"
 #include "PolycubeGeometry.h"
 #include "SurfaceIO.h"
+#include "TestMeshes.h"
 #include "VoxelPolycube.h"
 
 #include <gtest/gtest.h>
@@ -24,22 +25,12 @@ namespace
 
 Polycube OnGrid(const SurfaceMesh& mesh, double spacing)
 {
-  const ExtractionResult r = ExtractPolycube(mesh, ExtractionOptions());
-  const GridMapping grid = MakeGridMapping(ComputeBounds(r.surface.points), spacing, 0);
-  Polycube pc = r.polycube;
-  for (auto& c : pc.corners)
-  {
-    c.position = grid.ToGrid(c.position);
-    for (double& v : c.position)
-      if (std::abs(v - std::round(v)) < 1e-6)
-        v = std::round(v);
-  }
-  return pc;
+  return polycube::testing::PolycubeOnGrid(mesh, spacing);
 }
 
 Polycube Data(const std::string& name, double spacing)
 {
-  return OnGrid(ReadOBJ(std::string(POLYCUBE_DATA_DIR) + "/" + name), spacing);
+  return polycube::testing::DataPolycubeOnGrid(name, spacing);
 }
 
 std::map<PairState, int> CountStates(const VoronoiResult& v)

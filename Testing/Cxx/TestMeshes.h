@@ -1,7 +1,13 @@
 // Small synthetic surfaces for the core tests.
 #pragma once
 
+#include "GridMapping.h"
+#include "PolycubeExtraction.h"
+#include "SurfaceIO.h"
 #include "SurfaceMesh.h"
+
+#include <cmath>
+#include <string>
 
 #include <algorithm>
 #include <utility>
@@ -49,6 +55,32 @@ inline SurfaceMesh PrismFromProfile(std::vector<std::pair<double, double>> profi
 inline SurfaceMesh UnitCube()
 {
   return PrismFromProfile({ { 0, 0 }, { 0, 1 }, { 1, 1 }, { 1, 0 } }, 1.0);
+}
+
+// The polycube of a surface with its corners on the grid (spacing > 0, or `resolution` cells along the
+// longest side), as the filters see it; coordinates within 1e-6 of an integer (world-unit rounding noise,
+// e.g. 2.5 * 3) are made integers, face planes follow their first corner.
+inline Polycube PolycubeOnGrid(const SurfaceMesh& mesh, double spacing, int resolution = 0)
+{
+  const ExtractionResult r = ExtractPolycube(mesh, ExtractionOptions());
+  const GridMapping grid = MakeGridMapping(ComputeBounds(r.surface.points), spacing, resolution);
+  Polycube pc = r.polycube;
+  for (auto& c : pc.corners)
+  {
+    c.position = grid.ToGrid(c.position);
+    for (double& v : c.position)
+      if (std::abs(v - std::round(v)) < 1e-6)
+        v = std::round(v);
+  }
+  for (auto& f : pc.faces)
+    f.coordinate = pc.corners[f.loops[0][0]].position[LabelAxis(f.label)];
+  return pc;
+}
+
+// A Data/ file's polycube on the grid.
+inline Polycube DataPolycubeOnGrid(const std::string& name, double spacing, int resolution = 0)
+{
+  return PolycubeOnGrid(ReadOBJ(std::string(POLYCUBE_DATA_DIR) + "/" + name), spacing, resolution);
 }
 
 } // namespace testing

@@ -5,6 +5,7 @@
 #include "QuadLayout.h"
 #include "QuadMesh.h"
 #include "SurfaceIO.h"
+#include "TestMeshes.h"
 #include "VoxelPolycube.h"
 
 #include <gtest/gtest.h>
@@ -16,28 +17,9 @@ using namespace polycube;
 namespace
 {
 
-// The polycube of a Data file with corner positions on the grid of the given spacing (origin = bounds min).
-Polycube OnGrid(const SurfaceMesh& mesh, double spacing)
-{
-  const ExtractionResult r = ExtractPolycube(mesh, ExtractionOptions());
-  const GridMapping grid = MakeGridMapping(ComputeBounds(r.surface.points), spacing, 0);
-  Polycube pc = r.polycube;
-  for (auto& c : pc.corners)
-  {
-    c.position = grid.ToGrid(c.position);
-    for (double& v : c.position)
-      if (std::abs(v - std::round(v)) < 1e-6)
-        v = std::round(v); // world coordinates like 2.5 * 3 carry rounding noise
-  }
-  for (auto& f : pc.faces)
-    f.coordinate = (f.coordinate - grid.origin[LabelAxis(f.label)]) / grid.spacing;
-  return pc;
-}
-
-Polycube DataOnGrid(const std::string& name, double spacing)
-{
-  return OnGrid(ReadOBJ(std::string(POLYCUBE_DATA_DIR) + "/" + name), spacing);
-}
+using polycube::testing::PolycubeOnGrid;
+Polycube OnGrid(const SurfaceMesh& mesh, double spacing) { return PolycubeOnGrid(mesh, spacing); }
+Polycube DataOnGrid(const std::string& name, double spacing) { return polycube::testing::DataPolycubeOnGrid(name, spacing); }
 
 struct LayoutCase
 {

@@ -49,16 +49,18 @@ add_test(NAME reference.solver_vs_scip_gurobi
   COMMAND "${POLYCUBE_REFERENCE_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/test_solver_vs_reference.py")
 set_tests_properties(reference.solver_vs_scip_gurobi PROPERTIES
   ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR};POLYCUBE_SOLVE=$<TARGET_FILE:polycube-solve>;POLYCUBE_MODEL_DIR=${CMAKE_BINARY_DIR}/Testing/Models"
-  LABELS "solver;reference" TIMEOUT 1200)
+  LABELS "solver;reference" TIMEOUT 3600)
 polycube_python_test(voronoi_dummies test_voronoi_dummies.py INTERPRETERS "${POLYCUBE_SYSTEM_PYTHON}" LABELS "image")
 polycube_python_test(image.bunny_before_after test_image_bunny_after.py
   INTERPRETERS "${POLYCUBE_SYSTEM_PYTHON}" LABELS "image")
 
-# The alignment filter's LP models of three Data polycubes (with the objectives it reports), re-solved by the
+# The alignment filter's LP models of every Data polycube (with the objectives it reports), re-solved by the
 # reference solvers in reference.solver_vs_scip_gurobi.
-foreach(model fandisk eight handle)
+file(GLOB polycube_data_models RELATIVE "${POLYCUBE_DATA_DIR}" "${POLYCUBE_DATA_DIR}/*.obj")
+foreach(file IN LISTS polycube_data_models)
+  get_filename_component(model "${file}" NAME_WE)
   add_test(NAME models.${model}
-    COMMAND "${PROJECT_SOURCE_DIR}/polycube-layout" "${POLYCUBE_DATA_DIR}/${model}_polycube.obj"
+    COMMAND "${PROJECT_SOURCE_DIR}/polycube-layout" "${POLYCUBE_DATA_DIR}/${file}"
       -o "${CMAKE_BINARY_DIR}/Testing/Models/${model}" --save-models "${CMAKE_BINARY_DIR}/Testing/Models/${model}"
       --no-pictures -q)
   set_tests_properties(models.${model} PROPERTIES FIXTURES_SETUP alignment_models
