@@ -109,7 +109,7 @@ class SolverVersusReference(unittest.TestCase):
         if not files:
             self.skipTest("no alignment models given (POLYCUBE_MODEL_DIR)")
         for path in files:
-            self.compare(path, seconds=20)
+            self.compare(path, seconds=10)
             # The model the filter wrote has the objective the filter reported.
             with open(os.path.join(os.path.dirname(path), "report.json")) as f:
                 steps = {str(s["step"]): s for s in json.load(f)["steps"]}
