@@ -71,6 +71,16 @@ Tokens Tokenize(const std::string& text)
   return t;
 }
 
+// A token as messages may show it: printable ASCII only (others as '?'), at most 24 characters — garbage
+// input must not put invalid text into an error message.
+std::string Quoted(const std::string& token)
+{
+  std::string out;
+  for (char c : token.substr(0, 24))
+    out += (c >= 32 && c < 127) ? c : '?';
+  return out + (token.size() > 24 ? "..." : "");
+}
+
 } // namespace
 
 SurfaceMesh ParseOFF(const std::string& text, const std::string& source)
@@ -87,7 +97,7 @@ SurfaceMesh ParseOFF(const std::string& text, const std::string& source)
     char* end = nullptr;
     const long v = std::strtol(w.c_str(), &end, 10);
     if (end == w.c_str() || *end != '\0' || v < 0 || v > 100000000)
-      throw fail(Message("expected ", what, ", got '", w, "'"));
+      throw fail(Message("expected ", what, ", got '", Quoted(w), "'"));
     ++t.next;
     return static_cast<int>(v);
   };
@@ -98,7 +108,7 @@ SurfaceMesh ParseOFF(const std::string& text, const std::string& source)
     char* end = nullptr;
     const double v = std::strtod(w.c_str(), &end);
     if (end == w.c_str() || *end != '\0')
-      throw fail(Message("expected a coordinate, got '", w, "'"));
+      throw fail(Message("expected a coordinate, got '", Quoted(w), "'"));
     ++t.next;
     return v;
   };
@@ -107,7 +117,7 @@ SurfaceMesh ParseOFF(const std::string& text, const std::string& source)
   if (t.words[0] == "OFF")
     ++t.next;
   else if (t.words[0].size() >= 3 && t.words[0].compare(t.words[0].size() - 3, 3, "OFF") == 0)
-    throw fail(Message("'", t.words[0], "' files (colours, normals, 4D) are not supported; plain OFF only"));
+    throw fail(Message("'", Quoted(t.words[0]), "' files (colours, normals, 4D) are not supported; plain OFF only"));
   const int nPoints = integer("the number of vertices");
   const int nFaces = integer("the number of faces");
   integer("the number of edges");

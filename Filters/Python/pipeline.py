@@ -56,7 +56,9 @@ class _Messages:
 
 
 def _clean(message):
-    # "ERROR: In file, line N\nvtkClass (0x...): text" -> "text"
+    # "ERROR: In file, line N\nvtkClass (0x...): text" -> "text"; VTK passes None for undecodable text
+    if not message:
+        return "(an error whose message could not be decoded)"
     text = message.strip().splitlines()[-1] if message.strip() else message
     return text.split("): ", 1)[1] if "): " in text else text
 

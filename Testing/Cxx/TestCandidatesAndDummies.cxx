@@ -77,6 +77,27 @@ TEST(CandidatePairs, LPrismCountedByHand)
   EXPECT_GT(v.zeroAreaDuals, 0);
 }
 
+TEST(CandidatePairs, UPrismCountedByHand)
+{
+  // Profile A(0,0) B(3,0) C(3,2) D(2,2) E(2,1) F(1,1) G(1,2) H(0,2). Its 2D Delaunay has two co-circular
+  // quads (the trapezoid ABEF and the notch square FEDG, whose diagonals have zero-length duals) and four
+  // triangles: 13 edges per cap, 26 + 8 y-edges = 34 adjacencies. Per cap: the 8 profile edges are polycube
+  // edges; FH (shares G) and EC (shares D) share an edge-neighbour; DG crosses the notch (external); BE and
+  // FA are internal, level in y, 1 apart in x and z: they attract on x.
+  const Polycube pc = Data("u_prism.obj", 1.0);
+  const VoronoiResult v = ComputeCandidatePairs(pc);
+  auto n = CountStates(v);
+  EXPECT_EQ(v.pairs.size(), 34u);
+  EXPECT_EQ(n[PairState::DroppedEdge], 24);
+  EXPECT_EQ(n[PairState::DroppedNeighbour], 4);
+  EXPECT_EQ(n[PairState::DroppedExternal], 2);
+  EXPECT_EQ(n[PairState::Attract], 4);
+  EXPECT_EQ(n[PairState::Aligned], 0);
+  for (const auto& p : v.pairs)
+    if (p.state == PairState::Attract)
+      EXPECT_EQ(p.axis, 0);
+}
+
 TEST(CandidatePairs, MisalignedTowerStepsAttractOnZ)
 {
   // Profile corners (2, 1) and (4, 1.2) of each cap: the two steps, 0.2 apart in z (1 grid cell at 0.2).

@@ -30,7 +30,7 @@ class ErrorCatcher:
 
         @calldata_type(VTK_STRING)  # VTK then passes the message text
         def on_error(caller, event, message):
-            self.messages.append(message)
+            self.messages.append(message or "")
 
         self._observer = on_error
         vtk_object.AddObserver("ErrorEvent", on_error)
