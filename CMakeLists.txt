@@ -12,10 +12,18 @@ endif()
 
 option(POLYCUBE_ENABLE_TESTING "Build the ctest suite" ON)
 option(POLYCUBE_SANITIZE "Build the VTK-free core and its tests with ASan+UBSan" OFF)
+option(POLYCUBE_CORE_ONLY "Build only the VTK-free core, its command line and C++ tests (no ParaView)" OFF)
 
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+if(POLYCUBE_CORE_ONLY)
+  # The sanitizer configuration (scripts/test-sanitizers.sh): the core and its C++ tests only.
+  enable_testing()
+  add_subdirectory(Filters/Core)
+  add_subdirectory(Testing/Cxx)
+  return()
+endif()
 # ParaView 5.11's SDK brings its own VTK 9.2 (module system, Python wrapping, plugin macros).
 find_package(ParaView 5.11 REQUIRED)
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 include(GNUInstallDirs)
 set(BUILD_SHARED_LIBS ON)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")

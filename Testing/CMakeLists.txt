@@ -1,24 +1,4 @@
 # The ctest suite: C++ unit tests of the VTK-free core, Python tests of the wrapped filters (from
 # /usr/bin/python3 and pvpython), the plugin through paraview.simple, and image regression under Xvfb.
-find_package(GTest REQUIRED)
-
-set(POLYCUBE_DATA_DIR "${PROJECT_SOURCE_DIR}/Data")
-# The real meshes live beside the repository (shared/data/meshes); override with -DPOLYCUBE_MESH_DIR=...
-set(POLYCUBE_MESH_DIR "${PROJECT_SOURCE_DIR}/../shared/data/meshes" CACHE PATH "Folder of the CGAL demo meshes")
-
-add_executable(PolycubeCoreTests
-  Cxx/TestExtraction.cxx
-  Cxx/TestBadInput.cxx
-  Cxx/TestVoxelPolycube.cxx
-  Cxx/TestQuadLayout.cxx
-  Cxx/TestIntegerQP.cxx
-  Cxx/TestCandidatesAndDummies.cxx
-  Cxx/TestAlignment.cxx)
-target_link_libraries(PolycubeCoreTests PRIVATE PolycubeCore GTest::gtest GTest::gtest_main)
-target_compile_definitions(PolycubeCoreTests PRIVATE
-  POLYCUBE_DATA_DIR="${POLYCUBE_DATA_DIR}"
-  POLYCUBE_MESH_DIR="${POLYCUBE_MESH_DIR}")
-include(GoogleTest)
-gtest_discover_tests(PolycubeCoreTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "cxx")
-
+add_subdirectory(Cxx)
 add_subdirectory(Python)

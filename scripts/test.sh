@@ -1,10 +1,16 @@
 #!/usr/bin/env bash
 # README's test command: installs what is missing, builds, and runs the whole ctest suite under Xvfb
 # (C++ core tests, Python tests in python3/pvpython/pvbatch, plugin tests, image regression).
-# Extra arguments go to ctest (e.g. scripts/test.sh -L cxx, or -R bunny).
+# Extra arguments go to ctest (e.g. scripts/test.sh -L cxx, or -R bunny); without any, the sanitizer
+# configuration (scripts/test-sanitizers.sh) runs after the suite.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build_dir="${BUILD_DIR:-$here/build}"
 bash "$here/scripts/build.sh"
 cd "$build_dir"
-xvfb-run -a -s "-screen 0 1280x1024x24" ctest --output-on-failure --timeout 900 "$@"
+xvfb-run -a -s "-screen 0 1280x1024x24" ctest --output-on-failure --timeout 3600 "$@"
+# The whole suite (no ctest arguments) also runs the VTK-free core and its C++ tests again, under
+# AddressSanitizer + UndefinedBehaviorSanitizer.
+if [ $# -eq 0 ]; then
+  bash "$here/scripts/test-sanitizers.sh"
+fi

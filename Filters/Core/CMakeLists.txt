@@ -28,7 +28,7 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(PolycubeCore PRIVATE -Wall -Wextra)
 endif()
 if(POLYCUBE_SANITIZE)
-  target_compile_options(PolycubeCore PUBLIC -fsanitize=address,undefined -fno-omit-frame-pointer)
+  target_compile_options(PolycubeCore PUBLIC -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   target_link_options(PolycubeCore PUBLIC -fsanitize=address,undefined)
 endif()
 

@@ -1,6 +1,8 @@
 // polycube-solve: solves an integer QP model in CPLEX LP format with the project's exact solver.
 //
 //   polycube-solve MODEL.lp [--node-limit N] [--time-limit SECONDS] [--solution FILE] [--quiet]
+//   polycube-solve MODEL.lp --evaluate SOLUTION   (objective and first violated row of a solution, e.g. another
+//                                                   solver's; SOLUTION has "name = value" or "name value" lines)
 //
 // Prints status, objective, bound, gap, nodes, LP iterations and time; the solution (name = value per line)
 // goes to FILE, or to standard output unless --quiet. Exit status 0 when the model was solved (whatever
@@ -9,10 +11,14 @@
 #include "IntegerQP.h"
 #include "LPFormat.h"
 
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <iostream>
+#include <map>
+#include <sstream>
+#include <vector>
 #include <string>
 
 namespace
@@ -27,7 +33,7 @@ int Usage()
 int main(int argc, char** argv)
 {
   using namespace polycube;
-  std::string model, solutionFile;
+  std::string model, solutionFile, evaluateFile;
   qp::Options options;
   bool quiet = false;
   for (int i = 1; i < argc; ++i)
@@ -38,7 +44,7 @@ int main(int argc, char** argv)
       Usage();
       return 0;
     }
-    if ((arg == "--node-limit" || arg == "--time-limit" || arg == "--solution") && i + 1 >= argc)
+    if ((arg == "--node-limit" || arg == "--time-limit" || arg == "--solution" || arg == "--evaluate") && i + 1 >= argc)
       return Usage();
     if (arg == "--node-limit")
       options.maxNodes = std::atol(argv[++i]);
@@ -46,6 +52,8 @@ int main(int argc, char** argv)
       options.timeLimitSeconds = std::atof(argv[++i]);
     else if (arg == "--solution")
       solutionFile = argv[++i];
+    else if (arg == "--evaluate")
+      evaluateFile = argv[++i];
     else if (arg == "--quiet")
       quiet = true;
     else if (!arg.empty() && arg[0] == '-')
@@ -58,6 +66,44 @@ int main(int argc, char** argv)
   try
   {
     const qp::Model m = qp::ReadLPFile(model);
+    if (!evaluateFile.empty())
+    {
+      std::ifstream in(evaluateFile);
+      if (!in)
+        throw InputError("cannot open '" + evaluateFile + "'");
+      std::map<std::string, double> values;
+      std::string line;
+      while (std::getline(in, line))
+      {
+        for (char& c : line)
+          if (c == '=')
+            c = ' ';
+        std::istringstream words(line);
+        std::string name;
+        double value;
+        if (words >> name >> value)
+          values[name] = value;
+      }
+      std::vector<long long> x(m.variables.size(), 0);
+      int missing = 0, fractional = 0;
+      for (size_t i = 0; i < m.variables.size(); ++i)
+      {
+        const auto it = values.find(m.variables[i].name);
+        if (it == values.end())
+        {
+          ++missing;
+          continue;
+        }
+        x[i] = std::llround(it->second);
+        fractional += std::abs(it->second - static_cast<double>(x[i])) > 1e-6 ? 1 : 0;
+      }
+      const std::string violated = m.FirstViolation(x);
+      std::cout.precision(17);
+      std::cout << "objective: " << m.Objective(x) << "\nmissing variables: " << missing
+                << "\nfractional values: " << fractional << "\nfeasible: " << (violated.empty() ? "yes" : "no, violates " + violated)
+                << "\n";
+      return 0;
+    }
     const qp::Result r = qp::Solve(m, options);
     std::cout.precision(17);
     std::cout << "status: " << qp::StatusName(r.status) << (r.Proven() ? " (proven)" : " (not proven)") << "\n";

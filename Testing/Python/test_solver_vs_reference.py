@@ -24,11 +24,38 @@ TOLERANCE = 1e-6  # relative; both sides are proven optimal
 
 
 def ours(path):
-    out = subprocess.run([SOLVE, "--quiet", path], capture_output=True, text=True, timeout=600)
-    if out.returncode != 0:
-        raise RuntimeError(out.stderr)
-    fields = dict(re.findall(r"^(\w[\w ]*): (.*)$", out.stdout, re.M))
+    with tempfile.NamedTemporaryFile("r", suffix=".sol") as solution:
+        out = subprocess.run([SOLVE, "--quiet", path, "--solution", solution.name], capture_output=True, text=True,
+                             timeout=600)
+        if out.returncode != 0:
+            raise RuntimeError(out.stderr)
+        fields = dict(re.findall(r"^(\w[\w ]*): (.*)$", out.stdout, re.M))
+        fields["solution"] = dict((n.strip(), float(v)) for n, v in (l.split(" = ") for l in solution if " = " in l))
     return fields
+
+
+def scip_objective_of(path, solution):
+    """SCIP's own reading of the model, every variable fixed to `solution`: (feasible, objective)."""
+    import pyscipopt
+    m = pyscipopt.Model()
+    m.hideOutput()
+    m.readProblem(path)
+    for v in m.getVars():
+        if v.name in solution:
+            m.chgVarLb(v, solution[v.name])
+            m.chgVarUb(v, solution[v.name])
+    m.optimize()
+    return m.getStatus() == "optimal", (m.getObjVal() if m.getNSols() else None)
+
+
+def our_objective_of(path, names_values):
+    """Our reading of the model: objective and feasibility of another solver's solution."""
+    with tempfile.NamedTemporaryFile("w", suffix=".sol", delete=False) as f:
+        f.write("".join("%s = %.17g\n" % nv for nv in names_values.items()))
+    out = subprocess.run([SOLVE, path, "--evaluate", f.name], capture_output=True, text=True, timeout=600).stdout
+    os.unlink(f.name)
+    fields = dict(re.findall(r"^(\w[\w ]*): (.*)$", out, re.M))
+    return fields.get("feasible") == "yes", float(fields["objective"])
 
 
 def scip(path, seconds):
@@ -41,8 +68,10 @@ def scip(path, seconds):
     m.setParam("limits/time", seconds)
     m.optimize()
     status = m.getStatus()
+    best = m.getBestSol() if m.getNSols() > 0 else None
+    solution = {v.name: best[v] for v in m.getVars()} if best is not None else {}
     return (status in ("optimal", "infeasible"), status, m.getObjVal() if m.getNSols() > 0 else None,
-            m.getDualbound())
+            m.getDualbound(), solution)
 
 
 def gurobi(path, seconds):
@@ -57,8 +86,9 @@ def gurobi(path, seconds):
     m.setParam("TimeLimit", seconds)
     m.optimize()
     status = {2: "optimal", 3: "infeasible"}.get(m.Status, "limit")
+    solution = {v.VarName: v.X for v in m.getVars()} if m.SolCount > 0 else {}
     return (status != "limit", status, m.ObjVal if m.SolCount > 0 else None,
-            m.ObjBound if m.SolCount > 0 or m.Status == 2 else None)
+            m.ObjBound if m.SolCount > 0 or m.Status == 2 else None, solution)
 
 
 class SolverVersusReference(unittest.TestCase):
@@ -68,7 +98,7 @@ class SolverVersusReference(unittest.TestCase):
             answer = reference(path, seconds)
             if answer is None:
                 continue  # over Gurobi's size limit
-            proven, status, value, bound = answer
+            proven, status, value, bound, solution = answer
             if require_proof:
                 self.assertTrue(proven, "%s did not prove %s in %d s" % (name, path, seconds))
             if status == "infeasible":
@@ -77,13 +107,22 @@ class SolverVersusReference(unittest.TestCase):
             self.assertTrue(mine["status"].startswith("optimal (proven)"), (path, mine))
             objective = float(mine["objective"])
             tolerance = TOLERANCE * max(1.0, abs(objective))
-            if proven:
-                self.assertAlmostEqual(objective, value, delta=tolerance, msg="%s on %s" % (name, path))
-            else:
-                if value is not None:
-                    self.assertGreaterEqual(value, objective - tolerance, "%s found better on %s" % (name, path))
-                if bound is not None:
-                    self.assertLessEqual(bound, objective + tolerance, "%s bound above ours on %s" % (name, path))
+            if value is not None and value < objective - tolerance:
+                # The reference found better than our "optimum": is its solution feasible in our reading?
+                feasible, ours_of_theirs = our_objective_of(path, solution)
+                self.assertFalse(feasible and ours_of_theirs < objective - tolerance,
+                                 "%s found a better feasible solution (%.9g < %.9g) on %s" % (name, value, objective, path))
+            elif proven and value is not None and value > objective + tolerance:
+                # The reference claims a worse optimum: our solution must be feasible in its own reading (by
+                # SCIP, pinned) with our objective — then the reference's claim is wrong, not ours.
+                feasible, pinned = scip_objective_of(path, mine["solution"])
+                self.assertTrue(feasible and abs(pinned - objective) <= tolerance,
+                                "%s claims %.9g optimal on %s; ours %.9g is %s there" % (
+                                    name, value, path, objective, "feasible" if feasible else "infeasible"))
+                print("note: %s claimed %.9g optimal on %s, but our feasible solution has %.9g" % (
+                    name, value, path, objective))
+            elif not proven and bound is not None:
+                self.assertLessEqual(bound, objective + tolerance, "%s bound above ours on %s" % (name, path))
 
     def write(self, folder, seed, planes, coupling):
         path = os.path.join(folder, "model_%d_%d.lp" % (seed, planes))

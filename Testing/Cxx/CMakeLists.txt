@@ -1,0 +1,22 @@
+# C++ unit tests of the VTK-free core (GoogleTest); also built alone by the sanitizer configuration.
+find_package(GTest REQUIRED)
+
+set(POLYCUBE_DATA_DIR "${PROJECT_SOURCE_DIR}/Data" CACHE INTERNAL "")
+# The real meshes live beside the repository (shared/data/meshes); override with -DPOLYCUBE_MESH_DIR=...
+set(POLYCUBE_MESH_DIR "${PROJECT_SOURCE_DIR}/../shared/data/meshes" CACHE PATH "Folder of the CGAL demo meshes")
+
+add_executable(PolycubeCoreTests
+  TestExtraction.cxx
+  TestBadInput.cxx
+  TestVoxelPolycube.cxx
+  TestQuadLayout.cxx
+  TestIntegerQP.cxx
+  TestCandidatesAndDummies.cxx
+  TestAlignment.cxx)
+target_link_libraries(PolycubeCoreTests PRIVATE PolycubeCore GTest::gtest GTest::gtest_main)
+target_compile_definitions(PolycubeCoreTests PRIVATE
+  POLYCUBE_DATA_DIR="${POLYCUBE_DATA_DIR}"
+  POLYCUBE_MESH_DIR="${POLYCUBE_MESH_DIR}")
+include(GoogleTest)
+gtest_discover_tests(PolycubeCoreTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "cxx")
+
