@@ -22,6 +22,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 sys.path.insert(0, os.path.join(ROOT, "Testing", "Python"))
 from polycube_models import polycube_like_lp  # noqa: E402
+from reference_solvers import gurobi, scip  # noqa: E402
 
 SOLVE = os.path.join(ROOT, "build", "bin", "polycube-solve")
 
@@ -36,39 +37,11 @@ def ours(path):
             "rows": int(f["rows"])}
 
 
-def scip(path, limit):
-    import pyscipopt
-    m = pyscipopt.Model()
-    m.hideOutput()
-    m.readProblem(path)
-    m.setParam("limits/time", limit)
-    m.setParam("limits/gap", 0.0)
-    start = time.perf_counter()
-    m.optimize()
-    return {"time": time.perf_counter() - start, "proven": m.getStatus() in ("optimal", "infeasible"),
-            "objective": m.getObjVal() if m.getNSols() else None}
-
-
-def gurobi(path, limit):
-    import gurobipy
-    env = gurobipy.Env(empty=True)
-    env.setParam("OutputFlag", 0)
-    env.start()
-    m = gurobipy.read(path, env)
-    if m.NumVars > 200:
-        return None
-    m.setParam("TimeLimit", limit)
-    m.setParam("MIPGap", 0.0)
-    start = time.perf_counter()
-    m.optimize()
-    return {"time": time.perf_counter() - start, "proven": m.Status in (2, 3),
-            "objective": m.ObjVal if m.SolCount else None}
-
-
 def cell(ref, mine):
     if ref is None:
         return "—", "—"
     mark = "" if ref["proven"] else " (limit)"
+    ref = dict(ref, time=ref["seconds"])
     agree = ""
     if ref["objective"] is not None and mine["objective"] == mine["objective"]:
         agree = "" if abs(ref["objective"] - mine["objective"]) <= 1e-6 * max(1, abs(mine["objective"])) else " ≠"

@@ -18,6 +18,7 @@ import tempfile
 import unittest
 
 from polycube_models import polycube_like_lp
+from reference_solvers import gurobi, scip, scip_objective_of
 
 SOLVE = os.environ["POLYCUBE_SOLVE"]
 TOLERANCE = 1e-6  # relative; both sides are proven optimal
@@ -34,20 +35,6 @@ def ours(path):
     return fields
 
 
-def scip_objective_of(path, solution):
-    """SCIP's own reading of the model, every variable fixed to `solution`: (feasible, objective)."""
-    import pyscipopt
-    m = pyscipopt.Model()
-    m.hideOutput()
-    m.readProblem(path)
-    for v in m.getVars():
-        if v.name in solution:
-            m.chgVarLb(v, solution[v.name])
-            m.chgVarUb(v, solution[v.name])
-    m.optimize()
-    return m.getStatus() == "optimal", (m.getObjVal() if m.getNSols() else None)
-
-
 def our_objective_of(path, names_values):
     """Our reading of the model: objective and feasibility of another solver's solution."""
     with tempfile.NamedTemporaryFile("w", suffix=".sol", delete=False) as f:
@@ -58,39 +45,6 @@ def our_objective_of(path, names_values):
     return fields.get("feasible") == "yes", float(fields["objective"])
 
 
-def scip(path, seconds):
-    """(proven, status, best objective or None, bound)"""
-    import pyscipopt
-    m = pyscipopt.Model()
-    m.hideOutput()
-    m.readProblem(path)
-    m.setParam("limits/gap", 0.0)
-    m.setParam("limits/time", seconds)
-    m.optimize()
-    status = m.getStatus()
-    best = m.getBestSol() if m.getNSols() > 0 else None
-    solution = {v.name: best[v] for v in m.getVars()} if best is not None else {}
-    return (status in ("optimal", "infeasible"), status, m.getObjVal() if m.getNSols() > 0 else None,
-            m.getDualbound(), solution)
-
-
-def gurobi(path, seconds):
-    import gurobipy
-    env = gurobipy.Env(empty=True)
-    env.setParam("OutputFlag", 0)
-    env.start()
-    m = gurobipy.read(path, env)
-    if m.NumVars > 200:
-        return None
-    m.setParam("MIPGap", 0.0)
-    m.setParam("TimeLimit", seconds)
-    m.optimize()
-    status = {2: "optimal", 3: "infeasible"}.get(m.Status, "limit")
-    solution = {v.VarName: v.X for v in m.getVars()} if m.SolCount > 0 else {}
-    return (status != "limit", status, m.ObjVal if m.SolCount > 0 else None,
-            m.ObjBound if m.SolCount > 0 or m.Status == 2 else None, solution)
-
-
 class SolverVersusReference(unittest.TestCase):
     def compare(self, path, seconds=60, require_proof=False):
         mine = ours(path)
@@ -98,7 +52,8 @@ class SolverVersusReference(unittest.TestCase):
             answer = reference(path, seconds)
             if answer is None:
                 continue  # over Gurobi's size limit
-            proven, status, value, bound, solution = answer
+            proven, status, value = answer["proven"], answer["status"], answer["objective"]
+            bound, solution = answer["bound"], answer["solution"]
             if require_proof:
                 self.assertTrue(proven, "%s did not prove %s in %d s" % (name, path, seconds))
             if status == "infeasible":
