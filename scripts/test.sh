@@ -6,6 +6,8 @@
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build_dir="${BUILD_DIR:-$here/build}"
+# build.sh first runs scripts/install-deps.sh, which apt-get installs the Debian packages that are missing
+# (ParaView's SDK, CGAL, TetGen, Eigen, GoogleTest, Xvfb, ...), so this works on a fresh machine.
 bash "$here/scripts/build.sh"
 cd "$build_dir"
 xvfb-run -a -s "-screen 0 1280x1024x24" ctest --output-on-failure --timeout 3600 "$@"
