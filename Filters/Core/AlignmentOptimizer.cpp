@@ -115,14 +115,17 @@ public:
       if (pairs[p].state == PairState::Attract)
         attempts.push_back(static_cast<int>(p));
     qp::Options feasibility = this->SolverOptions;
-    auto feasibleWith = [&](const std::vector<char>& enabled) {
+    auto feasibilitySolve = [&](const std::vector<char>& enabled) {
       AlignmentModelInput test = in;
       test.attemptEnabled = enabled;
       // Feasibility only: the shape term anchors every variable (a zero objective leaves the solver's
       // artificial bounds as the only anchor) and keeps the LP well conditioned; no attraction.
       test.alpha = 1.0;
       test.beta = 0.0;
-      return SolveOrReport(BuildAlignmentModel(test).model, feasibility).status != qp::Status::Infeasible;
+      return SolveOrReport(BuildAlignmentModel(test).model, feasibility);
+    };
+    auto feasibleWith = [&](const std::vector<char>& enabled) {
+      return feasibilitySolve(enabled).status != qp::Status::Infeasible;
     };
     std::vector<char> none(pairs.size(), 0);
     if (!feasibleWith(none))
@@ -169,11 +172,7 @@ public:
         if (removed == 0)
           throw std::logic_error("deletion filter found no conflicting attempt");
       }
-      AlignmentModelInput test = in;
-      test.attemptEnabled = enabled;
-      test.alpha = 1.0;
-      test.beta = 0.0;
-      last = SolveOrReport(BuildAlignmentModel(test).model, feasibility);
+      last = feasibilitySolve(enabled);
       if (last.status != qp::Status::Infeasible)
         break;
     }
