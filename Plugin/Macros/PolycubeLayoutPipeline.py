@@ -38,6 +38,7 @@ def build_polycube_layout_pipeline(source=None, alpha=0.1, beta=1.0, show=True):
     pairs.Visibility = 0
     shown = Show(OutputPort(layout, 0), view)
     ColorBy(shown, ("CELLS", "PatchColor"))
+    show_patch_colors_as_categories(layout)
     separatrices = Show(OutputPort(layout, 1), view)
     separatrices.AmbientColor = separatrices.DiffuseColor = [0.05, 0.05, 0.05]
     separatrices.LineWidth = 2.0
@@ -45,6 +46,18 @@ def build_polycube_layout_pipeline(source=None, alpha=0.1, beta=1.0, show=True):
     ResetCamera(view)
     Render(view)
     return layout
+
+
+def show_patch_colors_as_categories(layout):
+    """PatchColor is a greedy colouring (neighbours differ), so a categorical map shows every patch apart."""
+    from paraview.simple import GetColorTransferFunction
+    from paraview import servermanager
+    color_range = servermanager.OutputPort(layout, 0).GetCellDataInformation().GetArray("PatchColor").GetRange()
+    lut = GetColorTransferFunction("PatchColor")
+    lut.ApplyPreset("Brewer Qualitative Set3", True)
+    lut.InterpretValuesAsCategories = 1
+    values = [str(v) for v in range(int(color_range[0]), int(color_range[1]) + 1)]
+    lut.Annotations = [item for v in values for item in (v, v)]
 
 
 def OutputPort(proxy, index):

@@ -68,3 +68,13 @@ foreach(file IN LISTS polycube_data_models)
 endforeach()
 set_tests_properties(reference.solver_vs_scip_gurobi PROPERTIES FIXTURES_REQUIRED alignment_models)
 polycube_python_test(bad_inputs test_bad_inputs.py INTERPRETERS "${POLYCUBE_SYSTEM_PYTHON}" LABELS "bad")
+
+# The real ParaView GUI under Xvfb: plugin from PV_PLUGIN_PATH, the pipeline macro, patch count, screenshot.
+find_program(POLYCUBE_PARAVIEW NAMES paraview REQUIRED)
+polycube_python_test(gui_smoke test_gui_smoke.py INTERPRETERS "${POLYCUBE_SYSTEM_PYTHON}" LABELS "gui;image")
+set_property(TEST python3.gui_smoke APPEND PROPERTY ENVIRONMENT "POLYCUBE_PARAVIEW=${POLYCUBE_PARAVIEW}")
+
+# ParaView's client-server engine: a pvserver on a free local port, pvpython as the client.
+find_program(POLYCUBE_PVSERVER NAMES pvserver REQUIRED)
+polycube_python_test(pvserver test_pvserver.py INTERPRETERS "${POLYCUBE_PVPYTHON}" LABELS "pvserver")
+set_property(TEST pvpython.pvserver APPEND PROPERTY ENVIRONMENT "POLYCUBE_PVSERVER=${POLYCUBE_PVSERVER}")
