@@ -3,6 +3,8 @@
 #include "Error.h"
 #include "LPFormat.h"
 #include "PolycubeValidation.h"
+#include "QuadLayout.h"
+#include "QuadMesh.h"
 
 #include <algorithm>
 #include <chrono>
@@ -312,6 +314,7 @@ AlignmentResult OptimizeAlignment(const Polycube& input, const std::vector<Candi
   AlignmentResult result;
   Polycube current = input;
   bool haveValid = false; // the input (float) is not a valid integer result
+  std::vector<std::pair<Polycube, Optimizer>> beforeConverged; // at most one
   const int steps = options.iterations > 0 ? options.iterations : options.maxIterations;
   auto say = [&](double fraction, const std::string& message) {
     if (progress)
@@ -374,6 +377,8 @@ AlignmentResult OptimizeAlignment(const Polycube& input, const std::vector<Candi
     }
     result.totalAlignments += report.alignments;
     result.steps.push_back(report);
+    if (report.alignments == 0 && options.iterations == 0 && options.finalStep)
+      beforeConverged.emplace_back(current, opt); // the second start of the final step (see below)
     current = next;
     haveValid = true;
     say(static_cast<double>(step) / (steps + 2), Message("step ", step, ": ", report.alignments, " alignments"));
@@ -386,19 +391,55 @@ AlignmentResult OptimizeAlignment(const Polycube& input, const std::vector<Candi
     throw InputError("no valid integer polycube was found: step 1 " + why);
   }
 
+  std::vector<KeptAlignment> kept = opt.Kept;
   if (options.finalStep)
   {
-    const std::vector<CandidatePair> pairs = ComputeCandidatePairs(current).pairs;
-    const std::vector<DummyVertex> dummies = ComputeDummies(current);
-    opt.KeepLevelPairs(pairs);
-    // beta = 0: no attraction; the pairs' half-space rows still guard against collapse.
-    const StepReport report = ShapeOnlyStep(opt, current, pairs, dummies, "final", "f", input, options.useTetGen, current);
-    if (!report.accepted)
-      result.warnings.push_back("the final step was not accepted: " + report.validation);
-    result.steps.push_back(report);
+    // The final step (alpha = 1, beta = 0: no attraction; the pairs' half-space rows still guard against
+    // collapse) keeps every pair that is level where it starts. Decision: the last step aligned nothing, so its
+    // polycube only has pairs pulled part-way, some of them level by chance; keeping those helps on some
+    // models and hurts on others (it can even end with more patches than quantization alone). So the final
+    // step runs from both the last step's polycube and the one before it (the last that aligned something,
+    // or the input), and the result with fewer layout patches is kept (ties: the one nearer the input).
+    struct Candidate
+    {
+      StepReport report;
+      Polycube polycube;
+      std::vector<KeptAlignment> kept;
+      int patches = 0;
+    };
+    std::vector<Candidate> candidates;
+    auto runFinal = [&](Optimizer& o, const Polycube& from) {
+      const std::vector<CandidatePair> pairs = ComputeCandidatePairs(from).pairs;
+      const std::vector<DummyVertex> dummies = ComputeDummies(from);
+      o.KeepLevelPairs(pairs);
+      Candidate c;
+      c.polycube = from;
+      c.report = ShapeOnlyStep(o, from, pairs, dummies, "final", "f", input, options.useTetGen, c.polycube);
+      c.kept = o.Kept;
+      if (c.report.accepted)
+        c.patches = ComputeQuadLayout(BuildQuadMesh(c.polycube, GridMode::UnitGrid)).numberOfPatches;
+      candidates.push_back(std::move(c));
+    };
+    runFinal(opt, current);
+    for (auto& [from, o] : beforeConverged)
+      runFinal(o, from);
+    const Candidate* best = &candidates.front();
+    for (const Candidate& c : candidates)
+      if (c.report.accepted &&
+        (!best->report.accepted || c.patches < best->patches ||
+          (c.patches == best->patches && c.report.distance < best->report.distance)))
+        best = &c;
+    if (best->report.accepted)
+    {
+      current = best->polycube;
+      kept = best->kept;
+    }
+    else
+      result.warnings.push_back("the final step was not accepted: " + best->report.validation);
+    result.steps.push_back(best->report);
   }
   result.polycube = current;
-  result.kept = opt.Kept;
+  result.kept = kept;
   result.valid = true;
   say(static_cast<double>(steps + 1) / (steps + 2), "final step done");
 

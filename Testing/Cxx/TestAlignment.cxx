@@ -167,8 +167,29 @@ TEST_P(DataAlignment, ValidRealKeptAndNoFartherThanStepOne)
 INSTANTIATE_TEST_SUITE_P(Data, DataAlignment,
   ::testing::Values("cube.obj", "l_prism.obj", "t_prism.obj", "u_prism.obj", "stairs.obj", "tower_misaligned.obj",
     "two_block_tower.obj", "ring.obj", "fandisk_polycube.obj", "eight_polycube.obj", "handle_polycube.obj",
-    "bear_polycube.obj", "man_polycube.obj", "double_torus_polycube.obj", "bunny_polycube.obj"),
+    "bear_polycube.obj", "man_polycube.obj", "double_torus_polycube.obj", "bunny_polycube.obj",
+    "skyline_polycube.obj"),
   [](const ::testing::TestParamInfo<const char*>& info) {
     std::string name = info.param;
     return name.substr(0, name.find('.'));
   });
+
+TEST(Alignment, AStepThatAlignsNothingNeverMakesTheLayoutWorse)
+{
+  // The skyline's corners are on the grid already and step 1 aligns nothing: the result must be the
+  // quantized polycube's layout, not the step-1 polycube's (which had 360 patches; README, "Decisions").
+  const Polycube pc = OnGrid("skyline_polycube.obj", 0.0, 32);
+  AlignmentOptions o;
+  o.quantizedReference = true;
+  const AlignmentResult r = OptimizeAlignment(pc, nullptr, nullptr, o);
+  ASSERT_TRUE(r.valid);
+  ASSERT_TRUE(r.hasQuantized);
+  ASSERT_NE(Step(r, "1"), nullptr);
+  EXPECT_EQ(Step(r, "1")->alignments, 0);
+  EXPECT_GT(Step(r, "1")->distance, 0.0); // step 1 did move corners (part-way pulls)
+  EXPECT_EQ(Patches(pc, GridMode::CornerPlanes), 334);
+  EXPECT_EQ(Patches(r.quantized, GridMode::UnitGrid), 334);
+  EXPECT_EQ(Patches(r.polycube, GridMode::UnitGrid), 334);
+  ASSERT_NE(Step(r, "f"), nullptr);
+  EXPECT_EQ(Step(r, "f")->distance, 0.0); // back on the input exactly
+}
