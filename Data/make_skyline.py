@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Generated polycubes of any size (Data/skyline_polycube.obj, the benchmark's large inputs): a "skyline",
-a k x k field of unit columns on a base, with heights from smoothed seeded noise (1 .. levels). A heightfield solid is always a closed, manifold,
-genus-0 polycube; its corners grow about as k^2 (k = 10 gives a few hundred, k = 60 about ten thousand).
+a k x k field of unit columns on a base, with heights from smoothed seeded noise (1 .. levels). Such a
+solid is a closed, manifold, genus-0 polycube once no two diagonal columns rise above the other two around
+a grid point (make_manifold); its corners grow about as k^2 (k = 8 gives 135, k = 60 several thousand).
 
 Written as an OBJ of unit squares (conforming: every square edge is shared by exactly two squares), which
 PolycubeExtract merges into faces.
@@ -25,7 +26,29 @@ def heights(k, levels, seed):
     low = min(min(row) for row in field)
     high = max(max(row) for row in field)
     span = (high - low) or 1.0
-    return [[1 + min(levels - 1, int((v - low) / span * levels)) for v in row] for row in field]
+    h = [[1 + min(levels - 1, int((v - low) / span * levels)) for v in row] for row in field]
+    make_manifold(h)
+    return h
+
+
+def make_manifold(h):
+    """Raises columns until no grid line is shared by four walls. Around an interior grid point, two diagonal
+    columns both taller than the other two would meet along an edge only (a non-manifold edge); raising the
+    taller of the two low columns to the shorter of the high ones removes it. Heights only grow, so this ends.
+    (Columns always stand on the base, so no two cells can meet at a vertex only once no edge is shared.)"""
+    k = len(h)
+    changed = True
+    while changed:
+        changed = False
+        for i in range(k - 1):
+            for j in range(k - 1):
+                for high, low in ((((i, j), (i + 1, j + 1)), ((i + 1, j), (i, j + 1))),
+                                  (((i + 1, j), (i, j + 1)), ((i, j), (i + 1, j + 1)))):
+                    top = min(h[a][b] for a, b in high)
+                    a, b = max(low, key=lambda c: (h[c[0]][c[1]], c))
+                    if top > h[a][b]:
+                        h[a][b] = top
+                        changed = True
 
 
 def skyline_quads(h):

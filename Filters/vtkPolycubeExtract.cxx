@@ -73,11 +73,7 @@ int vtkPolycubeExtract::RequestData(
       result.warnings.push_back(polycube::Message(ignored, " vertex and line cells of the input were ignored"));
 
     // The structure is stored on the grid (the positions every later filter optimises).
-    polycube::Polycube onGrid = result.polycube;
-    for (auto& c : onGrid.corners)
-      c.position = grid.ToGrid(c.position);
-    for (auto& f : onGrid.faces)
-      f.coordinate = (f.coordinate - grid.origin[polycube::LabelAxis(f.label)]) / grid.spacing;
+    const polycube::Polycube onGrid = polycube::PolycubeInGridCoordinates(result.polycube, grid);
     PolycubeVTK::WriteStructure(onGrid, grid, nullptr, result.warnings, structure);
     vtkNew<vtkDoubleArray> snap;
     snap->SetName(A::MaxSnapDistance);

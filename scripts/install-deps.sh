@@ -23,6 +23,8 @@ packages=(
   qtbase5-dev qttools5-dev libqt5svg5-dev libqt5x11extras5-dev libqt5opengl5-dev qtxmlpatterns5-dev-tools
   # the algorithm layer
   libcgal-dev libgmp-dev libmpfr-dev libeigen3-dev libtet1.5-dev libboost-dev
+  # libFuzzer harnesses (scripts/fuzz.sh): clang and its sanitizer/fuzzer runtimes
+  clang-14 libclang-rt-14-dev
   # headless rendering and image checks
   xvfb xauth
   # the reference solvers' virtual environment (scripts/setup-venv.sh)

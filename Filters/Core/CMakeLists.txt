@@ -19,6 +19,7 @@ add_library(PolycubeCore STATIC
   DummyEdges.cpp
   AlignmentModel.cpp
   PolycubeValidation.cpp
+  SelfIntersection.cpp
   AlignmentOptimizer.cpp)
 target_include_directories(PolycubeCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_features(PolycubeCore PUBLIC cxx_std_17)
@@ -27,7 +28,11 @@ target_link_libraries(PolycubeCore PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL tet)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(PolycubeCore PRIVATE -Wall -Wextra)
 endif()
-if(POLYCUBE_SANITIZE)
+if(POLYCUBE_FUZZ)
+  # Coverage for libFuzzer (the harnesses link -fsanitize=fuzzer) and the sanitizers it reports through.
+  target_compile_options(PolycubeCore PUBLIC -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  target_link_options(PolycubeCore PUBLIC -fsanitize=address,undefined)
+elseif(POLYCUBE_SANITIZE)
   target_compile_options(PolycubeCore PUBLIC -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   target_link_options(PolycubeCore PUBLIC -fsanitize=address,undefined)
 endif()

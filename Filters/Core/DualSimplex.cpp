@@ -111,10 +111,23 @@ void DualSimplex::RowOf(const RowRef& ref, std::vector<int>& cols, std::vector<d
 void DualSimplex::SetBasis(const std::vector<RowRef>& basis)
 {
   this->BasisRows = basis;
-  this->Refactor();
+  this->RefactorOrRestart();
 }
 
-void DualSimplex::Refactor()
+void DualSimplex::RefactorOrRestart()
+{
+  if (this->Refactor())
+    return;
+  // The rank-one updates accepted a pivot that left the active rows dependent (seen on a 2300-corner
+  // polycube). The bound basis (each variable at the bound its cost prefers, each term at its minimum) is
+  // always regular and dual feasible, so the dual simplex restarts from it: slower, never wrong.
+  ++this->Restarts;
+  this->BasisRows = this->InitialBasis();
+  if (!this->Refactor())
+    throw std::runtime_error("the LP basis is numerically singular even after a restart; please report this model");
+}
+
+bool DualSimplex::Refactor()
 {
   const int n = this->P.numColumns;
   Eigen::MatrixXd G = Eigen::MatrixXd::Zero(n, n);
@@ -134,8 +147,7 @@ void DualSimplex::Refactor()
     c[j] = this->P.cost[j];
   this->Dual = this->Inverse.transpose() * c;
   this->SinceRefactor = 0;
-  if (!this->Primal.allFinite() || !this->Dual.allFinite())
-    throw std::runtime_error("the LP basis is numerically singular (non-finite values after refactoring); please report this model");
+  return this->Primal.allFinite() && this->Dual.allFinite() && this->Inverse.allFinite();
 }
 
 double DualSimplex::Objective() const
@@ -218,7 +230,10 @@ LPStatus DualSimplex::Solve(long maxIterations)
       // An active row cannot be violated: the updated inverse has drifted. Refactor; give up if it persists.
       if (++this->Repairs > 3)
         throw std::runtime_error("the LP basis is numerically singular; please report this model");
-      this->Refactor();
+      const long restarts = this->Restarts;
+      this->RefactorOrRestart();
+      if (this->Restarts != restarts)
+        lastObjective = -INFINITY;
       continue;
     }
     double h = 0.0;
@@ -272,7 +287,12 @@ LPStatus DualSimplex::Solve(long maxIterations)
     this->BasisRows[leaving] = entering;
     this->Primal += this->Inverse.col(leaving) * (h - lhs);
     if (++this->SinceRefactor >= std::max(kMinRefactorInterval, n))
-      this->Refactor();
+    {
+      const long restarts = this->Restarts;
+      this->RefactorOrRestart();
+      if (this->Restarts != restarts)
+        lastObjective = -INFINITY; // the objective starts low again
+    }
     // Degeneracy guard: without progress for a while, switch to Bland's rule (finite termination).
     const double objective = this->Objective();
     if (objective > lastObjective + 1e-12 * (1.0 + std::abs(objective)))

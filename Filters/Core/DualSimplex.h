@@ -99,7 +99,8 @@ public:
 
 private:
   void RowOf(const RowRef& ref, std::vector<int>& cols, std::vector<double>& vals, double& rhs) const;
-  void Refactor();
+  bool Refactor();          // false when the basis is singular (non-finite inverse)
+  void RefactorOrRestart(); // refactors; on a singular basis restarts from InitialBasis()
   bool FindViolatedRow(RowRef& ref, double& violation) const;
 
   const RelaxedProblem& P;
@@ -112,6 +113,7 @@ private:
   int SinceRefactor = 0;
   bool Bland = false;
   int Repairs = 0;
+  long Restarts = 0; // restarts from the bound basis after a singular refactorization (RefactorOrRestart)
   std::vector<std::string> InfeasibleRows;
 };
 

@@ -40,4 +40,14 @@ GridMapping MakeGridMapping(const Bounds& bounds, double spacing, int resolution
   return grid;
 }
 
+Polycube PolycubeInGridCoordinates(const Polycube& world, const GridMapping& grid)
+{
+  Polycube onGrid = world;
+  for (auto& c : onGrid.corners)
+    c.position = grid.ToGrid(c.position);
+  for (auto& f : onGrid.faces)
+    f.coordinate = (f.coordinate - grid.origin[LabelAxis(f.label)]) / grid.spacing;
+  return onGrid;
+}
+
 } // namespace polycube

@@ -2,6 +2,7 @@
 // grid = (world - origin) / spacing. Kept with every output so results can be put back in world units.
 #pragma once
 
+#include "Polycube.h"
 #include "SurfaceMesh.h"
 #include "Vec3.h"
 
@@ -24,5 +25,8 @@ constexpr int kMaxGridResolution = 1 << 20;
 // spacing > 0 is used as is; spacing == 0 derives it from `resolution` cells along the longest side of the
 // bounds. The origin is the bounds' minimum corner. Throws InputError on negative, NaN or absurd values.
 GridMapping MakeGridMapping(const Bounds& bounds, double spacing, int resolution);
+
+// The polycube (world coordinates, as extracted) in grid coordinates: corners and face planes.
+Polycube PolycubeInGridCoordinates(const Polycube& world, const GridMapping& grid);
 
 } // namespace polycube

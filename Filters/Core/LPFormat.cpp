@@ -55,9 +55,10 @@ public:
     : Out(out)
   {
   }
-  void Add(double coefficient, const std::string& what)
+  // `evenIfZero`: written as "+ 0 x" (to fix the variable order, see WriteLP).
+  void Add(double coefficient, const std::string& what, bool evenIfZero = false)
   {
-    if (coefficient == 0.0)
+    if (coefficient == 0.0 && !evenIfZero)
       return;
     if (this->Count > 0 && this->Count % 8 == 0)
       this->Out << "\n   ";
@@ -93,8 +94,11 @@ std::string WriteLP(const Model& input, const std::string& title)
       << model.pairs.size() << " pair terms; objective constant " << Number(model.constant) << "\n";
   out << "Minimize\n obj:";
   TermWriter linear(out);
+  // Every variable appears in the objective, in model order, even with a zero coefficient: LP readers
+  // (ours, SCIP's, CPLEX's) number variables by first appearance, so the model read back has the same
+  // column order, and a saved model solves exactly as it did here (found by the LP reader's fuzz harness).
   for (size_t i = 0; i < model.variables.size(); ++i)
-    linear.Add(model.variables[i].linear, names[i]);
+    linear.Add(model.variables[i].linear, names[i], true);
   if (model.constant != 0.0)
     linear.Add(model.constant, kConstantName);
   // [ ... ] / 2: diagonal 2 W_i + 2 sum w, off-diagonal -4 w (x_i * x_j)
@@ -622,8 +626,53 @@ private:
     }
   }
 
+  // The writer's objective constant is the coefficient of "__constant", fixed to 1: read back as the
+  // model's constant (and row right-hand sides), not as a variable, so that writing what was read gives
+  // the same text (found by the LP reader's fuzz harness: each round trip added a variable).
+  void FoldWriterConstant()
+  {
+    const auto found = this->Index.find(kConstantName);
+    if (found == this->Index.end())
+      return;
+    const int c = found->second;
+    if (this->Lower[c] != 1.0 || this->Upper[c] != 1.0 || this->Square.count(c))
+      return;
+    for (const auto& p : this->Product)
+      if (p.first.first == c || p.first.second == c)
+        return;
+    this->Constant += this->Linear[c];
+    for (Row& row : this->Rows)
+    {
+      std::vector<std::pair<int, double>> kept;
+      for (const auto& t : row.terms)
+        if (t.first == c)
+          row.rhs -= t.second;
+        else
+          kept.emplace_back(t.first > c ? t.first - 1 : t.first, t.second);
+      row.terms = std::move(kept);
+    }
+    auto shift = [c](int i) { return i > c ? i - 1 : i; };
+    std::map<int, double> square;
+    for (const auto& q : this->Square)
+      square[shift(q.first)] = q.second;
+    std::map<std::pair<int, int>, double> product;
+    for (const auto& q : this->Product)
+      product[{ shift(q.first.first), shift(q.first.second) }] = q.second;
+    this->Square = std::move(square);
+    this->Product = std::move(product);
+    this->Names.erase(this->Names.begin() + c);
+    this->Lower.erase(this->Lower.begin() + c);
+    this->Upper.erase(this->Upper.begin() + c);
+    this->Linear.erase(this->Linear.begin() + c);
+    this->Integer.erase(this->Integer.begin() + c);
+    this->Index.erase(found);
+    for (auto& entry : this->Index)
+      entry.second = shift(entry.second);
+  }
+
   Model Build()
   {
+    this->FoldWriterConstant();
     Model model;
     const int n = static_cast<int>(this->Names.size());
     for (int i = 0; i < n; ++i)

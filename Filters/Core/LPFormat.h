@@ -2,7 +2,8 @@
 // ("Minimize obj: ... + [ 2 x ^ 2 - 4 x * y + ... ] / 2"), so any model can be re-solved by another solver
 // (SCIP, Gurobi, CPLEX, HiGHS) and attached to a bug report.
 //
-// Writing: every variable gets explicit bounds (the format's default lower bound is 0) and is listed under
+// Writing: every variable appears in the objective in model order (so readers number columns as we do),
+// gets explicit bounds (the format's default lower bound is 0) and is listed under
 // Generals; the objective constant is written as the coefficient of a variable "__constant" fixed to 1,
 // since not every reader accepts a constant in the objective.
 // Reading: the objective must be minimized and its quadratic part a sum of squared differences and

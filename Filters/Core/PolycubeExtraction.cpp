@@ -1,6 +1,7 @@
 #include "PolycubeExtraction.h"
 
 #include "Error.h"
+#include "SelfIntersection.h"
 
 #include <algorithm>
 #include <cmath>
@@ -99,6 +100,16 @@ public:
     this->TraceEdges();
     this->TraceLoops();
     this->ClassifyCorners();
+    // Last, as it is the costliest check: every check above looks at cells one neighbourhood at a time, so
+    // a surface that passes through itself (closed, manifold and axis-aligned, yet bounding no volume)
+    // gets here.
+    if (const auto hit = FindSelfIntersection(this->Mesh))
+    {
+      const Vec3 near = this->Mesh.points[this->Mesh.polygons[hit->first][0]];
+      throw InputError(Message("the surface intersects itself: cells ", this->CellName(hit->first), " and ",
+        this->CellName(hit->second), " cross or overlap (near point ", near[0], " ", near[1], " ", near[2],
+        "); a polycube must bound a volume"));
+    }
   }
 
 private:

@@ -36,6 +36,11 @@ def parse_arguments(argv):
     p.add_argument("--max-iterations", type=int, default=10, help="alignment steps at most (default 10)")
     p.add_argument("--angle-tolerance", type=float, default=5.0,
                    help="largest angle of a cell normal from its axis, degrees (default 5)")
+    p.add_argument("--time-limit", type=float, default=0.0, metavar="SECONDS",
+                   help="per solve; reached, the best solution found is used and reported as not proven, with "
+                        "its gap (default 0: none)")
+    p.add_argument("--node-limit", type=int, default=1000000, metavar="NODES",
+                   help="branch-and-bound nodes per solve, likewise (default 1000000)")
     p.add_argument("--no-pictures", action="store_true", help="do not render before.png and after.png")
     p.add_argument("--save-models", metavar="DIR", help="write each step's model as an LP file into DIR")
     p.add_argument("-q", "--quiet", action="store_true", help="print only errors")
@@ -56,7 +61,8 @@ def main(argv=None):
     try:
         params = pipeline.Parameters(alpha=args.alpha, beta=args.beta, grid_spacing=args.grid_spacing,
                                      grid_resolution=args.grid_resolution, max_iterations=args.max_iterations,
-                                     angle_tolerance=args.angle_tolerance)
+                                     angle_tolerance=args.angle_tolerance, time_limit=args.time_limit,
+                                     node_limit=args.node_limit)
         result = pipeline.run(args.input, params, log=say, models_dir=args.save_models)
         pipeline.write_outputs(result, staging, pictures=not args.no_pictures, log=say)
         os.makedirs(output, exist_ok=True)

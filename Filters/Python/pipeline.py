@@ -32,6 +32,8 @@ class Parameters:
     grid_resolution: int = 32
     max_iterations: int = 10
     angle_tolerance: float = 5.0
+    time_limit: float = 0.0      # seconds per solve, 0: none (reached: best solution, reported not proven)
+    node_limit: int = 1000000    # branch-and-bound nodes per solve (likewise)
 
 
 class _Messages:
@@ -147,6 +149,8 @@ def run(input_path, params, log=print, models_dir=None):
     solve.SetAlpha(params.alpha)
     solve.SetBeta(params.beta)
     solve.SetMaxIterations(params.max_iterations)
+    solve.SetSolverTimeLimit(params.time_limit)
+    solve.SetSolverNodeLimit(params.node_limit)
     if models_dir:
         os.makedirs(models_dir, exist_ok=True)
         solve.SetModelFileName(os.path.join(os.path.abspath(models_dir), ""))
@@ -178,7 +182,8 @@ def run(input_path, params, log=print, models_dir=None):
         "input": os.path.abspath(input_path),
         "parameters": {"alpha": params.alpha, "beta": params.beta, "grid_spacing": _field(structure, "GridSpacing"),
                        "grid_resolution": params.grid_resolution if not params.grid_spacing else None,
-                       "max_iterations": params.max_iterations, "angle_tolerance": params.angle_tolerance},
+                       "max_iterations": params.max_iterations, "angle_tolerance": params.angle_tolerance,
+                       "time_limit": params.time_limit, "node_limit": params.node_limit},
         "grid_origin": list(structure.GetFieldData().GetArray("GridOrigin").GetTuple3(0)),
         "corners": structure.GetNumberOfPoints(),
         "edges": structure.GetNumberOfLines(),

@@ -16,6 +16,7 @@ add_executable(PolycubeCoreTests
 target_link_libraries(PolycubeCoreTests PRIVATE PolycubeCore GTest::gtest GTest::gtest_main)
 target_compile_definitions(PolycubeCoreTests PRIVATE
   POLYCUBE_DATA_DIR="${POLYCUBE_DATA_DIR}"
+  POLYCUBE_BAD_DIR="${PROJECT_SOURCE_DIR}/Testing/Data/Bad"
   POLYCUBE_MESH_DIR="${POLYCUBE_MESH_DIR}")
 include(GoogleTest)
 gtest_discover_tests(PolycubeCoreTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "cxx")

@@ -203,3 +203,21 @@ TEST(BadInput, MalformedFiles)
   EXPECT_NE(offError("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n").find("refers to vertex 7"), std::string::npos);
   EXPECT_NE(offError("\x7f\x45LF\x01garbage").find("expected"), std::string::npos);
 }
+
+TEST(BadInput, SelfIntersecting)
+{
+  // Testing/Data/Bad/self_intersecting.obj: a bent strip whose last leg ends half inside its first (closed,
+  // manifold, axis-aligned, connected): only the global check sees it. The cells named are its two y = 0
+  // caps that overlap (input cells 0 and 12).
+  const SurfaceMesh strip = ReadOBJ(std::string(POLYCUBE_BAD_DIR) + "/self_intersecting.obj");
+  const std::string message = ErrorOf(strip);
+  EXPECT_NE(message.find("the surface intersects itself: cells 0 and 12"), std::string::npos) << message;
+}
+
+TEST(BadInput, SelfIntersectionCheckAcceptsNonConvexCellsAndHoles)
+{
+  // A U-prism whose two caps are single non-convex polygons (the CGAL triangulation of the check must not
+  // see its own triangles overlap), and the two-block tower (a face with a hole).
+  EXPECT_EQ(ErrorOf(PrismFromProfile({ { 0, 0 }, { 3, 0 }, { 3, 2 }, { 2, 2 }, { 2, 1 }, { 1, 1 }, { 1, 2 }, { 0, 2 } }, 1.0)), "");
+  EXPECT_EQ(ErrorOf(ReadOBJ(std::string(POLYCUBE_DATA_DIR) + "/two_block_tower.obj")), "");
+}

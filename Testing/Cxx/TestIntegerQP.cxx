@@ -1,5 +1,6 @@
 // The exact integer QP solver: brute-force enumeration on random small models, the edge cases, the LP
 // format round trip, limits and determinism.
+#include "DualSimplex.h"
 #include "Error.h"
 #include "IntegerQP.h"
 #include "LPFormat.h"
@@ -318,7 +319,7 @@ TEST(IntegerQP, DeterministicAndRoundTripsThroughLPFormat)
     if (a.status == Status::Optimal)
     {
       EXPECT_NEAR(c.objective, a.objective, 1e-9 * std::max(1.0, std::abs(a.objective))) << WriteLP(m);
-      EXPECT_EQ(c.x.size(), a.x.size() + 1); // plus the fixed __constant variable
+      EXPECT_EQ(c.x.size(), a.x.size()); // the writer's __constant reads back as the constant
     }
   }
 }
@@ -361,4 +362,60 @@ TEST(IntegerQP, InvalidModels)
   p.AddVariable("b");
   p.AddPair(0, 1, -2);
   EXPECT_THROW(Solve(p), InputError);
+}
+
+TEST(DualSimplex, SingularBasisRestartsFromTheBoundBasis)
+{
+  // min (x0 - 3)^2 + (x1 - x0 - 1)^2 over x in [0, 10]^2 with x0 + x1 >= 2: optimum x = (3, 4).
+  using namespace polycube::qp;
+  RelaxedProblem p;
+  p.numCoordinates = 2;
+  p.numColumns = 4;
+  p.cost = { 0.0, 0.0, 1.0, 1.0 };
+  p.rows.push_back({ { 0, 1 }, { 1.0, 1.0 }, 2.0, "sum" });
+  ConvexTerm a; // (x0 - 3)^2 = x0^2 - 6 x0 + 9: W 1, b -6 on v = x0 (the constant does not matter)
+  a.i = 0;
+  a.W = 1.0;
+  a.b = -6.0;
+  a.epigraph = 2;
+  ConvexTerm b; // (x1 - x0 - 1)^2 on v = x1 - x0 - 1
+  b.i = 1;
+  b.j = 0;
+  b.offset = -1.0;
+  b.W = 1.0;
+  b.epigraph = 3;
+  p.terms = { a, b };
+  DualSimplex lp(p);
+  lp.SetBounds({ 0.0, 0.0 }, { 10.0, 10.0 });
+  // A singular basis: the same bound row twice. It must not be used (non-finite values), but replaced.
+  std::vector<RowRef> singular = lp.InitialBasis();
+  singular[1] = singular[0];
+  lp.SetBasis(singular);
+  EXPECT_EQ(lp.Basis(), lp.InitialBasis());
+  ASSERT_EQ(lp.Solve(1000), LPStatus::Optimal);
+  EXPECT_NEAR(lp.X()[0], 3.0, 1e-9);
+  EXPECT_NEAR(lp.X()[1], 4.0, 1e-9);
+}
+
+TEST(LPFormat, TheWritersConstantReadsBackAsTheConstant)
+{
+  // Found by the LP reader's fuzz harness: "__constant" was read as a variable, so every write-read round
+  // trip added one. Now the text is a fixed point and the objective keeps its constant.
+  polycube::qp::Model m;
+  const int x = m.AddVariable("x", -4, 4);
+  m.variables[x].quadratic = 1.0;
+  m.variables[x].linear = -2.0;
+  m.constant = 7.5;
+  m.AddRow("r", { { x, 1.0 } }, polycube::qp::Sense::GreaterEqual, -1.0);
+  const std::string once = polycube::qp::WriteLP(m);
+  const polycube::qp::Model read = polycube::qp::ParseLP(once, "once.lp");
+  ASSERT_EQ(read.variables.size(), 1u);
+  EXPECT_DOUBLE_EQ(read.constant, 7.5);
+  EXPECT_EQ(polycube::qp::WriteLP(read), once);
+  EXPECT_DOUBLE_EQ(read.Objective({ 1 }), m.Objective({ 1 }));
+  // A user's own "__constant" that is not the writer's (not fixed to 1) stays a variable.
+  const polycube::qp::Model own = polycube::qp::ParseLP(
+    "Minimize\n obj: 1 __constant\nSubject To\n r: __constant >= 0\nBounds\n 0 <= __constant <= 3\n"
+    "Generals\n __constant\nEnd\n", "own.lp");
+  EXPECT_EQ(own.variables.size(), 1u);
 }

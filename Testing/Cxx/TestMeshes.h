@@ -64,10 +64,9 @@ inline Polycube PolycubeOnGrid(const SurfaceMesh& mesh, double spacing, int reso
 {
   const ExtractionResult r = ExtractPolycube(mesh, ExtractionOptions());
   const GridMapping grid = MakeGridMapping(ComputeBounds(r.surface.points), spacing, resolution);
-  Polycube pc = r.polycube;
+  Polycube pc = PolycubeInGridCoordinates(r.polycube, grid);
   for (auto& c : pc.corners)
   {
-    c.position = grid.ToGrid(c.position);
     for (double& v : c.position)
       if (std::abs(v - std::round(v)) < 1e-6)
         v = std::round(v);

@@ -28,6 +28,7 @@ EXPECTED = {
     "only_degenerate.obj": "degenerate",
     "truncated.off": "unexpected end of file",
     "garbage.off": "expected",
+    "self_intersecting.obj": "the surface intersects itself",
 }
 
 

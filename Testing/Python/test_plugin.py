@@ -88,6 +88,27 @@ class PluginTest(unittest.TestCase):
         self.assertEqual(servermanager.Fetch(extract, idx=0).GetNumberOfPoints(), 0)
         self.assertEqual(servermanager.Fetch(extract, idx=1).GetNumberOfPoints(), 0)
 
+    def test_bad_input_corpus_never_crashes_and_gives_nothing(self):
+        # Every file of Testing/Data/Bad through the whole chain of proxies: each stage after the failing one
+        # gets empty input and produces empty output; the process (and a GUI's server) lives on.
+        bad = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "Data", "Bad")
+        files = sorted(f for f in os.listdir(bad) if f.endswith((".obj", ".off")))
+        self.assertGreaterEqual(len(files), 15)
+        for name in files:
+            path = os.path.join(bad, name)
+            reader = PolycubeOFFReader(FileName=path) if name.endswith(".off") else simple.OpenDataFile(path)
+            self.assertIsNotNone(reader, name)
+            extract = PolycubeExtract(Input=reader)
+            voronoi = VoronoiAdjacency(Input=extract)
+            dummies = DummyEdges(Input=voronoi)
+            solve = AlignmentSolve(Input=dummies)
+            layout = QuadGrid(Input=solve)
+            layout.UpdatePipeline()
+            for proxy, port in ((extract, 0), (extract, 1), (solve, 0), (layout, 0), (layout, 1)):
+                self.assertEqual(servermanager.Fetch(proxy, idx=port).GetNumberOfPoints(), 0, (name, port))
+            for proxy in (layout, solve, dummies, voronoi, extract, reader):
+                simple.Delete(proxy)
+
 
 if __name__ == "__main__":
     unittest.main(verbosity=2)

@@ -58,6 +58,28 @@ def main():
         f.write("OFF\n8 6 0\n0 0 0\n1 0 0\n1 1 0\n")
     with open(os.path.join(HERE, "garbage.off"), "wb") as f:
         f.write(bytes((i * 37 + 11) % 256 for i in range(512)))
+    # A closed, manifold, axis-aligned surface that passes through itself: a strip one unit wide bent four
+    # times in the xz-plane (right, up, left, down), its last leg ending half inside its first, extruded
+    # along y. Every check that looks at one neighbourhood passes; the walls of the two legs cross.
+    loop = [(0, 0), (3, 0), (4, 0), (4, 1), (4, 3), (4, 4), (3, 4), (1.5, 4), (0.5, 4), (0.5, 3), (0.5, 0.5),
+            (1.5, 0.5), (1.5, 3), (3, 3), (3, 1), (0, 1)]  # its boundary, counter-clockwise in (x, z)
+    rects = [(0, 3, 0, 1), (3, 4, 0, 1), (3, 4, 1, 3), (3, 4, 3, 4), (1.5, 3, 3, 4), (0.5, 1.5, 3, 4), (0.5, 1.5, 0.5, 3)]
+    index = {}
+    verts = []
+    def vid(x, y, z):
+        if (x, y, z) not in index:
+            index[(x, y, z)] = len(verts)
+            verts.append((x, y, z))
+        return index[(x, y, z)]
+    faces = []
+    for (a, b, c, d) in rects:  # caps: -y at y = 0 (counter-clockwise in (x, z)), +y at y = 1
+        ring = [(a, c), (b, c), (b, d), (a, d)]
+        faces.append(tuple(vid(x, 0, z) for x, z in ring))
+        faces.append(tuple(vid(x, 1, z) for x, z in reversed(ring)))
+    for i in range(len(loop)):  # walls: each boundary edge, traversed against its cap's direction
+        (px, pz), (qx, qz) = loop[i], loop[(i + 1) % len(loop)]
+        faces.append((vid(qx, 0, qz), vid(px, 0, pz), vid(px, 1, pz), vid(qx, 1, qz)))
+    obj("self_intersecting.obj", verts, faces)
     print("wrote the bad-input corpus in", HERE)
 
 

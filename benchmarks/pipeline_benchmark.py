@@ -1,0 +1,196 @@
+#!/usr/bin/env python3
+"""Pipeline benchmark: the time of every stage, peak memory and SCIP on the same step models, in one run.
+
+Models: every Data polycube, and generated "skyline" polycubes of growing size (Data/make_skyline.py, each
+face plane then moved by up to 0.25 cells with vtkVoxelPolycube, as the Data polycubes from meshes were),
+up to about 10,000 corners. Each model runs in a child process (so that its peak memory is its own):
+read, extract, adjacency, dummies, each alignment step's solve, the final step's solve, the rest of the
+alignment filter (model building, validation with TetGen), quad grid and layout (timed apart by the
+filter's progress events), peak resident memory. Then SCIP (pyscipopt, build/venv) solves each step's
+LP file with the same time limit; the ratio is SCIP's time over ours. Last, how the total grows with the
+number of corners (a power law fitted to the generated models). Not a test: it prints figures
+(BENCHMARKS.md has a run and the machine).
+
+    ./benchmarks/pipeline_benchmark.py [--time-limit 60] [--sizes 16,32,48,64,96] [--no-scip] [--data-only]
+
+Needs a build (scripts/build.sh); run with /usr/bin/python3 (ParaView's VTK), e.g. through
+`PYTHONPATH=build/lib/python3.11/site-packages /usr/bin/python3 benchmarks/pipeline_benchmark.py`.
+"""
+import argparse
+import glob
+import json
+import math
+import os
+import resource
+import subprocess
+import sys
+import tempfile
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+BUILD = os.environ.get("BUILD_DIR", os.path.join(ROOT, "build"))
+VENV_PYTHON = os.path.join(BUILD, "venv", "bin", "python")
+
+
+def run_one(path, models_dir, time_limit):
+    """In the child: the whole chain on `path`; prints one JSON line of figures."""
+    rss_before = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+    from polycubelayout import pipeline
+    from polycubelayout.PolycubeLayoutFilters import vtkQuadGrid
+    rss_imported = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+    params = pipeline.Parameters(time_limit=time_limit)
+    result = pipeline.run(path, params, log=lambda *a: None, models_dir=models_dir)
+    report = result["report"]
+    # The output QuadGrid again, timing its two halves by its progress events (0.5: quad mesh built,
+    # 0.9: layout computed).
+    marks = {}
+    grid = vtkQuadGrid()
+    grid.SetInputData(result["optimized_structure"])
+    grid.AddObserver("ProgressEvent", lambda caller, event: marks.setdefault(round(caller.GetProgress(), 2),
+                                                                          time.perf_counter()))
+    start = time.perf_counter()
+    grid.Update()
+    end = time.perf_counter()
+    steps = report["steps"]
+    solve_time = sum(s["time_s"] for s in steps)
+    t = report["timings_s"]
+    figures = {
+        "corners": report["corners"], "faces": report["faces"], "pairs": report["pairs"],
+        "dummies": report["dummies"], "read": t["read"], "extract": t["extract"], "adjacency": t["adjacency"],
+        "dummies_s": t["dummies"],
+        "steps": [{k: s[k] for k in ("step", "time_s", "nodes", "status", "gap", "alignments")} for s in steps],
+        "alignment_other": t["alignment"] - solve_time,
+        "quad_mesh": marks.get(0.5, end) - start, "layout": marks.get(0.9, end) - marks.get(0.5, start),
+        "total": report["total_time_s"],
+        "input_patches": report["input_patches"], "quantized_patches": report["quantized_patches"],
+        "output_patches": report["output_patches"], "valid": report["valid"],
+        "peak_rss_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0,
+        "imports_rss_mb": rss_imported / 1024.0, "start_rss_mb": rss_before / 1024.0,
+    }
+    print("FIGURES " + json.dumps(figures), flush=True)
+
+
+def scip_one(path, seconds):
+    """In the reference venv: SCIP on one LP file; prints one JSON line."""
+    sys.path.insert(0, os.path.join(ROOT, "Testing", "Python"))
+    from reference_solvers import scip
+    r = scip(path, seconds)
+    print("SCIP " + json.dumps({"seconds": r["seconds"], "proven": r["proven"], "objective": r["objective"]}),
+          flush=True)
+
+
+def generated_models(sizes, folder):
+    """Skyline polycubes of k x k columns, face planes jittered by vtkVoxelPolycube; returns (name, path)."""
+    from vtkmodules.vtkIOGeometry import vtkOBJReader
+    from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
+    from polycubelayout.PolycubeLayoutFilters import vtkVoxelPolycube
+    models = []
+    for k in sizes:
+        obj = os.path.join(folder, "skyline%d.obj" % k)
+        subprocess.run([sys.executable, os.path.join(ROOT, "Data", "make_skyline.py"), str(k), obj], check=True)
+        reader = vtkOBJReader()
+        reader.SetFileName(obj)
+        voxel = vtkVoxelPolycube()
+        voxel.SetInputConnection(reader.GetOutputPort())
+        voxel.SetResolution(k)
+        voxel.SetPlaneJitter(0.25)
+        voxel.SetRandomSeed(k)
+        writer = vtkXMLPolyDataWriter()
+        writer.SetInputConnection(voxel.GetOutputPort())
+        path = os.path.join(folder, "skyline%d.vtp" % k)
+        writer.SetFileName(path)
+        if not writer.Write():
+            raise RuntimeError("could not make the skyline polycube k=%d" % k)
+        models.append(("skyline k=%d" % k, path))
+    return models
+
+
+def child(args_list, timeout):
+    out = subprocess.run(args_list, capture_output=True, text=True, timeout=timeout)
+    for line in out.stdout.splitlines():
+        if line.startswith(("FIGURES ", "SCIP ")):
+            return json.loads(line.split(" ", 1)[1])
+    raise RuntimeError("child failed (%d): %s" % (out.returncode, (out.stderr or out.stdout)[-2000:]))
+
+
+def fmt(seconds):
+    return "%.3f" % seconds if seconds < 100 else "%.0f" % seconds
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--time-limit", type=float, default=60.0, help="seconds per solve, ours and SCIP's")
+    parser.add_argument("--sizes", default="16,32,48,64,96", help="skyline sizes k (columns per side)")
+    parser.add_argument("--no-scip", action="store_true")
+    parser.add_argument("--data-only", action="store_true")
+    parser.add_argument("--run-one", nargs=3, metavar=("PATH", "MODELS_DIR", "TIME_LIMIT"), help=argparse.SUPPRESS)
+    parser.add_argument("--scip-one", nargs=2, metavar=("LP", "SECONDS"), help=argparse.SUPPRESS)
+    args = parser.parse_args()
+    if args.run_one:
+        return run_one(args.run_one[0], args.run_one[1], float(args.run_one[2]))
+    if args.scip_one:
+        return scip_one(args.scip_one[0], float(args.scip_one[1]))
+
+    work = tempfile.mkdtemp(prefix="polycube-benchmark-")
+    models = [(os.path.basename(p)[:-4], p) for p in sorted(glob.glob(os.path.join(ROOT, "Data", "*.obj")))]
+    if not args.data_only:
+        models += generated_models([int(k) for k in args.sizes.split(",") if k], work)
+    use_scip = not args.no_scip and os.path.exists(VENV_PYTHON)
+    print("# pipeline benchmark: %d models, solve time limit %g s, SCIP %s" % (
+        len(models), args.time_limit, "on" if use_scip else "off (no build/venv or --no-scip)"))
+    print("# times in seconds; 'steps' lists each alignment step's solve (* not proven: limit reached), "
+          "'align. rest' is model building and validation (TetGen)")
+    print("| model | corners | read | extract | adjacency | dummies | steps | final | align. rest | quad grid "
+          "| layout | total | peak MB | patches in → quant. → out | SCIP/ours per step |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    rows = []
+    for name, path in models:
+        models_dir = os.path.join(work, "models", name.replace(" ", "_").replace("=", ""))
+        os.makedirs(models_dir, exist_ok=True)
+        try:
+            f = child([sys.executable, os.path.abspath(__file__), "--run-one", path, models_dir,
+                       str(args.time_limit)], timeout=36000)
+        except (RuntimeError, subprocess.TimeoutExpired) as e:
+            print("| %s | failed: %s |" % (name, str(e).splitlines()[-1][:200]), flush=True)
+            continue
+        numbered = [s for s in f["steps"] if isinstance(s["step"], int)]
+        final = [s for s in f["steps"] if s["step"] == "f"]
+        mark = lambda s: fmt(s["time_s"]) + ("" if s["status"] == "optimal" or s["status"] == "infeasible" else "*")
+        ratios = []
+        if use_scip:
+            for s in numbered + final:
+                lp = os.path.join(models_dir, ("step%d" % s["step"] if s["step"] != "f" else "final") + ".lp")
+                if not os.path.exists(lp):
+                    continue
+                try:
+                    r = child([VENV_PYTHON, os.path.abspath(__file__), "--scip-one", lp, str(args.time_limit)],
+                              timeout=args.time_limit * 5 + 120)
+                except (RuntimeError, subprocess.TimeoutExpired):
+                    ratios.append("err")
+                    continue
+                ratio = r["seconds"] / max(s["time_s"], 1e-6)
+                ratios.append(("%s%.1f" % (">" if not r["proven"] else "", ratio)))
+        f["name"] = name
+        rows.append(f)
+        print("| %s | %d | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %.0f | %d → %s → %d | %s |" % (
+            name, f["corners"], fmt(f["read"]), fmt(f["extract"]), fmt(f["adjacency"]), fmt(f["dummies_s"]),
+            " ".join(mark(s) for s in numbered), " ".join(mark(s) for s in final), fmt(f["alignment_other"]),
+            fmt(f["quad_mesh"]), fmt(f["layout"]), fmt(f["total"]), f["peak_rss_mb"], f["input_patches"],
+            f["quantized_patches"], f["output_patches"], " ".join(ratios) if ratios else "—"), flush=True)
+
+    generated = [r for r in rows if r["name"].startswith("skyline")]
+    if len(generated) >= 2:
+        print("\n# growth with the number of corners (generated models; least-squares power law t = c * n^p)")
+        for key in ("extract", "adjacency", "dummies_s", "quad_mesh", "layout", "total"):
+            xs = [math.log(r["corners"]) for r in generated]
+            ys = [math.log(max(r[key], 1e-6)) for r in generated]
+            mx, my = sum(xs) / len(xs), sum(ys) / len(ys)
+            p = sum((x - mx) * (y - my) for x, y in zip(xs, ys)) / max(sum((x - mx) ** 2 for x in xs), 1e-12)
+            print("- %s: p = %.2f" % (key.replace("_s", ""), p))
+        mem = [(r["corners"], r["peak_rss_mb"]) for r in generated]
+        print("- peak memory (MB) by corners: " + ", ".join("%d: %.0f" % m for m in mem))
+
+
+if __name__ == "__main__":
+    main()
