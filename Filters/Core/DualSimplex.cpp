@@ -210,7 +210,7 @@ bool DualSimplex::FindViolatedRow(RowRef& best, double& bestViolation) const
   return found;
 }
 
-LPStatus DualSimplex::Solve(long maxIterations)
+LPStatus DualSimplex::Solve(long maxIterations, const std::function<bool()>& stop)
 {
   const int n = this->P.numColumns;
   std::vector<int> cols;
@@ -221,6 +221,8 @@ LPStatus DualSimplex::Solve(long maxIterations)
   this->Repairs = 0;
   for (long iteration = 0; iteration < maxIterations; ++iteration)
   {
+    if (stop && iteration % 16 == 15 && stop())
+      return LPStatus::Stopped;
     RowRef entering;
     double violation = 0.0;
     if (!this->FindViolatedRow(entering, violation))

@@ -12,6 +12,8 @@
 
 #include <Eigen/Dense>
 
+#include <functional>
+
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -73,7 +75,8 @@ enum class LPStatus
 {
   Optimal,
   Infeasible,
-  IterationLimit
+  IterationLimit,
+  Stopped // the caller's stop test said so (a time limit)
 };
 
 class DualSimplex
@@ -89,7 +92,8 @@ public:
   void SetBasis(const std::vector<RowRef>& basis);
   const std::vector<RowRef>& Basis() const { return this->BasisRows; }
 
-  LPStatus Solve(long maxIterations);
+  // `stop`, when given, is asked every few iterations (a time limit reached inside one LP solve).
+  LPStatus Solve(long maxIterations, const std::function<bool()>& stop = {});
 
   const Eigen::VectorXd& X() const { return this->Primal; }
   double Objective() const; // c^T x

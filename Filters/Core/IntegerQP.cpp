@@ -777,7 +777,16 @@ Result Solve(const Model& model, const Options& options)
       engine.SetBounds(current.lower, current.upper);
       if (!warm)
         engine.SetBasis(current.basis);
-      const LPStatus status = engine.Solve(lpIterationLimit);
+      const LPStatus status = engine.Solve(lpIterationLimit, [&] {
+        return options.timeLimitSeconds > 0 && elapsed() > options.timeLimitSeconds;
+      });
+      if (status == LPStatus::Stopped) // the time limit, inside a (large) LP: this node stays open
+      {
+        --nodes;
+        open.push(current);
+        stop = Status::TimeLimit;
+        break;
+      }
       if (status == LPStatus::IterationLimit)
       {
         throw std::runtime_error("the LP relaxation did not converge (iteration limit); please report this model");

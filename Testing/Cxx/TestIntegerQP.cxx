@@ -419,3 +419,33 @@ TEST(LPFormat, TheWritersConstantReadsBackAsTheConstant)
     "Generals\n __constant\nEnd\n", "own.lp");
   EXPECT_EQ(own.variables.size(), 1u);
 }
+
+TEST(DualSimplex, StopsInsideOneLPWhenAskedAndResumes)
+{
+  // 30 independent terms (x_i - 50)^2 from the bound basis at x = 0: many pivots. A time limit reached
+  // inside one large LP must stop it (LPStatus::Stopped), not run to the end.
+  using namespace polycube::qp;
+  RelaxedProblem p;
+  p.numCoordinates = 30;
+  p.numColumns = 60;
+  p.cost.assign(30, 0.0);
+  for (int i = 0; i < 30; ++i)
+  {
+    ConvexTerm t;
+    t.i = i;
+    t.W = 1.0;
+    t.b = -100.0;
+    t.epigraph = 30 + i;
+    p.terms.push_back(t);
+    p.cost.push_back(1.0);
+  }
+  DualSimplex lp(p);
+  lp.SetBounds(std::vector<double>(30, 0.0), std::vector<double>(30, 100.0));
+  lp.SetBasis(lp.InitialBasis());
+  int asked = 0;
+  EXPECT_EQ(lp.Solve(100000, [&] { return ++asked >= 2; }), LPStatus::Stopped);
+  EXPECT_EQ(asked, 2);
+  ASSERT_EQ(lp.Solve(100000), LPStatus::Optimal);
+  for (int i = 0; i < 30; ++i)
+    EXPECT_NEAR(lp.X()[i], 50.0, 1e-9);
+}
