@@ -37,6 +37,7 @@ void vtkAlignmentSolve::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Iterations: " << this->Iterations << "\n";
   os << indent << "RunFinalStep: " << this->RunFinalStep << "\n";
   os << indent << "QuantizationReference: " << this->QuantizationReference << "\n";
+  os << indent << "KeepFewerPatches: " << this->KeepFewerPatches << "\n";
   os << indent << "ValidateWithTetGen: " << this->ValidateWithTetGen << "\n";
   os << indent << "SolverNodeLimit: " << this->SolverNodeLimit << "\n";
   os << indent << "SolverTimeLimit: " << this->SolverTimeLimit << "\n";
@@ -98,6 +99,7 @@ int vtkAlignmentSolve::RequestData(vtkInformation*, vtkInformationVector** input
     options.iterations = this->Iterations;
     options.finalStep = this->RunFinalStep;
     options.quantizedReference = this->QuantizationReference;
+    options.keepFewerPatches = this->KeepFewerPatches;
     options.useTetGen = this->ValidateWithTetGen;
     options.nodeLimit = this->SolverNodeLimit;
     options.timeLimitSeconds = this->SolverTimeLimit;
@@ -146,7 +148,11 @@ int vtkAlignmentSolve::RequestData(vtkInformation*, vtkInformationVector** input
     PolycubeVTK::AddFieldDouble(fd, "InputPatches", Patches(pc, polycube::GridMode::CornerPlanes));
     PolycubeVTK::AddFieldDouble(fd, "OutputPatches", Patches(result.polycube, polycube::GridMode::UnitGrid));
     if (result.hasQuantized)
-      PolycubeVTK::AddFieldDouble(fd, "QuantizedPatches", Patches(result.quantized, polycube::GridMode::UnitGrid));
+    {
+      PolycubeVTK::AddFieldDouble(fd, "QuantizedPatches", result.quantizedPatches);
+      PolycubeVTK::AddFieldDouble(fd, "OptimizedPatches", result.optimizedPatches);
+    }
+    PolycubeVTK::AddFieldInts(fd, "OutputIsQuantized", { result.outputIsQuantized ? 1 : 0 });
     surface->GetFieldData()->PassData(fd);
     for (const auto& w : result.warnings)
       vtkWarningMacro(<< w);

@@ -76,6 +76,15 @@ public:
   ///@}
 
   ///@{
+  /// When quantization alone (the reference) gives a layout with fewer patches than the alignment steps,
+  /// output the quantized polycube (field OutputIsQuantized = 1, with a warning). Needs
+  /// QuantizationReference. Default on.
+  vtkSetMacro(KeepFewerPatches, bool);
+  vtkGetMacro(KeepFewerPatches, bool);
+  vtkBooleanMacro(KeepFewerPatches, bool);
+  ///@}
+
+  ///@{
   /// Check every result with TetGen (volume of the tetrahedralized interior). Default on.
   vtkSetMacro(ValidateWithTetGen, bool);
   vtkGetMacro(ValidateWithTetGen, bool);
@@ -115,6 +124,7 @@ protected:
   int Iterations = 0;
   bool RunFinalStep = true;
   bool QuantizationReference = true;
+  bool KeepFewerPatches = true;
   bool ValidateWithTetGen = true;
   int SolverNodeLimit = 1000000;
   double SolverTimeLimit = 0.0;

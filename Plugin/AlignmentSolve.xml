@@ -44,6 +44,12 @@
         <BooleanDomain name="bool"/>
         <Documentation>Also solve the quantization-only model (output 2).</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="KeepFewerPatches" command="SetKeepFewerPatches" number_of_elements="1"
+                         default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>When quantization alone gives fewer layout patches than the alignment steps, output the
+          quantized polycube (field OutputIsQuantized; needs QuantizationReference).</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="ValidateWithTetGen" command="SetValidateWithTetGen" number_of_elements="1"
                          default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool"/>

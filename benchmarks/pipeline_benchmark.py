@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Pipeline benchmark: the time of every stage, peak memory and SCIP on the same step models, in one run.
 
 Models: every Data polycube, and generated "skyline" polycubes of growing size (Data/make_skyline.py, each
@@ -11,10 +11,10 @@ LP file with the same time limit; the ratio is SCIP's time over ours. Last, how 
 number of corners (a power law fitted to the generated models). Not a test: it prints figures
 (BENCHMARKS.md has a run and the machine).
 
-    ./benchmarks/pipeline_benchmark.py [--time-limit 60] [--sizes 16,32,48,64,96] [--no-scip] [--data-only]
+    ./benchmarks/pipeline_benchmark.py [--time-limit 60] [--sizes 16,32,48,64,104] [--no-scip] [--data-only]
 
-Needs a build (scripts/build.sh); run with /usr/bin/python3 (ParaView's VTK), e.g. through
-`PYTHONPATH=build/lib/python3.11/site-packages /usr/bin/python3 benchmarks/pipeline_benchmark.py`.
+Needs a build (scripts/build.sh); runs in Debian's /usr/bin/python3 (ParaView's VTK), with the build's
+`polycubelayout` package (BUILD_DIR, default build/).
 """
 import argparse
 import glob
@@ -31,15 +31,16 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 BUILD = os.environ.get("BUILD_DIR", os.path.join(ROOT, "build"))
 VENV_PYTHON = os.path.join(BUILD, "venv", "bin", "python")
+sys.path[:0] = glob.glob(os.path.join(BUILD, "lib", "python3*", "site-packages"))
 
 
-def run_one(path, models_dir, time_limit):
+def run_one(path, models_dir, time_limit, grid_resolution):
     """In the child: the whole chain on `path`; prints one JSON line of figures."""
     rss_before = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
     from polycubelayout import pipeline
     from polycubelayout.PolycubeLayoutFilters import vtkQuadGrid
     rss_imported = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
-    params = pipeline.Parameters(time_limit=time_limit)
+    params = pipeline.Parameters(time_limit=time_limit, grid_resolution=grid_resolution)
     result = pipeline.run(path, params, log=lambda *a: None, models_dir=models_dir)
     report = result["report"]
     # The output QuadGrid again, timing its two halves by its progress events (0.5: quad mesh built,
@@ -121,21 +122,25 @@ def fmt(seconds):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--time-limit", type=float, default=60.0, help="seconds per solve, ours and SCIP's")
-    parser.add_argument("--sizes", default="16,32,48,64,96", help="skyline sizes k (columns per side)")
+    parser.add_argument("--sizes", default="16,32,48,64,104", help="skyline sizes k (columns per side; 104: "
+                        "about 10,000 corners)")
     parser.add_argument("--no-scip", action="store_true")
     parser.add_argument("--data-only", action="store_true")
-    parser.add_argument("--run-one", nargs=3, metavar=("PATH", "MODELS_DIR", "TIME_LIMIT"), help=argparse.SUPPRESS)
+    parser.add_argument("--run-one", nargs=4, metavar=("PATH", "MODELS_DIR", "TIME_LIMIT", "GRID"), help=argparse.SUPPRESS)
     parser.add_argument("--scip-one", nargs=2, metavar=("LP", "SECONDS"), help=argparse.SUPPRESS)
     args = parser.parse_args()
     if args.run_one:
-        return run_one(args.run_one[0], args.run_one[1], float(args.run_one[2]))
+        return run_one(args.run_one[0], args.run_one[1], float(args.run_one[2]), int(args.run_one[3]))
     if args.scip_one:
         return scip_one(args.scip_one[0], float(args.scip_one[1]))
 
     work = tempfile.mkdtemp(prefix="polycube-benchmark-")
-    models = [(os.path.basename(p)[:-4], p) for p in sorted(glob.glob(os.path.join(ROOT, "Data", "*.obj")))]
+    # (name, path, grid cells along the longest side): the Data models at the default 32; a k x k skyline at
+    # max(32, k), so that its columns stay at least one cell wide.
+    models = [(os.path.basename(p)[:-4], p, 32) for p in sorted(glob.glob(os.path.join(ROOT, "Data", "*.obj")))]
     if not args.data_only:
-        models += generated_models([int(k) for k in args.sizes.split(",") if k], work)
+        sizes = [int(k) for k in args.sizes.split(",") if k]
+        models += [(name, path, max(32, k)) for (name, path), k in zip(generated_models(sizes, work), sizes)]
     use_scip = not args.no_scip and os.path.exists(VENV_PYTHON)
     print("# pipeline benchmark: %d models, solve time limit %g s, SCIP %s" % (
         len(models), args.time_limit, "on" if use_scip else "off (no build/venv or --no-scip)"))
@@ -145,12 +150,12 @@ def main():
           "| layout | total | peak MB | patches in → quant. → out | SCIP/ours per step |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     rows = []
-    for name, path in models:
+    for name, path, grid in models:
         models_dir = os.path.join(work, "models", name.replace(" ", "_").replace("=", ""))
         os.makedirs(models_dir, exist_ok=True)
         try:
             f = child([sys.executable, os.path.abspath(__file__), "--run-one", path, models_dir,
-                       str(args.time_limit)], timeout=36000)
+                       str(args.time_limit), str(grid)], timeout=36000)
         except (RuntimeError, subprocess.TimeoutExpired) as e:
             print("| %s | failed: %s |" % (name, str(e).splitlines()[-1][:200]), flush=True)
             continue

@@ -267,6 +267,11 @@ StepSolve SolveGuarded(Optimizer& opt, const Polycube& current, double alpha, do
   }
 }
 
+int UnitGridPatches(const Polycube& integerPolycube)
+{
+  return ComputeQuadLayout(BuildQuadMesh(integerPolycube, GridMode::UnitGrid)).numberOfPatches;
+}
+
 // A shape-only step (alpha = 1, beta = 0: the final step, and the quantization-only reference): solves,
 // validates against `input`, fills `report`; `out` gets the result when it is accepted.
 StepReport ShapeOnlyStep(Optimizer& opt, const Polycube& from, const std::vector<CandidatePair>& pairs,
@@ -417,7 +422,7 @@ AlignmentResult OptimizeAlignment(const Polycube& input, const std::vector<Candi
       c.report = ShapeOnlyStep(o, from, pairs, dummies, "final", "f", input, options.useTetGen, c.polycube);
       c.kept = o.Kept;
       if (c.report.accepted)
-        c.patches = ComputeQuadLayout(BuildQuadMesh(c.polycube, GridMode::UnitGrid)).numberOfPatches;
+        c.patches = UnitGridPatches(c.polycube);
       candidates.push_back(std::move(c));
     };
     runFinal(opt, current);
@@ -458,6 +463,23 @@ AlignmentResult OptimizeAlignment(const Polycube& input, const std::vector<Candi
     catch (const InputError& e)
     {
       result.warnings.push_back(std::string("the quantization-only reference failed: ") + e.what());
+    }
+    if (result.hasQuantized)
+    {
+      result.optimizedPatches = UnitGridPatches(result.polycube);
+      result.quantizedPatches = UnitGridPatches(result.quantized);
+      // Decision (README, "Decisions"): the product's aim is the coarsest valid layout, so when quantization
+      // alone does better than the alignment steps (it happens on coarse grids and on inputs already on the
+      // grid), that is the output; the steps' table still says what the steps did.
+      if (options.keepFewerPatches && result.quantizedPatches < result.optimizedPatches)
+      {
+        result.polycube = result.quantized;
+        result.kept = q.Kept;
+        result.outputIsQuantized = true;
+        result.warnings.push_back(Message("quantization alone gives fewer patches than the alignment steps (",
+          result.quantizedPatches, " against ", result.optimizedPatches,
+          "): the output is the quantized polycube (turn KeepFewerPatches off to keep the steps' result)"));
+      }
     }
   }
   result.totalSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

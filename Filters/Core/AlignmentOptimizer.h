@@ -35,6 +35,7 @@ struct AlignmentOptions
   int iterations = 0;           // > 0: stop after exactly this many steps (step-by-step use)
   bool finalStep = true;        // run the final optimisation (alpha = 1, beta = 0)
   bool quantizedReference = true; // also solve the quantization-only model
+  bool keepFewerPatches = true; // output the quantized polycube when its layout has fewer patches (needs the reference)
   bool useTetGen = true;        // TetGen volume check of every result
   long nodeLimit = 1000000;     // per solve
   double timeLimitSeconds = 0;  // per solve; 0: none
@@ -69,6 +70,9 @@ struct AlignmentResult
   bool valid = false;                // the returned polycube passed validation
   bool hasQuantized = false;
   Polycube quantized;                // the quantization-only result
+  int optimizedPatches = 0;          // layout patches of the alignment steps' result (with the reference)
+  int quantizedPatches = 0;          // and of the quantized one
+  bool outputIsQuantized = false;    // keepFewerPatches chose the quantized polycube as `polycube`
   std::vector<std::string> warnings;
 };
 

@@ -41,6 +41,9 @@ def parse_arguments(argv):
                         "its gap (default 0: none)")
     p.add_argument("--node-limit", type=int, default=1000000, metavar="NODES",
                    help="branch-and-bound nodes per solve, likewise (default 1000000)")
+    p.add_argument("--keep-optimized", action="store_true",
+                   help="output the alignment steps' result even when quantization alone gives fewer patches "
+                        "(by default the one with fewer patches is written; report.json says which)")
     p.add_argument("--no-pictures", action="store_true", help="do not render before.png and after.png")
     p.add_argument("--save-models", metavar="DIR", help="write each step's model as an LP file into DIR")
     p.add_argument("-q", "--quiet", action="store_true", help="print only errors")
@@ -62,7 +65,7 @@ def main(argv=None):
         params = pipeline.Parameters(alpha=args.alpha, beta=args.beta, grid_spacing=args.grid_spacing,
                                      grid_resolution=args.grid_resolution, max_iterations=args.max_iterations,
                                      angle_tolerance=args.angle_tolerance, time_limit=args.time_limit,
-                                     node_limit=args.node_limit)
+                                     node_limit=args.node_limit, keep_fewer_patches=not args.keep_optimized)
         result = pipeline.run(args.input, params, log=say, models_dir=args.save_models)
         pipeline.write_outputs(result, staging, pictures=not args.no_pictures, log=say)
         os.makedirs(output, exist_ok=True)

@@ -34,6 +34,7 @@ class Parameters:
     angle_tolerance: float = 5.0
     time_limit: float = 0.0      # seconds per solve, 0: none (reached: best solution, reported not proven)
     node_limit: int = 1000000    # branch-and-bound nodes per solve (likewise)
+    keep_fewer_patches: bool = True  # output the quantized polycube when its layout has fewer patches
 
 
 class _Messages:
@@ -151,6 +152,7 @@ def run(input_path, params, log=print, models_dir=None):
     solve.SetMaxIterations(params.max_iterations)
     solve.SetSolverTimeLimit(params.time_limit)
     solve.SetSolverNodeLimit(params.node_limit)
+    solve.SetKeepFewerPatches(params.keep_fewer_patches)
     if models_dir:
         os.makedirs(models_dir, exist_ok=True)
         solve.SetModelFileName(os.path.join(os.path.abspath(models_dir), ""))
@@ -183,7 +185,8 @@ def run(input_path, params, log=print, models_dir=None):
         "parameters": {"alpha": params.alpha, "beta": params.beta, "grid_spacing": _field(structure, "GridSpacing"),
                        "grid_resolution": params.grid_resolution if not params.grid_spacing else None,
                        "max_iterations": params.max_iterations, "angle_tolerance": params.angle_tolerance,
-                       "time_limit": params.time_limit, "node_limit": params.node_limit},
+                       "time_limit": params.time_limit, "node_limit": params.node_limit,
+                       "keep_fewer_patches": params.keep_fewer_patches},
         "grid_origin": list(structure.GetFieldData().GetArray("GridOrigin").GetTuple3(0)),
         "corners": structure.GetNumberOfPoints(),
         "edges": structure.GetNumberOfLines(),
@@ -196,14 +199,22 @@ def run(input_path, params, log=print, models_dir=None):
         "input_patches": input_patches,
         "quantized_patches": quantized_patches,
         "output_patches": output_patches,
+        "optimized_patches": int(_field(solve.GetOutput(0), "OptimizedPatches") or output_patches),
+        "output_source": "quantized" if _field(solve.GetOutput(0), "OutputIsQuantized") else "optimized",
         "reduction_percent": round(100.0 * (input_patches - output_patches) / input_patches, 2) if input_patches else 0.0,
         "total_alignments": int(fd.GetArray("TotalAlignments").GetValue(0)),
         "total_time_s": total_time,
         "timings_s": timings,
         "valid": bool(fd.GetArray("Valid").GetValue(0)),
     }
-    log("layout: %d patches in the input, %s by quantization alone, %d optimised (%.2f%% fewer), %d alignments" % (
-        input_patches, quantized_patches, output_patches, report["reduction_percent"], report["total_alignments"]))
+    if report["output_source"] == "quantized":
+        log("layout: %d patches in the input, %s by quantization alone, %d by the alignment steps (%d alignments): "
+            "the output is the quantized polycube (%.2f%% fewer; --keep-optimized keeps the steps' result)" % (
+                input_patches, quantized_patches, report["optimized_patches"], report["total_alignments"],
+                report["reduction_percent"]))
+    else:
+        log("layout: %d patches in the input, %s by quantization alone, %d optimised (%.2f%% fewer), %d alignments" % (
+            input_patches, quantized_patches, output_patches, report["reduction_percent"], report["total_alignments"]))
     return {
         "report": report,
         "structure": structure,
@@ -243,6 +254,10 @@ def report_markdown(report):
                   report["dummies"], "yes" if report["valid"] else "no"),
               "", "\"# quantized quad\" is the quantization-only reference (alpha = 1, beta = 0 from the start, same "
               "grid and constraints): how much of the reduction rounding alone gives."]
+    if report.get("output_source") == "quantized":
+        lines += ["", "The alignment steps ended with %d patches, more than quantization alone: the output (and "
+                  "\"# opt. quad\") is the quantized polycube (`--keep-optimized` writes the steps' result)."
+                  % report["optimized_patches"]]
     return "\n".join(lines) + "\n"
 
 

@@ -193,3 +193,24 @@ TEST(Alignment, AStepThatAlignsNothingNeverMakesTheLayoutWorse)
   ASSERT_NE(Step(r, "f"), nullptr);
   EXPECT_EQ(Step(r, "f")->distance, 0.0); // back on the input exactly
 }
+
+TEST(Alignment, KeepFewerPatchesOutputsTheQuantizedPolycubeWhenItIsBetter)
+{
+  // eight at 10 cells: the alignment steps end with 242 patches, quantization alone with 224.
+  const Polycube pc = OnGrid("eight_polycube.obj", 0.0, 10);
+  AlignmentOptions o;
+  const AlignmentResult kept = OptimizeAlignment(pc, nullptr, nullptr, o);
+  ASSERT_TRUE(kept.valid && kept.hasQuantized);
+  EXPECT_EQ(kept.optimizedPatches, 242);
+  EXPECT_EQ(kept.quantizedPatches, 224);
+  EXPECT_TRUE(kept.outputIsQuantized);
+  EXPECT_EQ(Patches(kept.polycube, GridMode::UnitGrid), 224);
+  EXPECT_TRUE(ValidatePolycube(kept.polycube, pc).valid);
+  for (const auto& k : kept.kept) // the alignments reported kept are those of the output
+    EXPECT_EQ(kept.polycube.corners[k.a].position[k.axis], kept.polycube.corners[k.b].position[k.axis]);
+
+  o.keepFewerPatches = false;
+  const AlignmentResult steps = OptimizeAlignment(pc, nullptr, nullptr, o);
+  EXPECT_FALSE(steps.outputIsQuantized);
+  EXPECT_EQ(Patches(steps.polycube, GridMode::UnitGrid), 242);
+}

@@ -35,8 +35,11 @@ class CommandLineTest(unittest.TestCase):
             with open(os.path.join(out, "report.json")) as f:
                 report = json.load(f)
             for key in ("input", "parameters", "steps", "corners", "input_patches", "quantized_patches",
-                        "output_patches", "reduction_percent", "total_alignments", "total_time_s", "valid"):
+                        "output_patches", "reduction_percent", "total_alignments", "total_time_s", "valid",
+                        "optimized_patches", "output_source"):
                 self.assertIn(key, report)
+            self.assertEqual(report["output_source"], "optimized")  # the steps beat quantization (24 -> 18)
+            self.assertEqual(report["optimized_patches"], 18)
             for key in ("alpha", "beta", "grid_spacing", "max_iterations"):
                 self.assertIn(key, report["parameters"])
             for step in report["steps"]:
