@@ -50,6 +50,32 @@ constexpr const char* AlignedPairs = "AlignedPairs";           // int: pairs lev
 constexpr const char* ZeroAreaDuals = "ZeroAreaDuals";         // int: Delaunay edges dropped (zero-area face)
 constexpr const char* NumberOfDummies = "NumberOfDummies";     // int
 
+// ---- results table (field data of vtkAlignmentSolve's outputs) ----
+constexpr const char* StepName = "StepName";                   // string per step: 1, 2, ..., f (final), q (quantization only)
+constexpr const char* StepAlpha = "StepAlpha";                 // double per step
+constexpr const char* StepBeta = "StepBeta";                   // double per step
+constexpr const char* StepAttempts = "StepAttempts";           // int per step: attracting pairs tried
+constexpr const char* StepAlignments = "StepAlignments";       // int per step: attempts that became aligned
+constexpr const char* StepDroppedAttempts = "StepDroppedAttempts";// int per step: attempts dropped to make it feasible
+constexpr const char* StepObjective = "StepObjective";         // double per step
+constexpr const char* StepBound = "StepBound";                 // double per step: the solver's lower bound
+constexpr const char* StepGap = "StepGap";                     // double per step: relative gap (0 when proven)
+constexpr const char* StepStatus = "StepStatus";               // string per step ("... (not proven)")
+constexpr const char* StepNodes = "StepNodes";                 // int per step: branch-and-bound nodes
+constexpr const char* StepSeconds = "StepSeconds";             // double per step: solver time
+constexpr const char* StepDistance = "StepDistance";           // double per step: sum of squared corner moves from the input
+constexpr const char* StepAccepted = "StepAccepted";           // int per step: 1 when it passed validation
+constexpr const char* StepValidation = "StepValidation";       // string per step: the failed check
+constexpr const char* TotalAlignments = "TotalAlignments";     // double: alignments over all steps
+constexpr const char* TotalSeconds = "TotalSeconds";           // double
+constexpr const char* Valid = "Valid";                         // double: 1 when the output passed validation
+constexpr const char* KeptAlignments = "KeptAlignments";       // double: alignments kept in the output
+constexpr const char* InputPatches = "InputPatches";           // double: the input layout's patches
+constexpr const char* QuantizedPatches = "QuantizedPatches";   // double: the quantization-only result's
+constexpr const char* OptimizedPatches = "OptimizedPatches";   // double: the alignment steps' result's
+constexpr const char* OutputPatches = "OutputPatches";         // double: the output's
+constexpr const char* OutputIsQuantized = "OutputIsQuantized"; // int: 1 when KeepFewerPatches chose the quantized polycube
+
 // ---- dense surface (port 1 of PolycubeExtract) ----
 constexpr const char* FaceColor = "FaceColor";                 // int: greedy colour, adjacent faces differ
 constexpr const char* InputCellId = "InputCellId";             // int: the input cell a surface cell came from

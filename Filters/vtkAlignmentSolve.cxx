@@ -124,35 +124,35 @@ int vtkAlignmentSolve::RequestData(vtkInformation*, vtkInformationVector** input
 
     vtkFieldData* fd = output->GetFieldData();
     const auto& steps = result.steps;
-    AddColumn<vtkStringArray>(fd, "StepName", steps, [](const polycube::StepReport& s) { return s.step; });
-    AddColumn<vtkDoubleArray>(fd, "StepAlpha", steps, [](const polycube::StepReport& s) { return s.alpha; });
-    AddColumn<vtkDoubleArray>(fd, "StepBeta", steps, [](const polycube::StepReport& s) { return s.beta; });
-    AddColumn<vtkIntArray>(fd, "StepAttempts", steps, [](const polycube::StepReport& s) { return s.attempts; });
-    AddColumn<vtkIntArray>(fd, "StepAlignments", steps, [](const polycube::StepReport& s) { return s.alignments; });
-    AddColumn<vtkIntArray>(fd, "StepDroppedAttempts", steps, [](const polycube::StepReport& s) { return s.droppedAttempts; });
-    AddColumn<vtkDoubleArray>(fd, "StepObjective", steps, [](const polycube::StepReport& s) { return s.objective; });
-    AddColumn<vtkDoubleArray>(fd, "StepBound", steps, [](const polycube::StepReport& s) { return s.bound; });
-    AddColumn<vtkDoubleArray>(fd, "StepGap", steps, [](const polycube::StepReport& s) { return s.gap; });
-    AddColumn<vtkStringArray>(fd, "StepStatus", steps, [](const polycube::StepReport& s) {
+    AddColumn<vtkStringArray>(fd, A::StepName, steps, [](const polycube::StepReport& s) { return s.step; });
+    AddColumn<vtkDoubleArray>(fd, A::StepAlpha, steps, [](const polycube::StepReport& s) { return s.alpha; });
+    AddColumn<vtkDoubleArray>(fd, A::StepBeta, steps, [](const polycube::StepReport& s) { return s.beta; });
+    AddColumn<vtkIntArray>(fd, A::StepAttempts, steps, [](const polycube::StepReport& s) { return s.attempts; });
+    AddColumn<vtkIntArray>(fd, A::StepAlignments, steps, [](const polycube::StepReport& s) { return s.alignments; });
+    AddColumn<vtkIntArray>(fd, A::StepDroppedAttempts, steps, [](const polycube::StepReport& s) { return s.droppedAttempts; });
+    AddColumn<vtkDoubleArray>(fd, A::StepObjective, steps, [](const polycube::StepReport& s) { return s.objective; });
+    AddColumn<vtkDoubleArray>(fd, A::StepBound, steps, [](const polycube::StepReport& s) { return s.bound; });
+    AddColumn<vtkDoubleArray>(fd, A::StepGap, steps, [](const polycube::StepReport& s) { return s.gap; });
+    AddColumn<vtkStringArray>(fd, A::StepStatus, steps, [](const polycube::StepReport& s) {
       return s.status + (s.proven ? "" : " (not proven)");
     });
-    AddColumn<vtkIntArray>(fd, "StepNodes", steps, [](const polycube::StepReport& s) { return static_cast<int>(s.nodes); });
-    AddColumn<vtkDoubleArray>(fd, "StepSeconds", steps, [](const polycube::StepReport& s) { return s.seconds; });
-    AddColumn<vtkDoubleArray>(fd, "StepDistance", steps, [](const polycube::StepReport& s) { return s.distance; });
-    AddColumn<vtkIntArray>(fd, "StepAccepted", steps, [](const polycube::StepReport& s) { return s.accepted ? 1 : 0; });
-    AddColumn<vtkStringArray>(fd, "StepValidation", steps, [](const polycube::StepReport& s) { return s.validation; });
-    PolycubeVTK::AddFieldDouble(fd, "TotalAlignments", result.totalAlignments);
-    PolycubeVTK::AddFieldDouble(fd, "TotalSeconds", result.totalSeconds);
-    PolycubeVTK::AddFieldDouble(fd, "Valid", result.valid ? 1 : 0);
-    PolycubeVTK::AddFieldDouble(fd, "KeptAlignments", static_cast<double>(result.kept.size()));
-    PolycubeVTK::AddFieldDouble(fd, "InputPatches", Patches(pc, polycube::GridMode::CornerPlanes));
-    PolycubeVTK::AddFieldDouble(fd, "OutputPatches", Patches(result.polycube, polycube::GridMode::UnitGrid));
+    AddColumn<vtkIntArray>(fd, A::StepNodes, steps, [](const polycube::StepReport& s) { return static_cast<int>(s.nodes); });
+    AddColumn<vtkDoubleArray>(fd, A::StepSeconds, steps, [](const polycube::StepReport& s) { return s.seconds; });
+    AddColumn<vtkDoubleArray>(fd, A::StepDistance, steps, [](const polycube::StepReport& s) { return s.distance; });
+    AddColumn<vtkIntArray>(fd, A::StepAccepted, steps, [](const polycube::StepReport& s) { return s.accepted ? 1 : 0; });
+    AddColumn<vtkStringArray>(fd, A::StepValidation, steps, [](const polycube::StepReport& s) { return s.validation; });
+    PolycubeVTK::AddFieldDouble(fd, A::TotalAlignments, result.totalAlignments);
+    PolycubeVTK::AddFieldDouble(fd, A::TotalSeconds, result.totalSeconds);
+    PolycubeVTK::AddFieldDouble(fd, A::Valid, result.valid ? 1 : 0);
+    PolycubeVTK::AddFieldDouble(fd, A::KeptAlignments, static_cast<double>(result.kept.size()));
+    PolycubeVTK::AddFieldDouble(fd, A::InputPatches, Patches(pc, polycube::GridMode::CornerPlanes));
+    PolycubeVTK::AddFieldDouble(fd, A::OutputPatches, Patches(result.polycube, polycube::GridMode::UnitGrid));
     if (result.hasQuantized)
     {
-      PolycubeVTK::AddFieldDouble(fd, "QuantizedPatches", result.quantizedPatches);
-      PolycubeVTK::AddFieldDouble(fd, "OptimizedPatches", result.optimizedPatches);
+      PolycubeVTK::AddFieldDouble(fd, A::QuantizedPatches, result.quantizedPatches);
+      PolycubeVTK::AddFieldDouble(fd, A::OptimizedPatches, result.optimizedPatches);
     }
-    PolycubeVTK::AddFieldInts(fd, "OutputIsQuantized", { result.outputIsQuantized ? 1 : 0 });
+    PolycubeVTK::AddFieldInts(fd, A::OutputIsQuantized, { result.outputIsQuantized ? 1 : 0 });
     surface->GetFieldData()->PassData(fd);
     for (const auto& w : result.warnings)
       vtkWarningMacro(<< w);

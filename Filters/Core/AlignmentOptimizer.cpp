@@ -413,13 +413,16 @@ AlignmentResult OptimizeAlignment(const Polycube& input, const std::vector<Candi
       int patches = 0;
     };
     std::vector<Candidate> candidates;
+    // Each candidate's model is written as final_start<k>.lp; the kept one becomes final.lp (below).
+    auto modelName = [](size_t k) { return "final_start" + std::to_string(k); };
     auto runFinal = [&](Optimizer& o, const Polycube& from) {
       const std::vector<CandidatePair> pairs = ComputeCandidatePairs(from).pairs;
       const std::vector<DummyVertex> dummies = ComputeDummies(from);
       o.KeepLevelPairs(pairs);
       Candidate c;
       c.polycube = from;
-      c.report = ShapeOnlyStep(o, from, pairs, dummies, "final", "f", input, options.useTetGen, c.polycube);
+      c.report = ShapeOnlyStep(o, from, pairs, dummies, modelName(candidates.size()), "f", input, options.useTetGen,
+        c.polycube);
       c.kept = o.Kept;
       if (c.report.accepted)
         c.patches = UnitGridPatches(c.polycube);
@@ -434,6 +437,18 @@ AlignmentResult OptimizeAlignment(const Polycube& input, const std::vector<Candi
         (!best->report.accepted || c.patches < best->patches ||
           (c.patches == best->patches && c.report.distance < best->report.distance)))
         best = &c;
+    if (!options.modelPrefix.empty())
+    {
+      std::error_code ignored;
+      for (size_t k = 0; k < candidates.size(); ++k)
+      {
+        const std::string file = options.modelPrefix + modelName(k) + ".lp";
+        if (&candidates[k] == best)
+          std::filesystem::rename(file, options.modelPrefix + "final.lp", ignored);
+        else
+          std::filesystem::remove(file, ignored);
+      }
+    }
     if (best->report.accepted)
     {
       current = best->polycube;
