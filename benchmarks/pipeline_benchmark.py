@@ -11,7 +11,7 @@ LP file with the same time limit; the ratio is SCIP's time over ours. Last, how 
 number of corners (a power law fitted to the generated models). Not a test: it prints figures
 (BENCHMARKS.md has a run and the machine).
 
-    ./benchmarks/pipeline_benchmark.py [--time-limit 60] [--sizes 16,32,48,64,104] [--no-scip] [--data-only]
+    ./benchmarks/pipeline_benchmark.py [--time-limit 60] [--sizes 16,24,32,48,64,104] [--no-scip] [--data-only]
 
 Needs a build (scripts/build.sh); runs in Debian's /usr/bin/python3 (ParaView's VTK), with the build's
 `polycubelayout` package (BUILD_DIR, default build/).
@@ -41,7 +41,13 @@ def run_one(path, models_dir, time_limit, grid_resolution):
     from polycubelayout.PolycubeLayoutFilters import vtkQuadGrid
     rss_imported = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
     params = pipeline.Parameters(time_limit=time_limit, grid_resolution=grid_resolution)
-    result = pipeline.run(path, params, log=lambda *a: None, models_dir=models_dir)
+    try:
+        result = pipeline.run(path, params, log=lambda *a: None, models_dir=models_dir)
+    except pipeline.PipelineError as e:  # the stages that ran, and why the rest did not
+        print("FIGURES " + json.dumps({"failed": str(e), "timings": e.timings, "corners": e.facts.get("corners"),
+                                       "peak_rss_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0}),
+              flush=True)
+        return
     report = result["report"]
     # The output QuadGrid again, timing its two halves by its progress events (0.5: quad mesh built,
     # 0.9: layout computed).
@@ -122,7 +128,7 @@ def fmt(seconds):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--time-limit", type=float, default=60.0, help="seconds per solve, ours and SCIP's")
-    parser.add_argument("--sizes", default="16,32,48,64,104", help="skyline sizes k (columns per side; 104: "
+    parser.add_argument("--sizes", default="16,24,32,48,64,104", help="skyline sizes k (columns per side; 104: "
                         "about 10,000 corners)")
     parser.add_argument("--no-scip", action="store_true")
     parser.add_argument("--data-only", action="store_true")
@@ -158,6 +164,12 @@ def main():
                        str(args.time_limit), str(grid)], timeout=36000)
         except (RuntimeError, subprocess.TimeoutExpired) as e:
             print("| %s | failed: %s |" % (name, str(e).splitlines()[-1][:200]), flush=True)
+            continue
+        if "failed" in f:
+            t = f["timings"]
+            print("| %s | %s | %s | %s | %s | %s | failed: %s | | | | | | %.0f | | |" % (
+                name, f["corners"], *(fmt(t[k]) if k in t else "—" for k in ("read", "extract", "adjacency", "dummies")),
+                f["failed"][:300].replace("|", "/"), f["peak_rss_mb"]), flush=True)
             continue
         numbered = [s for s in f["steps"] if isinstance(s["step"], int)]
         final = [s for s in f["steps"] if s["step"] == "f"]

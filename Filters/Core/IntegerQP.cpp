@@ -691,6 +691,12 @@ Result Solve(const Model& model, const Options& options)
     for (const auto& p : red.pairs)
       lp.terms.push_back({ p.i, p.j, p.offset, p.weight, 0.0, -1 });
     lp.numColumns = red.n + static_cast<int>(lp.terms.size());
+    result.lpColumns = lp.numColumns;
+    if (lp.numColumns > kMaxDenseLPColumns)
+      throw InputError(Message("the model is too large for this solver: its LP relaxation has ", lp.numColumns,
+        " columns after presolve (at most ", kMaxDenseLPColumns, "; the dense basis inverse would take ",
+        static_cast<long>(8.0 * lp.numColumns * lp.numColumns / (1 << 20)), " MB and each refactorization "
+        "hours); use a coarser grid or a smaller polycube"));
     for (size_t t = 0; t < lp.terms.size(); ++t)
     {
       lp.terms[t].epigraph = red.n + static_cast<int>(t);

@@ -99,6 +99,11 @@ enum class Status : int
 };
 const char* StatusName(Status status);
 
+// The LP relaxation keeps a dense inverse of its basis (lpColumns^2 doubles): past this many columns the
+// solver stops with an error saying so instead of allocating gigabytes and refactoring for hours. A
+// sparse factorization would lift it (README, "Limits").
+constexpr int kMaxDenseLPColumns = 12000;
+
 struct Options
 {
   long maxNodes = 2000000;        // branch-and-bound nodes at most
@@ -116,6 +121,7 @@ struct Result
   double gap = kInfinity;   // relative; 0 when proven optimal
   long nodes = 0;
   long lpIterations = 0;
+  int lpColumns = 0;        // columns of the LP relaxation after presolve (its basis is dense: n x n)
   double seconds = 0.0;
   std::string message;      // for Infeasible/Unbounded: the reason; for limits: what stopped it
   std::vector<std::string> conflict; // Infeasible: names of rows that cannot hold together, when known

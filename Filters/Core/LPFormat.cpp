@@ -38,7 +38,17 @@ std::string SafeName(const std::string& name, std::set<std::string>& used)
     const bool ok = std::isalnum(static_cast<unsigned char>(c)) || std::string("_.!#$%&(),;?@{}~|").find(c) != std::string::npos;
     s += ok ? c : '_';
   }
-  if (s.empty() || std::isdigit(static_cast<unsigned char>(s[0])) || s[0] == '.' || s[0] == 'e' || s[0] == 'E')
+  // Words a reader takes for a number or a keyword, whatever their place ("inf" read back as infinity was
+  // found by the LP reader's fuzz harness; a variable called "end" would end the file).
+  static const std::set<std::string> reserved = { "inf", "infinity", "nan", "free", "st", "s.t.", "st.", "subject",
+    "such", "to", "that", "bounds", "bound", "general", "generals", "gen", "integer", "integers", "binary",
+    "binaries", "bin", "end", "semi-continuous", "semis", "sos", "minimize", "minimum", "min", "maximize",
+    "maximum", "max" };
+  std::string lower;
+  for (char c : s)
+    lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (s.empty() || std::isdigit(static_cast<unsigned char>(s[0])) || s[0] == '.' || s[0] == 'e' || s[0] == 'E' ||
+    reserved.count(lower))
     s = "v_" + s;
   std::string unique = s;
   for (int k = 2; used.count(unique); ++k)

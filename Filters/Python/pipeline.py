@@ -102,11 +102,20 @@ def _column(fd, name):
 
 
 def run(input_path, params, log=print, models_dir=None):
-    """Runs the whole chain on `input_path`; returns the outputs (VTK data) and the report (a dict)."""
+    """Runs the whole chain on `input_path`; returns the outputs (VTK data) and the report (a dict).
+    A PipelineError carries `timings` (seconds of the stages that ran) and `facts` (counts known so far)."""
+    timings, facts = {}, {}
+    try:
+        return _run(input_path, params, log, models_dir, timings, facts)
+    except PipelineError as e:
+        e.timings, e.facts = timings, facts
+        raise
+
+
+def _run(input_path, params, log, models_dir, timings, facts):
     if not os.path.isfile(input_path):
         raise PipelineError("cannot read '%s': no such file" % input_path)
     log("input: %s" % input_path)
-    timings = {}
     try:
         reader = io.surface_reader(input_path)
     except io.InputFileError as e:
@@ -122,6 +131,7 @@ def run(input_path, params, log=print, models_dir=None):
     extract.SetGridResolution(params.grid_resolution)
     timings["extract"] = _update(extract, "PolycubeExtract", log)
     structure = extract.GetOutput(0)
+    facts["corners"] = structure.GetNumberOfPoints()
     log("extract: %d corners, %d edges, %d faces, genus %d, grid spacing %g (%.3f s)" % (
         structure.GetNumberOfPoints(), structure.GetNumberOfLines(),
         structure.GetFieldData().GetArray("FaceLabels").GetNumberOfTuples(), _field(structure, "Genus"),

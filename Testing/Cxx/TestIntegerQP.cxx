@@ -449,3 +449,44 @@ TEST(DualSimplex, StopsInsideOneLPWhenAskedAndResumes)
   for (int i = 0; i < 30; ++i)
     EXPECT_NEAR(lp.X()[i], 50.0, 1e-9);
 }
+
+TEST(IntegerQP, ModelsTooLargeForTheDenseBasisAreRefusedWithAReason)
+{
+  // A chain of 7000 variables pulled to alternating targets: 7000 + 6999 LP columns, past
+  // kMaxDenseLPColumns. The solver must say so at once instead of allocating a 1.5 GB basis inverse.
+  Model m;
+  for (int i = 0; i < 7000; ++i)
+  {
+    m.AddVariable("x" + std::to_string(i), -100, 100);
+    m.AddTarget(i, 1.0, (i % 2) ? 3.5 : -2.5);
+    if (i > 0)
+      m.AddPair(i - 1, i, 0.5);
+  }
+  try
+  {
+    Solve(m);
+    FAIL() << "expected the size limit";
+  }
+  catch (const InputError& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("too large for this solver"), std::string::npos) << e.what();
+  }
+}
+
+TEST(LPFormat, NamesThatReadAsNumbersOrKeywordsAreRenamed)
+{
+  // Found by the LP reader's fuzz harness: a variable called "inf" was written as is and read back as
+  // infinity. Any name a reader would take for a number or a section keyword gets a "v_" prefix.
+  polycube::qp::Model m;
+  for (const char* name : { "inf", "End", "free", "st", "Bounds", "nan", "x" })
+    m.AddVariable(name, -2, 2);
+  m.AddPair(0, 1, 1.0);
+  m.AddRow("r", { { 2, 1.0 }, { 3, 1.0 } }, polycube::qp::Sense::GreaterEqual, 1.0);
+  const std::string once = polycube::qp::WriteLP(m);
+  const polycube::qp::Model read = polycube::qp::ParseLP(once, "once.lp");
+  ASSERT_EQ(read.variables.size(), m.variables.size());
+  EXPECT_EQ(read.variables[0].name, "v_inf");
+  EXPECT_EQ(read.variables[1].name, "v_End");
+  EXPECT_EQ(read.variables[6].name, "x");
+  EXPECT_EQ(polycube::qp::WriteLP(read), once);
+}
