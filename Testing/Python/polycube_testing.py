@@ -39,3 +39,22 @@ class ErrorCatcher:
 
 
 
+
+
+def paraview_chain(source):
+    """PolycubeExtract -> VoronoiAdjacency -> DummyEdges -> AlignmentSolve -> QuadGrid on `source`, as
+    paraview.simple proxies with default properties (the plugin must be loaded); returns them in order."""
+    from paraview import simple
+    simple._add_functions(simple.__dict__)  # LoadPlugin added the proxy functions to its caller only
+    chain = [simple.PolycubeExtract(Input=source)]
+    for make in (simple.VoronoiAdjacency, simple.DummyEdges, simple.AlignmentSolve, simple.QuadGrid):
+        chain.append(make(Input=chain[-1]))
+    chain[-1].UpdatePipeline()
+    return chain
+
+
+def delete_proxies(proxies):
+    """Deletes paraview.simple proxies, downstream ones first."""
+    from paraview import simple
+    for proxy in reversed(proxies):
+        simple.Delete(proxy)

@@ -3,7 +3,7 @@ XML names, chain, report errors without crashing, and give the same counts as th
 import os
 import unittest
 
-from polycube_testing import HANDMADE, MESH_DIR, PLUGIN_FILE, data
+from polycube_testing import HANDMADE, MESH_DIR, PLUGIN_FILE, data, delete_proxies, paraview_chain
 
 PLUGIN_FILE_SOURCE = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))),
                                   "Plugin", "paraview.plugin")
@@ -98,16 +98,11 @@ class PluginTest(unittest.TestCase):
             path = os.path.join(bad, name)
             reader = PolycubeOFFReader(FileName=path) if name.endswith(".off") else simple.OpenDataFile(path)
             self.assertIsNotNone(reader, name)
-            extract = PolycubeExtract(Input=reader)
-            voronoi = VoronoiAdjacency(Input=extract)
-            dummies = DummyEdges(Input=voronoi)
-            solve = AlignmentSolve(Input=dummies)
-            layout = QuadGrid(Input=solve)
-            layout.UpdatePipeline()
+            chain = paraview_chain(reader)
+            extract, solve, layout = chain[0], chain[3], chain[4]
             for proxy, port in ((extract, 0), (extract, 1), (solve, 0), (layout, 0), (layout, 1)):
                 self.assertEqual(servermanager.Fetch(proxy, idx=port).GetNumberOfPoints(), 0, (name, port))
-            for proxy in (layout, solve, dummies, voronoi, extract, reader):
-                simple.Delete(proxy)
+            delete_proxies([reader] + chain)
 
 
 if __name__ == "__main__":

@@ -10,7 +10,7 @@ import sys
 import time
 import unittest
 
-from polycube_testing import PLUGIN_FILE, data
+from polycube_testing import PLUGIN_FILE, data, delete_proxies, paraview_chain
 
 from paraview import servermanager, simple
 
@@ -65,12 +65,8 @@ class PvServerTest(unittest.TestCase):
 
     def test_whole_chain_runs_on_the_server(self):
         reader = simple.OpenDataFile(data(MODEL))  # a path on the server (here the same machine)
-        extract = PolycubeExtract(Input=reader)
-        voronoi = VoronoiAdjacency(Input=extract)
-        dummies = DummyEdges(Input=voronoi)
-        solve = AlignmentSolve(Input=dummies)
-        layout = QuadGrid(Input=solve)
-        layout.UpdatePipeline()
+        chain = paraview_chain(reader)
+        extract, solve, layout = chain[0], chain[3], chain[4]
         with open(os.path.join(SOURCE_DIR, "Testing", "Data", "counts.json")) as f:
             expected = json.load(f)[MODEL]
         structure = servermanager.Fetch(extract, idx=0)
@@ -81,8 +77,7 @@ class PvServerTest(unittest.TestCase):
         mesh = servermanager.Fetch(layout, idx=0).GetFieldData()
         self.assertEqual(mesh.GetArray("NumberOfPatches").GetValue(0), expected["output_patches"])
         self.assertEqual(mesh.GetArray("NonRectangularPatches").GetValue(0), 0)
-        for proxy in (layout, solve, dummies, voronoi, extract, reader):
-            simple.Delete(proxy)
+        delete_proxies([reader] + chain)
 
     def test_an_error_on_the_server_leaves_it_running(self):
         sphere = simple.Sphere(ThetaResolution=16, PhiResolution=16)  # closed, not axis-aligned
