@@ -7,11 +7,13 @@ up to about 10,000 corners. Each model runs in a child process (so that its peak
 read, extract, adjacency, dummies, each alignment step's solve, the final step's solve, the rest of the
 alignment filter (model building, validation with TetGen), quad grid and layout (timed apart by the
 filter's progress events), peak resident memory. Then SCIP (pyscipopt, build/venv) solves each step's
-LP file with the same time limit; the ratio is SCIP's time over ours. Last, how the total grows with the
+LP file (with its own time limit, default 20 s); the ratio is SCIP's time over ours (">": SCIP stopped at
+its limit). Last, how the total grows with the
 number of corners (a power law fitted to the generated models). Not a test: it prints figures
 (BENCHMARKS.md has a run and the machine).
 
-    ./benchmarks/pipeline_benchmark.py [--time-limit 60] [--sizes 16,24,32,48,64,104] [--no-scip] [--data-only]
+    ./benchmarks/pipeline_benchmark.py [--time-limit 60] [--scip-time-limit 20] [--sizes 16,24,32,48,64,104]
+        [--no-scip] [--data-only]
 
 Needs a build (scripts/build.sh); runs in Debian's /usr/bin/python3 (ParaView's VTK), with the build's
 `polycubelayout` package (BUILD_DIR, default build/).
@@ -65,7 +67,7 @@ def run_one(path, models_dir, time_limit, grid_resolution):
     figures = {
         "corners": report["corners"], "faces": report["faces"], "pairs": report["pairs"],
         "dummies": report["dummies"], "read": t["read"], "extract": t["extract"], "adjacency": t["adjacency"],
-        "dummies_s": t["dummies"],
+        "dummies_s": t["dummies"], "input_layout": t["input_layout"],
         "steps": [{k: s[k] for k in ("step", "time_s", "nodes", "status", "gap", "alignments")} for s in steps],
         "alignment_other": t["alignment"] - solve_time,
         "quad_mesh": marks.get(0.5, end) - start, "layout": marks.get(0.9, end) - marks.get(0.5, start),
@@ -127,7 +129,8 @@ def fmt(seconds):
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--time-limit", type=float, default=60.0, help="seconds per solve, ours and SCIP's")
+    parser.add_argument("--time-limit", type=float, default=60.0, help="seconds per solve of ours")
+    parser.add_argument("--scip-time-limit", type=float, default=20.0, help="seconds per solve of SCIP's")
     parser.add_argument("--sizes", default="16,24,32,48,64,104", help="skyline sizes k (columns per side; 104: "
                         "about 10,000 corners)")
     parser.add_argument("--no-scip", action="store_true")
@@ -148,13 +151,13 @@ def main():
         sizes = [int(k) for k in args.sizes.split(",") if k]
         models += [(name, path, max(32, k)) for (name, path), k in zip(generated_models(sizes, work), sizes)]
     use_scip = not args.no_scip and os.path.exists(VENV_PYTHON)
-    print("# pipeline benchmark: %d models, solve time limit %g s, SCIP %s" % (
-        len(models), args.time_limit, "on" if use_scip else "off (no build/venv or --no-scip)"))
+    print("# pipeline benchmark: %d models, solve time limit %g s (SCIP: %g s), SCIP %s" % (
+        len(models), args.time_limit, args.scip_time_limit, "on" if use_scip else "off (no build/venv or --no-scip)"))
     print("# times in seconds; 'steps' lists each alignment step's solve (* not proven: limit reached), "
           "'align. rest' is model building and validation (TetGen)")
-    print("| model | corners | read | extract | adjacency | dummies | steps | final | align. rest | quad grid "
-          "| layout | total | peak MB | patches in → quant. → out | SCIP/ours per step |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    print("| model | corners | read | extract | input layout | adjacency | dummies | steps | final | align. rest "
+          "| quad grid | layout | total | peak MB | patches in → quant. → out | SCIP/ours per step |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     rows = []
     for name, path, grid in models:
         models_dir = os.path.join(work, "models", name.replace(" ", "_").replace("=", ""))
@@ -167,9 +170,13 @@ def main():
             continue
         if "failed" in f:
             t = f["timings"]
-            print("| %s | %s | %s | %s | %s | %s | failed: %s | | | | | | %.0f | | |" % (
-                name, f["corners"], *(fmt(t[k]) if k in t else "—" for k in ("read", "extract", "adjacency", "dummies")),
+            print("| %s | %s | %s | %s | %s | %s | %s | failed: %s | | | | | | %.0f | | |" % (
+                name, f["corners"], *(fmt(t[k]) if k in t else "—"
+                                      for k in ("read", "extract", "input_layout", "adjacency", "dummies")),
                 f["failed"][:300].replace("|", "/"), f["peak_rss_mb"]), flush=True)
+            f.update(name=name, extract=t.get("extract"), input_layout=t.get("input_layout"),
+                     adjacency=t.get("adjacency"), dummies_s=t.get("dummies"))
+            rows.append(f)
             continue
         numbered = [s for s in f["steps"] if isinstance(s["step"], int)]
         final = [s for s in f["steps"] if s["step"] == "f"]
@@ -181,8 +188,8 @@ def main():
                 if not os.path.exists(lp):
                     continue
                 try:
-                    r = child([VENV_PYTHON, os.path.abspath(__file__), "--scip-one", lp, str(args.time_limit)],
-                              timeout=args.time_limit * 5 + 120)
+                    r = child([VENV_PYTHON, os.path.abspath(__file__), "--scip-one", lp, str(args.scip_time_limit)],
+                              timeout=args.scip_time_limit * 5 + 120)
                 except (RuntimeError, subprocess.TimeoutExpired):
                     ratios.append("err")
                     continue
@@ -190,21 +197,25 @@ def main():
                 ratios.append(("%s%.1f" % (">" if not r["proven"] else "", ratio)))
         f["name"] = name
         rows.append(f)
-        print("| %s | %d | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %.0f | %d → %s → %d | %s |" % (
-            name, f["corners"], fmt(f["read"]), fmt(f["extract"]), fmt(f["adjacency"]), fmt(f["dummies_s"]),
+        print("| %s | %d | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %.0f | %d → %s → %d | %s |" % (
+            name, f["corners"], fmt(f["read"]), fmt(f["extract"]), fmt(f["input_layout"]), fmt(f["adjacency"]),
+            fmt(f["dummies_s"]),
             " ".join(mark(s) for s in numbered), " ".join(mark(s) for s in final), fmt(f["alignment_other"]),
             fmt(f["quad_mesh"]), fmt(f["layout"]), fmt(f["total"]), f["peak_rss_mb"], f["input_patches"],
             f["quantized_patches"], f["output_patches"], " ".join(ratios) if ratios else "—"), flush=True)
 
-    generated = [r for r in rows if r["name"].startswith("skyline")]
+    generated = [r for r in rows if r["name"].startswith("skyline k=")]
     if len(generated) >= 2:
         print("\n# growth with the number of corners (generated models; least-squares power law t = c * n^p)")
-        for key in ("extract", "adjacency", "dummies_s", "quad_mesh", "layout", "total"):
-            xs = [math.log(r["corners"]) for r in generated]
-            ys = [math.log(max(r[key], 1e-6)) for r in generated]
+        for key in ("extract", "input_layout", "adjacency", "dummies_s", "quad_mesh", "layout", "total"):
+            have = [r for r in generated if r.get(key) is not None]  # failed runs: the stages that ran
+            if len(have) < 2:
+                continue
+            xs = [math.log(r["corners"]) for r in have]
+            ys = [math.log(max(r[key], 1e-6)) for r in have]
             mx, my = sum(xs) / len(xs), sum(ys) / len(ys)
             p = sum((x - mx) * (y - my) for x, y in zip(xs, ys)) / max(sum((x - mx) ** 2 for x in xs), 1e-12)
-            print("- %s: p = %.2f" % (key.replace("_s", ""), p))
+            print("- %s: p = %.2f (%d models)" % (key.replace("_s", ""), p, len(have)))
         mem = [(r["corners"], r["peak_rss_mb"]) for r in generated]
         print("- peak memory (MB) by corners: " + ", ".join("%d: %.0f" % m for m in mem))
 
