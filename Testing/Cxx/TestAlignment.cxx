@@ -196,15 +196,16 @@ TEST(Alignment, AStepThatAlignsNothingNeverMakesTheLayoutWorse)
 
 TEST(Alignment, KeepFewerPatchesOutputsTheQuantizedPolycubeWhenItIsBetter)
 {
-  // eight at 10 cells: the alignment steps end with 242 patches, quantization alone with 224.
-  const Polycube pc = OnGrid("eight_polycube.obj", 0.0, 10);
+  // handle at 4 cells: the alignment steps end with 312 patches, quantization alone with 308 (eight at 10
+  // cells, 242 against 224, is the README's example; this one is quicker).
+  const Polycube pc = OnGrid("handle_polycube.obj", 0.0, 4);
   AlignmentOptions o;
   const AlignmentResult kept = OptimizeAlignment(pc, nullptr, nullptr, o);
   ASSERT_TRUE(kept.valid && kept.hasQuantized);
-  EXPECT_EQ(kept.optimizedPatches, 242);
-  EXPECT_EQ(kept.quantizedPatches, 224);
+  EXPECT_EQ(kept.optimizedPatches, 312);
+  EXPECT_EQ(kept.quantizedPatches, 308);
   EXPECT_TRUE(kept.outputIsQuantized);
-  EXPECT_EQ(Patches(kept.polycube, GridMode::UnitGrid), 224);
+  EXPECT_EQ(Patches(kept.polycube, GridMode::UnitGrid), 308);
   EXPECT_TRUE(ValidatePolycube(kept.polycube, pc).valid);
   for (const auto& k : kept.kept) // the alignments reported kept are those of the output
     EXPECT_EQ(kept.polycube.corners[k.a].position[k.axis], kept.polycube.corners[k.b].position[k.axis]);
@@ -212,5 +213,5 @@ TEST(Alignment, KeepFewerPatchesOutputsTheQuantizedPolycubeWhenItIsBetter)
   o.keepFewerPatches = false;
   const AlignmentResult steps = OptimizeAlignment(pc, nullptr, nullptr, o);
   EXPECT_FALSE(steps.outputIsQuantized);
-  EXPECT_EQ(Patches(steps.polycube, GridMode::UnitGrid), 242);
+  EXPECT_EQ(Patches(steps.polycube, GridMode::UnitGrid), 312);
 }
