@@ -1,12 +1,19 @@
 #!/usr/bin/env bash
-# Runs the libFuzzer harnesses (Testing/Fuzz) for a bounded time each: scripts/fuzz.sh [SECONDS] (default 60).
+# Runs the libFuzzer harnesses (Testing/Fuzz) for a bounded time each: scripts/fuzz.sh [SECONDS] (default 60),
+# or for a fixed number of inputs from a fixed seed: scripts/fuzz.sh --runs N (repeatable for the LP reader).
 # Builds the VTK-free core with clang (coverage + ASan + UBSan) in build-fuzz/, fuzzes from a copy of the
 # committed seed corpus (Testing/Fuzz/corpus/<harness>), and, should a harness crash, copies the crashing
 # input into Testing/Fuzz/regressions/<harness>/ and fails: fix the cause, keep the file (ctest replays it).
-# Called by scripts/test.sh with 30 s per harness.
+# Called by scripts/test.sh as --runs 60000 (CI must not turn red at random: new inputs are for exploring runs).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-seconds="${1:-60}"
+if [ "${1:-}" = "--runs" ]; then
+  budget=(-runs="${2:?--runs needs a number}" -seed=1)
+  what="${2} inputs (seed 1)"
+else
+  budget=(-max_total_time="${1:-60}")
+  what="${1:-60} s"
+fi
 build_dir="${FUZZ_BUILD_DIR:-$here/build-fuzz}"
 bash "$here/scripts/install-deps.sh"
 if [ ! -f "$build_dir/build.ninja" ]; then
@@ -22,9 +29,9 @@ for harness in SurfaceExtraction LPReader; do
   rm -rf "$work"
   mkdir -p "$work/corpus" "$work/artifacts"
   cp "$here/Testing/Fuzz/corpus/$harness/"* "$work/corpus/"
-  echo "fuzz: $harness for ${seconds} s"
+  echo "fuzz: $harness for $what"
   # -timeout: one input taking over 10 s counts as a hang (a finding too); -rss_limit_mb: so does 4 GB.
-  if ! "$build_dir/Testing/Fuzz/fuzz-$harness" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=4096 \
+  if ! "$build_dir/Testing/Fuzz/fuzz-$harness" "${budget[@]}" -timeout=10 -rss_limit_mb=4096 \
       -print_final_stats=1 -artifact_prefix="$work/artifacts/" "$work/corpus" > "$work/log.txt" 2>&1; then
     status=1
   fi

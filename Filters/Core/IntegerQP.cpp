@@ -141,6 +141,11 @@ void Model::Validate() const
       throw InputError(Message("variable ", v.name, " has a NaN or infinite coefficient"));
     if (v.quadratic < 0)
       throw InputError(Message("variable ", v.name, " has a negative quadratic coefficient: the objective is not convex"));
+    // Solutions are 64-bit integers computed in doubles: finite bounds past 2^52 would not round-trip (found
+    // by the LP reader's fuzz harness: a variable fixed to 1e97 overflowed the conversion).
+    for (double bound : { v.lower, v.upper })
+      if (std::isfinite(bound) && std::abs(bound) > kMaxIntegerBound)
+        throw InputError(Message("variable ", v.name, " has the bound ", bound, ", beyond the solver's integer range (|x| <= 2^52)"));
   }
   for (const auto& t : this->targets)
   {
@@ -149,6 +154,9 @@ void Model::Validate() const
     if (!(t.weight >= 0) || !std::isfinite(t.weight) || !std::isfinite(t.value))
       throw InputError(Message("the target term of ", this->variables[t.i].name,
         " has a negative or non-finite weight or value"));
+    if (std::abs(t.value) > kMaxIntegerBound)
+      throw InputError(Message("the target of ", this->variables[t.i].name, " is ", t.value,
+        ", beyond the solver's integer range (|x| <= 2^52)"));
   }
   for (const auto& p : this->pairs)
   {
@@ -928,7 +936,13 @@ Result Solve(const Model& model, const Options& options)
     result.hasSolution = true;
     result.x.resize(model.variables.size());
     for (size_t i = 0; i < model.variables.size(); ++i)
-      result.x[i] = static_cast<long long>(incumbent[red.classOf[i]] + red.centre[red.classOf[i]] + red.offsetOf[i]);
+    {
+      const double value = incumbent[red.classOf[i]] + red.centre[red.classOf[i]] + red.offsetOf[i];
+      if (!(std::abs(value) <= kMaxIntegerBound)) // rows can push unbounded variables anywhere
+        throw InputError(Message("the solution's ", model.variables[i].name, " = ", value,
+          " is beyond the solver's integer range (|x| <= 2^52): bound the variables"));
+      result.x[i] = static_cast<long long>(value);
+    }
     const std::string violated = model.FirstViolation(result.x);
     if (!violated.empty())
       throw std::runtime_error("internal error: the solution violates " + violated + "; please report this model");

@@ -104,6 +104,9 @@ const char* StatusName(Status status);
 // sparse factorization would lift it (README, "Limits").
 constexpr int kMaxDenseLPColumns = 12000;
 
+// Finite variable bounds must lie within +-2^52, where doubles hold every integer exactly.
+constexpr double kMaxIntegerBound = 4503599627370496.0;
+
 struct Options
 {
   long maxNodes = 2000000;        // branch-and-bound nodes at most

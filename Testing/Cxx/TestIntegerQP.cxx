@@ -490,3 +490,22 @@ TEST(LPFormat, NamesThatReadAsNumbersOrKeywordsAreRenamed)
   EXPECT_EQ(read.variables[6].name, "x");
   EXPECT_EQ(polycube::qp::WriteLP(read), once);
 }
+
+TEST(IntegerQP, ValuesBeyondTheIntegerRangeAreRefused)
+{
+  // Found by the LP reader's fuzz harness: a variable fixed to 1e97 overflowed the conversion of the
+  // solution to 64-bit integers (undefined behaviour). Bounds and targets past 2^52 are now input errors.
+  Model fixed;
+  fixed.AddVariable("c", 1e97, 1e97);
+  EXPECT_THROW(Solve(fixed), InputError);
+  Model target;
+  target.AddVariable("x");
+  target.AddTarget(0, 1.0, 1e20);
+  EXPECT_THROW(Solve(target), InputError);
+  Model fine;
+  fine.AddVariable("x", -kMaxIntegerBound, kMaxIntegerBound);
+  fine.AddTarget(0, 1.0, 12.4);
+  const Result r = Solve(fine);
+  ASSERT_TRUE(r.hasSolution);
+  EXPECT_EQ(r.x[0], 12);
+}
