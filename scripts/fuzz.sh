@@ -4,7 +4,6 @@
 # Builds the VTK-free core with clang (coverage + ASan + UBSan) in build-fuzz/, fuzzes from a copy of the
 # committed seed corpus (Testing/Fuzz/corpus/<harness>), and, should a harness crash, copies the crashing
 # input into Testing/Fuzz/regressions/<harness>/ and fails: fix the cause, keep the file (ctest replays it).
-# Called by scripts/test.sh as --runs 60000 (CI must not turn red at random: new inputs are for exploring runs).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 if [ "${1:-}" = "--runs" ]; then

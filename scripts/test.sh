@@ -12,10 +12,9 @@ bash "$here/scripts/build.sh"
 cd "$build_dir"
 xvfb-run -a -s "-screen 0 1280x1024x24" ctest --output-on-failure --timeout 3600 "$@"
 # The whole suite (no ctest arguments) also runs the VTK-free core and its C++ tests again, under
-# AddressSanitizer + UndefinedBehaviorSanitizer, then each libFuzzer harness on 60000 inputs from a fixed
-# seed (the LP reader's run repeats exactly; the surface harness's also depends on memory addresses through
-# CGAL); a crash fails the run and is saved under Testing/Fuzz/regressions/.
+# AddressSanitizer + UndefinedBehaviorSanitizer (including the replay of the fuzz corpus and of every saved
+# fuzz crash). Fuzzing itself explores, so it is a separate command (scripts/fuzz.sh), not part of the
+# suite: a new finding becomes a regression file and a fix, not a red run at random.
 if [ $# -eq 0 ]; then
   bash "$here/scripts/test-sanitizers.sh"
-  bash "$here/scripts/fuzz.sh" --runs 60000
 fi

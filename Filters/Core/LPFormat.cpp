@@ -683,6 +683,11 @@ private:
   Model Build()
   {
     this->FoldWriterConstant();
+    // A constant moved across (e.g. "x + 1e999 >= 0") can make a right-hand side infinite even when the
+    // written one is finite: rejected here as a written infinite one is (found by the fuzz harness).
+    for (const Row& row : this->Rows)
+      if (!std::isfinite(row.rhs))
+        throw InputError(Message(this->Source, ": row ", row.name, " has a non-finite right-hand side"));
     Model model;
     const int n = static_cast<int>(this->Names.size());
     for (int i = 0; i < n; ++i)
