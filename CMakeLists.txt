@@ -22,7 +22,8 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 if(POLYCUBE_CORE_ONLY)
   # The sanitizer configuration (scripts/test-sanitizers.sh): the core and its C++ tests only.
   enable_testing()
-  add_subdirectory(Filters/Core)
+  add_subdirectory(Filters/Base)
+  add_subdirectory(Filters/Tools)
   if(NOT POLYCUBE_FUZZ)
     add_subdirectory(Testing/Cxx)
   endif()
@@ -41,8 +42,9 @@ if(POLYCUBE_ENABLE_TESTING)
   enable_testing()
 endif()
 
-# The VTK-free algorithm library (plain C++17): unit-tested on its own.
-add_subdirectory(Filters/Core)
+# The VTK-free algorithm library (plain C++17): unit-tested on its own; and its command-line tools.
+add_subdirectory(Filters/Base)
+add_subdirectory(Filters/Tools)
 
 # The VTK module with the filters (thin wrappers over the core).
 vtk_module_scan(

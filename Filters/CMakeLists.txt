@@ -1,4 +1,4 @@
-# The VTK module: thin vtkAlgorithm wrappers over the VTK-free core (Filters/Core), which is linked
+# The VTK module: thin vtkAlgorithm wrappers over the VTK-free library (Filters/Base), which is linked
 # privately so no Eigen/CGAL/TetGen type reaches a wrapped header.
 set(classes
   vtkPolycubeExtract
@@ -15,4 +15,4 @@ vtk_module_add_module(PolycubeLayout::Filters
   HEADERS PolycubeArrayNames.h
   SOURCES PolycubeVTKConversion.cxx
   PRIVATE_HEADERS PolycubeVTKConversion.h)
-vtk_module_link(PolycubeLayout::Filters PRIVATE PolycubeCore)
+vtk_module_link(PolycubeLayout::Filters PRIVATE PolycubeBase)

@@ -1,6 +1,6 @@
 #include "PolycubeVTKConversion.h"
 
-#include "Error.h"
+#include "Common/Error.h"
 #include "PolycubeArrayNames.h"
 
 #include <vtkCellArray.h>

@@ -2,11 +2,11 @@
 #ifndef PolycubeVTKConversion_h
 #define PolycubeVTKConversion_h
 
-#include "CandidatePairs.h"
-#include "DummyEdges.h"
-#include "GridMapping.h"
-#include "Polycube.h"
-#include "SurfaceMesh.h"
+#include "Candidates/CandidatePairs.h"
+#include "Candidates/DummyEdges.h"
+#include "Polycube/GridMapping.h"
+#include "Polycube/Polycube.h"
+#include "Mesh/SurfaceMesh.h"
 
 #include <initializer_list>
 #include <string>

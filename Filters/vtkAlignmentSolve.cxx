@@ -1,12 +1,12 @@
 #include "vtkAlignmentSolve.h"
 
-#include "AlignmentOptimizer.h"
-#include "Error.h"
+#include "Alignment/AlignmentOptimizer.h"
+#include "Common/Error.h"
 #include "PolycubeArrayNames.h"
-#include "PolycubeValidation.h"
+#include "Alignment/PolycubeValidation.h"
 #include "PolycubeVTKConversion.h"
-#include "QuadLayout.h"
-#include "QuadMesh.h"
+#include "Layout/QuadLayout.h"
+#include "Layout/QuadMesh.h"
 
 #include <vtkCellData.h>
 #include <vtkDoubleArray.h>

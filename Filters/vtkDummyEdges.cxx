@@ -1,6 +1,6 @@
 #include "vtkDummyEdges.h"
 
-#include "DummyEdges.h"
+#include "Candidates/DummyEdges.h"
 #include "PolycubeArrayNames.h"
 #include "PolycubeVTKConversion.h"
 

@@ -1,10 +1,10 @@
 #include "vtkPolycubeExtract.h"
 
-#include "Error.h"
-#include "GraphColoring.h"
-#include "GridMapping.h"
+#include "Common/Error.h"
+#include "Common/GraphColoring.h"
+#include "Polycube/GridMapping.h"
 #include "PolycubeArrayNames.h"
-#include "PolycubeExtraction.h"
+#include "Polycube/PolycubeExtraction.h"
 #include "PolycubeVTKConversion.h"
 
 #include <vtkCellData.h>

@@ -1,7 +1,7 @@
 #include "vtkPolycubeOBJWriter.h"
 
 #include "PolycubeVTKConversion.h"
-#include "SurfaceIO.h"
+#include "Mesh/SurfaceIO.h"
 
 #include <vtkCellData.h>
 #include <vtkDataArray.h>

@@ -1,7 +1,7 @@
 #include "vtkPolycubeOFFReader.h"
 
 #include "PolycubeVTKConversion.h"
-#include "SurfaceIO.h"
+#include "Mesh/SurfaceIO.h"
 
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>

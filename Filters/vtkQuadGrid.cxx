@@ -1,10 +1,10 @@
 #include "vtkQuadGrid.h"
 
-#include "Error.h"
+#include "Common/Error.h"
 #include "PolycubeArrayNames.h"
 #include "PolycubeVTKConversion.h"
-#include "QuadLayout.h"
-#include "QuadMesh.h"
+#include "Layout/QuadLayout.h"
+#include "Layout/QuadMesh.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>

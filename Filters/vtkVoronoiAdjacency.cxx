@@ -1,6 +1,6 @@
 #include "vtkVoronoiAdjacency.h"
 
-#include "CandidatePairs.h"
+#include "Candidates/CandidatePairs.h"
 #include "PolycubeArrayNames.h"
 #include "PolycubeVTKConversion.h"
 

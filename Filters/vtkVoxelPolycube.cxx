@@ -1,9 +1,9 @@
 #include "vtkVoxelPolycube.h"
 
-#include "Error.h"
+#include "Common/Error.h"
 #include "PolycubeArrayNames.h"
 #include "PolycubeVTKConversion.h"
-#include "VoxelPolycube.h"
+#include "Polycube/VoxelPolycube.h"
 
 #include <vtkFieldData.h>
 #include <vtkInformation.h>

@@ -5,7 +5,7 @@ set(POLYCUBE_DATA_DIR "${PROJECT_SOURCE_DIR}/Data" CACHE INTERNAL "")
 # The real meshes live beside the repository (shared/data/meshes); override with -DPOLYCUBE_MESH_DIR=...
 set(POLYCUBE_MESH_DIR "${PROJECT_SOURCE_DIR}/../shared/data/meshes" CACHE PATH "Folder of the CGAL demo meshes")
 
-add_executable(PolycubeCoreTests
+add_executable(PolycubeBaseTests
   TestExtraction.cxx
   TestBadInput.cxx
   TestVoxelPolycube.cxx
@@ -13,11 +13,11 @@ add_executable(PolycubeCoreTests
   TestIntegerQP.cxx
   TestCandidatesAndDummies.cxx
   TestAlignment.cxx)
-target_link_libraries(PolycubeCoreTests PRIVATE PolycubeCore GTest::gtest GTest::gtest_main)
-target_compile_definitions(PolycubeCoreTests PRIVATE
+target_link_libraries(PolycubeBaseTests PRIVATE PolycubeBase GTest::gtest GTest::gtest_main)
+target_compile_definitions(PolycubeBaseTests PRIVATE
   POLYCUBE_DATA_DIR="${POLYCUBE_DATA_DIR}"
   POLYCUBE_BAD_DIR="${PROJECT_SOURCE_DIR}/Testing/Data/Bad"
   POLYCUBE_MESH_DIR="${POLYCUBE_MESH_DIR}")
 include(GoogleTest)
-gtest_discover_tests(PolycubeCoreTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "cxx")
+gtest_discover_tests(PolycubeBaseTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "cxx")
 

@@ -1,14 +1,14 @@
 // The alignment optimisation: expected alignments on hand-made cases, the face-plane rows, an infeasible
 // step resolved, and validity, real alignments, kept input alignments and distances on every Data model.
-#include "AlignmentModel.h"
-#include "AlignmentOptimizer.h"
-#include "Error.h"
-#include "GridMapping.h"
-#include "PolycubeExtraction.h"
-#include "PolycubeValidation.h"
-#include "QuadLayout.h"
-#include "QuadMesh.h"
-#include "SurfaceIO.h"
+#include "Alignment/AlignmentModel.h"
+#include "Alignment/AlignmentOptimizer.h"
+#include "Common/Error.h"
+#include "Polycube/GridMapping.h"
+#include "Polycube/PolycubeExtraction.h"
+#include "Alignment/PolycubeValidation.h"
+#include "Layout/QuadLayout.h"
+#include "Layout/QuadMesh.h"
+#include "Mesh/SurfaceIO.h"
 #include "TestMeshes.h"
 
 #include <gtest/gtest.h>

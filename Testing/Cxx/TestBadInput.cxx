@@ -1,7 +1,7 @@
 // Bad input gets an InputError naming what is wrong and where; never a result that looks valid.
-#include "Error.h"
-#include "PolycubeExtraction.h"
-#include "SurfaceIO.h"
+#include "Common/Error.h"
+#include "Polycube/PolycubeExtraction.h"
+#include "Mesh/SurfaceIO.h"
 #include "TestMeshes.h"
 
 #include <gtest/gtest.h>

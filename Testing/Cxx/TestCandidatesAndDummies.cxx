@@ -1,13 +1,13 @@
 // Voronoi adjacencies, the selection of candidate pairs, the corner look-up tables and the dummy edges.
-#include "CandidatePairs.h"
-#include "CornerLUT.h"
-#include "DummyEdges.h"
-#include "GridMapping.h"
-#include "PolycubeExtraction.h"
-#include "PolycubeGeometry.h"
-#include "SurfaceIO.h"
+#include "Candidates/CandidatePairs.h"
+#include "Candidates/CornerLUT.h"
+#include "Candidates/DummyEdges.h"
+#include "Polycube/GridMapping.h"
+#include "Polycube/PolycubeExtraction.h"
+#include "Polycube/PolycubeGeometry.h"
+#include "Mesh/SurfaceIO.h"
 #include "TestMeshes.h"
-#include "VoxelPolycube.h"
+#include "Polycube/VoxelPolycube.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // Extraction on the hand-made Data polycubes: counts worked out by hand (see Data/README.md).
-#include "Error.h"
-#include "PolycubeExtraction.h"
-#include "SurfaceIO.h"
+#include "Common/Error.h"
+#include "Polycube/PolycubeExtraction.h"
+#include "Mesh/SurfaceIO.h"
 
 #include <gtest/gtest.h>
 

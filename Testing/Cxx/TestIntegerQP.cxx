@@ -1,9 +1,9 @@
 // The exact integer QP solver: brute-force enumeration on random small models, the edge cases, the LP
 // format round trip, limits and determinism.
-#include "DualSimplex.h"
-#include "Error.h"
-#include "IntegerQP.h"
-#include "LPFormat.h"
+#include "Solver/DualSimplex.h"
+#include "Common/Error.h"
+#include "Solver/IntegerQP.h"
+#include "Solver/LPFormat.h"
 
 #include <gtest/gtest.h>
 

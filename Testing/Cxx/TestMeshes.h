@@ -1,10 +1,10 @@
 // Small synthetic surfaces for the core tests.
 #pragma once
 
-#include "GridMapping.h"
-#include "PolycubeExtraction.h"
-#include "SurfaceIO.h"
-#include "SurfaceMesh.h"
+#include "Polycube/GridMapping.h"
+#include "Polycube/PolycubeExtraction.h"
+#include "Mesh/SurfaceIO.h"
+#include "Mesh/SurfaceMesh.h"
 
 #include <cmath>
 #include <string>

@@ -1,12 +1,12 @@
 // Quad mesh and quad layout (base complex): hand-computed patch counts, both grid modes, rectangles.
-#include "Error.h"
-#include "GridMapping.h"
-#include "PolycubeExtraction.h"
-#include "QuadLayout.h"
-#include "QuadMesh.h"
-#include "SurfaceIO.h"
+#include "Common/Error.h"
+#include "Polycube/GridMapping.h"
+#include "Polycube/PolycubeExtraction.h"
+#include "Layout/QuadLayout.h"
+#include "Layout/QuadMesh.h"
+#include "Mesh/SurfaceIO.h"
 #include "TestMeshes.h"
-#include "VoxelPolycube.h"
+#include "Polycube/VoxelPolycube.h"
 
 #include <gtest/gtest.h>
 

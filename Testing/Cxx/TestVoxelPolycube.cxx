@@ -1,10 +1,10 @@
 // The voxel polycube generator on the real meshes of shared/data/meshes and on synthetic ones: its output is
 // always a valid polycube, deterministic, and the plane offsets never change the combinatorics.
-#include "Error.h"
-#include "PolycubeExtraction.h"
-#include "SurfaceIO.h"
+#include "Common/Error.h"
+#include "Polycube/PolycubeExtraction.h"
+#include "Mesh/SurfaceIO.h"
 #include "TestMeshes.h"
-#include "VoxelPolycube.h"
+#include "Polycube/VoxelPolycube.h"
 
 #include <gtest/gtest.h>
 

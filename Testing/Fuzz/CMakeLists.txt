@@ -5,14 +5,14 @@
 set(polycube_fuzz_harnesses SurfaceExtraction LPReader)
 foreach(harness IN LISTS polycube_fuzz_harnesses)
   add_executable(replay-${harness} Fuzz${harness}.cxx FuzzReplay.cxx)
-  target_link_libraries(replay-${harness} PRIVATE PolycubeCore)
+  target_link_libraries(replay-${harness} PRIVATE PolycubeBase)
   add_test(NAME fuzz_replay.${harness}
     COMMAND replay-${harness} "${CMAKE_CURRENT_SOURCE_DIR}/corpus/${harness}"
       "${CMAKE_CURRENT_SOURCE_DIR}/regressions/${harness}")
   set_tests_properties(fuzz_replay.${harness} PROPERTIES LABELS "cxx;fuzz" TIMEOUT 600)
   if(POLYCUBE_FUZZ)
     add_executable(fuzz-${harness} Fuzz${harness}.cxx)
-    target_link_libraries(fuzz-${harness} PRIVATE PolycubeCore)
+    target_link_libraries(fuzz-${harness} PRIVATE PolycubeBase)
     target_link_options(fuzz-${harness} PRIVATE -fsanitize=fuzzer)
   endif()
 endforeach()

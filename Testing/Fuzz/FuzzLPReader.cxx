@@ -2,9 +2,9 @@
 // it accepts must write back to LP text that reads again into the same model (written again, the
 // text is identical); the solver then runs on small models with a tight node limit.
 // polycube::InputError is the documented answer to bad input; anything else is a finding.
-#include "Error.h"
-#include "IntegerQP.h"
-#include "LPFormat.h"
+#include "Common/Error.h"
+#include "Solver/IntegerQP.h"
+#include "Solver/LPFormat.h"
 
 #include <cstddef>
 #include <cstdint>

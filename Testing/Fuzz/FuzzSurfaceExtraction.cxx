@@ -5,14 +5,14 @@
 // surface (points on a small integer lattice, so that axis-aligned faces are common and the fuzzer gets
 // past the first checks; see DecodeBinarySurface). polycube::InputError is the documented answer to bad
 // input; any other exception, a crash or a sanitizer report is a finding.
-#include "CandidatePairs.h"
-#include "DummyEdges.h"
-#include "Error.h"
-#include "GridMapping.h"
-#include "PolycubeExtraction.h"
-#include "QuadLayout.h"
-#include "QuadMesh.h"
-#include "SurfaceIO.h"
+#include "Candidates/CandidatePairs.h"
+#include "Candidates/DummyEdges.h"
+#include "Common/Error.h"
+#include "Polycube/GridMapping.h"
+#include "Polycube/PolycubeExtraction.h"
+#include "Layout/QuadLayout.h"
+#include "Layout/QuadMesh.h"
+#include "Mesh/SurfaceIO.h"
 
 #include <cstddef>
 #include <cstdint>

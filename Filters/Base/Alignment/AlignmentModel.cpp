@@ -1,0 +1,157 @@
+#include "Alignment/AlignmentModel.h"
+
+#include "Common/Error.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace polycube
+{
+
+std::array<int, 3> IntegerDirection(const Vec3& d)
+{
+  const double largest = std::max({ std::abs(d[0]), std::abs(d[1]), std::abs(d[2]) });
+  std::array<int, 3> r{ 0, 0, 0 };
+  if (largest == 0)
+    return r;
+  for (int k = 0; k < 3; ++k)
+    r[k] = d[k] == 0.0 ? 0 : static_cast<int>(std::lround(8.0 * d[k] / largest));
+  return r;
+}
+
+namespace
+{
+// 4.2.4: a plane through the mid-point of a and b, normal to their (integer-rounded) direction; a stays on
+// its side, b on the other, strictly. Returns the two rows' indices.
+std::vector<int> AddHalfSpaceRows(qp::Model& model, const Polycube& pc, const std::vector<std::array<int, 3>>& var,
+  int a, int b, const std::string& name)
+{
+  const Vec3& va = pc.corners[a].position;
+  const Vec3& vb = pc.corners[b].position;
+  const std::array<int, 3> d = IntegerDirection(vb - va);
+  const Vec3 mid = 0.5 * (va + vb);
+  const double offset = d[0] * mid[0] + d[1] * mid[1] + d[2] * mid[2];
+  std::vector<std::pair<int, double>> ta, tb;
+  for (int k = 0; k < 3; ++k)
+    if (d[k] != 0)
+    {
+      ta.push_back({ var[a][k], static_cast<double>(d[k]) });
+      tb.push_back({ var[b][k], static_cast<double>(d[k]) });
+    }
+  std::vector<int> rows{ static_cast<int>(model.rows.size()), static_cast<int>(model.rows.size()) + 1 };
+  model.AddStrictRow(name + "_a", ta, true, offset);
+  model.AddStrictRow(name + "_b", tb, false, offset);
+  return rows;
+}
+} // namespace
+
+AlignmentModel BuildAlignmentModel(const AlignmentModelInput& in)
+{
+  const Polycube& pc = *in.current;
+  const std::vector<Vec3>& target = *in.target;
+  if (target.size() != pc.corners.size())
+    throw InputError("the input positions and the polycube have different numbers of corners");
+  if (!(in.alpha >= 0) || !(in.beta >= 0) || !std::isfinite(in.alpha) || !std::isfinite(in.beta))
+    throw InputError(Message("Alpha and Beta must be finite and >= 0; got ", in.alpha, " and ", in.beta));
+  AlignmentModel m;
+  qp::Model& model = m.model;
+  static const char* axisName[3] = { "x", "y", "z" };
+  using Terms = std::vector<std::pair<int, double>>;
+  const int n = static_cast<int>(pc.corners.size());
+  m.cornerVariable.resize(n);
+  for (int i = 0; i < n; ++i)
+    for (int k = 0; k < 3; ++k)
+      m.cornerVariable[i][k] = model.AddVariable(std::string(axisName[k]) + std::to_string(i));
+  auto var = [&](int corner, int axis) { return m.cornerVariable[corner][axis]; };
+  auto equal = [&](const std::string& name, int a, int b) {
+    if (a != b)
+      model.AddRow(name, Terms{ { a, 1.0 }, { b, -1.0 } }, qp::Sense::Equal, 0.0);
+  };
+
+  // Shape: against the input polycube.
+  if (in.alpha > 0)
+    for (int i = 0; i < n; ++i)
+      for (int k = 0; k < 3; ++k)
+        model.AddTarget(var(i, k), in.alpha, target[i][k]);
+
+  // 4.2.1 collinearity and 4.2.2 length >= 1 in the current direction.
+  for (size_t e = 0; e < pc.edges.size(); ++e)
+  {
+    const PolycubeEdge& edge = pc.edges[e];
+    const int a = edge.corners[0], b = edge.corners[1];
+    for (int k = 0; k < 3; ++k)
+      if (k != edge.axis)
+        equal("collinear_e" + std::to_string(e) + "_" + axisName[k], var(a, k), var(b, k));
+    const double sign = pc.corners[b].position[edge.axis] > pc.corners[a].position[edge.axis] ? 1.0 : -1.0;
+    model.AddRow("length_e" + std::to_string(e), Terms{ { var(b, edge.axis), sign }, { var(a, edge.axis), -sign } },
+      qp::Sense::GreaterEqual, 1.0);
+  }
+  // Every corner of a face (holes included) on the face's plane.
+  for (size_t f = 0; f < pc.faces.size() && in.facePlaneRows; ++f)
+  {
+    const int axis = LabelAxis(pc.faces[f].label);
+    const int first = pc.faces[f].loops[0][0];
+    for (const auto& loop : pc.faces[f].loops)
+      for (int c : loop)
+        if (c != first)
+          equal("plane_f" + std::to_string(f) + "_c" + std::to_string(c), var(c, axis), var(first, axis));
+  }
+  // 4.2.3 pairs level on an axis stay level; alignments kept so far stay.
+  const std::vector<CandidatePair>& pairs = *in.pairs;
+  for (size_t p = 0; p < pairs.size(); ++p)
+  {
+    const CandidatePair& pair = pairs[p];
+    if (pair.state != PairState::Attract && pair.state != PairState::Aligned && pair.state != PairState::NotChosen)
+      continue;
+    for (int k = 0; k < 3; ++k)
+      if ((pair.alignedAxes >> k) & 1)
+        equal("aligned_p" + std::to_string(p) + "_" + axisName[k], var(pair.a, k), var(pair.b, k));
+  }
+  if (in.kept)
+    for (size_t k = 0; k < in.kept->size(); ++k)
+    {
+      const KeptAlignment& a = (*in.kept)[k];
+      equal("kept_k" + std::to_string(k) + "_" + axisName[a.axis], var(a.a, a.axis), var(a.b, a.axis));
+    }
+  // Attraction (E_align) and 4.2.4 half-space rows, for the enabled attempts.
+  m.pairRows.assign(pairs.size(), {});
+  for (size_t p = 0; p < pairs.size(); ++p)
+  {
+    const CandidatePair& pair = pairs[p];
+    if (pair.state != PairState::Attract || (p < in.attemptEnabled.size() && !in.attemptEnabled[p]))
+      continue;
+    if (in.beta > 0)
+      model.AddPair(var(pair.a, pair.axis), var(pair.b, pair.axis), in.beta);
+    m.pairRows[p] = AddHalfSpaceRows(model, pc, m.cornerVariable, pair.a, pair.b, "halfspace_p" + std::to_string(p));
+  }
+  if (in.guards)
+    for (size_t g = 0; g < in.guards->size(); ++g)
+      AddHalfSpaceRows(model, pc, m.cornerVariable, (*in.guards)[g].first, (*in.guards)[g].second,
+        "guard_g" + std::to_string(g));
+  // 4.2.5 dummies: the dummy vertex on its face's plane and on the extended edge's line, edge >= 1.
+  if (in.dummies)
+    for (size_t d = 0; d < in.dummies->size(); ++d)
+    {
+      const DummyVertex& dummy = (*in.dummies)[d];
+      const std::string id = std::to_string(d);
+      std::array<int, 3> dv;
+      for (int k = 0; k < 3; ++k)
+        dv[k] = model.AddVariable(std::string("d") + axisName[k] + id);
+      const int faceCorner = pc.faces[dummy.face].loops[0][0];
+      equal("dummy" + id + "_on_f" + std::to_string(dummy.face), dv[dummy.axis], var(faceCorner, dummy.axis));
+      for (int k = 0; k < 3; ++k)
+        if (k != dummy.axis)
+          equal("dummy" + id + "_line_" + axisName[k], dv[k], var(dummy.corner, k));
+      model.AddRow("dummy" + id + "_length",
+        Terms{ { dv[dummy.axis], static_cast<double>(dummy.sign) }, { var(dummy.corner, dummy.axis), -static_cast<double>(dummy.sign) } },
+        qp::Sense::GreaterEqual, 1.0);
+    }
+  m.pairOfRow.assign(model.rows.size(), -1);
+  for (size_t p = 0; p < m.pairRows.size(); ++p)
+    for (int row : m.pairRows[p])
+      m.pairOfRow[row] = static_cast<int>(p);
+  return m;
+}
+
+} // namespace polycube

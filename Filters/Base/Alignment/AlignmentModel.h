@@ -1,0 +1,63 @@
+// The integer QP of one optimisation step (thesis 4.3), built on a polycube on the grid:
+//   min  alpha * sum_corners |v - v_input|^2  +  beta * sum_{attracting pairs} (v_a[axis] - v_b[axis])^2
+//   s.t. collinearity of edge ends (4.2.1); every corner of a face on the face's plane (not in the thesis:
+//        without it a hole's loop can drift off its face); edge length >= 1 in the current direction
+//        (4.2.2); pairs level on an axis stay level, and every alignment kept so far stays (4.2.3);
+//        half-space rows against vertex collapse for every attracting pair (4.2.4); dummy edges >= 1 and
+//        dummy vertices on their face's plane and on their edge's line (4.2.5); integer coordinates (4.2.6).
+// The shape term always measures against the input polycube (`target`), not the previous step.
+#pragma once
+
+#include "Candidates/CandidatePairs.h"
+#include "Candidates/DummyEdges.h"
+#include "Solver/IntegerQP.h"
+#include "Polycube/Polycube.h"
+
+#include <array>
+
+#include <vector>
+
+namespace polycube
+{
+
+// Two corners kept equal on an axis (an alignment obtained so far, or present in the input).
+struct KeptAlignment
+{
+  int a = -1, b = -1, axis = -1;
+  bool operator<(const KeptAlignment& o) const
+  {
+    return a != o.a ? a < o.a : (b != o.b ? b < o.b : axis < o.axis);
+  }
+  bool operator==(const KeptAlignment& o) const { return a == o.a && b == o.b && axis == o.axis; }
+};
+
+struct AlignmentModelInput
+{
+  const Polycube* current = nullptr;          // this step's polycube (directions, sides, signs)
+  const std::vector<Vec3>* target = nullptr;  // the input polycube's corner positions
+  double alpha = 0.1, beta = 1.0;
+  const std::vector<CandidatePair>* pairs = nullptr; // this step's Voronoi pairs (any state)
+  std::vector<char> attemptEnabled;           // per pair: attraction and half-space rows used (Attract only)
+  const std::vector<DummyVertex>* dummies = nullptr;
+  const std::vector<KeptAlignment>* kept = nullptr;
+  // Corner pairs that collapsed in an earlier solve of this step: they get the half-space rows of 4.2.4
+  // too (without attraction). The thesis guards only attracting pairs; see AlignmentOptimizer.
+  const std::vector<std::pair<int, int>>* guards = nullptr;
+  bool facePlaneRows = true; // false only to show (in a test) why they are needed
+};
+
+struct AlignmentModel
+{
+  qp::Model model;
+  std::vector<std::array<int, 3>> cornerVariable; // per corner: its x, y, z variables
+  std::vector<std::vector<int>> pairRows;         // per pair: its half-space rows (indices into model.rows)
+  std::vector<int> pairOfRow;                     // per row: the pair whose half-space row it is, or -1
+};
+
+AlignmentModel BuildAlignmentModel(const AlignmentModelInput& input);
+
+// The integer direction used by the half-space rows of a pair: d scaled so its largest component is 8 and
+// rounded (zero components stay zero; d' . d > 0, so both corners stay on their side of the mid-plane).
+std::array<int, 3> IntegerDirection(const Vec3& d);
+
+} // namespace polycube

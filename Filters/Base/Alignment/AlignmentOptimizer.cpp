@@ -1,0 +1,505 @@
+#include "Alignment/AlignmentOptimizer.h"
+
+#include "Common/Error.h"
+#include "Solver/LPFormat.h"
+#include "Alignment/PolycubeValidation.h"
+#include "Layout/QuadLayout.h"
+#include "Layout/QuadMesh.h"
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <functional>
+#include <cmath>
+#include <set>
+
+namespace polycube
+{
+
+double ShapeDistance(const Polycube& pc, const std::vector<Vec3>& target)
+{
+  double d = 0;
+  for (size_t i = 0; i < pc.corners.size(); ++i)
+  {
+    const Vec3 v = pc.corners[i].position - target[i];
+    d += Dot(v, v);
+  }
+  return d;
+}
+
+namespace
+{
+
+// Solves; when the solver fails internally, the model is saved as an LP file and the error names it, so it
+// can be attached to a bug report.
+qp::Result SolveOrReport(const qp::Model& model, const qp::Options& options)
+{
+  try
+  {
+    return qp::Solve(model, options);
+  }
+  catch (const std::runtime_error& e)
+  {
+    if (dynamic_cast<const InputError*>(&e))
+      throw;
+    std::error_code ignored;
+    const std::filesystem::path file = std::filesystem::temp_directory_path(ignored) /
+      ("polycube-failed-model-" + std::to_string(std::hash<std::string>()(qp::WriteLP(model)) % 1000000007) + ".lp");
+    try
+    {
+      qp::WriteLPFile(model, file.string(), "model on which the solver failed");
+    }
+    catch (...)
+    {
+    }
+    throw std::runtime_error(std::string(e.what()) + " (model saved to " + file.string() + ")");
+  }
+}
+
+// The polycube with the solution's coordinates (faces follow their first corner).
+Polycube Apply(const Polycube& pc, const AlignmentModel& m, const qp::Result& r)
+{
+  Polycube out = pc;
+  for (size_t i = 0; i < out.corners.size(); ++i)
+    for (int k = 0; k < 3; ++k)
+      out.corners[i].position[k] = static_cast<double>(r.x[m.cornerVariable[i][k]]);
+  for (auto& f : out.faces)
+    f.coordinate = out.corners[f.loops[0][0]].position[LabelAxis(f.label)];
+  return out;
+}
+
+struct StepSolve
+{
+  AlignmentModel model;
+  qp::Result result;
+  int dropped = 0;
+};
+
+class Optimizer
+{
+public:
+  Optimizer(const Polycube& input, const AlignmentOptions& options)
+    : Input(input)
+    , Options(options)
+  {
+    for (const auto& c : input.corners)
+      this->Target.push_back(c.position);
+    this->SolverOptions.maxNodes = options.nodeLimit;
+    this->SolverOptions.timeLimitSeconds = options.timeLimitSeconds;
+  }
+
+  // Solves one step's model; on infeasibility drops a minimal conflicting set of attempts (deletion filter)
+  // and solves again. Throws InputError when even without any attempt the model is infeasible.
+  StepSolve Solve(const Polycube& current, double alpha, double beta, const std::vector<CandidatePair>& pairs,
+    const std::vector<DummyVertex>& dummies, const std::string& name)
+  {
+    AlignmentModelInput in;
+    in.current = &current;
+    in.target = &this->Target;
+    in.alpha = alpha;
+    in.beta = beta;
+    in.pairs = &pairs;
+    in.dummies = &dummies;
+    in.kept = &this->Kept;
+    in.guards = &this->Guards;
+    in.attemptEnabled.assign(pairs.size(), 1);
+    StepSolve s;
+    s.model = BuildAlignmentModel(in);
+    if (!this->Options.modelPrefix.empty())
+      qp::WriteLPFile(s.model.model, this->Options.modelPrefix + name + ".lp", "PolycubeLayout step " + name);
+    s.result = SolveOrReport(s.model.model, this->SolverOptions);
+    if (s.result.status != qp::Status::Infeasible)
+      return s;
+    // Which attempts? First: is the model feasible with none of them?
+    std::vector<int> attempts;
+    for (size_t p = 0; p < pairs.size(); ++p)
+      if (pairs[p].state == PairState::Attract)
+        attempts.push_back(static_cast<int>(p));
+    qp::Options feasibility = this->SolverOptions;
+    // Feasibility only: the shape term anchors every variable (a zero objective leaves the solver's
+    // artificial bounds as the only anchor) and keeps the LP well conditioned; no attraction.
+    auto feasibilityModel = [&](const std::vector<char>& enabled) {
+      AlignmentModelInput test = in;
+      test.attemptEnabled = enabled;
+      test.alpha = 1.0;
+      test.beta = 0.0;
+      return BuildAlignmentModel(test);
+    };
+    auto feasibleWith = [&](const std::vector<char>& enabled) {
+      return SolveOrReport(feasibilityModel(enabled).model, feasibility).status != qp::Status::Infeasible;
+    };
+    std::vector<char> none(pairs.size(), 0);
+    if (!feasibleWith(none))
+    {
+      throw InputError(Message("step ", name, ": the polycube cannot be put on this grid even without alignments (",
+        s.result.message, "); use a finer grid (GridResolution or GridSpacing)"));
+    }
+    std::vector<char> enabled(pairs.size(), 1);
+    // The solver names the rows of the contradiction (a cycle, or the LP's Farkas certificate): drop the
+    // attempts among them. When it names none (the LP is feasible, no integer point is), a deletion filter
+    // finds a minimal set of attempts that cannot hold together with the rest.
+    AlignmentModel lastModel = s.model;
+    qp::Result last = s.result;
+    while (true)
+    {
+      int removed = 0;
+      for (int row : last.conflictRows)
+      {
+        const int p = lastModel.pairOfRow[row];
+        if (p >= 0 && enabled[p])
+        {
+          enabled[p] = 0;
+          ++removed;
+          ++s.dropped;
+        }
+      }
+      if (removed == 0)
+      {
+        std::vector<char> conflict = enabled;
+        for (int p : attempts)
+        {
+          if (!conflict[p])
+            continue;
+          conflict[p] = 0;
+          if (feasibleWith(conflict))
+            conflict[p] = 1; // needed for the infeasibility
+        }
+        for (int p : attempts)
+          if (conflict[p] && enabled[p])
+          {
+            enabled[p] = 0;
+            ++removed;
+            ++s.dropped;
+          }
+        if (removed == 0)
+          throw std::logic_error("deletion filter found no conflicting attempt");
+      }
+      lastModel = feasibilityModel(enabled);
+      last = SolveOrReport(lastModel.model, feasibility);
+      if (last.status != qp::Status::Infeasible)
+        break;
+    }
+    in.attemptEnabled = enabled;
+    s.model = BuildAlignmentModel(in);
+    if (!this->Options.modelPrefix.empty())
+      qp::WriteLPFile(s.model.model, this->Options.modelPrefix + name + ".lp", "PolycubeLayout step " + name);
+    s.result = SolveOrReport(s.model.model, this->SolverOptions);
+    for (size_t p = 0; p < pairs.size(); ++p)
+      if (!enabled[p] && pairs[p].state == PairState::Attract)
+        this->DroppedThisStep.push_back(static_cast<int>(p));
+    return s;
+  }
+
+  StepReport Report(const std::string& name, double alpha, double beta, const StepSolve& s)
+  {
+    StepReport r;
+    r.step = name;
+    r.alpha = alpha;
+    r.beta = beta;
+    r.droppedAttempts = s.dropped;
+    r.status = qp::StatusName(s.result.status);
+    r.proven = s.result.Proven();
+    r.objective = s.result.objective;
+    r.bound = s.result.bound;
+    r.gap = s.result.gap;
+    r.nodes = s.result.nodes;
+    r.seconds = s.result.seconds;
+    return r;
+  }
+
+  void KeepLevelPairs(const std::vector<CandidatePair>& pairs)
+  {
+    for (const auto& p : pairs)
+    {
+      if (p.state != PairState::Attract && p.state != PairState::Aligned && p.state != PairState::NotChosen)
+        continue;
+      for (int k = 0; k < 3; ++k)
+        if ((p.alignedAxes >> k) & 1)
+          this->Add({ std::min(p.a, p.b), std::max(p.a, p.b), k });
+    }
+  }
+  void Add(const KeptAlignment& a)
+  {
+    if (this->KeptSet.insert(a).second)
+      this->Kept.push_back(a);
+  }
+
+  const Polycube& Input;
+  const AlignmentOptions& Options;
+  std::vector<Vec3> Target;
+  qp::Options SolverOptions;
+  std::vector<KeptAlignment> Kept;
+  std::set<KeptAlignment> KeptSet;
+  std::vector<int> DroppedThisStep;
+  std::vector<std::pair<int, int>> Guards; // lazily added anti-collapse pairs of the current step
+};
+
+// Corner pairs at the same position.
+std::vector<std::pair<int, int>> Coincident(const Polycube& pc)
+{
+  std::vector<std::pair<Vec3, int>> sorted;
+  for (size_t i = 0; i < pc.corners.size(); ++i)
+    sorted.push_back({ pc.corners[i].position, static_cast<int>(i) });
+  std::sort(sorted.begin(), sorted.end());
+  std::vector<std::pair<int, int>> same;
+  for (size_t i = 1; i < sorted.size(); ++i)
+    if (sorted[i].first == sorted[i - 1].first)
+      same.push_back({ std::min(sorted[i].second, sorted[i - 1].second), std::max(sorted[i].second, sorted[i - 1].second) });
+  return same;
+}
+
+// Solves a step; while its solution makes corners coincide (a vertex collapse the thesis's rows do not
+// prevent: the two corners were not an attracting pair), guards those pairs with half-space rows and solves
+// again. Returns the last solve.
+StepSolve SolveGuarded(Optimizer& opt, const Polycube& current, double alpha, double beta,
+  const std::vector<CandidatePair>& pairs, const std::vector<DummyVertex>& dummies, const std::string& name, int& guards)
+{
+  opt.Guards.clear();
+  for (int round = 0;; ++round)
+  {
+    StepSolve s = opt.Solve(current, alpha, beta, pairs, dummies, name);
+    if (!s.result.hasSolution || round >= 20)
+      return s;
+    const std::vector<std::pair<int, int>> collapsed = Coincident(Apply(current, s.model, s.result));
+    if (collapsed.empty())
+      return s;
+    opt.Guards.insert(opt.Guards.end(), collapsed.begin(), collapsed.end());
+    guards += static_cast<int>(collapsed.size());
+  }
+}
+
+int UnitGridPatches(const Polycube& integerPolycube)
+{
+  return ComputeQuadLayout(BuildQuadMesh(integerPolycube, GridMode::UnitGrid)).numberOfPatches;
+}
+
+// A shape-only step (alpha = 1, beta = 0: the final step, and the quantization-only reference): solves,
+// validates against `input`, fills `report`; `out` gets the result when it is accepted.
+StepReport ShapeOnlyStep(Optimizer& opt, const Polycube& from, const std::vector<CandidatePair>& pairs,
+  const std::vector<DummyVertex>& dummies, const std::string& model, const std::string& step, const Polycube& input,
+  bool useTetGen, Polycube& out)
+{
+  int guards = 0;
+  const StepSolve s = SolveGuarded(opt, from, 1.0, 0.0, pairs, dummies, model, guards);
+  StepReport report = opt.Report(step, 1.0, 0.0, s);
+  report.guards = guards;
+  if (!s.result.hasSolution)
+  {
+    report.validation = "no solution: " + s.result.message;
+    return report;
+  }
+  const Polycube next = Apply(from, s.model, s.result);
+  const ValidationResult v = ValidatePolycube(next, input, useTetGen);
+  report.distance = ShapeDistance(next, opt.Target);
+  report.accepted = v.valid;
+  report.validation = v.failedCheck;
+  if (v.valid)
+    out = next;
+  return report;
+}
+
+} // namespace
+
+AlignmentResult OptimizeAlignment(const Polycube& input, const std::vector<CandidatePair>* firstPairs,
+  const std::vector<DummyVertex>* firstDummies, const AlignmentOptions& options,
+  const std::function<void(double, const std::string&)>& progress)
+{
+  const auto start = std::chrono::steady_clock::now();
+  if (!(options.alpha > 0) || !std::isfinite(options.alpha) || options.alpha > 1e6)
+    throw InputError(Message("Alpha must be in (0, 1e6]; got ", options.alpha,
+      " (the shape term is what keeps the polycube near its input)"));
+  if (!(options.beta >= 0) || !std::isfinite(options.beta) || options.beta > 1e6)
+    throw InputError(Message("Beta must be in [0, 1e6]; got ", options.beta));
+  if (options.maxIterations < 1 || options.maxIterations > 1000)
+    throw InputError(Message("MaxIterations must be in [1, 1000]; got ", options.maxIterations));
+  if (options.iterations < 0 || options.iterations > 1000)
+    throw InputError(Message("Iterations must be in [0, 1000]; got ", options.iterations));
+  if (options.nodeLimit < 1)
+    throw InputError("the solver's node limit must be at least 1");
+  Optimizer opt(input, options);
+  AlignmentResult result;
+  Polycube current = input;
+  bool haveValid = false; // the input (float) is not a valid integer result
+  std::vector<std::pair<Polycube, Optimizer>> beforeConverged; // at most one
+  const int steps = options.iterations > 0 ? options.iterations : options.maxIterations;
+  auto say = [&](double fraction, const std::string& message) {
+    if (progress)
+      progress(fraction, message);
+  };
+
+  std::vector<CandidatePair> stepOnePairs;
+  std::vector<DummyVertex> stepOneDummies;
+  for (int step = 1; step <= steps; ++step)
+  {
+    const std::string name = "step" + std::to_string(step);
+    std::vector<CandidatePair> pairs =
+      (step == 1 && firstPairs && !firstPairs->empty()) ? *firstPairs : ComputeCandidatePairs(current).pairs;
+    std::vector<DummyVertex> dummies =
+      (step == 1 && firstDummies && !firstDummies->empty()) ? *firstDummies : ComputeDummies(current);
+    if (step == 1)
+    {
+      stepOnePairs = pairs;
+      stepOneDummies = dummies;
+    }
+    opt.KeepLevelPairs(pairs); // pairs level now stay level (the input's alignments are never lost)
+    opt.DroppedThisStep.clear();
+    int guards = 0;
+    const StepSolve s = SolveGuarded(opt, current, options.alpha, options.beta, pairs, dummies, name, guards);
+    StepReport report = opt.Report(std::to_string(step), options.alpha, options.beta, s);
+    report.guards = guards;
+    for (const auto& p : pairs)
+      report.attempts += p.state == PairState::Attract ? 1 : 0;
+    report.attempts -= s.dropped;
+    if (!s.result.hasSolution)
+    {
+      report.validation = "no solution: " + s.result.message;
+      result.steps.push_back(report);
+      result.warnings.push_back(Message("step ", step, " found no solution (", s.result.message, "); stopped"));
+      break;
+    }
+    const Polycube next = Apply(current, s.model, s.result);
+    const ValidationResult v = ValidatePolycube(next, input, options.useTetGen);
+    report.distance = ShapeDistance(next, opt.Target);
+    if (!v.valid)
+    {
+      report.validation = v.failedCheck;
+      result.steps.push_back(report);
+      result.warnings.push_back(Message("step ", step, " was not accepted: ", v.failedCheck));
+      break;
+    }
+    report.accepted = true;
+    std::vector<char> dropped(pairs.size(), 0);
+    for (int p : opt.DroppedThisStep)
+      dropped[p] = 1;
+    for (size_t p = 0; p < pairs.size(); ++p)
+    {
+      const CandidatePair& pair = pairs[p];
+      if (pair.state == PairState::Attract && !dropped[p] &&
+        next.corners[pair.a].position[pair.axis] == next.corners[pair.b].position[pair.axis])
+      {
+        ++report.alignments;
+        opt.Add({ std::min(pair.a, pair.b), std::max(pair.a, pair.b), pair.axis });
+      }
+    }
+    result.totalAlignments += report.alignments;
+    result.steps.push_back(report);
+    if (report.alignments == 0 && options.iterations == 0 && options.finalStep)
+      beforeConverged.emplace_back(current, opt); // the second start of the final step (see below)
+    current = next;
+    haveValid = true;
+    say(static_cast<double>(step) / (steps + 2), Message("step ", step, ": ", report.alignments, " alignments"));
+    if (report.alignments == 0 && options.iterations == 0)
+      break; // converged
+  }
+  if (!haveValid)
+  {
+    const std::string why = result.steps.empty() ? std::string("no step ran") : result.steps.back().validation;
+    throw InputError("no valid integer polycube was found: step 1 " + why);
+  }
+
+  std::vector<KeptAlignment> kept = opt.Kept;
+  if (options.finalStep)
+  {
+    // The final step (alpha = 1, beta = 0: no attraction; the pairs' half-space rows still guard against
+    // collapse) keeps every pair that is level where it starts. Decision: the last step aligned nothing, so its
+    // polycube only has pairs pulled part-way, some of them level by chance; keeping those helps on some
+    // models and hurts on others (it can even end with more patches than quantization alone). So the final
+    // step runs from both the last step's polycube and the one before it (the last that aligned something,
+    // or the input), and the result with fewer layout patches is kept (ties: the one nearer the input).
+    struct Candidate
+    {
+      StepReport report;
+      Polycube polycube;
+      std::vector<KeptAlignment> kept;
+      int patches = 0;
+    };
+    std::vector<Candidate> candidates;
+    // Each candidate's model is written as final_start<k>.lp; the kept one becomes final.lp (below).
+    auto modelName = [](size_t k) { return "final_start" + std::to_string(k); };
+    auto runFinal = [&](Optimizer& o, const Polycube& from) {
+      const std::vector<CandidatePair> pairs = ComputeCandidatePairs(from).pairs;
+      const std::vector<DummyVertex> dummies = ComputeDummies(from);
+      o.KeepLevelPairs(pairs);
+      Candidate c;
+      c.polycube = from;
+      c.report = ShapeOnlyStep(o, from, pairs, dummies, modelName(candidates.size()), "f", input, options.useTetGen,
+        c.polycube);
+      c.kept = o.Kept;
+      if (c.report.accepted)
+        c.patches = UnitGridPatches(c.polycube);
+      candidates.push_back(std::move(c));
+    };
+    runFinal(opt, current);
+    for (auto& [from, o] : beforeConverged)
+      runFinal(o, from);
+    const Candidate* best = &candidates.front();
+    for (const Candidate& c : candidates)
+      if (c.report.accepted &&
+        (!best->report.accepted || c.patches < best->patches ||
+          (c.patches == best->patches && c.report.distance < best->report.distance)))
+        best = &c;
+    if (!options.modelPrefix.empty())
+    {
+      std::error_code ignored;
+      for (size_t k = 0; k < candidates.size(); ++k)
+      {
+        const std::string file = options.modelPrefix + modelName(k) + ".lp";
+        if (&candidates[k] == best)
+          std::filesystem::rename(file, options.modelPrefix + "final.lp", ignored);
+        else
+          std::filesystem::remove(file, ignored);
+      }
+    }
+    if (best->report.accepted)
+    {
+      current = best->polycube;
+      kept = best->kept;
+    }
+    else
+      result.warnings.push_back("the final step was not accepted: " + best->report.validation);
+    result.steps.push_back(best->report);
+  }
+  result.polycube = current;
+  result.kept = kept;
+  result.valid = true;
+  say(static_cast<double>(steps + 1) / (steps + 2), "final step done");
+
+  if (options.quantizedReference)
+  {
+    // Same grid and constraints as step 1, alpha = 1 and beta = 0 from the start.
+    Optimizer q(input, options);
+    q.KeepLevelPairs(stepOnePairs);
+    try
+    {
+      const StepReport report = ShapeOnlyStep(q, input, stepOnePairs, stepOneDummies, "quantized", "q", input,
+        options.useTetGen, result.quantized);
+      result.hasQuantized = report.accepted;
+      result.steps.push_back(report);
+    }
+    catch (const InputError& e)
+    {
+      result.warnings.push_back(std::string("the quantization-only reference failed: ") + e.what());
+    }
+    if (result.hasQuantized)
+    {
+      result.optimizedPatches = UnitGridPatches(result.polycube);
+      result.quantizedPatches = UnitGridPatches(result.quantized);
+      // Decision (README, "Decisions"): the product's aim is the coarsest valid layout, so when quantization
+      // alone does better than the alignment steps (it happens on coarse grids and on inputs already on the
+      // grid), that is the output; the steps' table still says what the steps did.
+      if (options.keepFewerPatches && result.quantizedPatches < result.optimizedPatches)
+      {
+        result.polycube = result.quantized;
+        result.kept = q.Kept;
+        result.outputIsQuantized = true;
+        result.warnings.push_back(Message("quantization alone gives fewer patches than the alignment steps (",
+          result.quantizedPatches, " against ", result.optimizedPatches,
+          "): the output is the quantized polycube (turn KeepFewerPatches off to keep the steps' result)"));
+      }
+    }
+  }
+  result.totalSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+} // namespace polycube

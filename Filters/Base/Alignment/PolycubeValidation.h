@@ -1,0 +1,30 @@
+// Is an optimised polycube still valid? Its surface is rebuilt from the structure (the corner-plane quad
+// mesh, triangulated), which must be closed and welded; re-extracted, it must have the reference's corners,
+// edges, faces and genus; and TetGen must tetrahedralize its interior (self-intersection detection on) with a
+// tetrahedra volume equal to the surface's enclosed volume.
+#pragma once
+
+#include "Polycube/Polycube.h"
+#include "Mesh/SurfaceMesh.h"
+
+#include <string>
+
+namespace polycube
+{
+
+struct ValidationResult
+{
+  bool valid = false;
+  std::string failedCheck; // which check failed, and how; empty when valid
+  double surfaceVolume = 0.0;
+  double tetrahedraVolume = 0.0;
+  long tetrahedra = 0;
+};
+
+// The polycube's surface as triangles (from the corner-plane quad mesh). Throws InputError when the faces do
+// not meet edge to edge.
+SurfaceMesh PolycubeSurface(const Polycube& pc);
+
+ValidationResult ValidatePolycube(const Polycube& candidate, const Polycube& reference, bool useTetGen = true);
+
+} // namespace polycube

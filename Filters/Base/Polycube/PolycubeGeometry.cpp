@@ -1,0 +1,67 @@
+#include "Polycube/PolycubeGeometry.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace polycube
+{
+
+bool FaceContains(const Polycube& pc, int face, double u0, double w0)
+{
+  const PolycubeFace& f = pc.faces[face];
+  const int n = LabelAxis(f.label), u = (n + 1) % 3, w = (n + 2) % 3;
+  bool inside = false;
+  for (const auto& loop : f.loops)
+  {
+    for (size_t i = 0; i < loop.size(); ++i)
+    {
+      const Vec3& a = pc.corners[loop[i]].position;
+      const Vec3& b = pc.corners[loop[(i + 1) % loop.size()]].position;
+      // On the boundary: an axis-aligned segment containing the point.
+      if (a[u] == b[u] && a[u] == u0 && std::min(a[w], b[w]) <= w0 && w0 <= std::max(a[w], b[w]))
+        return true;
+      if (a[w] == b[w] && a[w] == w0 && std::min(a[u], b[u]) <= u0 && u0 <= std::max(a[u], b[u]))
+        return true;
+      // Even-odd: segments along w crossing the horizontal line through w0, to the right of u0.
+      if (a[u] == b[u] && a[u] > u0 && ((a[w] <= w0) != (b[w] <= w0)))
+        inside = !inside;
+    }
+  }
+  return inside;
+}
+
+bool SolidContains(const Polycube& pc, const Vec3& p)
+{
+  // A direction with no zero component and irrational ratios: never parallel to a face, and in practice
+  // never through a face's boundary.
+  const Vec3 r{ 0.8234124017, 0.4472135955, 0.3490658504 };
+  int crossings = 0;
+  for (size_t f = 0; f < pc.faces.size(); ++f)
+  {
+    const PolycubeFace& face = pc.faces[f];
+    if (face.loops.empty())
+      continue;
+    const int n = LabelAxis(face.label), u = (n + 1) % 3, w = (n + 2) % 3;
+    const double plane = pc.corners[face.loops[0][0]].position[n];
+    const double t = (plane - p[n]) / r[n];
+    if (t <= 0)
+      continue;
+    if (FaceContains(pc, static_cast<int>(f), p[u] + t * r[u], p[w] + t * r[w]))
+      ++crossings;
+  }
+  return crossings % 2 == 1;
+}
+
+double ShortestEdge(const Polycube& pc)
+{
+  double shortest = std::numeric_limits<double>::infinity();
+  for (const auto& e : pc.edges)
+  {
+    const double length = std::abs(pc.corners[e.corners[1]].position[e.axis] - pc.corners[e.corners[0]].position[e.axis]);
+    shortest = std::min(shortest, length);
+  }
+  return shortest;
+}
+
+} // namespace polycube

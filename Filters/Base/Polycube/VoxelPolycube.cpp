@@ -1,0 +1,398 @@
+#include "Polycube/VoxelPolycube.h"
+
+#include "Common/Error.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+#include <numeric>
+
+namespace polycube
+{
+
+namespace
+{
+
+// splitmix64: a tiny deterministic generator whose output does not depend on the standard library.
+struct SplitMix64
+{
+  uint64_t state;
+  uint64_t Next()
+  {
+    uint64_t z = (this->state += 0x9E3779B97F4A7C15ULL);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+    return z ^ (z >> 31);
+  }
+  double Uniform() { return static_cast<double>(this->Next() >> 11) * (1.0 / 9007199254740992.0); } // [0,1)
+};
+
+const int kNeighbors[6][3] = { { 1, 0, 0 }, { -1, 0, 0 }, { 0, 1, 0 }, { 0, -1, 0 }, { 0, 0, 1 }, { 0, 0, -1 } };
+
+// Labels 6-connected components of voxels whose filled state equals `value`; returns component sizes.
+std::vector<long> LabelComponents(const VoxelGrid& g, uint8_t value, std::vector<int>& label)
+{
+  const int n0 = g.Size(0), n1 = g.Size(1), n2 = g.Size(2);
+  label.assign(g.filled.size(), -1);
+  std::vector<long> sizes;
+  std::vector<std::array<int, 3>> stack;
+  for (int k = 0; k < n2; ++k)
+    for (int j = 0; j < n1; ++j)
+      for (int i = 0; i < n0; ++i)
+      {
+        const size_t idx = g.Index(i, j, k);
+        if (g.filled[idx] != value || label[idx] >= 0)
+          continue;
+        const int id = static_cast<int>(sizes.size());
+        sizes.push_back(0);
+        label[idx] = id;
+        stack.push_back({ i, j, k });
+        while (!stack.empty())
+        {
+          const auto v = stack.back();
+          stack.pop_back();
+          ++sizes[id];
+          for (const auto& d : kNeighbors)
+          {
+            const int a = v[0] + d[0], b = v[1] + d[1], c = v[2] + d[2];
+            if (a < 0 || b < 0 || c < 0 || a >= n0 || b >= n1 || c >= n2)
+              continue;
+            const size_t nidx = g.Index(a, b, c);
+            if (g.filled[nidx] == value && label[nidx] < 0)
+            {
+              label[nidx] = id;
+              stack.push_back({ a, b, c });
+            }
+          }
+        }
+      }
+  return sizes;
+}
+
+// Within a 2x2x2 block (bit i = local voxel (i&1, (i>>1)&1, (i>>2)&1)), is the set `mask` 6-connected?
+bool BlockConnected(int mask)
+{
+  if (mask == 0)
+    return true;
+  int seen = mask & (-mask);
+  while (true)
+  {
+    int grown = seen;
+    for (int v = 0; v < 8; ++v)
+      if (seen & (1 << v))
+        for (int bit = 1; bit <= 4; bit <<= 1)
+          grown |= (1 << (v ^ bit)) & mask;
+    if (grown == seen)
+      break;
+    seen = grown;
+  }
+  return seen == mask;
+}
+
+} // namespace
+
+VoxelGrid VoxelizeSurface(const SurfaceMesh& mesh, int resolution)
+{
+  if (resolution < 1 || resolution > 1024)
+  {
+    throw InputError(Message("voxel Resolution must be in [1, 1024]; got ", resolution));
+  }
+  if (mesh.points.empty() || mesh.polygons.empty())
+  {
+    throw InputError("the mesh to voxelize is empty");
+  }
+  for (size_t i = 0; i < mesh.points.size(); ++i)
+    for (double v : mesh.points[i])
+      if (!std::isfinite(v))
+        throw InputError(Message("point ", i, " of the mesh to voxelize has a non-finite coordinate"));
+  const Bounds b = ComputeBounds(mesh.points);
+  const double longest = b.LongestSide();
+  if (!(longest > 0))
+  {
+    throw InputError("the mesh to voxelize has zero extent");
+  }
+  const double cell = longest / resolution;
+  VoxelGrid g;
+  for (int a = 0; a < 3; ++a)
+  {
+    const double extent = b.max[a] - b.min[a];
+    const int n = std::max(1, static_cast<int>(std::ceil(extent / cell - 1e-9)));
+    // Centred on the mesh, with one empty layer of padding on each side.
+    const double origin = b.min[a] - 0.5 * (n * cell - extent) - cell;
+    for (int i = 0; i <= n + 2; ++i)
+      g.lines[a].push_back(origin + i * cell);
+  }
+  const int n0 = g.Size(0), n1 = g.Size(1), n2 = g.Size(2);
+  g.filled.assign(static_cast<size_t>(n0) * n1 * n2, 0);
+
+  // Column (i, j) is the line through the voxel centres, nudged by an irrational fraction of a cell so it
+  // passes through no mesh vertex or edge in practice.
+  std::vector<std::vector<double>> crossings(static_cast<size_t>(n0) * n1);
+  const double nudgeX = 0.5 + 1e-6 * 0.7071067811865476, nudgeY = 0.5 + 1e-6 * 0.5773502691896258;
+  for (const auto& poly : mesh.polygons)
+  {
+    for (size_t t = 1; t + 1 < poly.size(); ++t)
+    {
+      const Vec3& p0 = mesh.points[poly[0]];
+      const Vec3& p1 = mesh.points[poly[t]];
+      const Vec3& p2 = mesh.points[poly[t + 1]];
+      const double det = (p1[0] - p0[0]) * (p2[1] - p0[1]) - (p2[0] - p0[0]) * (p1[1] - p0[1]);
+      if (det == 0.0)
+        continue; // vertical triangle: no column crosses its interior
+      const double xmin = std::min({ p0[0], p1[0], p2[0] }), xmax = std::max({ p0[0], p1[0], p2[0] });
+      const double ymin = std::min({ p0[1], p1[1], p2[1] }), ymax = std::max({ p0[1], p1[1], p2[1] });
+      const int i0 = std::max(0, static_cast<int>(std::floor((xmin - g.lines[0][0]) / cell - nudgeX)));
+      const int i1 = std::min(n0 - 1, static_cast<int>(std::ceil((xmax - g.lines[0][0]) / cell - nudgeX)));
+      const int j0 = std::max(0, static_cast<int>(std::floor((ymin - g.lines[1][0]) / cell - nudgeY)));
+      const int j1 = std::min(n1 - 1, static_cast<int>(std::ceil((ymax - g.lines[1][0]) / cell - nudgeY)));
+      for (int j = j0; j <= j1; ++j)
+        for (int i = i0; i <= i1; ++i)
+        {
+          const double x = g.lines[0][0] + (i + nudgeX) * cell;
+          const double y = g.lines[1][0] + (j + nudgeY) * cell;
+          const double u = ((x - p0[0]) * (p2[1] - p0[1]) - (p2[0] - p0[0]) * (y - p0[1])) / det;
+          const double v = ((p1[0] - p0[0]) * (y - p0[1]) - (x - p0[0]) * (p1[1] - p0[1])) / det;
+          if (u < 0 || v < 0 || u + v > 1)
+            continue;
+          crossings[static_cast<size_t>(i) + static_cast<size_t>(n0) * j].push_back(
+            p0[2] + u * (p1[2] - p0[2]) + v * (p2[2] - p0[2]));
+        }
+    }
+  }
+  for (int j = 0; j < n1; ++j)
+    for (int i = 0; i < n0; ++i)
+    {
+      auto& zs = crossings[static_cast<size_t>(i) + static_cast<size_t>(n0) * j];
+      std::sort(zs.begin(), zs.end());
+      size_t below = 0;
+      for (int k = 0; k < n2; ++k)
+      {
+        const double z = 0.5 * (g.lines[2][k] + g.lines[2][k + 1]);
+        while (below < zs.size() && zs[below] < z)
+          ++below;
+        g.filled[g.Index(i, j, k)] = (below % 2 == 1) ? 1 : 0;
+      }
+    }
+  return g;
+}
+
+void RepairVoxels(VoxelGrid& g, VoxelReport* report)
+{
+  VoxelReport local;
+  VoxelReport& rep = report ? *report : local;
+  std::vector<int> label;
+  const int n0 = g.Size(0), n1 = g.Size(1), n2 = g.Size(2);
+
+  // Largest solid piece (the first one found wins a tie, so the result is deterministic).
+  std::vector<long> sizes = LabelComponents(g, 1, label);
+  if (sizes.empty())
+  {
+    throw InputError("no voxel centre is inside the mesh: raise the voxel Resolution or check the mesh is closed");
+  }
+  const int keep = static_cast<int>(std::max_element(sizes.begin(), sizes.end()) - sizes.begin());
+  for (size_t i = 0; i < g.filled.size(); ++i)
+  {
+    if (g.filled[i] && label[i] != keep)
+    {
+      g.filled[i] = 0;
+      ++rep.droppedComponentVoxels;
+    }
+  }
+
+  bool changed = true;
+  while (changed)
+  {
+    changed = false;
+    // Cavities: empty voxels not connected to the (padded, hence empty) grid corner are made solid.
+    LabelComponents(g, 0, label);
+    const int outside = label[g.Index(0, 0, 0)];
+    for (size_t i = 0; i < g.filled.size(); ++i)
+    {
+      if (!g.filled[i] && label[i] != outside)
+      {
+        g.filled[i] = 1;
+        ++rep.filledCavityVoxels;
+        changed = true;
+      }
+    }
+    // Non-manifold edges and vertices: in each 2x2x2 block both parts must be 6-connected. Add the empty
+    // voxel of a bad block that touches the most solid ones, then look again.
+    for (int k = 0; k + 1 < n2; ++k)
+      for (int j = 0; j + 1 < n1; ++j)
+        for (int i = 0; i + 1 < n0; ++i)
+        {
+          int mask = 0;
+          for (int v = 0; v < 8; ++v)
+            if (g.Filled(i + (v & 1), j + ((v >> 1) & 1), k + ((v >> 2) & 1)))
+              mask |= 1 << v;
+          if (BlockConnected(mask) && BlockConnected(~mask & 0xff))
+            continue;
+          int best = -1, bestTouch = -1;
+          for (int v = 0; v < 8; ++v)
+          {
+            if (mask & (1 << v))
+              continue;
+            int touch = 0;
+            for (int bit = 1; bit <= 4; bit <<= 1)
+              touch += (mask >> (v ^ bit)) & 1;
+            if (touch > bestTouch)
+            {
+              best = v;
+              bestTouch = touch;
+            }
+          }
+          g.filled[g.Index(i + (best & 1), j + ((best >> 1) & 1), k + ((best >> 2) & 1))] = 1;
+          ++rep.repairVoxels;
+          changed = true;
+        }
+  }
+  for (int a = 0; a < 3; ++a)
+    rep.gridSize[a] = g.Size(a);
+  rep.solidVoxels = std::count(g.filled.begin(), g.filled.end(), 1);
+}
+
+SurfaceMesh VoxelBoundary(const VoxelGrid& g, bool triangulate)
+{
+  SurfaceMesh mesh;
+  const int n0 = g.Size(0), n1 = g.Size(1), n2 = g.Size(2);
+  std::map<std::array<int, 3>, int> pointId;
+  auto point = [&](int i, int j, int k) {
+    auto it = pointId.find({ i, j, k });
+    if (it != pointId.end())
+      return it->second;
+    const int id = static_cast<int>(mesh.points.size());
+    pointId[{ i, j, k }] = id;
+    mesh.points.push_back({ g.lines[0][i], g.lines[1][j], g.lines[2][k] });
+    return id;
+  };
+  for (int k = 0; k < n2; ++k)
+    for (int j = 0; j < n1; ++j)
+      for (int i = 0; i < n0; ++i)
+      {
+        if (!g.Filled(i, j, k))
+          continue;
+        for (int d = 0; d < 6; ++d)
+        {
+          const int* o = kNeighbors[d];
+          if (g.Filled(i + o[0], j + o[1], k + o[2]))
+            continue;
+          const int axis = d / 2, u = (axis + 1) % 3, w = (axis + 2) % 3;
+          const int positive = (d % 2 == 0);
+          // Square corners (u0,w0) (u1,w0) (u1,w1) (u0,w1): counter-clockwise seen from +axis.
+          std::array<int, 3> base{ i, j, k };
+          if (positive)
+            base[axis] += 1;
+          std::array<int, 4> ids;
+          const int du[4] = { 0, 1, 1, 0 }, dw[4] = { 0, 0, 1, 1 };
+          for (int c = 0; c < 4; ++c)
+          {
+            std::array<int, 3> q = base;
+            q[u] += du[c];
+            q[w] += dw[c];
+            ids[c] = point(q[0], q[1], q[2]);
+          }
+          if (!positive)
+            std::reverse(ids.begin(), ids.end());
+          if (triangulate)
+          {
+            mesh.polygons.push_back({ ids[0], ids[1], ids[2] });
+            mesh.polygons.push_back({ ids[0], ids[2], ids[3] });
+          }
+          else
+          {
+            mesh.polygons.push_back({ ids[0], ids[1], ids[2], ids[3] });
+          }
+        }
+      }
+  return mesh;
+}
+
+int JitterFacePlanes(SurfaceMesh& surface, double maxOffset, uint64_t seed)
+{
+  if (!(maxOffset >= 0.0) || !std::isfinite(maxOffset))
+  {
+    throw InputError(Message("the plane offset must be a finite value >= 0; got ", maxOffset));
+  }
+  const size_t nCells = surface.polygons.size();
+  // Per cell: axis and the grid plane it lies on (exact coordinate, since the surface is from voxels).
+  std::vector<int> axisOf(nCells);
+  std::vector<double> planeOf(nCells);
+  for (size_t c = 0; c < nCells; ++c)
+  {
+    const Vec3 n = PolygonAreaNormal(surface, static_cast<int>(c));
+    int axis = 0;
+    for (int a = 1; a < 3; ++a)
+      if (std::abs(n[a]) > std::abs(n[axis]))
+        axis = a;
+    axisOf[c] = axis;
+    planeOf[c] = surface.points[surface.polygons[c][0]][axis];
+  }
+  // Union the cells of one axis and plane that share a point: one group moves as one plane.
+  std::vector<int> parent(nCells);
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&](int x) {
+    while (parent[x] != x)
+    {
+      parent[x] = parent[parent[x]];
+      x = parent[x];
+    }
+    return x;
+  };
+  std::vector<std::vector<int>> cellsOfPoint(surface.points.size());
+  for (size_t c = 0; c < nCells; ++c)
+    for (int p : surface.polygons[c])
+      cellsOfPoint[p].push_back(static_cast<int>(c));
+  for (const auto& cells : cellsOfPoint)
+    for (size_t a = 0; a < cells.size(); ++a)
+      for (size_t b = a + 1; b < cells.size(); ++b)
+        if (axisOf[cells[a]] == axisOf[cells[b]] && planeOf[cells[a]] == planeOf[cells[b]])
+          parent[find(cells[a])] = find(cells[b]);
+  // Offsets drawn in order of each group's first cell: deterministic.
+  SplitMix64 rng{ seed };
+  std::vector<double> offset(nCells, 0.0);
+  std::vector<char> drawn(nCells, 0);
+  int groups = 0;
+  for (size_t c = 0; c < nCells; ++c)
+  {
+    const int r = find(static_cast<int>(c));
+    if (!drawn[r])
+    {
+      drawn[r] = 1;
+      offset[r] = (2.0 * rng.Uniform() - 1.0) * maxOffset;
+      ++groups;
+    }
+  }
+  std::vector<Vec3> moved = surface.points;
+  for (size_t p = 0; p < surface.points.size(); ++p)
+  {
+    for (int cell : cellsOfPoint[p])
+    {
+      moved[p][axisOf[cell]] = planeOf[cell] + offset[find(cell)];
+    }
+  }
+  surface.points = std::move(moved);
+  return groups;
+}
+
+SurfaceMesh MakeVoxelPolycube(const SurfaceMesh& mesh, const VoxelOptions& options, VoxelReport* report)
+{
+  if (!(options.planeJitter >= 0.0) || !(options.planeJitter < 0.5))
+  {
+    throw InputError(Message("PlaneJitter must be in [0, 0.5) voxels (larger offsets can fold the polycube); got ",
+      options.planeJitter));
+  }
+  VoxelReport local;
+  VoxelReport& rep = report ? *report : local;
+  VoxelGrid grid = VoxelizeSurface(mesh, options.resolution);
+  RepairVoxels(grid, &rep);
+  SurfaceMesh surface = VoxelBoundary(grid, options.triangulate);
+  if (options.planeJitter > 0.0)
+  {
+    const double cell = grid.lines[0][1] - grid.lines[0][0];
+    rep.jitterPlanes = JitterFacePlanes(surface, options.planeJitter * cell, options.seed);
+  }
+  return surface;
+}
+
+} // namespace polycube

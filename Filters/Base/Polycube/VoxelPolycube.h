@@ -1,0 +1,68 @@
+// Any closed mesh -> a polycube: voxelize, repair non-manifold voxel configurations, extract the boundary,
+// and optionally move each face plane by a small random offset (the misalignments of real polycube maps).
+#pragma once
+
+#include "Mesh/SurfaceMesh.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace polycube
+{
+
+// A rectilinear voxel grid: voxel (i, j, k) spans [lines[0][i], lines[0][i+1]] x ... .
+struct VoxelGrid
+{
+  std::vector<double> lines[3];
+  std::vector<uint8_t> filled; // 1 = solid; index = i + n0 * (j + n1 * k)
+
+  int Size(int axis) const { return static_cast<int>(this->lines[axis].size()) - 1; }
+  size_t Index(int i, int j, int k) const
+  {
+    return static_cast<size_t>(i) + static_cast<size_t>(this->Size(0)) *
+      (static_cast<size_t>(j) + static_cast<size_t>(this->Size(1)) * static_cast<size_t>(k));
+  }
+  bool Filled(int i, int j, int k) const
+  {
+    if (i < 0 || j < 0 || k < 0 || i >= this->Size(0) || j >= this->Size(1) || k >= this->Size(2))
+      return false;
+    return this->filled[this->Index(i, j, k)] != 0;
+  }
+};
+
+struct VoxelOptions
+{
+  int resolution = 12;       // voxels along the longest side of the input's bounding box
+  double planeJitter = 0.0;  // max random offset of each face plane, in voxels; must be < 0.5
+  uint64_t seed = 1;         // of the offsets (deterministic)
+  bool triangulate = true;   // split each boundary square in two triangles
+};
+
+struct VoxelReport
+{
+  int gridSize[3] = { 0, 0, 0 };
+  long solidVoxels = 0;
+  long droppedComponentVoxels = 0; // solid voxels outside the largest connected piece
+  long filledCavityVoxels = 0;     // enclosed empty voxels made solid
+  long repairVoxels = 0;           // voxels added to remove non-manifold edges and vertices
+  int jitterPlanes = 0;            // independent planes that got an offset
+};
+
+// Marks voxels whose centres are inside the closed mesh (parity of crossings along z).
+VoxelGrid VoxelizeSurface(const SurfaceMesh& closedMesh, int resolution);
+
+// Keeps the largest 6-connected solid piece, fills cavities, and adds voxels until no edge or vertex of the
+// boundary is non-manifold (every 2x2x2 block has 6-connected solid and empty parts).
+void RepairVoxels(VoxelGrid& grid, VoxelReport* report);
+
+// The boundary of the solid voxels, outward oriented (quads, or triangles when `triangulate`).
+SurfaceMesh VoxelBoundary(const VoxelGrid& grid, bool triangulate);
+
+// Moves each face plane of a polycube surface by an independent offset in (-maxOffset, maxOffset) (world
+// units), keeping planes that share a point together. Returns the number of independent planes.
+int JitterFacePlanes(SurfaceMesh& surface, double maxOffset, uint64_t seed);
+
+// The whole generator. Throws InputError for bad parameters or when nothing is inside the mesh.
+SurfaceMesh MakeVoxelPolycube(const SurfaceMesh& closedMesh, const VoxelOptions& options, VoxelReport* report);
+
+} // namespace polycube

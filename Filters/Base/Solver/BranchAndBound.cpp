@@ -1,0 +1,525 @@
+// Branch-and-bound on the piecewise-linear relaxation of the presolved model (see IntegerQP.h): best-bound
+// node order with a dive into the nearer child, pseudo-cost branching, rounding for incumbents, and an
+// artificial box for variables without finite bounds that is widened while the optimum touches it.
+#include "Solver/IntegerQP.h"
+
+#include "Common/Error.h"
+#include "Solver/LPEngine.h"
+#include "Solver/Presolve.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <queue>
+#include <stdexcept>
+
+namespace polycube
+{
+namespace qp
+{
+
+const char* StatusName(Status status)
+{
+  switch (status)
+  {
+    case Status::Optimal:
+      return "optimal";
+    case Status::Infeasible:
+      return "infeasible";
+    case Status::Unbounded:
+      return "unbounded";
+    case Status::NodeLimit:
+      return "node limit";
+    default:
+      return "time limit";
+  }
+}
+
+namespace
+{
+
+using Clock = std::chrono::steady_clock;
+
+struct Node
+{
+  std::vector<double> lower, upper;
+  std::vector<RowRef> basis;
+  double bound;
+  long id;
+  int depth;
+  int branchVariable = -1; // how this node was made from its parent (for the pseudo-costs)
+  bool branchUp = false;
+  double branchDistance = 0; // how far the parent's value moved to the new bound
+};
+
+// Pseudo-costs: per variable, the average LP bound increase per unit of rounding down and up, learnt from
+// the children solved so far; the branching variable maximises the product of the two estimated gains.
+struct PseudoCosts
+{
+  std::vector<double> sum[2];
+  std::vector<int> count[2];
+  explicit PseudoCosts(int n)
+  {
+    for (int d = 0; d < 2; ++d)
+    {
+      sum[d].assign(n, 0.0);
+      count[d].assign(n, 0);
+    }
+  }
+  void Update(int k, bool up, double distance, double gain)
+  {
+    if (distance <= 1e-9 || !std::isfinite(gain))
+      return;
+    sum[up][k] += std::max(0.0, gain) / distance;
+    ++count[up][k];
+  }
+  double Estimate(int k, bool up) const
+  {
+    if (count[up][k] > 0)
+      return sum[up][k] / count[up][k];
+    double total = 0;
+    int n = 0;
+    for (size_t i = 0; i < sum[up].size(); ++i)
+      if (count[up][i] > 0)
+      {
+        total += sum[up][i] / count[up][i];
+        ++n;
+      }
+    return n > 0 ? total / n : 1.0;
+  }
+};
+
+struct NodeOrder
+{
+  bool operator()(const Node& a, const Node& b) const
+  {
+    if (a.bound != b.bound)
+      return a.bound > b.bound; // lowest bound first
+    if (a.depth != b.depth)
+      return a.depth < b.depth;
+    return a.id > b.id;
+  }
+};
+
+// The relaxation of the presolved problem: one epigraph column per convex term.
+RelaxedProblem BuildRelaxation(const ReducedProblem& red)
+{
+  RelaxedProblem lp;
+  lp.numCoordinates = red.n;
+  lp.cost.assign(red.n, 0.0);
+  for (int k = 0; k < red.n; ++k)
+  {
+    if (red.W[k] > 0)
+      lp.terms.push_back({ k, -1, 0.0, red.W[k], red.b[k], -1 });
+    else
+      lp.cost[k] = red.b[k];
+  }
+  for (const auto& p : red.pairs)
+    lp.terms.push_back({ p.i, p.j, p.offset, p.weight, 0.0, -1 });
+  lp.numColumns = red.n + static_cast<int>(lp.terms.size());
+  if (lp.numColumns > kMaxDenseLPColumns)
+    throw InputError(Message("the model is too large for this solver: its LP relaxation has ", lp.numColumns,
+      " columns after presolve (at most ", kMaxDenseLPColumns, "; the dense basis inverse would take ",
+      static_cast<long>(8.0 * lp.numColumns * lp.numColumns / (1 << 20)), " MB and each refactorization "
+      "hours); use a coarser grid or a smaller polycube"));
+  for (size_t t = 0; t < lp.terms.size(); ++t)
+  {
+    lp.terms[t].epigraph = red.n + static_cast<int>(t);
+    lp.cost.push_back(1.0);
+  }
+  lp.rows = red.rows;
+  return lp;
+}
+
+// What one search (one artificial box) ended with.
+struct SearchOutcome
+{
+  Status stop = Status::Optimal;   // Optimal: the tree was exhausted; else the limit that stopped it
+  bool haveIncumbent = false;
+  std::vector<double> incumbent;   // reduced, centred variables
+  double closedBound = kInfinity;  // min LP bound of the nodes pruned by bound
+  double openBound = kInfinity;    // min bound of the nodes left open by a limit
+  bool touchedBox = false;         // the incumbent sits on the artificial box
+  std::string infeasibleWhy;       // the root LP's contradiction, when it had one
+  std::vector<int> conflictRows;   // its model rows
+};
+
+class BranchAndBound
+{
+public:
+  BranchAndBound(const ReducedProblem& red, const RelaxedProblem& lp, const Options& options, Clock::time_point start)
+    : Red(red)
+    , Limits(options)
+    , Start(start)
+    , Engine(MakeLPEngine(lp))
+    , Pseudo(red.n)
+    , IterationLimit(200000 + 200L * lp.numColumns)
+  {
+  }
+
+  // Searches with the artificial box at `margin` beyond the targets.
+  SearchOutcome Search(const std::vector<double>& lower, const std::vector<double>& upper,
+    const std::vector<bool>& artificialLower, const std::vector<bool>& artificialUpper)
+  {
+    Node root{ lower, upper, {}, -kInfinity, 0, 0 };
+    this->Engine->SetBounds(lower, upper);
+    root.basis = this->Engine->InitialBasis();
+    this->Current = root;
+    this->HaveCurrent = true;
+    this->Warm = false;
+    while (this->HaveCurrent || !this->Open.empty())
+    {
+      if (!this->HaveCurrent && !this->PopOpenNode())
+        continue;
+      this->HaveCurrent = false;
+      if (this->LimitReached())
+        break;
+      ++this->Nodes;
+      this->SolveNode();
+      if (this->Out.stop != Status::Optimal)
+        break;
+    }
+    if (this->Out.stop != Status::Optimal)
+      for (; !this->Open.empty(); this->Open.pop())
+        this->Out.openBound = std::min(this->Out.openBound, this->Open.top().bound);
+    if (this->Out.haveIncumbent)
+      for (int k = 0; k < this->Red.n; ++k)
+        if ((artificialLower[k] && this->Out.incumbent[k] <= lower[k]) ||
+          (artificialUpper[k] && this->Out.incumbent[k] >= upper[k]))
+          this->Out.touchedBox = true;
+    return this->Out;
+  }
+
+  long Nodes = 0;
+  long LPIterations() const { return this->Engine->Iterations(); }
+
+private:
+  double Elapsed() const { return std::chrono::duration<double>(Clock::now() - this->Start).count(); }
+  bool TimeUp() const { return this->Limits.timeLimitSeconds > 0 && this->Elapsed() > this->Limits.timeLimitSeconds; }
+  double Tolerance() const
+  {
+    return this->Out.haveIncumbent ? this->Limits.relativeGap * std::max(1.0, std::abs(this->IncumbentValue)) : 0.0;
+  }
+
+  // The best open node becomes current; false when it is pruned by the incumbent.
+  bool PopOpenNode()
+  {
+    this->Current = this->Open.top();
+    this->Open.pop();
+    this->Warm = false;
+    if (this->Current.bound >= this->IncumbentValue - this->Tolerance())
+    {
+      this->Out.closedBound = std::min(this->Out.closedBound, this->Current.bound);
+      return false;
+    }
+    return true;
+  }
+
+  bool LimitReached()
+  {
+    if (this->Nodes >= this->Limits.maxNodes)
+      this->Out.stop = Status::NodeLimit;
+    else if (this->TimeUp())
+      this->Out.stop = Status::TimeLimit;
+    else
+      return false;
+    this->Open.push(this->Current);
+    return true;
+  }
+
+  void SolveNode()
+  {
+    this->Engine->SetBounds(this->Current.lower, this->Current.upper);
+    if (!this->Warm)
+      this->Engine->SetBasis(this->Current.basis);
+    const LPStatus status = this->Engine->Solve(this->IterationLimit, [this] { return this->TimeUp(); });
+    if (status == LPStatus::Stopped) // the time limit, inside a (large) LP: this node stays open
+    {
+      --this->Nodes;
+      this->Open.push(this->Current);
+      this->Out.stop = Status::TimeLimit;
+      return;
+    }
+    if (status == LPStatus::IterationLimit)
+      throw std::runtime_error("the LP relaxation did not converge (iteration limit); please report this model");
+    if (status == LPStatus::Infeasible)
+    {
+      if (this->Nodes == 1)
+        this->ExplainRootInfeasibility();
+      return;
+    }
+    const double value = this->Engine->Objective() + this->Red.constant;
+    if (this->Current.branchVariable >= 0)
+      this->Pseudo.Update(this->Current.branchVariable, this->Current.branchUp, this->Current.branchDistance,
+        value - this->Current.bound);
+    if (value >= this->IncumbentValue - this->Tolerance())
+    {
+      this->Out.closedBound = std::min(this->Out.closedBound, value);
+      return;
+    }
+    const int branch = this->ChooseBranchAndRound();
+    if (branch < 0)
+    {
+      this->Out.closedBound = std::min(this->Out.closedBound, value);
+      return;
+    }
+    this->Branch(branch, value);
+  }
+
+  void ExplainRootInfeasibility()
+  {
+    std::string rows;
+    for (int r : this->Engine->CertificateRows())
+    {
+      rows += (rows.empty() ? "" : ", ") + this->Red.rows[r].name;
+      this->Out.conflictRows.push_back(this->Red.rows[r].origin);
+    }
+    std::sort(this->Out.conflictRows.begin(), this->Out.conflictRows.end());
+    this->Out.conflictRows.erase(
+      std::unique(this->Out.conflictRows.begin(), this->Out.conflictRows.end()), this->Out.conflictRows.end());
+    this->Out.infeasibleWhy = "the rows " + (rows.empty() ? std::string("and bounds") : rows) +
+      " cannot hold together (LP relaxation infeasible)";
+  }
+
+  double ReducedObjective(const std::vector<double>& x) const
+  {
+    long double value = this->Red.constant;
+    for (int k = 0; k < this->Red.n; ++k)
+      value += this->Red.W[k] * x[k] * x[k] + this->Red.b[k] * x[k];
+    for (const auto& p : this->Red.pairs)
+    {
+      const long double d = x[p.i] - x[p.j] + p.offset;
+      value += p.weight * d * d;
+    }
+    return static_cast<double>(value);
+  }
+
+  bool Feasible(const std::vector<double>& x) const
+  {
+    for (int k = 0; k < this->Red.n; ++k)
+      if (x[k] < this->Current.lower[k] || x[k] > this->Current.upper[k])
+        return false;
+    for (const auto& row : this->Red.rows)
+    {
+      long double lhs = 0.0;
+      for (size_t c = 0; c < row.cols.size(); ++c)
+        lhs += static_cast<long double>(row.vals[c]) * x[row.cols[c]];
+      if (lhs < row.rhs - 1e-9 * (1.0 + std::abs(row.rhs)))
+        return false;
+    }
+    return true;
+  }
+
+  // The branching variable by pseudo-cost score (-1 when the LP point is integral); the rounded LP point
+  // becomes the incumbent when it is feasible and better (exact at integral LP points).
+  int ChooseBranchAndRound()
+  {
+    const Eigen::VectorXd& x = this->Engine->X();
+    std::vector<double> rounded(this->Red.n);
+    int branch = -1;
+    double bestScore = -1.0;
+    for (int k = 0; k < this->Red.n; ++k)
+    {
+      rounded[k] = std::round(x[k]);
+      const double fraction = x[k] - std::floor(x[k]);
+      if (std::abs(x[k] - rounded[k]) <= 1e-7)
+        continue;
+      const double down = std::max(1e-6, this->Pseudo.Estimate(k, false) * fraction);
+      const double up = std::max(1e-6, this->Pseudo.Estimate(k, true) * (1.0 - fraction));
+      const double score = down * up;
+      if (score > bestScore * (1.0 + 1e-12))
+      {
+        bestScore = score;
+        branch = k;
+      }
+    }
+    if (this->Feasible(rounded))
+    {
+      const double candidate = this->ReducedObjective(rounded);
+      if (candidate < this->IncumbentValue || !this->Out.haveIncumbent)
+      {
+        this->IncumbentValue = candidate;
+        this->Out.incumbent = rounded;
+        this->Out.haveIncumbent = true;
+      }
+    }
+    return branch;
+  }
+
+  // Two children on `branch`; dive into the nearer side (warm: the engine's basis is the child's), keep the
+  // other open.
+  void Branch(int branch, double value)
+  {
+    const double v = this->Engine->X()[branch];
+    Node down = this->Current, up = this->Current;
+    down.upper[branch] = std::floor(v);
+    up.lower[branch] = std::ceil(v);
+    down.basis = up.basis = this->Engine->Basis();
+    down.bound = up.bound = value;
+    down.depth = up.depth = this->Current.depth + 1;
+    down.id = this->NextId++;
+    up.id = this->NextId++;
+    down.branchVariable = up.branchVariable = branch;
+    down.branchUp = false;
+    up.branchUp = true;
+    down.branchDistance = v - std::floor(v);
+    up.branchDistance = std::ceil(v) - v;
+    const bool diveUp = (v - std::floor(v)) >= 0.5;
+    this->Open.push(diveUp ? down : up);
+    this->Current = diveUp ? up : down;
+    this->HaveCurrent = true;
+    this->Warm = true;
+  }
+
+  const ReducedProblem& Red;
+  const Options& Limits;
+  Clock::time_point Start;
+  std::unique_ptr<LPEngine> Engine;
+  PseudoCosts Pseudo;
+  long IterationLimit;
+  std::priority_queue<Node, std::vector<Node>, NodeOrder> Open;
+  Node Current;
+  bool HaveCurrent = false;
+  bool Warm = false; // the engine's basis is already the current node's
+  long NextId = 1;
+  double IncumbentValue = kInfinity; // reduced objective (without the model constant's rounding)
+  SearchOutcome Out;
+};
+
+// The range of the targets and finite bounds: the artificial box is built around it.
+std::pair<double, double> TargetRange(const ReducedProblem& red)
+{
+  double low = 0.0, high = 0.0;
+  for (int k = 0; k < red.n; ++k)
+  {
+    if (red.W[k] > 0)
+    {
+      const double t = -red.b[k] / (2.0 * red.W[k]);
+      low = std::min(low, t);
+      high = std::max(high, t);
+    }
+    for (double v : { red.lower[k], red.upper[k] })
+      if (std::isfinite(v))
+      {
+        low = std::min(low, v);
+        high = std::max(high, v);
+      }
+  }
+  return { low, high };
+}
+
+// The solution in the original variables, checked against the original model.
+void SetSolution(const Model& model, const ReducedProblem& red, const std::vector<double>& incumbent, Result& result)
+{
+  result.hasSolution = true;
+  result.x.resize(model.variables.size());
+  for (size_t i = 0; i < model.variables.size(); ++i)
+  {
+    const double value = incumbent[red.classOf[i]] + red.centre[red.classOf[i]] + red.offsetOf[i];
+    if (!(std::abs(value) <= kMaxIntegerBound)) // rows can push unbounded variables anywhere
+      throw InputError(Message("the solution's ", model.variables[i].name, " = ", value,
+        " is beyond the solver's integer range (|x| <= 2^52): bound the variables"));
+    result.x[i] = static_cast<long long>(value);
+  }
+  const std::string violated = model.FirstViolation(result.x);
+  if (!violated.empty())
+    throw std::runtime_error("internal error: the solution violates " + violated + "; please report this model");
+  result.objective = model.Objective(result.x);
+}
+
+} // namespace
+
+Result Solve(const Model& model, const Options& options)
+{
+  const Clock::time_point start = Clock::now();
+  auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
+  Result result;
+  model.Validate();
+  ReducedProblem red;
+  try
+  {
+    red = Presolve(model);
+  }
+  catch (const PresolveInfeasible& e)
+  {
+    result.status = Status::Infeasible;
+    result.message = e.what();
+    result.conflictRows = e.rows;
+    result.seconds = elapsed();
+    return result;
+  }
+
+  // Artificial box for unbounded variables. Unit-step chains through every variable reach at most ~n beyond
+  // the targets; a solution that touches the box makes it 16 times wider and solves again. A tight box keeps
+  // the LP's numbers small.
+  const auto [targetLow, targetHigh] = TargetRange(red);
+  double margin = 10.0 + 2.0 * red.n;
+  const RelaxedProblem lp = BuildRelaxation(red);
+  result.lpColumns = lp.numColumns;
+  while (true)
+  {
+    std::vector<double> lower(red.n), upper(red.n);
+    std::vector<bool> artificialLower(red.n), artificialUpper(red.n);
+    for (int k = 0; k < red.n; ++k)
+    {
+      artificialLower[k] = !std::isfinite(red.lower[k]);
+      artificialUpper[k] = !std::isfinite(red.upper[k]);
+      lower[k] = artificialLower[k] ? std::floor(targetLow - margin) : red.lower[k];
+      upper[k] = artificialUpper[k] ? std::ceil(targetHigh + margin) : red.upper[k];
+    }
+    BranchAndBound search(red, lp, options, start);
+    const SearchOutcome out = search.Search(lower, upper, artificialLower, artificialUpper);
+    result.nodes += search.Nodes;
+    result.lpIterations += search.LPIterations();
+    if (out.touchedBox && margin < 1e12)
+    {
+      margin *= 16.0;
+      continue; // the artificial box limited the solution: widen it and solve again
+    }
+    result.seconds = elapsed();
+    if (out.touchedBox)
+    {
+      result.status = Status::Unbounded;
+      result.message = "the objective keeps decreasing as variables grow without bound";
+      return result;
+    }
+    if (!out.haveIncumbent)
+    {
+      if (out.stop == Status::Optimal)
+      {
+        result.status = Status::Infeasible;
+        result.message = out.infeasibleWhy.empty()
+          ? "no integer point satisfies the rows (the LP relaxation is feasible, every branch is not)"
+          : out.infeasibleWhy;
+        result.conflictRows = out.conflictRows;
+      }
+      else
+      {
+        result.status = out.stop;
+        result.bound = out.openBound;
+        result.message = Message("stopped by the ", StatusName(out.stop), " before any solution was found");
+      }
+      return result;
+    }
+    SetSolution(model, red, out.incumbent, result);
+    result.bound = std::min({ out.closedBound, out.openBound, result.objective });
+    result.gap = (result.objective - result.bound) / std::max(1.0, std::abs(result.objective));
+    if (out.stop == Status::Optimal)
+    {
+      result.status = Status::Optimal;
+      if (result.gap <= options.relativeGap)
+        result.gap = std::max(0.0, result.gap);
+    }
+    else
+    {
+      result.status = out.stop;
+      result.message = Message("stopped by the ", StatusName(out.stop), ": best solution found, not proven optimal");
+    }
+    result.seconds = elapsed();
+    return result;
+  }
+}
+
+} // namespace qp
+} // namespace polycube

@@ -1,0 +1,319 @@
+#include "Solver/DualSimplex.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace polycube
+{
+namespace qp
+{
+
+namespace
+{
+constexpr double kFeasibilityTolerance = 1e-9;
+constexpr double kPivotTolerance = 1e-9;
+constexpr double kDualTolerance = 1e-9;
+// Refactor (O(n^3)) about every n pivots, so it costs no more than the O(n^2) updates in between.
+constexpr int kMinRefactorInterval = 100;
+
+double TermMinimum(const ConvexTerm& term)
+{
+  const double vertex = -term.b / (2.0 * term.W);
+  return std::min(term.Value(std::floor(vertex)), term.Value(std::ceil(vertex)));
+}
+} // namespace
+
+DualSimplex::DualSimplex(const RelaxedProblem& problem)
+  : P(problem)
+{
+  this->Lower.assign(problem.numCoordinates, 0.0);
+  this->Upper.assign(problem.numCoordinates, 0.0);
+}
+
+void DualSimplex::SetBounds(const std::vector<double>& lower, const std::vector<double>& upper)
+{
+  this->Lower = lower;
+  this->Upper = upper;
+  if (!this->BasisRows.empty())
+  {
+    // Bound values are right-hand sides: x moves, the basis (and its dual feasibility) stays.
+    Eigen::VectorXd h(this->P.numColumns);
+    std::vector<int> cols;
+    std::vector<double> vals;
+    for (int r = 0; r < this->P.numColumns; ++r)
+      this->RowOf(this->BasisRows[r], cols, vals, h[r]);
+    this->Primal = this->Inverse * h;
+  }
+}
+
+std::vector<RowRef> DualSimplex::InitialBasis() const
+{
+  std::vector<RowRef> basis;
+  for (int j = 0; j < this->P.numCoordinates; ++j)
+    basis.push_back({ this->P.cost[j] >= 0 ? RowRef::Lower : RowRef::Upper, j, 0 });
+  for (size_t k = 0; k < this->P.terms.size(); ++k)
+    basis.push_back({ RowRef::TermMinimum, static_cast<int>(k), 0 });
+  return basis;
+}
+
+void DualSimplex::RowOf(const RowRef& ref, std::vector<int>& cols, std::vector<double>& vals, double& rhs) const
+{
+  cols.clear();
+  vals.clear();
+  switch (ref.kind)
+  {
+    case RowRef::Explicit:
+    {
+      const SparseRow& row = this->P.rows[ref.index];
+      cols = row.cols;
+      vals = row.vals;
+      rhs = row.rhs;
+      return;
+    }
+    case RowRef::Lower:
+      cols = { ref.index };
+      vals = { 1.0 };
+      rhs = this->Lower[ref.index];
+      return;
+    case RowRef::Upper:
+      cols = { ref.index };
+      vals = { -1.0 };
+      rhs = -this->Upper[ref.index];
+      return;
+    case RowRef::TermMinimum:
+    {
+      const ConvexTerm& term = this->P.terms[ref.index];
+      cols = { term.epigraph };
+      vals = { 1.0 };
+      rhs = TermMinimum(term);
+      return;
+    }
+    default:
+    {
+      // t >= f(a) + s (v - a), v = x_i [- x_j] + offset, s = f(a + 1) - f(a)
+      const ConvexTerm& term = this->P.terms[ref.index];
+      const double a = static_cast<double>(ref.a);
+      const double s = term.Value(a + 1.0) - term.Value(a);
+      cols = { term.epigraph, term.i };
+      vals = { 1.0, -s };
+      if (term.j >= 0)
+      {
+        cols.push_back(term.j);
+        vals.push_back(s);
+      }
+      rhs = term.Value(a) - s * a + s * term.offset;
+      return;
+    }
+  }
+}
+
+void DualSimplex::SetBasis(const std::vector<RowRef>& basis)
+{
+  this->BasisRows = basis;
+  this->RefactorOrRestart();
+}
+
+void DualSimplex::RefactorOrRestart()
+{
+  if (this->Refactor())
+    return;
+  // The rank-one updates accepted a pivot that left the active rows dependent (seen on a 2300-corner
+  // polycube). The bound basis (each variable at the bound its cost prefers, each term at its minimum) is
+  // always regular and dual feasible, so the dual simplex restarts from it: slower, never wrong.
+  ++this->Restarts;
+  this->BasisRows = this->InitialBasis();
+  if (!this->Refactor())
+    throw std::runtime_error("the LP basis is numerically singular even after a restart; please report this model");
+}
+
+bool DualSimplex::Refactor()
+{
+  const int n = this->P.numColumns;
+  Eigen::MatrixXd G = Eigen::MatrixXd::Zero(n, n);
+  Eigen::VectorXd h(n);
+  std::vector<int> cols;
+  std::vector<double> vals;
+  for (int r = 0; r < n; ++r)
+  {
+    this->RowOf(this->BasisRows[r], cols, vals, h[r]);
+    for (size_t k = 0; k < cols.size(); ++k)
+      G(r, cols[k]) += vals[k];
+  }
+  this->Inverse = G.partialPivLu().inverse();
+  this->Primal = this->Inverse * h;
+  Eigen::VectorXd c(n);
+  for (int j = 0; j < n; ++j)
+    c[j] = this->P.cost[j];
+  this->Dual = this->Inverse.transpose() * c;
+  this->SinceRefactor = 0;
+  return this->Primal.allFinite() && this->Dual.allFinite() && this->Inverse.allFinite();
+}
+
+double DualSimplex::Objective() const
+{
+  double value = 0.0;
+  for (int j = 0; j < this->P.numColumns; ++j)
+    value += this->P.cost[j] * this->Primal[j];
+  return value;
+}
+
+// The most violated row (violation scaled by the row's norm); in Bland mode the first violated one in the
+// fixed order of RowRef, which guarantees termination under degeneracy.
+bool DualSimplex::FindViolatedRow(RowRef& best, double& bestViolation) const
+{
+  bestViolation = 0.0;
+  bool found = false;
+  const Eigen::VectorXd& x = this->Primal;
+  auto consider = [&](const RowRef& ref, double violation, double norm) {
+    if (violation <= kFeasibilityTolerance * (1.0 + norm))
+      return false;
+    const double scaled = violation / norm;
+    if (!found || (!this->Bland && scaled > bestViolation))
+    {
+      best = ref;
+      bestViolation = scaled;
+      found = true;
+    }
+    return this->Bland; // stop at the first one in Bland mode
+  };
+  for (size_t r = 0; r < this->P.rows.size(); ++r)
+  {
+    const SparseRow& row = this->P.rows[r];
+    double lhs = 0.0, norm2 = 0.0;
+    for (size_t k = 0; k < row.cols.size(); ++k)
+    {
+      lhs += row.vals[k] * x[row.cols[k]];
+      norm2 += row.vals[k] * row.vals[k];
+    }
+    if (consider({ RowRef::Explicit, static_cast<int>(r), 0 }, row.rhs - lhs, std::sqrt(norm2)))
+      return true;
+  }
+  // Scanned in RowRef order (all lower bounds, then all upper bounds), as Bland's rule needs.
+  for (int j = 0; j < this->P.numCoordinates; ++j)
+    if (consider({ RowRef::Lower, j, 0 }, this->Lower[j] - x[j], 1.0))
+      return true;
+  for (int j = 0; j < this->P.numCoordinates; ++j)
+    if (consider({ RowRef::Upper, j, 0 }, x[j] - this->Upper[j], 1.0))
+      return true;
+  for (size_t k = 0; k < this->P.terms.size(); ++k)
+  {
+    const ConvexTerm& term = this->P.terms[k];
+    const double v = x[term.i] - (term.j >= 0 ? x[term.j] : 0.0) + term.offset;
+    const double a = std::floor(v);
+    const double s = term.Value(a + 1.0) - term.Value(a);
+    const double interpolated = term.Value(a) + s * (v - a);
+    const double norm = std::sqrt(1.0 + s * s * (term.j >= 0 ? 2.0 : 1.0));
+    if (consider({ RowRef::Secant, static_cast<int>(k), static_cast<int64_t>(a) }, interpolated - x[term.epigraph], norm))
+      return true;
+  }
+  return found;
+}
+
+LPStatus DualSimplex::Solve(long maxIterations, const std::function<bool()>& stop)
+{
+  const int n = this->P.numColumns;
+  std::vector<int> cols;
+  std::vector<double> vals;
+  double lastObjective = -INFINITY;
+  long stalled = 0;
+  this->Bland = false;
+  this->Repairs = 0;
+  for (long iteration = 0; iteration < maxIterations; ++iteration)
+  {
+    if (stop && iteration % 16 == 15 && stop())
+      return LPStatus::Stopped;
+    RowRef entering;
+    double violation = 0.0;
+    if (!this->FindViolatedRow(entering, violation))
+      return LPStatus::Optimal;
+    if (std::find(this->BasisRows.begin(), this->BasisRows.end(), entering) != this->BasisRows.end())
+    {
+      // An active row cannot be violated: the updated inverse has drifted. Refactor; give up if it persists.
+      if (++this->Repairs > 3)
+        throw std::runtime_error("the LP basis is numerically singular; please report this model");
+      const long restarts = this->Restarts;
+      this->RefactorOrRestart();
+      if (this->Restarts != restarts)
+        lastObjective = -INFINITY;
+      continue;
+    }
+    double h = 0.0;
+    this->RowOf(entering, cols, vals, h);
+    // w: the entering row in the basis rows' coordinates (w = Inverse^T g).
+    Eigen::VectorXd w = Eigen::VectorXd::Zero(n);
+    for (size_t k = 0; k < cols.size(); ++k)
+      w += vals[k] * this->Inverse.row(cols[k]).transpose();
+    // Dual ratio test (Harris, two passes): keep lambda - theta w >= 0, allowing each lambda a tolerance of
+    // kDualTolerance; among the rows that reach the bound first within it, take the largest pivot w_i —
+    // small pivots make the basis ill-conditioned.
+    double thetaMax = INFINITY;
+    for (int i = 0; i < n; ++i)
+      if (w[i] > kPivotTolerance)
+        thetaMax = std::min(thetaMax, (std::max(0.0, this->Dual[i]) + kDualTolerance) / w[i]);
+    int leaving = -1;
+    for (int i = 0; i < n; ++i)
+    {
+      if (w[i] <= kPivotTolerance || std::max(0.0, this->Dual[i]) / w[i] > thetaMax)
+        continue;
+      if (leaving < 0 || (this->Bland ? this->BasisRows[i] < this->BasisRows[leaving] : w[i] > w[leaving]))
+        leaving = i;
+    }
+    const double theta = leaving >= 0 ? std::max(0.0, this->Dual[leaving]) / w[leaving] : 0.0;
+    if (leaving < 0)
+    {
+      // g = sum w_i g_Bi with all w_i <= 0: the entering row contradicts the active rows (Farkas).
+      this->InfeasibleRows.clear();
+      if (entering.kind == RowRef::Explicit)
+        this->InfeasibleRows.push_back(entering.index);
+      for (int i = 0; i < n; ++i)
+        if (w[i] < -kPivotTolerance && this->BasisRows[i].kind == RowRef::Explicit)
+          this->InfeasibleRows.push_back(this->BasisRows[i].index);
+      return LPStatus::Infeasible;
+    }
+    ++this->TotalIterations;
+    // Pivot: row `leaving` of the basis becomes the entering row (rank-one update of the inverse).
+    const double pivot = w[leaving];
+    const double lhs = [&] {
+      double s = 0.0;
+      for (size_t k = 0; k < cols.size(); ++k)
+        s += vals[k] * this->Primal[cols[k]];
+      return s;
+    }();
+    Eigen::VectorXd u = this->Inverse.col(leaving);
+    Eigen::VectorXd z = w;
+    z[leaving] -= 1.0;
+    this->Inverse.noalias() -= (u / pivot) * z.transpose();
+    this->Dual -= theta * w;
+    this->Dual[leaving] = theta;
+    this->BasisRows[leaving] = entering;
+    this->Primal += this->Inverse.col(leaving) * (h - lhs);
+    if (++this->SinceRefactor >= std::max(kMinRefactorInterval, n))
+    {
+      const long restarts = this->Restarts;
+      this->RefactorOrRestart();
+      if (this->Restarts != restarts)
+        lastObjective = -INFINITY; // the objective starts low again
+    }
+    // Degeneracy guard: without progress for a while, switch to Bland's rule (finite termination).
+    const double objective = this->Objective();
+    if (objective > lastObjective + 1e-12 * (1.0 + std::abs(objective)))
+    {
+      lastObjective = objective;
+      stalled = 0;
+    }
+    else if (++stalled > 4L * n + 50)
+    {
+      this->Bland = true;
+    }
+  }
+  return LPStatus::IterationLimit;
+}
+
+std::unique_ptr<LPEngine> MakeLPEngine(const RelaxedProblem& problem)
+{
+  return std::make_unique<DualSimplex>(problem);
+}
+
+} // namespace qp
+} // namespace polycube

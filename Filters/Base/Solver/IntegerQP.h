@@ -1,0 +1,72 @@
+// An exact integer quadratic programming solver for the alignment model (thesis chapter 4), our own, on Eigen.
+//
+// Problem class: integer variables with bounds; a convex objective that is a sum of
+//   W_i x_i^2 + b_i x_i            (per variable, W_i >= 0; w (x - t)^2 is added as a target)
+//   w_ij (x_i - x_j)^2             (pair terms, w_ij >= 0)
+// plus a constant; linear rows (<=, >=, =). Strict rows are turned into exact non-strict integer rows
+// (AddStrictRow; the model is QPModel.h). Method: exact presolve (Presolve.h: equalities merged, positive
+// cycles of difference rows detected), then branch-and-bound (BranchAndBound.cpp) on the relaxation that replaces every convex term by its
+// piecewise-linear interpolation at the integers — whose matrix is totally unimodular when no row couples
+// variables other than by differences, so the root is usually already integral — solved by a warm-started
+// dual simplex with lazily generated secant rows (an LPEngine, LPEngine.h; DualSimplex.h).
+//
+// The answer is exact: either proven optimal (objective and lower bound equal within `relativeGap`), or, at
+// a node/time limit, the best solution found with its bound and gap flagged as not proven; infeasible
+// models are reported as infeasible with a reason. Deterministic: same model, same answer.
+#pragma once
+
+#include "Solver/QPModel.h"
+
+#include <string>
+#include <vector>
+
+namespace polycube
+{
+namespace qp
+{
+
+enum class Status : int
+{
+  Optimal,    // proven: objective == bound within relativeGap
+  Infeasible, // proven: no integer point satisfies the rows
+  Unbounded,  // the objective decreases without limit
+  NodeLimit,  // stopped by maxNodes: best solution (if any), bound and gap reported
+  TimeLimit   // stopped by timeLimitSeconds
+};
+const char* StatusName(Status status);
+
+// The LP relaxation keeps a dense inverse of its basis (lpColumns^2 doubles): past this many columns the
+// solver stops with an error saying so instead of allocating gigabytes and refactoring for hours. A
+// sparse factorization would lift it (README, "Limits").
+constexpr int kMaxDenseLPColumns = 12000;
+
+struct Options
+{
+  long maxNodes = 2000000;        // branch-and-bound nodes at most
+  double timeLimitSeconds = 0.0;  // 0: no limit
+  double relativeGap = 1e-9;      // proof tolerance: (objective - bound) / max(1, |objective|)
+};
+
+struct Result
+{
+  Status status = Status::Infeasible;
+  bool hasSolution = false;
+  std::vector<long long> x;
+  double objective = kInfinity;
+  double bound = -kInfinity;
+  double gap = kInfinity;   // relative; 0 when proven optimal
+  long nodes = 0;
+  long lpIterations = 0;
+  int lpColumns = 0;        // columns of the LP relaxation after presolve (its basis is dense: n x n)
+  double seconds = 0.0;
+  std::string message;      // for Infeasible/Unbounded: the reason; for limits: what stopped it
+  // Infeasible: the rows that cannot hold together, when known (indices into the model's rows, ascending).
+  std::vector<int> conflictRows;
+
+  bool Proven() const { return this->status == Status::Optimal || this->status == Status::Infeasible; }
+};
+
+Result Solve(const Model& model, const Options& options = Options());
+
+} // namespace qp
+} // namespace polycube
