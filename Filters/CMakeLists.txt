@@ -1,6 +1,7 @@
 # The VTK module: thin vtkAlgorithm wrappers over the VTK-free library (Filters/Base), which is linked
 # privately so no Eigen/CGAL/TetGen type reaches a wrapped header.
 set(classes
+  vtkPolycubeAlgorithm
   vtkPolycubeExtract
   vtkPolycubeOBJWriter
   vtkPolycubeOFFReader
@@ -13,6 +14,6 @@ set(classes
 vtk_module_add_module(PolycubeLayout::Filters
   CLASSES ${classes}
   HEADERS PolycubeArrayNames.h
-  SOURCES PolycubeVTKConversion.cxx
-  PRIVATE_HEADERS PolycubeVTKConversion.h)
+  SOURCES PolycubeVTKConversion.cxx PolycubeStructure.cxx
+  PRIVATE_HEADERS PolycubeVTKConversion.h PolycubeStructure.h)
 vtk_module_link(PolycubeLayout::Filters PRIVATE PolycubeBase)

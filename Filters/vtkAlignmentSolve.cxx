@@ -4,6 +4,7 @@
 #include "Common/Error.h"
 #include "PolycubeArrayNames.h"
 #include "Alignment/PolycubeValidation.h"
+#include "PolycubeStructure.h"
 #include "PolycubeVTKConversion.h"
 #include "Layout/QuadLayout.h"
 #include "Layout/QuadMesh.h"
@@ -17,7 +18,9 @@
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
 #include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
 #include <vtkStringArray.h>
+#include <vtkTable.h>
 
 #include <cmath>
 
@@ -25,7 +28,7 @@ vtkStandardNewMacro(vtkAlignmentSolve);
 
 vtkAlignmentSolve::vtkAlignmentSolve()
 {
-  this->SetNumberOfOutputPorts(3);
+  this->SetNumberOfOutputPorts(4);
 }
 
 void vtkAlignmentSolve::PrintSelf(ostream& os, vtkIndent indent)
@@ -44,22 +47,76 @@ void vtkAlignmentSolve::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ModelFileName: " << this->ModelFileName << "\n";
 }
 
-int vtkAlignmentSolve::FillInputPortInformation(int, vtkInformation* info)
+int vtkAlignmentSolve::FillOutputPortInformation(int port, vtkInformation* info)
 {
-  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
-  return 1;
+  if (port == 3)
+  {
+    info->Set(vtkDataObject::DATA_TYPE_NAME(), "vtkTable");
+    return 1;
+  }
+  return this->Superclass::FillOutputPortInformation(port, info);
+}
+
+std::string vtkAlignmentSolve::FailurePrefix(bool) const
+{
+  return "alignment failed";
 }
 
 namespace
 {
+// One column of the results table: a value per step.
 template <typename ArrayT, typename Value>
-void AddColumn(vtkFieldData* fd, const char* name, const std::vector<polycube::StepReport>& steps, Value get)
+vtkSmartPointer<vtkAbstractArray> Column(const char* name, const std::vector<polycube::StepReport>& steps, Value get)
 {
   vtkNew<ArrayT> a;
   a->SetName(name);
   for (const auto& s : steps)
     a->InsertNextValue(get(s));
-  fd->AddArray(a);
+  return a.Get();
+}
+
+// The thesis's results table (chapter 6), one row per step.
+std::vector<vtkSmartPointer<vtkAbstractArray>> ResultsColumns(const std::vector<polycube::StepReport>& steps)
+{
+  namespace A = PolycubeArrays;
+  using S = polycube::StepReport;
+  return {
+    Column<vtkStringArray>(A::StepName, steps, [](const S& s) { return s.step; }),
+    Column<vtkDoubleArray>(A::StepAlpha, steps, [](const S& s) { return s.alpha; }),
+    Column<vtkDoubleArray>(A::StepBeta, steps, [](const S& s) { return s.beta; }),
+    Column<vtkIntArray>(A::StepAttempts, steps, [](const S& s) { return s.attempts; }),
+    Column<vtkIntArray>(A::StepAlignments, steps, [](const S& s) { return s.alignments; }),
+    Column<vtkIntArray>(A::StepDroppedAttempts, steps, [](const S& s) { return s.droppedAttempts; }),
+    Column<vtkDoubleArray>(A::StepObjective, steps, [](const S& s) { return s.objective; }),
+    Column<vtkDoubleArray>(A::StepBound, steps, [](const S& s) { return s.bound; }),
+    Column<vtkDoubleArray>(A::StepGap, steps, [](const S& s) { return s.gap; }),
+    Column<vtkStringArray>(A::StepStatus, steps, [](const S& s) { return s.status + (s.proven ? "" : " (not proven)"); }),
+    Column<vtkIntArray>(A::StepNodes, steps, [](const S& s) { return static_cast<int>(s.nodes); }),
+    Column<vtkDoubleArray>(A::StepSeconds, steps, [](const S& s) { return s.seconds; }),
+    Column<vtkDoubleArray>(A::StepDistance, steps, [](const S& s) { return s.distance; }),
+    Column<vtkIntArray>(A::StepAccepted, steps, [](const S& s) { return s.accepted ? 1 : 0; }),
+    Column<vtkStringArray>(A::StepValidation, steps, [](const S& s) { return s.validation; }),
+  };
+}
+
+// The core's options from the filter's properties (throws polycube::InputError on a bad value).
+polycube::AlignmentOptions OptionsOf(vtkAlignmentSolve* f)
+{
+  if (f->GetSolverTimeLimit() < 0 || !std::isfinite(f->GetSolverTimeLimit()))
+    throw polycube::InputError("SolverTimeLimit must be >= 0 seconds");
+  polycube::AlignmentOptions options;
+  options.alpha = f->GetAlpha();
+  options.beta = f->GetBeta();
+  options.maxIterations = f->GetMaxIterations();
+  options.iterations = f->GetIterations();
+  options.finalStep = f->GetRunFinalStep();
+  options.quantizedReference = f->GetQuantizationReference();
+  options.keepFewerPatches = f->GetKeepFewerPatches();
+  options.useTetGen = f->GetValidateWithTetGen();
+  options.nodeLimit = f->GetSolverNodeLimit();
+  options.timeLimitSeconds = f->GetSolverTimeLimit();
+  options.modelPrefix = f->GetModelFileName();
+  return options;
 }
 
 int Patches(const polycube::Polycube& pc, polycube::GridMode mode)
@@ -68,103 +125,65 @@ int Patches(const polycube::Polycube& pc, polycube::GridMode mode)
 }
 }
 
-int vtkAlignmentSolve::RequestData(vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+void vtkAlignmentSolve::Execute(vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   vtkPolyData* surface = vtkPolyData::GetData(outputVector, 1);
   vtkPolyData* quantized = vtkPolyData::GetData(outputVector, 2);
-  output->Initialize();
-  surface->Initialize();
-  quantized->Initialize();
+  vtkTable* table = vtkTable::GetData(outputVector, 3);
   namespace A = PolycubeArrays;
-  try
+  PolycubeStructure structure;
+  structure.Read(input);
+  // The optimisation measures against the input polycube: the structure's input positions.
+  polycube::Polycube& pc = structure.cube;
+  for (size_t i = 0; i < pc.corners.size(); ++i)
+    pc.corners[i].position = structure.inputGrid[i];
+  for (auto& f : pc.faces)
+    f.coordinate = pc.corners[f.loops[0][0]].position[polycube::LabelAxis(f.label)];
+
+  const polycube::AlignmentResult result = polycube::OptimizeAlignment(pc,
+    structure.pairs.empty() ? nullptr : &structure.pairs, structure.dummies.empty() ? nullptr : &structure.dummies,
+    OptionsOf(this), [this](double fraction, const std::string& message) { this->ReportProgress(fraction, message); });
+
+  PolycubeStructure optimized;
+  optimized.grid = structure.grid;
+  optimized.inputGrid = structure.inputGrid;
+  optimized.cube = result.polycube;
+  optimized.warnings = structure.warnings;
+  optimized.warnings.insert(optimized.warnings.end(), result.warnings.begin(), result.warnings.end());
+  optimized.Write(output);
+  polycube::SurfaceMesh dense = polycube::PolycubeSurface(result.polycube);
+  for (auto& p : dense.points)
+    p = structure.grid.ToWorld(p);
+  PolycubeVTK::FromSurfaceMesh(dense, surface);
+  if (result.hasQuantized)
   {
-    polycube::Polycube pc;
-    polycube::GridMapping grid;
-    std::vector<polycube::Vec3> inputGrid;
-    PolycubeVTK::ReadStructure(input, pc, grid, &inputGrid);
-    // The optimisation measures against the input polycube: the structure's input positions.
-    for (size_t i = 0; i < pc.corners.size(); ++i)
-      pc.corners[i].position = inputGrid[i];
-    for (auto& f : pc.faces)
-      f.coordinate = pc.corners[f.loops[0][0]].position[polycube::LabelAxis(f.label)];
-    const std::vector<polycube::CandidatePair> pairs = PolycubeVTK::ReadPairs(input);
-    const std::vector<polycube::DummyVertex> dummies = PolycubeVTK::ReadDummies(input);
-
-    polycube::AlignmentOptions options;
-    options.alpha = this->Alpha;
-    options.beta = this->Beta;
-    options.maxIterations = this->MaxIterations;
-    options.iterations = this->Iterations;
-    options.finalStep = this->RunFinalStep;
-    options.quantizedReference = this->QuantizationReference;
-    options.keepFewerPatches = this->KeepFewerPatches;
-    options.useTetGen = this->ValidateWithTetGen;
-    options.nodeLimit = this->SolverNodeLimit;
-    options.timeLimitSeconds = this->SolverTimeLimit;
-    options.modelPrefix = this->ModelFileName;
-    if (this->SolverTimeLimit < 0 || !std::isfinite(this->SolverTimeLimit))
-      throw polycube::InputError("SolverTimeLimit must be >= 0 seconds");
-    const polycube::AlignmentResult result = polycube::OptimizeAlignment(pc, pairs.empty() ? nullptr : &pairs,
-      dummies.empty() ? nullptr : &dummies, options, [this](double fraction, const std::string& message) {
-        this->SetProgressText(message.c_str());
-        this->UpdateProgress(fraction);
-      });
-
-    std::vector<std::string> warnings = PolycubeVTK::ReadWarnings(input);
-    warnings.insert(warnings.end(), result.warnings.begin(), result.warnings.end());
-    PolycubeVTK::WriteStructure(result.polycube, grid, &inputGrid, warnings, output);
-    polycube::SurfaceMesh dense = polycube::PolycubeSurface(result.polycube);
-    for (auto& p : dense.points)
-      p = grid.ToWorld(p);
-    PolycubeVTK::FromSurfaceMesh(dense, surface);
-    if (result.hasQuantized)
-      PolycubeVTK::WriteStructure(result.quantized, grid, &inputGrid, {}, quantized);
-
-    vtkFieldData* fd = output->GetFieldData();
-    const auto& steps = result.steps;
-    AddColumn<vtkStringArray>(fd, A::StepName, steps, [](const polycube::StepReport& s) { return s.step; });
-    AddColumn<vtkDoubleArray>(fd, A::StepAlpha, steps, [](const polycube::StepReport& s) { return s.alpha; });
-    AddColumn<vtkDoubleArray>(fd, A::StepBeta, steps, [](const polycube::StepReport& s) { return s.beta; });
-    AddColumn<vtkIntArray>(fd, A::StepAttempts, steps, [](const polycube::StepReport& s) { return s.attempts; });
-    AddColumn<vtkIntArray>(fd, A::StepAlignments, steps, [](const polycube::StepReport& s) { return s.alignments; });
-    AddColumn<vtkIntArray>(fd, A::StepDroppedAttempts, steps, [](const polycube::StepReport& s) { return s.droppedAttempts; });
-    AddColumn<vtkDoubleArray>(fd, A::StepObjective, steps, [](const polycube::StepReport& s) { return s.objective; });
-    AddColumn<vtkDoubleArray>(fd, A::StepBound, steps, [](const polycube::StepReport& s) { return s.bound; });
-    AddColumn<vtkDoubleArray>(fd, A::StepGap, steps, [](const polycube::StepReport& s) { return s.gap; });
-    AddColumn<vtkStringArray>(fd, A::StepStatus, steps, [](const polycube::StepReport& s) {
-      return s.status + (s.proven ? "" : " (not proven)");
-    });
-    AddColumn<vtkIntArray>(fd, A::StepNodes, steps, [](const polycube::StepReport& s) { return static_cast<int>(s.nodes); });
-    AddColumn<vtkDoubleArray>(fd, A::StepSeconds, steps, [](const polycube::StepReport& s) { return s.seconds; });
-    AddColumn<vtkDoubleArray>(fd, A::StepDistance, steps, [](const polycube::StepReport& s) { return s.distance; });
-    AddColumn<vtkIntArray>(fd, A::StepAccepted, steps, [](const polycube::StepReport& s) { return s.accepted ? 1 : 0; });
-    AddColumn<vtkStringArray>(fd, A::StepValidation, steps, [](const polycube::StepReport& s) { return s.validation; });
-    PolycubeVTK::AddFieldDouble(fd, A::TotalAlignments, result.totalAlignments);
-    PolycubeVTK::AddFieldDouble(fd, A::TotalSeconds, result.totalSeconds);
-    PolycubeVTK::AddFieldDouble(fd, A::Valid, result.valid ? 1 : 0);
-    PolycubeVTK::AddFieldDouble(fd, A::KeptAlignments, static_cast<double>(result.kept.size()));
-    PolycubeVTK::AddFieldDouble(fd, A::InputPatches, Patches(pc, polycube::GridMode::CornerPlanes));
-    PolycubeVTK::AddFieldDouble(fd, A::OutputPatches, Patches(result.polycube, polycube::GridMode::UnitGrid));
-    if (result.hasQuantized)
-    {
-      PolycubeVTK::AddFieldDouble(fd, A::QuantizedPatches, result.quantizedPatches);
-      PolycubeVTK::AddFieldDouble(fd, A::OptimizedPatches, result.optimizedPatches);
-    }
-    PolycubeVTK::AddFieldInts(fd, A::OutputIsQuantized, { result.outputIsQuantized ? 1 : 0 });
-    surface->GetFieldData()->PassData(fd);
-    for (const auto& w : result.warnings)
-      vtkWarningMacro(<< w);
+    PolycubeStructure reference = optimized;
+    reference.cube = result.quantized;
+    reference.warnings.clear();
+    reference.Write(quantized);
   }
-  catch (const std::exception& e)
+
+  vtkFieldData* fd = output->GetFieldData();
+  for (const auto& column : ResultsColumns(result.steps))
   {
-    output->Initialize();
-    surface->Initialize();
-    quantized->Initialize();
-    vtkErrorMacro(<< "alignment failed: " << e.what());
-    return 0;
+    fd->AddArray(column);
+    table->AddColumn(column);
   }
-  this->UpdateProgress(1.0);
-  return 1;
+  PolycubeVTK::AddFieldDouble(fd, A::TotalAlignments, result.totalAlignments);
+  PolycubeVTK::AddFieldDouble(fd, A::TotalSeconds, result.totalSeconds);
+  PolycubeVTK::AddFieldDouble(fd, A::Valid, result.valid ? 1 : 0);
+  PolycubeVTK::AddFieldDouble(fd, A::KeptAlignments, static_cast<double>(result.kept.size()));
+  PolycubeVTK::AddFieldDouble(fd, A::InputPatches, Patches(pc, polycube::GridMode::CornerPlanes));
+  PolycubeVTK::AddFieldDouble(fd, A::OutputPatches, Patches(result.polycube, polycube::GridMode::UnitGrid));
+  if (result.hasQuantized)
+  {
+    PolycubeVTK::AddFieldDouble(fd, A::QuantizedPatches, result.quantizedPatches);
+    PolycubeVTK::AddFieldDouble(fd, A::OptimizedPatches, result.optimizedPatches);
+  }
+  PolycubeVTK::AddFieldInts(fd, A::OutputIsQuantized, { result.outputIsQuantized ? 1 : 0 });
+  surface->GetFieldData()->PassData(fd);
+  for (const auto& w : result.warnings)
+    vtkWarningMacro(<< w);
 }

@@ -17,24 +17,26 @@
  *
  * Output port 0: the optimised structure (integer GridCoordinates; points in world coordinates). Port 1: the
  * optimised surface (faces triangulated). Port 2: the quantization-only structure (Alpha = 1, Beta = 0 from
- * the start, same grid and constraints), for comparison. Field data: the results table (one entry per step:
- * StepName, StepAlpha, StepBeta, StepAttempts, StepAlignments, StepDroppedAttempts, StepObjective, StepBound,
- * StepGap, StepStatus, StepNodes, StepSeconds, StepDistance, StepAccepted), TotalAlignments, TotalSeconds,
- * InputPatches, QuantizedPatches, OutputPatches.
+ * the start, same grid and constraints), for comparison. Port 3: the results table as a vtkTable, one row
+ * per step (the thesis's chapter-6 table, shown by ParaView's spreadsheet view): StepName, StepAlpha,
+ * StepBeta, StepAttempts, StepAlignments, StepDroppedAttempts, StepObjective, StepBound, StepGap, StepStatus,
+ * StepNodes, StepSeconds, StepDistance, StepAccepted, StepValidation. The same columns are also field data
+ * of port 0 (for scripts), with TotalAlignments, TotalSeconds, InputPatches, QuantizedPatches,
+ * OptimizedPatches, OutputPatches, OutputIsQuantized, Valid.
  */
 #ifndef vtkAlignmentSolve_h
 #define vtkAlignmentSolve_h
 
 #include "PolycubeLayoutFiltersModule.h"
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkPolycubeAlgorithm.h"
 
 #include <string>
 
-class POLYCUBELAYOUTFILTERS_EXPORT vtkAlignmentSolve : public vtkPolyDataAlgorithm
+class POLYCUBELAYOUTFILTERS_EXPORT vtkAlignmentSolve : public vtkPolycubeAlgorithm
 {
 public:
   static vtkAlignmentSolve* New();
-  vtkTypeMacro(vtkAlignmentSolve, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkAlignmentSolve, vtkPolycubeAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
@@ -115,8 +117,9 @@ protected:
   vtkAlignmentSolve();
   ~vtkAlignmentSolve() override = default;
 
-  int FillInputPortInformation(int port, vtkInformation* info) override;
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
+  void Execute(vtkInformationVector** inputVector, vtkInformationVector* outputVector) override;
+  std::string FailurePrefix(bool badInput) const override;
 
   double Alpha = 0.1;
   double Beta = 1.0;

@@ -17,21 +17,21 @@
 #define vtkDummyEdges_h
 
 #include "PolycubeLayoutFiltersModule.h"
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkPolycubeAlgorithm.h"
 
-class POLYCUBELAYOUTFILTERS_EXPORT vtkDummyEdges : public vtkPolyDataAlgorithm
+class POLYCUBELAYOUTFILTERS_EXPORT vtkDummyEdges : public vtkPolycubeAlgorithm
 {
 public:
   static vtkDummyEdges* New();
-  vtkTypeMacro(vtkDummyEdges, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkDummyEdges, vtkPolycubeAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
 protected:
   vtkDummyEdges() = default;
   ~vtkDummyEdges() override = default;
 
-  int FillInputPortInformation(int port, vtkInformation* info) override;
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  void Execute(vtkInformationVector** inputVector, vtkInformationVector* outputVector) override;
+  std::string FailurePrefix(bool badInput) const override;
 
 private:
   vtkDummyEdges(const vtkDummyEdges&) = delete;

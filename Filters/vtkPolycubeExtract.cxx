@@ -4,13 +4,13 @@
 #include "Common/GraphColoring.h"
 #include "Polycube/GridMapping.h"
 #include "PolycubeArrayNames.h"
+#include "PolycubeStructure.h"
 #include "Polycube/PolycubeExtraction.h"
 #include "PolycubeVTKConversion.h"
 
 #include <vtkCellData.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
-#include <vtkInformation.h>
 #include <vtkInformationVector.h>
 #include <vtkIntArray.h>
 #include <vtkNew.h>
@@ -36,108 +36,84 @@ void vtkPolycubeExtract::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "GridResolution: " << this->GridResolution << "\n";
 }
 
-int vtkPolycubeExtract::FillInputPortInformation(int, vtkInformation* info)
+std::string vtkPolycubeExtract::FailurePrefix(bool badInput) const
 {
-  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
-  return 1;
+  return badInput ? "not a valid polycube" : "extraction failed";
 }
 
-int vtkPolycubeExtract::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+void vtkPolycubeExtract::Execute(vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkPolyData* structure = vtkPolyData::GetData(outputVector, 0);
   vtkPolyData* surface = vtkPolyData::GetData(outputVector, 1);
-  structure->Initialize();
-  surface->Initialize();
-  if (!input)
-  {
-    vtkErrorMacro("no input polydata");
-    return 0;
-  }
   namespace A = PolycubeArrays;
-  try
-  {
-    int ignored = 0;
-    const polycube::SurfaceMesh mesh = PolycubeVTK::ToSurfaceMesh(input, &ignored);
-    this->UpdateProgress(0.1);
-    polycube::ExtractionOptions options;
-    options.angleToleranceDegrees = this->AngleTolerance;
-    options.mergeTolerance = this->MergeTolerance;
-    options.planarityTolerance = this->PlanarityTolerance;
-    polycube::ExtractionResult result = polycube::ExtractPolycube(mesh, options);
-    this->UpdateProgress(0.8);
-    const polycube::GridMapping grid = polycube::MakeGridMapping(
-      polycube::ComputeBounds(result.surface.points), this->GridSpacing, this->GridResolution);
-    if (ignored > 0)
-      result.warnings.push_back(polycube::Message(ignored, " vertex and line cells of the input were ignored"));
+  int ignored = 0;
+  const polycube::SurfaceMesh mesh = PolycubeVTK::ToSurfaceMesh(input, &ignored);
+  this->UpdateProgress(0.1);
+  polycube::ExtractionOptions options;
+  options.angleToleranceDegrees = this->AngleTolerance;
+  options.mergeTolerance = this->MergeTolerance;
+  options.planarityTolerance = this->PlanarityTolerance;
+  polycube::ExtractionResult result = polycube::ExtractPolycube(mesh, options);
+  this->UpdateProgress(0.8);
+  const polycube::GridMapping grid = polycube::MakeGridMapping(
+    polycube::ComputeBounds(result.surface.points), this->GridSpacing, this->GridResolution);
+  if (ignored > 0)
+    result.warnings.push_back(polycube::Message(ignored, " vertex and line cells of the input were ignored"));
 
-    // The structure is stored on the grid (the positions every later filter optimises).
-    const polycube::Polycube onGrid = polycube::PolycubeInGridCoordinates(result.polycube, grid);
-    PolycubeVTK::WriteStructure(onGrid, grid, nullptr, result.warnings, structure);
-    vtkNew<vtkDoubleArray> snap;
-    snap->SetName(A::MaxSnapDistance);
-    snap->InsertNextValue(result.maxSnapDistance);
-    structure->GetFieldData()->AddArray(snap);
+  // The structure is stored on the grid (the positions every later filter optimises).
+  const polycube::Polycube onGrid = polycube::PolycubeInGridCoordinates(result.polycube, grid);
+  PolycubeStructure written;
+  written.cube = onGrid;
+  written.grid = grid;
+  written.warnings = result.warnings;
+  written.Write(structure);
+  vtkNew<vtkDoubleArray> snap;
+  snap->SetName(A::MaxSnapDistance);
+  snap->InsertNextValue(result.maxSnapDistance);
+  structure->GetFieldData()->AddArray(snap);
 
-    PolycubeVTK::FromSurfaceMesh(result.surface, surface);
-    const vtkIdType nCells = static_cast<vtkIdType>(result.surface.polygons.size());
-    std::vector<std::vector<int>> faceNeighbors(result.polycube.faces.size());
-    for (const auto& edge : result.polycube.edges)
-    {
-      faceNeighbors[edge.faces[0]].push_back(edge.faces[1]);
-      faceNeighbors[edge.faces[1]].push_back(edge.faces[0]);
-    }
-    const std::vector<int> faceColor = polycube::GreedyColoring(faceNeighbors);
-    vtkNew<vtkIntArray> faceId, faceLabel, faceColors, inputCell;
-    faceId->SetName(A::FaceId);
-    faceLabel->SetName(A::FaceLabel);
-    faceColors->SetName(A::FaceColor);
-    inputCell->SetName(A::InputCellId);
-    for (auto* a : { faceId.Get(), faceLabel.Get(), faceColors.Get(), inputCell.Get() })
-      a->SetNumberOfTuples(nCells);
-    for (vtkIdType c = 0; c < nCells; ++c)
-    {
-      const int f = result.cellFace[c];
-      faceId->SetValue(c, f);
-      faceLabel->SetValue(c, result.polycube.faces[f].label);
-      faceColors->SetValue(c, faceColor[f]);
-      inputCell->SetValue(c, result.clean.sourceCell[c]);
-    }
-    for (auto* a : { faceId.Get(), faceLabel.Get(), faceColors.Get(), inputCell.Get() })
-      surface->GetCellData()->AddArray(a);
-    surface->GetCellData()->SetActiveScalars(A::FaceId);
-    const vtkIdType nPoints = static_cast<vtkIdType>(result.surface.points.size());
-    vtkNew<vtkIntArray> cornerId, inputPoint;
-    cornerId->SetName(A::CornerId);
-    inputPoint->SetName(A::InputPointId);
-    cornerId->SetNumberOfTuples(nPoints);
-    inputPoint->SetNumberOfTuples(nPoints);
-    for (vtkIdType p = 0; p < nPoints; ++p)
-    {
-      cornerId->SetValue(p, result.pointCorner[p]);
-      inputPoint->SetValue(p, result.clean.sourcePoint[p]);
-    }
-    surface->GetPointData()->AddArray(cornerId);
-    surface->GetPointData()->AddArray(inputPoint);
-    surface->GetFieldData()->PassData(structure->GetFieldData());
-    for (const auto& w : result.warnings)
-      vtkWarningMacro(<< w);
-  }
-  catch (const polycube::InputError& e)
+  PolycubeVTK::FromSurfaceMesh(result.surface, surface);
+  const vtkIdType nCells = static_cast<vtkIdType>(result.surface.polygons.size());
+  std::vector<std::vector<int>> faceNeighbors(result.polycube.faces.size());
+  for (const auto& edge : result.polycube.edges)
   {
-    structure->Initialize();
-    surface->Initialize();
-    vtkErrorMacro(<< "not a valid polycube: " << e.what());
-    return 0;
+    faceNeighbors[edge.faces[0]].push_back(edge.faces[1]);
+    faceNeighbors[edge.faces[1]].push_back(edge.faces[0]);
   }
-  catch (const std::exception& e)
+  const std::vector<int> faceColor = polycube::GreedyColoring(faceNeighbors);
+  vtkNew<vtkIntArray> faceId, faceLabel, faceColors, inputCell;
+  faceId->SetName(A::FaceId);
+  faceLabel->SetName(A::FaceLabel);
+  faceColors->SetName(A::FaceColor);
+  inputCell->SetName(A::InputCellId);
+  for (auto* a : { faceId.Get(), faceLabel.Get(), faceColors.Get(), inputCell.Get() })
+    a->SetNumberOfTuples(nCells);
+  for (vtkIdType c = 0; c < nCells; ++c)
   {
-    structure->Initialize();
-    surface->Initialize();
-    vtkErrorMacro(<< "extraction failed: " << e.what());
-    return 0;
+    const int f = result.cellFace[c];
+    faceId->SetValue(c, f);
+    faceLabel->SetValue(c, result.polycube.faces[f].label);
+    faceColors->SetValue(c, faceColor[f]);
+    inputCell->SetValue(c, result.clean.sourceCell[c]);
   }
-  this->UpdateProgress(1.0);
-  return 1;
+  for (auto* a : { faceId.Get(), faceLabel.Get(), faceColors.Get(), inputCell.Get() })
+    surface->GetCellData()->AddArray(a);
+  surface->GetCellData()->SetActiveScalars(A::FaceId);
+  const vtkIdType nPoints = static_cast<vtkIdType>(result.surface.points.size());
+  vtkNew<vtkIntArray> cornerId, inputPoint;
+  cornerId->SetName(A::CornerId);
+  inputPoint->SetName(A::InputPointId);
+  cornerId->SetNumberOfTuples(nPoints);
+  inputPoint->SetNumberOfTuples(nPoints);
+  for (vtkIdType p = 0; p < nPoints; ++p)
+  {
+    cornerId->SetValue(p, result.pointCorner[p]);
+    inputPoint->SetValue(p, result.clean.sourcePoint[p]);
+  }
+  surface->GetPointData()->AddArray(cornerId);
+  surface->GetPointData()->AddArray(inputPoint);
+  surface->GetFieldData()->PassData(structure->GetFieldData());
+  for (const auto& w : result.warnings)
+    vtkWarningMacro(<< w);
 }

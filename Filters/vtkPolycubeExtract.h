@@ -21,13 +21,13 @@
 #define vtkPolycubeExtract_h
 
 #include "PolycubeLayoutFiltersModule.h"
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkPolycubeAlgorithm.h"
 
-class POLYCUBELAYOUTFILTERS_EXPORT vtkPolycubeExtract : public vtkPolyDataAlgorithm
+class POLYCUBELAYOUTFILTERS_EXPORT vtkPolycubeExtract : public vtkPolycubeAlgorithm
 {
 public:
   static vtkPolycubeExtract* New();
-  vtkTypeMacro(vtkPolycubeExtract, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkPolycubeExtract, vtkPolycubeAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
@@ -66,8 +66,8 @@ protected:
   vtkPolycubeExtract();
   ~vtkPolycubeExtract() override = default;
 
-  int FillInputPortInformation(int port, vtkInformation* info) override;
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  void Execute(vtkInformationVector** inputVector, vtkInformationVector* outputVector) override;
+  std::string FailurePrefix(bool badInput) const override;
 
   double AngleTolerance = 5.0;
   double MergeTolerance = 1e-6;

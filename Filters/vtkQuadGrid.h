@@ -20,13 +20,13 @@
 #define vtkQuadGrid_h
 
 #include "PolycubeLayoutFiltersModule.h"
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkPolycubeAlgorithm.h"
 
-class POLYCUBELAYOUTFILTERS_EXPORT vtkQuadGrid : public vtkPolyDataAlgorithm
+class POLYCUBELAYOUTFILTERS_EXPORT vtkQuadGrid : public vtkPolycubeAlgorithm
 {
 public:
   static vtkQuadGrid* New();
-  vtkTypeMacro(vtkQuadGrid, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkQuadGrid, vtkPolycubeAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   enum GridModes
@@ -47,8 +47,8 @@ protected:
   vtkQuadGrid();
   ~vtkQuadGrid() override = default;
 
-  int FillInputPortInformation(int port, vtkInformation* info) override;
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  void Execute(vtkInformationVector** inputVector, vtkInformationVector* outputVector) override;
+  std::string FailurePrefix(bool badInput) const override;
 
   int GridMode = UnitGrid;
 

@@ -2,6 +2,7 @@
 
 #include "Candidates/CandidatePairs.h"
 #include "PolycubeArrayNames.h"
+#include "PolycubeStructure.h"
 #include "PolycubeVTKConversion.h"
 
 #include <vtkCellArray.h>
@@ -27,69 +28,51 @@ void vtkVoronoiAdjacency::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "BoxPadding: " << this->BoxPadding << "\n";
 }
 
-int vtkVoronoiAdjacency::FillInputPortInformation(int, vtkInformation* info)
+std::string vtkVoronoiAdjacency::FailurePrefix(bool) const
 {
-  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
-  return 1;
+  return "Voronoi adjacency failed";
 }
 
-int vtkVoronoiAdjacency::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+void vtkVoronoiAdjacency::Execute(vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   vtkPolyData* voronoi = vtkPolyData::GetData(outputVector, 1);
-  output->Initialize();
-  voronoi->Initialize();
   namespace A = PolycubeArrays;
-  try
+  PolycubeStructure structure;
+  structure.Read(input);
+  this->UpdateProgress(0.1);
+  const polycube::VoronoiResult v = polycube::ComputeCandidatePairs(structure.cube, this->BoxPadding);
+  this->UpdateProgress(0.8);
+  structure.pairs = v.pairs;
+  structure.Write(output);
+  const polycube::GridMapping& grid = structure.grid;
+  int attract[3] = { 0, 0, 0 }, aligned = 0;
+  for (const auto& p : v.pairs)
   {
-    polycube::Polycube pc;
-    polycube::GridMapping grid;
-    std::vector<polycube::Vec3> inputGrid;
-    PolycubeVTK::ReadStructure(input, pc, grid, &inputGrid);
-    const std::vector<polycube::DummyVertex> dummies = PolycubeVTK::ReadDummies(input);
-    this->UpdateProgress(0.1);
-    const polycube::VoronoiResult v = polycube::ComputeCandidatePairs(pc, this->BoxPadding);
-    this->UpdateProgress(0.8);
-    PolycubeVTK::WriteStructure(pc, grid, &inputGrid, PolycubeVTK::ReadWarnings(input), output, &v.pairs,
-      dummies.empty() ? nullptr : &dummies);
-    int attract[3] = { 0, 0, 0 }, aligned = 0;
-    for (const auto& p : v.pairs)
-    {
-      if (p.state == polycube::PairState::Attract)
-        ++attract[p.axis];
-      if ((p.state == polycube::PairState::Attract || p.state == polycube::PairState::Aligned) && p.alignedAxes)
-        ++aligned;
-    }
-    vtkFieldData* fd = output->GetFieldData();
-    PolycubeVTK::AddFieldInts(fd, A::NumberOfPairs, { static_cast<int>(v.pairs.size()) });
-    PolycubeVTK::AddFieldInts(fd, A::AttractPairs, { attract[0], attract[1], attract[2] });
-    PolycubeVTK::AddFieldInts(fd, A::AlignedPairs, { aligned });
-    PolycubeVTK::AddFieldInts(fd, A::ZeroAreaDuals, { v.zeroAreaDuals });
-    if (!dummies.empty())
-      PolycubeVTK::AddFieldInts(fd, A::NumberOfDummies, { static_cast<int>(dummies.size()) });
+    if (p.state == polycube::PairState::Attract)
+      ++attract[p.axis];
+    if ((p.state == polycube::PairState::Attract || p.state == polycube::PairState::Aligned) && p.alignedAxes)
+      ++aligned;
+  }
+  vtkFieldData* fd = output->GetFieldData();
+  PolycubeVTK::AddFieldInts(fd, A::NumberOfPairs, { static_cast<int>(v.pairs.size()) });
+  PolycubeVTK::AddFieldInts(fd, A::AttractPairs, { attract[0], attract[1], attract[2] });
+  PolycubeVTK::AddFieldInts(fd, A::AlignedPairs, { aligned });
+  PolycubeVTK::AddFieldInts(fd, A::ZeroAreaDuals, { v.zeroAreaDuals });
+  if (!structure.dummies.empty())
+    PolycubeVTK::AddFieldInts(fd, A::NumberOfDummies, { static_cast<int>(structure.dummies.size()) });
 
-    vtkNew<vtkPoints> points;
-    points->SetDataTypeToDouble();
-    vtkNew<vtkCellArray> lines;
-    for (const auto& e : v.voronoiEdges)
-    {
-      const vtkIdType a = points->InsertNextPoint(grid.ToWorld(e.first).data());
-      const vtkIdType b = points->InsertNextPoint(grid.ToWorld(e.second).data());
-      const vtkIdType ends[2] = { a, b };
-      lines->InsertNextCell(2, ends);
-    }
-    voronoi->SetPoints(points);
-    voronoi->SetLines(lines);
-  }
-  catch (const std::exception& e)
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> lines;
+  for (const auto& e : v.voronoiEdges)
   {
-    output->Initialize();
-    voronoi->Initialize();
-    vtkErrorMacro(<< "Voronoi adjacency failed: " << e.what());
-    return 0;
+    const vtkIdType a = points->InsertNextPoint(grid.ToWorld(e.first).data());
+    const vtkIdType b = points->InsertNextPoint(grid.ToWorld(e.second).data());
+    const vtkIdType ends[2] = { a, b };
+    lines->InsertNextCell(2, ends);
   }
-  this->UpdateProgress(1.0);
-  return 1;
+  voronoi->SetPoints(points);
+  voronoi->SetLines(lines);
 }

@@ -19,13 +19,13 @@
 #define vtkVoronoiAdjacency_h
 
 #include "PolycubeLayoutFiltersModule.h"
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkPolycubeAlgorithm.h"
 
-class POLYCUBELAYOUTFILTERS_EXPORT vtkVoronoiAdjacency : public vtkPolyDataAlgorithm
+class POLYCUBELAYOUTFILTERS_EXPORT vtkVoronoiAdjacency : public vtkPolycubeAlgorithm
 {
 public:
   static vtkVoronoiAdjacency* New();
-  vtkTypeMacro(vtkVoronoiAdjacency, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkVoronoiAdjacency, vtkPolycubeAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
@@ -39,8 +39,8 @@ protected:
   vtkVoronoiAdjacency();
   ~vtkVoronoiAdjacency() override = default;
 
-  int FillInputPortInformation(int port, vtkInformation* info) override;
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  void Execute(vtkInformationVector** inputVector, vtkInformationVector* outputVector) override;
+  std::string FailurePrefix(bool badInput) const override;
 
   double BoxPadding = 0.1;
 

@@ -6,7 +6,6 @@
 #include "Polycube/VoxelPolycube.h"
 
 #include <vtkFieldData.h>
-#include <vtkInformation.h>
 #include <vtkInformationVector.h>
 #include <vtkIntArray.h>
 #include <vtkNew.h>
@@ -24,48 +23,35 @@ void vtkVoxelPolycube::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Triangulate: " << this->Triangulate << "\n";
 }
 
-int vtkVoxelPolycube::FillInputPortInformation(int, vtkInformation* info)
+std::string vtkVoxelPolycube::FailurePrefix(bool) const
 {
-  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
-  return 1;
+  return "voxel polycube failed";
 }
 
-int vtkVoxelPolycube::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+void vtkVoxelPolycube::Execute(vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
-  output->Initialize();
-  try
-  {
-    const polycube::SurfaceMesh mesh = PolycubeVTK::ToSurfaceMesh(input, nullptr);
-    polycube::VoxelOptions options;
-    options.resolution = this->Resolution;
-    options.planeJitter = this->PlaneJitter;
-    options.seed = static_cast<uint64_t>(static_cast<uint32_t>(this->RandomSeed));
-    options.triangulate = this->Triangulate;
-    polycube::VoxelReport report;
-    const polycube::SurfaceMesh polycube = polycube::MakeVoxelPolycube(mesh, options, &report);
-    PolycubeVTK::FromSurfaceMesh(polycube, output);
-    namespace A = PolycubeArrays;
-    vtkNew<vtkIntArray> size, solid, repair, planes;
-    size->SetName(A::VoxelGridSize);
-    size->SetNumberOfComponents(3);
-    size->InsertNextTypedTuple(report.gridSize);
-    solid->SetName(A::SolidVoxels);
-    solid->InsertNextValue(static_cast<int>(report.solidVoxels));
-    repair->SetName(A::RepairVoxels);
-    repair->InsertNextValue(static_cast<int>(report.repairVoxels));
-    planes->SetName(A::JitterPlanes);
-    planes->InsertNextValue(report.jitterPlanes);
-    for (auto* a : { size.Get(), solid.Get(), repair.Get(), planes.Get() })
-      output->GetFieldData()->AddArray(a);
-  }
-  catch (const std::exception& e)
-  {
-    output->Initialize();
-    vtkErrorMacro(<< "voxel polycube failed: " << e.what());
-    return 0;
-  }
-  return 1;
+  const polycube::SurfaceMesh mesh = PolycubeVTK::ToSurfaceMesh(input, nullptr);
+  polycube::VoxelOptions options;
+  options.resolution = this->Resolution;
+  options.planeJitter = this->PlaneJitter;
+  options.seed = static_cast<uint64_t>(static_cast<uint32_t>(this->RandomSeed));
+  options.triangulate = this->Triangulate;
+  polycube::VoxelReport report;
+  const polycube::SurfaceMesh polycube = polycube::MakeVoxelPolycube(mesh, options, &report);
+  PolycubeVTK::FromSurfaceMesh(polycube, output);
+  namespace A = PolycubeArrays;
+  vtkNew<vtkIntArray> size, solid, repair, planes;
+  size->SetName(A::VoxelGridSize);
+  size->SetNumberOfComponents(3);
+  size->InsertNextTypedTuple(report.gridSize);
+  solid->SetName(A::SolidVoxels);
+  solid->InsertNextValue(static_cast<int>(report.solidVoxels));
+  repair->SetName(A::RepairVoxels);
+  repair->InsertNextValue(static_cast<int>(report.repairVoxels));
+  planes->SetName(A::JitterPlanes);
+  planes->InsertNextValue(report.jitterPlanes);
+  for (auto* a : { size.Get(), solid.Get(), repair.Get(), planes.Get() })
+    output->GetFieldData()->AddArray(a);
 }

@@ -14,13 +14,13 @@
 #define vtkVoxelPolycube_h
 
 #include "PolycubeLayoutFiltersModule.h"
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkPolycubeAlgorithm.h"
 
-class POLYCUBELAYOUTFILTERS_EXPORT vtkVoxelPolycube : public vtkPolyDataAlgorithm
+class POLYCUBELAYOUTFILTERS_EXPORT vtkVoxelPolycube : public vtkPolycubeAlgorithm
 {
 public:
   static vtkVoxelPolycube* New();
-  vtkTypeMacro(vtkVoxelPolycube, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkVoxelPolycube, vtkPolycubeAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
@@ -52,8 +52,8 @@ protected:
   vtkVoxelPolycube() = default;
   ~vtkVoxelPolycube() override = default;
 
-  int FillInputPortInformation(int port, vtkInformation* info) override;
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  void Execute(vtkInformationVector** inputVector, vtkInformationVector* outputVector) override;
+  std::string FailurePrefix(bool badInput) const override;
 
   int Resolution = 12;
   double PlaneJitter = 0.0;

@@ -72,6 +72,7 @@
       <OutputPort name="Optimized Structure" index="0"/>
       <OutputPort name="Optimized Surface" index="1"/>
       <OutputPort name="Quantized Structure" index="2"/>
+      <OutputPort name="Results Table" index="3"/>
       <Hints>
         <ShowInMenu category="Polycube Layout"/>
       </Hints>

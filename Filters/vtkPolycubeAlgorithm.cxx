@@ -1,0 +1,53 @@
+#include "vtkPolycubeAlgorithm.h"
+
+#include "Common/Error.h"
+
+#include <vtkDataObject.h>
+#include <vtkInformationVector.h>
+
+#include <exception>
+
+void vtkPolycubeAlgorithm::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+}
+
+namespace
+{
+void ClearOutputs(vtkInformationVector* outputVector)
+{
+  for (int port = 0; port < outputVector->GetNumberOfInformationObjects(); ++port)
+    if (vtkDataObject* output = vtkDataObject::GetData(outputVector, port))
+      output->Initialize();
+}
+}
+
+int vtkPolycubeAlgorithm::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  ClearOutputs(outputVector);
+  try
+  {
+    this->Execute(inputVector, outputVector);
+  }
+  catch (const polycube::InputError& e)
+  {
+    ClearOutputs(outputVector);
+    vtkErrorMacro(<< this->FailurePrefix(true) << ": " << e.what());
+    return 0;
+  }
+  catch (const std::exception& e)
+  {
+    ClearOutputs(outputVector);
+    vtkErrorMacro(<< this->FailurePrefix(false) << ": " << e.what());
+    return 0;
+  }
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkPolycubeAlgorithm::ReportProgress(double fraction, const std::string& text)
+{
+  this->SetProgressText(text.c_str());
+  this->UpdateProgress(fraction);
+}
