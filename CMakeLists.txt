@@ -65,10 +65,17 @@ vtk_module_wrap_python(
   INSTALL_HEADERS OFF
   TARGET PolycubeLayout::Python)
 set(POLYCUBE_PYTHON_DIR "${CMAKE_BINARY_DIR}/${polycube_python_destination}")
-# Pure-Python parts of the package (rendering helpers, the pipeline builder) beside the wrapped module.
-foreach(py_file __init__.py rendering.py io.py cli.py pipeline.py)
+# Pure-Python parts of the package (rendering helpers, the pipeline builder) beside the wrapped module; the
+# chain's wiring is the plugin's own Python module (Plugin/polycube_chain.py), the same file in both places.
+set(POLYCUBE_PYTHON_FILES __init__.py rendering.py io.py cli.py pipeline.py messages.py)
+foreach(py_file IN LISTS POLYCUBE_PYTHON_FILES)
   configure_file("Filters/Python/${py_file}" "${POLYCUBE_PYTHON_DIR}/polycubelayout/${py_file}" COPYONLY)
 endforeach()
+configure_file("Plugin/polycube_chain.py" "${POLYCUBE_PYTHON_DIR}/polycubelayout/chain.py" COPYONLY)
+# polycubelayout.arraynames: the array names of Filters/PolycubeArrayNames.h, generated (never retyped).
+include(Filters/PolycubeArrayNames.cmake)
+polycube_generate_array_names("${CMAKE_CURRENT_SOURCE_DIR}/Filters/PolycubeArrayNames.h"
+  "${POLYCUBE_PYTHON_DIR}/polycubelayout/arraynames.py")
 
 # The ParaView plugin (server-manager XML, menu "Polycube Layout").
 paraview_plugin_scan(

@@ -296,6 +296,7 @@ void PolycubeStructure::Write(vtkPolyData* output) const
   }
   cd->AddArray(pairDelta);
   cd->AddArray(color);
+  cd->SetActiveScalars(A::ThesisColor); // what to colour by (direct RGB: the thesis's colours)
 
   vtkFieldData* fd = output->GetFieldData();
   fd->Initialize();

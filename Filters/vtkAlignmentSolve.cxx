@@ -3,6 +3,7 @@
 #include "Alignment/AlignmentOptimizer.h"
 #include "Common/Error.h"
 #include "PolycubeArrayNames.h"
+#include "PolycubeFilterRanges.h"
 #include "Alignment/PolycubeValidation.h"
 #include "PolycubeStructure.h"
 #include "PolycubeVTKConversion.h"
@@ -29,7 +30,25 @@ vtkStandardNewMacro(vtkAlignmentSolve);
 vtkAlignmentSolve::vtkAlignmentSolve()
 {
   this->SetNumberOfOutputPorts(4);
+  const polycube::AlignmentOptions defaults;
+  this->Alpha = defaults.alpha;
+  this->Beta = defaults.beta;
+  this->MaxIterations = defaults.maxIterations;
+  this->Iterations = defaults.iterations;
+  this->RunFinalStep = defaults.finalStep;
+  this->QuantizationReference = defaults.quantizedReference;
+  this->KeepFewerPatches = defaults.keepFewerPatches;
+  this->ValidateWithTetGen = defaults.useTetGen;
+  this->SolverNodeLimit = static_cast<int>(defaults.nodeLimit);
+  this->SolverTimeLimit = defaults.timeLimitSeconds;
 }
+
+polycubeDefineRangeMacro(vtkAlignmentSolve, Alpha, polycube::AlignmentRange::alpha);
+polycubeDefineRangeMacro(vtkAlignmentSolve, Beta, polycube::AlignmentRange::beta);
+polycubeDefineRangeMacro(vtkAlignmentSolve, MaxIterations, polycube::AlignmentRange::maxIterations);
+polycubeDefineRangeMacro(vtkAlignmentSolve, Iterations, polycube::AlignmentRange::iterations);
+polycubeDefineRangeMacro(vtkAlignmentSolve, SolverNodeLimit, polycube::AlignmentRange::nodeLimit);
+polycubeDefineRangeMacro(vtkAlignmentSolve, SolverTimeLimit, polycube::AlignmentRange::timeLimitSeconds);
 
 void vtkAlignmentSolve::PrintSelf(ostream& os, vtkIndent indent)
 {
@@ -102,8 +121,6 @@ std::vector<vtkSmartPointer<vtkAbstractArray>> ResultsColumns(const std::vector<
 // The core's options from the filter's properties (throws polycube::InputError on a bad value).
 polycube::AlignmentOptions OptionsOf(vtkAlignmentSolve* f)
 {
-  if (f->GetSolverTimeLimit() < 0 || !std::isfinite(f->GetSolverTimeLimit()))
-    throw polycube::InputError("SolverTimeLimit must be >= 0 seconds");
   polycube::AlignmentOptions options;
   options.alpha = f->GetAlpha();
   options.beta = f->GetBeta();

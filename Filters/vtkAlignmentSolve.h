@@ -43,24 +43,36 @@ public:
   /// Weight of E_shape in the alignment steps. Range (0, 1e6]; default 0.1 (thesis).
   vtkSetMacro(Alpha, double);
   vtkGetMacro(Alpha, double);
+  /// The accepted range (values outside it are an error, not clamped).
+  static double GetAlphaMinValue();
+  static double GetAlphaMaxValue();
   ///@}
 
   ///@{
   /// Weight of E_align in the alignment steps. Range [0, 1e6]; default 1 (thesis).
   vtkSetMacro(Beta, double);
   vtkGetMacro(Beta, double);
+  /// The accepted range (values outside it are an error, not clamped).
+  static double GetBetaMinValue();
+  static double GetBetaMaxValue();
   ///@}
 
   ///@{
   /// Alignment steps at most. Range [1, 1000]; default 10.
   vtkSetMacro(MaxIterations, int);
   vtkGetMacro(MaxIterations, int);
+  /// The accepted range (values outside it are an error, not clamped).
+  static double GetMaxIterationsMinValue();
+  static double GetMaxIterationsMaxValue();
   ///@}
 
   ///@{
   /// When > 0, run exactly this many steps (convergence ignored). Range [0, 1000]; default 0.
   vtkSetMacro(Iterations, int);
   vtkGetMacro(Iterations, int);
+  /// The accepted range (values outside it are an error, not clamped).
+  static double GetIterationsMinValue();
+  static double GetIterationsMaxValue();
   ///@}
 
   ///@{
@@ -98,12 +110,18 @@ public:
   /// Range [1, 1e9]; default 1000000.
   vtkSetMacro(SolverNodeLimit, int);
   vtkGetMacro(SolverNodeLimit, int);
+  /// The accepted range (values outside it are an error, not clamped).
+  static double GetSolverNodeLimitMinValue();
+  static double GetSolverNodeLimitMaxValue();
   ///@}
 
   ///@{
   /// Seconds per solve; 0 (default) for no limit.
   vtkSetMacro(SolverTimeLimit, double);
   vtkGetMacro(SolverTimeLimit, double);
+  /// The accepted range (values outside it are an error, not clamped).
+  static double GetSolverTimeLimitMinValue();
+  static double GetSolverTimeLimitMaxValue();
   ///@}
 
   ///@{
@@ -121,16 +139,17 @@ protected:
   void Execute(vtkInformationVector** inputVector, vtkInformationVector* outputVector) override;
   std::string FailurePrefix(bool badInput) const override;
 
-  double Alpha = 0.1;
-  double Beta = 1.0;
-  int MaxIterations = 10;
-  int Iterations = 0;
-  bool RunFinalStep = true;
-  bool QuantizationReference = true;
-  bool KeepFewerPatches = true;
-  bool ValidateWithTetGen = true;
-  int SolverNodeLimit = 1000000;
-  double SolverTimeLimit = 0.0;
+  // Defaults: the library's polycube::AlignmentOptions (set in the constructor).
+  double Alpha;
+  double Beta;
+  int MaxIterations;
+  int Iterations;
+  bool RunFinalStep;
+  bool QuantizationReference;
+  bool KeepFewerPatches;
+  bool ValidateWithTetGen;
+  int SolverNodeLimit;
+  double SolverTimeLimit;
   std::string ModelFileName;
 
 private:

@@ -4,6 +4,7 @@
 #include "Common/GraphColoring.h"
 #include "Polycube/GridMapping.h"
 #include "PolycubeArrayNames.h"
+#include "PolycubeFilterRanges.h"
 #include "PolycubeStructure.h"
 #include "Polycube/PolycubeExtraction.h"
 #include "PolycubeVTKConversion.h"
@@ -24,7 +25,20 @@ vtkPolycubeExtract::vtkPolycubeExtract()
 {
   this->SetNumberOfInputPorts(1);
   this->SetNumberOfOutputPorts(2);
+  const polycube::ExtractionOptions defaults;
+  this->AngleTolerance = defaults.angleToleranceDegrees;
+  this->MergeTolerance = defaults.mergeTolerance;
+  this->PlanarityTolerance = defaults.planarityTolerance;
+  const polycube::GridOptions grid;
+  this->GridSpacing = grid.spacing;
+  this->GridResolution = grid.resolution;
 }
+
+polycubeDefineRangeMacro(vtkPolycubeExtract, AngleTolerance, polycube::ExtractionRange::angleToleranceDegrees);
+polycubeDefineRangeMacro(vtkPolycubeExtract, MergeTolerance, polycube::ExtractionRange::mergeTolerance);
+polycubeDefineRangeMacro(vtkPolycubeExtract, PlanarityTolerance, polycube::ExtractionRange::planarityTolerance);
+polycubeDefineRangeMacro(vtkPolycubeExtract, GridSpacing, polycube::GridRange::spacing);
+polycubeDefineRangeMacro(vtkPolycubeExtract, GridResolution, polycube::GridRange::resolution);
 
 void vtkPolycubeExtract::PrintSelf(ostream& os, vtkIndent indent)
 {
@@ -99,7 +113,7 @@ void vtkPolycubeExtract::Execute(vtkInformationVector** inputVector, vtkInformat
   }
   for (auto* a : { faceId.Get(), faceLabel.Get(), faceColors.Get(), inputCell.Get() })
     surface->GetCellData()->AddArray(a);
-  surface->GetCellData()->SetActiveScalars(A::FaceId);
+  surface->GetCellData()->SetActiveScalars(A::FaceColor); // neighbouring faces differ
   const vtkIdType nPoints = static_cast<vtkIdType>(result.surface.points.size());
   vtkNew<vtkIntArray> cornerId, inputPoint;
   cornerId->SetName(A::CornerId);

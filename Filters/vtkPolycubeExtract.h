@@ -34,12 +34,18 @@ public:
   /// Largest angle, in degrees, between a cell's normal and the nearest axis. Range (0, 45); default 5.
   vtkSetMacro(AngleTolerance, double);
   vtkGetMacro(AngleTolerance, double);
+  /// The accepted range (values outside it are an error, not clamped).
+  static double GetAngleToleranceMinValue();
+  static double GetAngleToleranceMaxValue();
   ///@}
 
   ///@{
   /// Points closer than this fraction of the bounding-box diagonal are merged. Range [0, 0.1]; default 1e-6.
   vtkSetMacro(MergeTolerance, double);
   vtkGetMacro(MergeTolerance, double);
+  /// The accepted range (values outside it are an error, not clamped).
+  static double GetMergeToleranceMinValue();
+  static double GetMergeToleranceMaxValue();
   ///@}
 
   ///@{
@@ -47,12 +53,18 @@ public:
   /// default 1e-3.
   vtkSetMacro(PlanarityTolerance, double);
   vtkGetMacro(PlanarityTolerance, double);
+  /// The accepted range (values outside it are an error, not clamped).
+  static double GetPlanarityToleranceMinValue();
+  static double GetPlanarityToleranceMaxValue();
   ///@}
 
   ///@{
   /// World units per grid cell of the integer grid; 0 (default) derives it from GridResolution.
   vtkSetMacro(GridSpacing, double);
   vtkGetMacro(GridSpacing, double);
+  /// The accepted range (values outside it are an error, not clamped).
+  static double GetGridSpacingMinValue();
+  static double GetGridSpacingMaxValue();
   ///@}
 
   ///@{
@@ -60,6 +72,9 @@ public:
   /// default 32.
   vtkSetMacro(GridResolution, int);
   vtkGetMacro(GridResolution, int);
+  /// The accepted range (values outside it are an error, not clamped).
+  static double GetGridResolutionMinValue();
+  static double GetGridResolutionMaxValue();
   ///@}
 
 protected:
@@ -69,11 +84,12 @@ protected:
   void Execute(vtkInformationVector** inputVector, vtkInformationVector* outputVector) override;
   std::string FailurePrefix(bool badInput) const override;
 
-  double AngleTolerance = 5.0;
-  double MergeTolerance = 1e-6;
-  double PlanarityTolerance = 1e-3;
-  double GridSpacing = 0.0;
-  int GridResolution = 32;
+  // Defaults: the library's polycube::ExtractionOptions and polycube::GridOptions (set in the constructor).
+  double AngleTolerance;
+  double MergeTolerance;
+  double PlanarityTolerance;
+  double GridSpacing;
+  int GridResolution;
 
 private:
   vtkPolycubeExtract(const vtkPolycubeExtract&) = delete;

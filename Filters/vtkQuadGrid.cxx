@@ -80,7 +80,8 @@ void vtkQuadGrid::Execute(vtkInformationVector** inputVector, vtkInformationVect
   quads->GetCellData()->AddArray(patchId);
   quads->GetCellData()->AddArray(patchColor);
   quads->GetCellData()->AddArray(faceId);
-  quads->GetCellData()->SetActiveScalars(A::PatchId);
+  // What to colour by (the macro uses it): a greedy patch colouring, neighbouring patches differ.
+  quads->GetCellData()->SetActiveScalars(A::PatchColor);
   const vtkIdType nPoints = static_cast<vtkIdType>(mesh.points.size());
   vtkNew<vtkIntArray> valence, singular;
   valence->SetName(A::Valence);

@@ -2,6 +2,7 @@
 
 #include "Candidates/CandidatePairs.h"
 #include "PolycubeArrayNames.h"
+#include "PolycubeFilterRanges.h"
 #include "PolycubeStructure.h"
 #include "PolycubeVTKConversion.h"
 
@@ -18,9 +19,12 @@
 vtkStandardNewMacro(vtkVoronoiAdjacency);
 
 vtkVoronoiAdjacency::vtkVoronoiAdjacency()
+  : BoxPadding(polycube::kDefaultBoxPadding)
 {
   this->SetNumberOfOutputPorts(2);
 }
+
+polycubeDefineRangeMacro(vtkVoronoiAdjacency, BoxPadding, polycube::kBoxPaddingRange);
 
 void vtkVoronoiAdjacency::PrintSelf(ostream& os, vtkIndent indent)
 {

@@ -31,8 +31,11 @@ public:
   ///@{
   /// Padding of the box the Voronoi edges are clipped to, as a fraction of its diagonal. Range [0, 10];
   /// default 0.1.
-  vtkSetClampMacro(BoxPadding, double, 0.0, 10.0);
+  vtkSetMacro(BoxPadding, double);
   vtkGetMacro(BoxPadding, double);
+  /// The accepted range (values outside it are an error, not clamped).
+  static double GetBoxPaddingMinValue();
+  static double GetBoxPaddingMaxValue();
   ///@}
 
 protected:
@@ -42,7 +45,7 @@ protected:
   void Execute(vtkInformationVector** inputVector, vtkInformationVector* outputVector) override;
   std::string FailurePrefix(bool badInput) const override;
 
-  double BoxPadding = 0.1;
+  double BoxPadding; // default: the library's polycube::kDefaultBoxPadding
 
 private:
   vtkVoronoiAdjacency(const vtkVoronoiAdjacency&) = delete;

@@ -2,6 +2,7 @@
 
 #include "Common/Error.h"
 #include "PolycubeArrayNames.h"
+#include "PolycubeFilterRanges.h"
 #include "PolycubeVTKConversion.h"
 #include "Polycube/VoxelPolycube.h"
 
@@ -13,6 +14,18 @@
 #include <vtkPolyData.h>
 
 vtkStandardNewMacro(vtkVoxelPolycube);
+
+vtkVoxelPolycube::vtkVoxelPolycube()
+{
+  const polycube::VoxelOptions defaults;
+  this->Resolution = defaults.resolution;
+  this->PlaneJitter = defaults.planeJitter;
+  this->RandomSeed = static_cast<int>(defaults.seed);
+  this->Triangulate = defaults.triangulate;
+}
+
+polycubeDefineRangeMacro(vtkVoxelPolycube, Resolution, polycube::VoxelRange::resolution);
+polycubeDefineRangeMacro(vtkVoxelPolycube, PlaneJitter, polycube::VoxelRange::planeJitter);
 
 void vtkVoxelPolycube::PrintSelf(ostream& os, vtkIndent indent)
 {

@@ -27,12 +27,18 @@ public:
   /// Voxels along the longest side of the input's bounding box. Range [1, 1024]; default 12.
   vtkSetMacro(Resolution, int);
   vtkGetMacro(Resolution, int);
+  /// The accepted range (values outside it are an error, not clamped).
+  static double GetResolutionMinValue();
+  static double GetResolutionMaxValue();
   ///@}
 
   ///@{
   /// Largest random offset of each face plane, in voxels. Range [0, 0.5); default 0 (exact voxels).
   vtkSetMacro(PlaneJitter, double);
   vtkGetMacro(PlaneJitter, double);
+  /// The accepted range (values outside it are an error, not clamped).
+  static double GetPlaneJitterMinValue();
+  static double GetPlaneJitterMaxValue();
   ///@}
 
   ///@{
@@ -49,16 +55,17 @@ public:
   ///@}
 
 protected:
-  vtkVoxelPolycube() = default;
+  vtkVoxelPolycube();
   ~vtkVoxelPolycube() override = default;
 
   void Execute(vtkInformationVector** inputVector, vtkInformationVector* outputVector) override;
   std::string FailurePrefix(bool badInput) const override;
 
-  int Resolution = 12;
-  double PlaneJitter = 0.0;
-  int RandomSeed = 1;
-  bool Triangulate = true;
+  // Defaults: the library's polycube::VoxelOptions (set in the constructor).
+  int Resolution;
+  double PlaneJitter;
+  int RandomSeed;
+  bool Triangulate;
 
 private:
   vtkVoxelPolycube(const vtkVoxelPolycube&) = delete;

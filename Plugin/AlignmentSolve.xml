@@ -7,7 +7,8 @@
         Repeats optimisation steps (E_shape weighted by Alpha against the input polycube, E_align weighted by
         Beta, all constraints of the thesis's chapter 4) until no new alignment, then the final step (Alpha 1,
         Beta 0). Every result is validated (TetGen). Output 0: the optimised structure; 1: its surface; 2: the
-        quantization-only structure. Field data holds the results table; progress shows per step.
+        quantization-only structure; 3: the results table (one row per step; open it in a spreadsheet view).
+        Progress shows per step.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -20,19 +21,19 @@
         <Documentation>A polycube structure (PolycubeExtract, VoronoiAdjacency or DummyEdges output).</Documentation>
       </InputProperty>
       <DoubleVectorProperty name="Alpha" command="SetAlpha" number_of_elements="1" default_values="0.1">
-        <DoubleRangeDomain name="range" min="0.001" max="1"/>
+        <DoubleRangeDomain name="range" min="0" max="1e6"/>
         <Documentation>Weight of E_shape in the alignment steps (thesis: 0.1).</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="Beta" command="SetBeta" number_of_elements="1" default_values="1">
-        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <DoubleRangeDomain name="range" min="0" max="1e6"/>
         <Documentation>Weight of E_align in the alignment steps (thesis: 1).</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="MaxIterations" command="SetMaxIterations" number_of_elements="1" default_values="10">
-        <IntRangeDomain name="range" min="1" max="100"/>
+        <IntRangeDomain name="range" min="1" max="1000"/>
         <Documentation>Alignment steps at most.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="Iterations" command="SetIterations" number_of_elements="1" default_values="0">
-        <IntRangeDomain name="range" min="0" max="100"/>
+        <IntRangeDomain name="range" min="0" max="1000"/>
         <Documentation>When above 0, run exactly this many steps (to look at each step).</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="RunFinalStep" command="SetRunFinalStep" number_of_elements="1" default_values="1">

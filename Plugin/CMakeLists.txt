@@ -3,6 +3,7 @@ paraview_add_plugin(PolycubeLayout
   REQUIRED_ON_SERVER
   VERSION "${PROJECT_VERSION}"
   MODULES PolycubeLayout::Filters
+  PYTHON_MODULES polycube_chain.py
   SERVER_MANAGER_XML
     PolycubeExtract.xml
     VoxelPolycube.xml

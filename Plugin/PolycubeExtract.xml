@@ -21,7 +21,7 @@
       </InputProperty>
       <DoubleVectorProperty name="AngleTolerance" command="SetAngleTolerance"
                             number_of_elements="1" default_values="5.0">
-        <DoubleRangeDomain name="range" min="0.01" max="44.9"/>
+        <DoubleRangeDomain name="range" min="0" max="45"/>
         <Documentation>Largest angle in degrees between a cell normal and the nearest axis.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="MergeTolerance" command="SetMergeTolerance"
@@ -43,7 +43,7 @@
       </DoubleVectorProperty>
       <IntVectorProperty name="GridResolution" command="SetGridResolution"
                          number_of_elements="1" default_values="32">
-        <IntRangeDomain name="range" min="1" max="1024"/>
+        <IntRangeDomain name="range" min="1" max="1048576"/>
         <Documentation>Grid cells along the longest bounding-box side, when GridSpacing is 0.</Documentation>
       </IntVectorProperty>
       <OutputPort name="Polycube Structure" index="0"/>

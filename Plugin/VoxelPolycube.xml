@@ -23,7 +23,7 @@
         <Documentation>Voxels along the longest side of the bounding box.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="PlaneJitter" command="SetPlaneJitter" number_of_elements="1" default_values="0">
-        <DoubleRangeDomain name="range" min="0" max="0.49"/>
+        <DoubleRangeDomain name="range" min="0" max="0.5"/>
         <Documentation>Largest random offset of each face plane, in voxels (below 0.5).</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="RandomSeed" command="SetRandomSeed" number_of_elements="1" default_values="1">

@@ -9,6 +9,7 @@
 add_library(PolycubeBase STATIC
   Common/Vec3.cpp
   Common/GraphColoring.cpp
+  Common/ParameterRange.cpp
   Mesh/SurfaceMesh.cpp
   Mesh/SurfaceIO.cpp
   Mesh/SelfIntersection.cpp

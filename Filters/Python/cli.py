@@ -18,6 +18,7 @@ from . import pipeline
 
 
 def parse_arguments(argv):
+    d = pipeline.Parameters()  # the filters' own defaults
     p = argparse.ArgumentParser(
         prog="polycube-layout",
         description="Align a polycube's corners (integer QP) and extract a coarse quad layout.",
@@ -26,21 +27,24 @@ def parse_arguments(argv):
                "files with every array.")
     p.add_argument("input", nargs="?", default=os.environ.get("POLYCUBE_DEFAULT_INPUT"),
                    help="polycube surface (OBJ, PLY, STL, VTP, VTK or OFF)")
-    p.add_argument("-o", "--output", default="out", metavar="DIR", help="output folder (default: out)")
-    p.add_argument("--alpha", type=float, default=0.1, help="weight of E_shape in the alignment steps (default 0.1)")
-    p.add_argument("--beta", type=float, default=1.0, help="weight of E_align in the alignment steps (default 1)")
-    p.add_argument("--grid-spacing", type=float, default=0.0,
-                   help="world units per grid cell; 0 (default) uses --grid-resolution")
-    p.add_argument("--grid-resolution", type=int, default=32,
-                   help="grid cells along the longest side when --grid-spacing is 0 (default 32)")
-    p.add_argument("--max-iterations", type=int, default=10, help="alignment steps at most (default 10)")
-    p.add_argument("--angle-tolerance", type=float, default=5.0,
-                   help="largest angle of a cell normal from its axis, degrees (default 5)")
-    p.add_argument("--time-limit", type=float, default=0.0, metavar="SECONDS",
+    p.add_argument("-o", "--output", default="out", metavar="DIR", help="output folder (default: %(default)s)")
+    p.add_argument("--alpha", type=float, default=d.alpha,
+                   help="weight of E_shape in the alignment steps (default %(default)g)")
+    p.add_argument("--beta", type=float, default=d.beta,
+                   help="weight of E_align in the alignment steps (default %(default)g)")
+    p.add_argument("--grid-spacing", type=float, default=d.grid_spacing,
+                   help="world units per grid cell; 0 uses --grid-resolution (default %(default)g)")
+    p.add_argument("--grid-resolution", type=int, default=d.grid_resolution,
+                   help="grid cells along the longest side when --grid-spacing is 0 (default %(default)d)")
+    p.add_argument("--max-iterations", type=int, default=d.max_iterations,
+                   help="alignment steps at most (default %(default)d)")
+    p.add_argument("--angle-tolerance", type=float, default=d.angle_tolerance,
+                   help="largest angle of a cell normal from its axis, degrees (default %(default)g)")
+    p.add_argument("--time-limit", type=float, default=d.time_limit, metavar="SECONDS",
                    help="per solve; reached, the best solution found is used and reported as not proven, with "
-                        "its gap (default 0: none)")
-    p.add_argument("--node-limit", type=int, default=1000000, metavar="NODES",
-                   help="branch-and-bound nodes per solve, likewise (default 1000000)")
+                        "its gap (default %(default)g: none)")
+    p.add_argument("--node-limit", type=int, default=d.node_limit, metavar="NODES",
+                   help="branch-and-bound nodes per solve, likewise (default %(default)d)")
     p.add_argument("--keep-optimized", action="store_true",
                    help="output the alignment steps' result even when quantization alone gives fewer patches "
                         "(by default the one with fewer patches is written; report.json says which)")
@@ -53,6 +57,13 @@ def parse_arguments(argv):
     return args
 
 
+def parameters_of(args):
+    return pipeline.Parameters(alpha=args.alpha, beta=args.beta, grid_spacing=args.grid_spacing,
+                               grid_resolution=args.grid_resolution, max_iterations=args.max_iterations,
+                               angle_tolerance=args.angle_tolerance, time_limit=args.time_limit,
+                               node_limit=args.node_limit, keep_fewer_patches=not args.keep_optimized)
+
+
 def main(argv=None):
     args = parse_arguments(sys.argv[1:] if argv is None else argv)
     say = (lambda *a: None) if args.quiet else (lambda *a: print(*a, flush=True))
@@ -62,10 +73,7 @@ def main(argv=None):
     staging = tempfile.mkdtemp(prefix=".polycube-layout-", dir=parent)
     started = time.time()
     try:
-        params = pipeline.Parameters(alpha=args.alpha, beta=args.beta, grid_spacing=args.grid_spacing,
-                                     grid_resolution=args.grid_resolution, max_iterations=args.max_iterations,
-                                     angle_tolerance=args.angle_tolerance, time_limit=args.time_limit,
-                                     node_limit=args.node_limit, keep_fewer_patches=not args.keep_optimized)
+        params = parameters_of(args)
         result = pipeline.run(args.input, params, log=say, models_dir=args.save_models)
         pipeline.write_outputs(result, staging, pictures=not args.no_pictures, log=say)
         os.makedirs(output, exist_ok=True)

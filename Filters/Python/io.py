@@ -1,6 +1,8 @@
 """Reading and writing surfaces by file extension (OBJ, PLY, STL, VTP, VTK, OFF), with clear errors."""
 import os
 
+from . import arraynames as names
+
 SURFACE_EXTENSIONS = (".obj", ".ply", ".stl", ".vtp", ".vtk", ".off")
 
 
@@ -41,7 +43,7 @@ def write_vtp(polydata, path):
         raise IOError("could not write %s" % path)
 
 
-def write_obj(polydata, path, group_array="PatchId", group_prefix="patch_"):
+def write_obj(polydata, path, group_array=names.PatchId, group_prefix="patch_"):
     """OBJ of the polygons, one `g` group per value of `group_array` (see vtkPolycubeOBJWriter)."""
     from .PolycubeLayoutFilters import vtkPolycubeOBJWriter
     writer = vtkPolycubeOBJWriter()

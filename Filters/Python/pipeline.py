@@ -4,82 +4,63 @@
     result = pipeline.run("Data/bunny_polycube.obj", pipeline.Parameters())
     pipeline.write_outputs(result, "out")
 
-Each stage is a VTK filter of the plugin; a stage that fails raises PipelineError with the filter's own
-message (what is wrong and where).
+Each stage is a VTK filter of the plugin (wired in polycubelayout.chain); a stage that fails raises
+PipelineError with the filter's own message (what is wrong and where).
 """
 import json
 import os
 import time
-from dataclasses import asdict, dataclass
+from dataclasses import dataclass, field
 
-from vtkmodules.util.misc import calldata_type
-from vtkmodules.util.vtkConstants import VTK_STRING
-
-from . import io
-from .PolycubeLayoutFilters import (vtkAlignmentSolve, vtkDummyEdges, vtkPolycubeExtract, vtkQuadGrid,
-                                    vtkVoronoiAdjacency)
+from . import PolycubeLayoutFilters, chain, io
+from . import arraynames as names
+from .messages import VTKMessages
 
 
 class PipelineError(Exception):
     pass
 
 
+def _default(class_name, prop):
+    """A filter's own default for a property (the library's option structs): never retyped here."""
+    value = getattr(getattr(PolycubeLayoutFilters, class_name)(), "Get" + prop)()
+    return field(default=value)
+
+
 @dataclass
 class Parameters:
-    alpha: float = 0.1
-    beta: float = 1.0
-    grid_spacing: float = 0.0
-    grid_resolution: int = 32
-    max_iterations: int = 10
-    angle_tolerance: float = 5.0
-    time_limit: float = 0.0      # seconds per solve, 0: none (reached: best solution, reported not proven)
-    node_limit: int = 1000000    # branch-and-bound nodes per solve (likewise)
-    keep_fewer_patches: bool = True  # output the quantized polycube when its layout has fewer patches
-
-
-class _Messages:
-    """Collects a VTK algorithm's errors and warnings instead of letting VTK print them."""
-
-    def __init__(self, algorithm, log):
-        self.errors = []
-        self.log = log
-
-        @calldata_type(VTK_STRING)
-        def on_error(caller, event, message):
-            self.errors.append(_clean(message))
-
-        @calldata_type(VTK_STRING)
-        def on_warning(caller, event, message):
-            self.log("  warning: " + _clean(message))
-
-        self._callbacks = (on_error, on_warning)
-        for target in (algorithm, algorithm.GetExecutive()):
-            target.AddObserver("ErrorEvent", on_error)
-            target.AddObserver("WarningEvent", on_warning)
-
-
-def _clean(message):
-    # "ERROR: In file, line N\nvtkClass (0x...): text" -> "text"; VTK passes None for undecodable text
-    if not message:
-        return "(an error whose message could not be decoded)"
-    text = message.strip().splitlines()[-1] if message.strip() else message
-    return text.split("): ", 1)[1] if "): " in text else text
+    alpha: float = _default("vtkAlignmentSolve", "Alpha")
+    beta: float = _default("vtkAlignmentSolve", "Beta")
+    grid_spacing: float = _default("vtkPolycubeExtract", "GridSpacing")
+    grid_resolution: int = _default("vtkPolycubeExtract", "GridResolution")
+    max_iterations: int = _default("vtkAlignmentSolve", "MaxIterations")
+    angle_tolerance: float = _default("vtkPolycubeExtract", "AngleTolerance")
+    # seconds per solve, 0: none (reached: best solution, reported not proven)
+    time_limit: float = _default("vtkAlignmentSolve", "SolverTimeLimit")
+    node_limit: int = _default("vtkAlignmentSolve", "SolverNodeLimit")  # branch-and-bound nodes per solve
+    # output the quantized polycube when its layout has fewer patches
+    keep_fewer_patches: bool = _default("vtkAlignmentSolve", "KeepFewerPatches")
 
 
 def _update(algorithm, name, log):
-    messages = _Messages(algorithm, log)
+    messages = VTKMessages(algorithm, on_warning=lambda text: log("  warning: " + text))
     start = time.perf_counter()
     algorithm.Update()
     elapsed = time.perf_counter() - start
-    own = [m for m in messages.errors if "returned failure for request" not in m]
-    if own or messages.errors:
-        raise PipelineError("%s: %s" % (name, (own or messages.errors)[0]))
+    error = messages.first_error()
+    if error is not None:
+        raise PipelineError("%s: %s" % (name, error))
     return elapsed
 
 
 def _field(polydata, name):
     array = polydata.GetFieldData().GetArray(name)
     return None if array is None else array.GetValue(0)
+
+
+def _column(fd, name):
+    a = fd.GetAbstractArray(name)
+    return [a.GetValue(i) for i in range(a.GetNumberOfValues())] if a is not None else []
 
 
 def _watch_progress(algorithm, log):
@@ -96,149 +77,170 @@ def _watch_progress(algorithm, log):
     return on_progress
 
 
-def _column(fd, name):
-    a = fd.GetAbstractArray(name)
-    return [a.GetValue(i) for i in range(a.GetNumberOfValues())] if a is not None else []
-
-
 def run(input_path, params, log=print, models_dir=None):
     """Runs the whole chain on `input_path`; returns the outputs (VTK data) and the report (a dict).
     A PipelineError carries `timings` (seconds of the stages that ran) and `facts` (counts known so far)."""
-    timings, facts = {}, {}
+    run = _Run(params, log)
     try:
-        return _run(input_path, params, log, models_dir, timings, facts)
+        return run.all(input_path, models_dir)
     except PipelineError as e:
-        e.timings, e.facts = timings, facts
+        e.timings, e.facts = run.timings, run.facts
         raise
 
 
-def _run(input_path, params, log, models_dir, timings, facts):
-    if not os.path.isfile(input_path):
-        raise PipelineError("cannot read '%s': no such file" % input_path)
-    log("input: %s" % input_path)
-    try:
-        reader = io.surface_reader(input_path)
-    except io.InputFileError as e:
-        raise PipelineError(str(e))
-    timings["read"] = _update(reader, "read", log)
-    if reader.GetOutput().GetNumberOfCells() == 0:
-        raise PipelineError("read: '%s' has no cells (empty or not a surface file)" % input_path)
+class _Run:
+    """One run of the chain, stage by stage; `timings` and `facts` grow as stages finish."""
 
-    extract = vtkPolycubeExtract()
-    extract.SetInputConnection(reader.GetOutputPort())
-    extract.SetAngleTolerance(params.angle_tolerance)
-    extract.SetGridSpacing(params.grid_spacing)
-    extract.SetGridResolution(params.grid_resolution)
-    timings["extract"] = _update(extract, "PolycubeExtract", log)
-    structure = extract.GetOutput(0)
-    facts["corners"] = structure.GetNumberOfPoints()
-    log("extract: %d corners, %d edges, %d faces, genus %d, grid spacing %g (%.3f s)" % (
-        structure.GetNumberOfPoints(), structure.GetNumberOfLines(),
-        structure.GetFieldData().GetArray("FaceLabels").GetNumberOfTuples(), _field(structure, "Genus"),
-        _field(structure, "GridSpacing"), timings["extract"]))
+    def __init__(self, params, log):
+        self.params, self.log = params, log
+        self.timings, self.facts = {}, {}
 
-    input_layout = vtkQuadGrid()
-    input_layout.SetGridModeToCornerPlanes()  # the input's own layout, not quantized
-    input_layout.SetInputConnection(extract.GetOutputPort(0))
-    timings["input_layout"] = _update(input_layout, "QuadGrid (input)", log)
-    input_patches = _field(input_layout.GetOutput(0), "NumberOfPatches")
-    log("input layout: %d patches" % input_patches)
+    def all(self, input_path, models_dir):
+        reader = self.read(input_path)
+        stages = chain.connect_algorithms(reader.GetOutputPort(), PolycubeLayoutFilters, self.params)
+        structure = self.extract(stages["PolycubeExtract"])
+        input_layout = self.input_layout(stages["PolycubeExtract"])
+        pairs = self.candidates(stages["VoronoiAdjacency"], stages["DummyEdges"])
+        watcher = self.align(stages["AlignmentSolve"], models_dir)
+        self.output_layout(stages["QuadGrid"])
+        report = self.report(input_path, structure, input_layout, pairs, stages)
+        extract, voronoi, dummies, solve, layout = (stages[s] for s in chain.STAGE_NAMES)
+        return {
+            "report": report,
+            "structure": structure,
+            "surface": extract.GetOutput(1),
+            "input_quadmesh": input_layout.GetOutput(0),
+            "input_separatrices": input_layout.GetOutput(1),
+            "first_step": dummies.GetOutput(),
+            "voronoi_edges": voronoi.GetOutput(1),
+            "optimized_structure": solve.GetOutput(0),
+            "optimized_surface": solve.GetOutput(1),
+            "quadmesh": layout.GetOutput(0),
+            "separatrices": layout.GetOutput(1),
+            "_keep": (reader, input_layout, stages, watcher),
+        }
 
-    voronoi = vtkVoronoiAdjacency()
-    voronoi.SetInputConnection(extract.GetOutputPort(0))
-    timings["adjacency"] = _update(voronoi, "VoronoiAdjacency", log)
-    attract = voronoi.GetOutput(0).GetFieldData().GetArray("AttractPairs").GetTuple3(0)
-    log("adjacency: %d pairs, attracting x %d, y %d, z %d (%.3f s)" % (
-        _field(voronoi.GetOutput(0), "NumberOfPairs"), attract[0], attract[1], attract[2], timings["adjacency"]))
-    dummies = vtkDummyEdges()
-    dummies.SetInputConnection(voronoi.GetOutputPort(0))
-    timings["dummies"] = _update(dummies, "DummyEdges", log)
-    log("dummies: %d (%.3f s)" % (_field(dummies.GetOutput(), "NumberOfDummies"), timings["dummies"]))
+    def read(self, input_path):
+        if not os.path.isfile(input_path):
+            raise PipelineError("cannot read '%s': no such file" % input_path)
+        self.log("input: %s" % input_path)
+        try:
+            reader = io.surface_reader(input_path)
+        except io.InputFileError as e:
+            raise PipelineError(str(e))
+        self.timings["read"] = _update(reader, "read", self.log)
+        if reader.GetOutput().GetNumberOfCells() == 0:
+            raise PipelineError("read: '%s' has no cells (empty or not a surface file)" % input_path)
+        return reader
 
-    solve = vtkAlignmentSolve()
-    solve.SetInputConnection(dummies.GetOutputPort(0))
-    solve.SetAlpha(params.alpha)
-    solve.SetBeta(params.beta)
-    solve.SetMaxIterations(params.max_iterations)
-    solve.SetSolverTimeLimit(params.time_limit)
-    solve.SetSolverNodeLimit(params.node_limit)
-    solve.SetKeepFewerPatches(params.keep_fewer_patches)
-    if models_dir:
-        os.makedirs(models_dir, exist_ok=True)
-        solve.SetModelFileName(os.path.join(os.path.abspath(models_dir), ""))
-    watcher = _watch_progress(solve, log)
-    timings["alignment"] = _update(solve, "AlignmentSolve", log)
-    fd = solve.GetOutput(0).GetFieldData()
+    def extract(self, extract):
+        self.timings["extract"] = _update(extract, "PolycubeExtract", self.log)
+        structure = extract.GetOutput(0)
+        self.facts["corners"] = structure.GetNumberOfPoints()
+        self.log("extract: %d corners, %d edges, %d faces, genus %d, grid spacing %g (%.3f s)" % (
+            structure.GetNumberOfPoints(), structure.GetNumberOfLines(),
+            structure.GetFieldData().GetArray(names.FaceLabels).GetNumberOfTuples(), _field(structure, names.Genus),
+            _field(structure, names.GridSpacing), self.timings["extract"]))
+        return structure
 
-    output_layout = vtkQuadGrid()
-    output_layout.SetInputConnection(solve.GetOutputPort(0))  # unit grid of the integer polycube
-    timings["output_layout"] = _update(output_layout, "QuadGrid (output)", log)
-    output_patches = _field(output_layout.GetOutput(0), "NumberOfPatches")
-    quantized_patches = int(fd.GetArray("QuantizedPatches").GetValue(0)) if fd.GetArray("QuantizedPatches") else None
+    def input_layout(self, extract):
+        layout = PolycubeLayoutFilters.vtkQuadGrid()
+        layout.SetGridModeToCornerPlanes()  # the input's own layout, not quantized
+        layout.SetInputConnection(extract.GetOutputPort(0))
+        self.timings["input_layout"] = _update(layout, "QuadGrid (input)", self.log)
+        self.log("input layout: %d patches" % _field(layout.GetOutput(0), names.NumberOfPatches))
+        return layout
 
+    def candidates(self, voronoi, dummies):
+        self.timings["adjacency"] = _update(voronoi, "VoronoiAdjacency", self.log)
+        pairs = voronoi.GetOutput(0)
+        attract = pairs.GetFieldData().GetArray(names.AttractPairs).GetTuple3(0)
+        self.log("adjacency: %d pairs, attracting x %d, y %d, z %d (%.3f s)" % (
+            _field(pairs, names.NumberOfPairs), attract[0], attract[1], attract[2], self.timings["adjacency"]))
+        self.timings["dummies"] = _update(dummies, "DummyEdges", self.log)
+        self.log("dummies: %d (%.3f s)" % (_field(dummies.GetOutput(), names.NumberOfDummies),
+                                           self.timings["dummies"]))
+        return pairs
+
+    def align(self, solve, models_dir):
+        if models_dir:
+            os.makedirs(models_dir, exist_ok=True)
+            solve.SetModelFileName(os.path.join(os.path.abspath(models_dir), ""))
+        watcher = _watch_progress(solve, self.log)
+        self.timings["alignment"] = _update(solve, "AlignmentSolve", self.log)
+        return watcher
+
+    def output_layout(self, layout):
+        # the unit grid of the integer polycube (QuadGrid's default mode)
+        self.timings["output_layout"] = _update(layout, "QuadGrid (output)", self.log)
+
+    def report(self, input_path, structure, input_layout, pairs, stages):
+        params, solved = self.params, stages["AlignmentSolve"].GetOutput(0)
+        fd = solved.GetFieldData()
+        input_patches = _field(input_layout.GetOutput(0), names.NumberOfPatches)
+        output_patches = _field(stages["QuadGrid"].GetOutput(0), names.NumberOfPatches)
+        quantized = fd.GetArray(names.QuantizedPatches)
+        quantized_patches = int(quantized.GetValue(0)) if quantized else None
+        report = {
+            "input": os.path.abspath(input_path),
+            "parameters": {"alpha": params.alpha, "beta": params.beta,
+                           "grid_spacing": _field(structure, names.GridSpacing),
+                           "grid_resolution": params.grid_resolution if not params.grid_spacing else None,
+                           "max_iterations": params.max_iterations, "angle_tolerance": params.angle_tolerance,
+                           "time_limit": params.time_limit, "node_limit": params.node_limit,
+                           "keep_fewer_patches": params.keep_fewer_patches},
+            "grid_origin": list(structure.GetFieldData().GetArray(names.GridOrigin).GetTuple3(0)),
+            "corners": structure.GetNumberOfPoints(),
+            "edges": structure.GetNumberOfLines(),
+            "faces": structure.GetFieldData().GetArray(names.FaceLabels).GetNumberOfTuples(),
+            "genus": _field(structure, names.Genus),
+            "pairs": _field(pairs, names.NumberOfPairs),
+            "attracting_pairs": list(pairs.GetFieldData().GetArray(names.AttractPairs).GetTuple3(0)),
+            "dummies": _field(stages["DummyEdges"].GetOutput(), names.NumberOfDummies),
+            "steps": _steps(fd),
+            "input_patches": input_patches,
+            "quantized_patches": quantized_patches,
+            "output_patches": output_patches,
+            "optimized_patches": int(_field(solved, names.OptimizedPatches) or output_patches),
+            "output_source": "quantized" if _field(solved, names.OutputIsQuantized) else "optimized",
+            "reduction_percent": round(100.0 * (input_patches - output_patches) / input_patches, 2)
+            if input_patches else 0.0,
+            "total_alignments": int(fd.GetArray(names.TotalAlignments).GetValue(0)),
+            "total_time_s": sum(self.timings.values()),
+            "timings_s": self.timings,
+            "valid": bool(fd.GetArray(names.Valid).GetValue(0)),
+        }
+        self.log(_summary(report))
+        return report
+
+
+def _steps(fd):
+    """The results table (field data of AlignmentSolve's output) as a list of dicts."""
     steps = []
-    names = _column(fd, "StepName")
-    for i, name in enumerate(names):
+    for i, name in enumerate(_column(fd, names.StepName)):
         steps.append({
             "step": name if name in ("f", "q") else int(name),
-            "alpha": _column(fd, "StepAlpha")[i], "beta": _column(fd, "StepBeta")[i],
-            "alignments": _column(fd, "StepAlignments")[i], "attempts": _column(fd, "StepAttempts")[i],
-            "dropped_attempts": _column(fd, "StepDroppedAttempts")[i],
-            "objective": _column(fd, "StepObjective")[i], "bound": _column(fd, "StepBound")[i],
-            "status": _column(fd, "StepStatus")[i], "gap": _column(fd, "StepGap")[i],
-            "nodes": _column(fd, "StepNodes")[i], "time_s": _column(fd, "StepSeconds")[i],
-            "distance": _column(fd, "StepDistance")[i], "accepted": bool(_column(fd, "StepAccepted")[i]),
+            "alpha": _column(fd, names.StepAlpha)[i], "beta": _column(fd, names.StepBeta)[i],
+            "alignments": _column(fd, names.StepAlignments)[i], "attempts": _column(fd, names.StepAttempts)[i],
+            "dropped_attempts": _column(fd, names.StepDroppedAttempts)[i],
+            "objective": _column(fd, names.StepObjective)[i], "bound": _column(fd, names.StepBound)[i],
+            "status": _column(fd, names.StepStatus)[i], "gap": _column(fd, names.StepGap)[i],
+            "nodes": _column(fd, names.StepNodes)[i], "time_s": _column(fd, names.StepSeconds)[i],
+            "distance": _column(fd, names.StepDistance)[i], "accepted": bool(_column(fd, names.StepAccepted)[i]),
         })
-    total_time = sum(timings.values())
-    report = {
-        "input": os.path.abspath(input_path),
-        "parameters": {"alpha": params.alpha, "beta": params.beta, "grid_spacing": _field(structure, "GridSpacing"),
-                       "grid_resolution": params.grid_resolution if not params.grid_spacing else None,
-                       "max_iterations": params.max_iterations, "angle_tolerance": params.angle_tolerance,
-                       "time_limit": params.time_limit, "node_limit": params.node_limit,
-                       "keep_fewer_patches": params.keep_fewer_patches},
-        "grid_origin": list(structure.GetFieldData().GetArray("GridOrigin").GetTuple3(0)),
-        "corners": structure.GetNumberOfPoints(),
-        "edges": structure.GetNumberOfLines(),
-        "faces": structure.GetFieldData().GetArray("FaceLabels").GetNumberOfTuples(),
-        "genus": _field(structure, "Genus"),
-        "pairs": _field(voronoi.GetOutput(0), "NumberOfPairs"),
-        "attracting_pairs": list(attract),
-        "dummies": _field(dummies.GetOutput(), "NumberOfDummies"),
-        "steps": steps,
-        "input_patches": input_patches,
-        "quantized_patches": quantized_patches,
-        "output_patches": output_patches,
-        "optimized_patches": int(_field(solve.GetOutput(0), "OptimizedPatches") or output_patches),
-        "output_source": "quantized" if _field(solve.GetOutput(0), "OutputIsQuantized") else "optimized",
-        "reduction_percent": round(100.0 * (input_patches - output_patches) / input_patches, 2) if input_patches else 0.0,
-        "total_alignments": int(fd.GetArray("TotalAlignments").GetValue(0)),
-        "total_time_s": total_time,
-        "timings_s": timings,
-        "valid": bool(fd.GetArray("Valid").GetValue(0)),
-    }
+    return steps
+
+
+def _summary(report):
     if report["output_source"] == "quantized":
-        log("layout: %d patches in the input, %s by quantization alone, %d by the alignment steps (%d alignments): "
-            "the output is the quantized polycube (%.2f%% fewer; --keep-optimized keeps the steps' result)" % (
-                input_patches, quantized_patches, report["optimized_patches"], report["total_alignments"],
-                report["reduction_percent"]))
-    else:
-        log("layout: %d patches in the input, %s by quantization alone, %d optimised (%.2f%% fewer), %d alignments" % (
-            input_patches, quantized_patches, output_patches, report["reduction_percent"], report["total_alignments"]))
-    return {
-        "report": report,
-        "structure": structure,
-        "surface": extract.GetOutput(1),
-        "input_quadmesh": input_layout.GetOutput(0),
-        "input_separatrices": input_layout.GetOutput(1),
-        "first_step": dummies.GetOutput(),
-        "voronoi_edges": voronoi.GetOutput(1),
-        "optimized_structure": solve.GetOutput(0),
-        "optimized_surface": solve.GetOutput(1),
-        "quadmesh": output_layout.GetOutput(0),
-        "separatrices": output_layout.GetOutput(1),
-        "_keep": (reader, extract, input_layout, voronoi, dummies, solve, output_layout, watcher),
-    }
+        return ("layout: %d patches in the input, %s by quantization alone, %d by the alignment steps (%d "
+                "alignments): the output is the quantized polycube (%.2f%% fewer; --keep-optimized keeps the "
+                "steps' result)" % (report["input_patches"], report["quantized_patches"],
+                                    report["optimized_patches"], report["total_alignments"],
+                                    report["reduction_percent"]))
+    return "layout: %d patches in the input, %s by quantization alone, %d optimised (%.2f%% fewer), %d alignments" % (
+        report["input_patches"], report["quantized_patches"], report["output_patches"],
+        report["reduction_percent"], report["total_alignments"])
 
 
 def report_markdown(report):
@@ -289,9 +291,9 @@ def write_outputs(result, folder, pictures=True, log=print):
         from .rendering import render_vtp_in_subprocess
         bounds = list(result["surface"].GetBounds())  # the same camera for both pictures
         try:
-            render_vtp_in_subprocess(out("input_quadmesh.vtp"), "PatchColor", out("before.png"), bounds=bounds,
+            render_vtp_in_subprocess(out("input_quadmesh.vtp"), names.PatchColor, out("before.png"), bounds=bounds,
                                      lines_vtp=out("input_separatrices.vtp"))
-            render_vtp_in_subprocess(out("quadmesh.vtp"), "PatchColor", out("after.png"), bounds=bounds,
+            render_vtp_in_subprocess(out("quadmesh.vtp"), names.PatchColor, out("after.png"), bounds=bounds,
                                      lines_vtp=out("separatrices.vtp"))
         except (RuntimeError, OSError) as e:
             raise PipelineError("%s (use --no-pictures to skip the pictures)" % e)

@@ -7,38 +7,34 @@ plugin; select a polycube surface (or a VoxelPolycube output) and run it. Works 
 from paraview import simple
 from paraview.simple import ColorBy, GetActiveSource, GetActiveViewOrCreate, Hide, Render, ResetCamera, SetActiveSource, Show
 
-# The plugin's filters as paraview.simple functions (LoadPlugin adds them only to its caller's namespace).
-simple._add_functions(simple.__dict__)
-for _name in ("PolycubeExtract", "VoronoiAdjacency", "DummyEdges", "AlignmentSolve", "QuadGrid"):
-    if not hasattr(simple, _name):
+
+def build_polycube_layout_pipeline(source=None, alpha=None, beta=None, show=True):
+    """Returns the QuadGrid proxy; `show` displays the layout by patch with its separatrices. alpha and beta
+    default to AlignmentSolve's own defaults."""
+    try:
+        import polycube_chain  # the plugin's own module: the chain is wired there, once
+    except ImportError:
         raise RuntimeError("the PolycubeLayout plugin is not loaded (Tools > Manage Plugins)")
-PolycubeExtract, VoronoiAdjacency, DummyEdges = simple.PolycubeExtract, simple.VoronoiAdjacency, simple.DummyEdges
-AlignmentSolve, QuadGrid = simple.AlignmentSolve, simple.QuadGrid
-
-
-def build_polycube_layout_pipeline(source=None, alpha=0.1, beta=1.0, show=True):
-    """Returns the QuadGrid proxy; `show` displays the layout by patch with its separatrices."""
     source = source or GetActiveSource()
     if source is None:
         raise RuntimeError("select a polycube surface first (the active source)")
-    extract = PolycubeExtract(registrationName="PolycubeExtract", Input=source)
-    voronoi = VoronoiAdjacency(registrationName="VoronoiAdjacency", Input=extract)
-    dummies = DummyEdges(registrationName="DummyEdges", Input=voronoi)
-    solve = AlignmentSolve(registrationName="AlignmentSolve", Input=dummies, Alpha=alpha, Beta=beta)
-    layout = QuadGrid(registrationName="QuadGrid", Input=solve)
+    extract, voronoi, dummies, solve, layout = polycube_chain.connect_proxies(
+        source, simple, {"alpha": alpha, "beta": beta}, registration_names=True)
     SetActiveSource(layout)
     if not show:
         return layout
     view = GetActiveViewOrCreate("RenderView")
     Hide(source, view)
-    # pairs and dummies in the thesis's colours (ThesisColor holds direct RGB)
+    # Each filter makes the array to colour by its active cell scalars: pairs and dummies in the thesis's
+    # colours (direct RGB), quads by a patch colouring in which neighbouring patches differ.
     pairs = Show(OutputPort(dummies, 0), view)
-    ColorBy(pairs, ("CELLS", "ThesisColor"))
+    ColorBy(pairs, ("CELLS", active_cell_scalars(dummies)))
     pairs.MapScalars = 0
     pairs.Visibility = 0
     shown = Show(OutputPort(layout, 0), view)
-    ColorBy(shown, ("CELLS", "PatchColor"))
-    show_patch_colors_as_categories(layout)
+    patch_colors = active_cell_scalars(layout)
+    ColorBy(shown, ("CELLS", patch_colors))
+    show_colors_as_categories(layout, patch_colors)
     separatrices = Show(OutputPort(layout, 1), view)
     separatrices.AmbientColor = separatrices.DiffuseColor = [0.05, 0.05, 0.05]
     separatrices.LineWidth = 2.0
@@ -48,12 +44,23 @@ def build_polycube_layout_pipeline(source=None, alpha=0.1, beta=1.0, show=True):
     return layout
 
 
-def show_patch_colors_as_categories(layout):
-    """PatchColor is a greedy colouring (neighbours differ), so a categorical map shows every patch apart."""
+def active_cell_scalars(proxy, port=0):
+    """The name of the active cell scalars of a proxy's output."""
+    from paraview import servermanager
+    from vtkmodules.vtkCommonDataModel import vtkDataObject, vtkDataSetAttributes
+    info = servermanager.OutputPort(proxy, port).GetDataInformation().DataInformation
+    attribute = info.GetAttributeInformation(vtkDataObject.CELL).GetAttributeInformation(vtkDataSetAttributes.SCALARS)
+    if attribute is None:
+        raise RuntimeError("%s's output has no active cell scalars" % proxy.GetXMLLabel())
+    return attribute.GetName()
+
+
+def show_colors_as_categories(layout, array):
+    """The patch colouring is greedy (neighbours differ), so a categorical map shows every patch apart."""
     from paraview.simple import GetColorTransferFunction
     from paraview import servermanager
-    color_range = servermanager.OutputPort(layout, 0).GetCellDataInformation().GetArray("PatchColor").GetRange()
-    lut = GetColorTransferFunction("PatchColor")
+    color_range = servermanager.OutputPort(layout, 0).GetCellDataInformation().GetArray(array).GetRange()
+    lut = GetColorTransferFunction(array)
     lut.ApplyPreset("Brewer Qualitative Set3", True)
     lut.InterpretValuesAsCategories = 1
     values = [str(v) for v in range(int(color_range[0]), int(color_range[1]) + 1)]

@@ -20,35 +20,15 @@ def data(name):
     return os.path.join(DATA_DIR, name)
 
 
-class ErrorCatcher:
-    """Collects the error messages a VTK object emits (instead of printing them)."""
-
-    def __init__(self, vtk_object):
-        from vtkmodules.util.misc import calldata_type
-        from vtkmodules.util.vtkConstants import VTK_STRING
-        self.messages = []
-
-        @calldata_type(VTK_STRING)  # VTK then passes the message text
-        def on_error(caller, event, message):
-            self.messages.append(message or "")
-
-        self._observer = on_error
-        vtk_object.AddObserver("ErrorEvent", on_error)
-        if hasattr(vtk_object, "GetExecutive"):  # the executive reports the failed request too
-            vtk_object.GetExecutive().AddObserver("ErrorEvent", on_error)
-
-
-
+# The VTK messages collector of the package, under the tests' name.
+from polycubelayout.messages import VTKMessages as ErrorCatcher  # noqa: E402,F401
 
 
 def paraview_chain(source):
-    """PolycubeExtract -> VoronoiAdjacency -> DummyEdges -> AlignmentSolve -> QuadGrid on `source`, as
-    paraview.simple proxies with default properties (the plugin must be loaded); returns them in order."""
-    from paraview import simple
-    simple._add_functions(simple.__dict__)  # LoadPlugin added the proxy functions to its caller only
-    chain = [simple.PolycubeExtract(Input=source)]
-    for make in (simple.VoronoiAdjacency, simple.DummyEdges, simple.AlignmentSolve, simple.QuadGrid):
-        chain.append(make(Input=chain[-1]))
+    """The chain on `source` as paraview.simple proxies with default properties (the plugin must be loaded;
+    the wiring is the plugin's own polycube_chain module); updated, returned in chain order."""
+    import polycube_chain
+    chain = polycube_chain.connect_proxies(source)
     chain[-1].UpdatePipeline()
     return chain
 

@@ -35,7 +35,7 @@ struct AlignmentModelInput
 {
   const Polycube* current = nullptr;          // this step's polycube (directions, sides, signs)
   const std::vector<Vec3>* target = nullptr;  // the input polycube's corner positions
-  double alpha = 0.1, beta = 1.0;
+  double alpha = 1.0, beta = 0.0;                // weights (the optimiser sets the step's)
   const std::vector<CandidatePair>* pairs = nullptr; // this step's Voronoi pairs (any state)
   std::vector<char> attemptEnabled;           // per pair: attraction and half-space rows used (Attract only)
   const std::vector<DummyVertex>* dummies = nullptr;

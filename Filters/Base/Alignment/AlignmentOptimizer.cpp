@@ -305,17 +305,13 @@ AlignmentResult OptimizeAlignment(const Polycube& input, const std::vector<Candi
   const std::function<void(double, const std::string&)>& progress)
 {
   const auto start = std::chrono::steady_clock::now();
-  if (!(options.alpha > 0) || !std::isfinite(options.alpha) || options.alpha > 1e6)
-    throw InputError(Message("Alpha must be in (0, 1e6]; got ", options.alpha,
-      " (the shape term is what keeps the polycube near its input)"));
-  if (!(options.beta >= 0) || !std::isfinite(options.beta) || options.beta > 1e6)
-    throw InputError(Message("Beta must be in [0, 1e6]; got ", options.beta));
-  if (options.maxIterations < 1 || options.maxIterations > 1000)
-    throw InputError(Message("MaxIterations must be in [1, 1000]; got ", options.maxIterations));
-  if (options.iterations < 0 || options.iterations > 1000)
-    throw InputError(Message("Iterations must be in [0, 1000]; got ", options.iterations));
-  if (options.nodeLimit < 1)
-    throw InputError("the solver's node limit must be at least 1");
+  CheckParameter("Alpha", options.alpha, AlignmentRange::alpha,
+    "the shape term is what keeps the polycube near its input");
+  CheckParameter("Beta", options.beta, AlignmentRange::beta);
+  CheckParameter("MaxIterations", options.maxIterations, AlignmentRange::maxIterations);
+  CheckParameter("Iterations", options.iterations, AlignmentRange::iterations);
+  CheckParameter("SolverNodeLimit", static_cast<double>(options.nodeLimit), AlignmentRange::nodeLimit);
+  CheckParameter("SolverTimeLimit (seconds)", options.timeLimitSeconds, AlignmentRange::timeLimitSeconds);
   Optimizer opt(input, options);
   AlignmentResult result;
   Polycube current = input;

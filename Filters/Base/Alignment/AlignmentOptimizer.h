@@ -16,6 +16,7 @@
 
 #include "Alignment/AlignmentModel.h"
 #include "Candidates/CandidatePairs.h"
+#include "Common/ParameterRange.h"
 #include "Candidates/DummyEdges.h"
 #include "Solver/IntegerQP.h"
 #include "Polycube/Polycube.h"
@@ -37,10 +38,21 @@ struct AlignmentOptions
   bool quantizedReference = true; // also solve the quantization-only model
   bool keepFewerPatches = true; // output the quantized polycube when its layout has fewer patches (needs the reference)
   bool useTetGen = true;        // TetGen volume check of every result
-  long nodeLimit = 1000000;     // per solve
+  long nodeLimit = qp::kDefaultNodeLimit; // per solve
   double timeLimitSeconds = 0;  // per solve; 0: none
   std::string modelPrefix;      // when set: each model is written to <prefix>step1.lp, ..., final.lp, quantized.lp
 };
+
+// The accepted ranges (OptimizeAlignment checks them).
+namespace AlignmentRange
+{
+constexpr ParameterRange alpha{ 0.0, 1e6, false, true };
+constexpr ParameterRange beta{ 0.0, 1e6 };
+constexpr ParameterRange maxIterations{ 1, 1000 };
+constexpr ParameterRange iterations{ 0, 1000 };
+constexpr ParameterRange nodeLimit{ 1, 1e9 };
+constexpr ParameterRange timeLimitSeconds{ 0.0, std::numeric_limits<double>::infinity() };
+}
 
 struct StepReport
 {

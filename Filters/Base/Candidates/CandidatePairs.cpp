@@ -82,6 +82,7 @@ bool Clip(const Vec3& lo, const Vec3& hi, Vec3 p, Vec3 d, double t0, double t1, 
 
 VoronoiResult ComputeCandidatePairs(const Polycube& pc, double boxPadding)
 {
+  CheckParameter("BoxPadding", boxPadding, kBoxPaddingRange);
   VoronoiResult result;
   const int n = static_cast<int>(pc.corners.size());
   if (n < 4)

@@ -2,6 +2,7 @@
 // filtered and assigned to a coordinate. Also the Voronoi diagram's edges, for viewing (figures 4.1, 5.4).
 #pragma once
 
+#include "Common/ParameterRange.h"
 #include "Polycube/Polycube.h"
 
 #include <utility>
@@ -44,8 +45,12 @@ struct VoronoiResult
   std::vector<std::pair<Vec3, Vec3>> voronoiEdges; // clipped to the padded bounding box
 };
 
+// The padding of the box the Voronoi edges are clipped to (a fraction of its diagonal): default and range.
+constexpr double kDefaultBoxPadding = 0.1;
+constexpr ParameterRange kBoxPaddingRange{ 0.0, 10.0 };
+
 // Corner positions are used as given (grid coordinates for the filters). Deterministic, and independent of
 // the order of the corners (up to renumbering) and of a translation.
-VoronoiResult ComputeCandidatePairs(const Polycube& pc, double boxPadding = 0.1);
+VoronoiResult ComputeCandidatePairs(const Polycube& pc, double boxPadding = kDefaultBoxPadding);
 
 } // namespace polycube

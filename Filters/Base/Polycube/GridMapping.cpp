@@ -31,10 +31,7 @@ GridMapping MakeGridMapping(const Bounds& bounds, double spacing, int resolution
   }
   else
   {
-    if (resolution < 1 || resolution > kMaxGridResolution)
-    {
-      throw InputError(Message("GridResolution must be in [1, ", kMaxGridResolution, "]; got ", resolution));
-    }
+    CheckParameter("GridResolution", resolution, GridRange::resolution);
     grid.spacing = longest / resolution;
   }
   return grid;

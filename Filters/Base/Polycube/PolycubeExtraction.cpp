@@ -53,15 +53,10 @@ public:
 
   void Run(const SurfaceMesh& input)
   {
-    if (!(this->Options.angleToleranceDegrees > 0.0) || this->Options.angleToleranceDegrees >= 45.0)
-    {
-      throw InputError(Message("AngleTolerance must be in (0, 45) degrees; got ",
-        this->Options.angleToleranceDegrees));
-    }
-    if (!(this->Options.planarityTolerance >= 0.0) || this->Options.planarityTolerance > 0.1)
-    {
-      throw InputError(Message("PlanarityTolerance must be in [0, 0.1]; got ", this->Options.planarityTolerance));
-    }
+    CheckParameter("AngleTolerance (degrees)", this->Options.angleToleranceDegrees,
+      ExtractionRange::angleToleranceDegrees);
+    CheckParameter("PlanarityTolerance", this->Options.planarityTolerance, ExtractionRange::planarityTolerance);
+    CheckParameter("MergeTolerance", this->Options.mergeTolerance, ExtractionRange::mergeTolerance);
     this->Mesh = CleanSurface(input, this->Options.mergeTolerance, &this->R.clean);
     this->Adj = CheckClosedManifold(this->Mesh, &this->R.clean);
     const double volume = SignedVolume(this->Mesh);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "Polycube/Polycube.h"
+#include "Common/ParameterRange.h"
 #include "Mesh/SurfaceMesh.h"
 
 #include <string>
@@ -17,6 +18,14 @@ struct ExtractionOptions
   double mergeTolerance = 1e-6;        // point merging, relative to the bounding-box diagonal
   double planarityTolerance = 1e-3;    // max distance of a face's point from its plane, relative to diagonal
 };
+
+// The accepted ranges (ExtractPolycube checks them).
+namespace ExtractionRange
+{
+constexpr ParameterRange angleToleranceDegrees{ 0.0, 45.0, false, false };
+constexpr ParameterRange mergeTolerance{ 0.0, 0.1 };
+constexpr ParameterRange planarityTolerance{ 0.0, 0.1 };
+}
 
 struct ExtractionResult
 {

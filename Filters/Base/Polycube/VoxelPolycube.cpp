@@ -94,10 +94,7 @@ bool BlockConnected(int mask)
 
 VoxelGrid VoxelizeSurface(const SurfaceMesh& mesh, int resolution)
 {
-  if (resolution < 1 || resolution > 1024)
-  {
-    throw InputError(Message("voxel Resolution must be in [1, 1024]; got ", resolution));
-  }
+  CheckParameter("voxel Resolution", resolution, VoxelRange::resolution);
   if (mesh.points.empty() || mesh.polygons.empty())
   {
     throw InputError("the mesh to voxelize is empty");
@@ -377,11 +374,8 @@ int JitterFacePlanes(SurfaceMesh& surface, double maxOffset, uint64_t seed)
 
 SurfaceMesh MakeVoxelPolycube(const SurfaceMesh& mesh, const VoxelOptions& options, VoxelReport* report)
 {
-  if (!(options.planeJitter >= 0.0) || !(options.planeJitter < 0.5))
-  {
-    throw InputError(Message("PlaneJitter must be in [0, 0.5) voxels (larger offsets can fold the polycube); got ",
-      options.planeJitter));
-  }
+  CheckParameter("PlaneJitter (voxels)", options.planeJitter, VoxelRange::planeJitter,
+    "larger offsets can fold the polycube");
   VoxelReport local;
   VoxelReport& rep = report ? *report : local;
   VoxelGrid grid = VoxelizeSurface(mesh, options.resolution);

@@ -2,6 +2,7 @@
 // and optionally move each face plane by a small random offset (the misalignments of real polycube maps).
 #pragma once
 
+#include "Common/ParameterRange.h"
 #include "Mesh/SurfaceMesh.h"
 
 #include <cstdint>
@@ -37,6 +38,14 @@ struct VoxelOptions
   uint64_t seed = 1;         // of the offsets (deterministic)
   bool triangulate = true;   // split each boundary square in two triangles
 };
+
+// The accepted ranges (MakeVoxelPolycube checks them).
+namespace VoxelRange
+{
+constexpr ParameterRange resolution{ 1, 1024 };
+// Larger offsets could move a plane past its neighbour on the voxel lattice and fold the polycube.
+constexpr ParameterRange planeJitter{ 0.0, 0.5, true, false };
+}
 
 struct VoxelReport
 {

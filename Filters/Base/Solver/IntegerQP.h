@@ -40,9 +40,12 @@ const char* StatusName(Status status);
 // sparse factorization would lift it (README, "Limits").
 constexpr int kMaxDenseLPColumns = 12000;
 
+// Branch-and-bound nodes per solve unless told otherwise (the solver's command line and the alignment).
+constexpr long kDefaultNodeLimit = 1000000;
+
 struct Options
 {
-  long maxNodes = 2000000;        // branch-and-bound nodes at most
+  long maxNodes = kDefaultNodeLimit; // branch-and-bound nodes at most
   double timeLimitSeconds = 0.0;  // 0: no limit
   double relativeGap = 1e-9;      // proof tolerance: (objective - bound) / max(1, |objective|)
 };

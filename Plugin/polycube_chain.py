@@ -1,0 +1,79 @@
+"""The PolycubeLayout chain, wired once:
+
+    PolycubeExtract -> VoronoiAdjacency -> DummyEdges -> AlignmentSolve -> QuadGrid
+
+as VTK algorithms (`connect_algorithms`, used by polycubelayout.pipeline and so by the command line) or as
+paraview.simple proxies (`connect_proxies`, used by the ParaView macro and the plugin tests). The plugin
+embeds this module (`import polycube_chain` once the plugin is loaded); the Python package carries the same
+file as `polycubelayout.chain`.
+
+Parameters are given as an object with attributes named like polycubelayout.pipeline.Parameters (or a
+dict); a missing or None value keeps the filter's own default.
+"""
+
+# (stage, VTK class, ((property, parameter), ...)): the parameters each filter takes from the user.
+STAGES = (
+    ("PolycubeExtract", "vtkPolycubeExtract", (
+        ("AngleTolerance", "angle_tolerance"), ("GridSpacing", "grid_spacing"),
+        ("GridResolution", "grid_resolution"))),
+    ("VoronoiAdjacency", "vtkVoronoiAdjacency", ()),
+    ("DummyEdges", "vtkDummyEdges", ()),
+    ("AlignmentSolve", "vtkAlignmentSolve", (
+        ("Alpha", "alpha"), ("Beta", "beta"), ("MaxIterations", "max_iterations"),
+        ("SolverTimeLimit", "time_limit"), ("SolverNodeLimit", "node_limit"),
+        ("KeepFewerPatches", "keep_fewer_patches"))),
+    ("QuadGrid", "vtkQuadGrid", ()),
+)
+STAGE_NAMES = tuple(stage for stage, _, _ in STAGES)
+
+
+def _value(parameters, name):
+    if parameters is None:
+        return None
+    if isinstance(parameters, dict):
+        return parameters.get(name)
+    return getattr(parameters, name, None)
+
+
+def _properties(stage, parameters):
+    """{property: value} of `stage` that `parameters` sets."""
+    for name, _, props in STAGES:
+        if name == stage:
+            values = ((prop, _value(parameters, param)) for prop, param in props)
+            return {prop: value for prop, value in values if value is not None}
+    raise KeyError(stage)
+
+
+def connect_algorithms(source_port, classes, parameters=None):
+    """The chain on `source_port` (a vtkAlgorithmOutput); `classes` maps a VTK class name to the class (the
+    polycubelayout module). Returns {stage: algorithm}, not yet updated."""
+    algorithms, upstream = {}, source_port
+    for stage, class_name, _ in STAGES:
+        algorithm = getattr(classes, class_name)() if not isinstance(classes, dict) else classes[class_name]()
+        algorithm.SetInputConnection(upstream)
+        for prop, value in _properties(stage, parameters).items():
+            getattr(algorithm, "Set" + prop)(value)
+        algorithms[stage] = algorithm
+        upstream = algorithm.GetOutputPort(0)
+    return algorithms
+
+
+def connect_proxies(source, simple=None, parameters=None, registration_names=False):
+    """The chain on the paraview.simple proxy `source` (the plugin must be loaded). Returns the proxies in
+    chain order, not yet updated; `registration_names` names them after their stage in the pipeline
+    browser."""
+    if simple is None:
+        from paraview import simple
+    simple._add_functions(simple.__dict__)  # LoadPlugin adds the proxy functions to its caller only
+    missing = [stage for stage in STAGE_NAMES if not hasattr(simple, stage)]
+    if missing:
+        raise RuntimeError("the PolycubeLayout plugin is not loaded (Tools > Manage Plugins); missing %s"
+                           % ", ".join(missing))
+    proxies, upstream = [], source
+    for stage in STAGE_NAMES:
+        options = dict(_properties(stage, parameters), Input=upstream)
+        if registration_names:
+            options["registrationName"] = stage
+        upstream = getattr(simple, stage)(**options)
+        proxies.append(upstream)
+    return proxies
