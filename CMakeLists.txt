@@ -90,6 +90,22 @@ paraview_plugin_build(
 set(POLYCUBE_PLUGIN_FILE
   "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/paraview-plugins/PolycubeLayout/PolycubeLayout.so")
 
+# Installation (`cmake --install build --prefix PREFIX`): the plugin (PREFIX/lib/paraview-plugins, loadable
+# from there), the Python package (PREFIX/lib/python3.X/site-packages/polycubelayout) and the command-line
+# tools (PREFIX/bin/polycube-layout, PREFIX/bin/polycube-solve). The wrapped module finds the filters'
+# library through its run path.
+set_target_properties(PolycubeLayoutFiltersPython PROPERTIES INSTALL_RPATH "$ORIGIN/../../..")
+set(POLYCUBE_INSTALL_PYTHON_DIR "${polycube_python_destination}/polycubelayout")
+foreach(py_file IN LISTS POLYCUBE_PYTHON_FILES)
+  install(FILES "Filters/Python/${py_file}" DESTINATION "${POLYCUBE_INSTALL_PYTHON_DIR}")
+endforeach()
+install(FILES "Plugin/polycube_chain.py" DESTINATION "${POLYCUBE_INSTALL_PYTHON_DIR}" RENAME chain.py)
+install(FILES "${POLYCUBE_PYTHON_DIR}/polycubelayout/arraynames.py" DESTINATION "${POLYCUBE_INSTALL_PYTHON_DIR}")
+install(TARGETS polycube-solve RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+install(FILES "Plugin/Macros/PolycubeLayoutPipeline.py" DESTINATION "${CMAKE_INSTALL_DATADIR}/polycubelayout/macros")
+configure_file(Filters/Python/polycube-layout.in "${CMAKE_BINARY_DIR}/install/polycube-layout" @ONLY)
+install(PROGRAMS "${CMAKE_BINARY_DIR}/install/polycube-layout" DESTINATION "${CMAKE_INSTALL_BINDIR}")
+
 if(POLYCUBE_ENABLE_TESTING)
   add_subdirectory(Testing)
 endif()

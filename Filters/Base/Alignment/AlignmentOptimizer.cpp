@@ -300,11 +300,11 @@ StepReport ShapeOnlyStep(Optimizer& opt, const Polycube& from, const std::vector
 
 } // namespace
 
-AlignmentResult OptimizeAlignment(const Polycube& input, const std::vector<CandidatePair>* firstPairs,
-  const std::vector<DummyVertex>* firstDummies, const AlignmentOptions& options,
-  const std::function<void(double, const std::string&)>& progress)
+namespace
 {
-  const auto start = std::chrono::steady_clock::now();
+
+void CheckOptions(const AlignmentOptions& options)
+{
   CheckParameter("Alpha", options.alpha, AlignmentRange::alpha,
     "the shape term is what keeps the polycube near its input");
   CheckParameter("Beta", options.beta, AlignmentRange::beta);
@@ -312,190 +312,263 @@ AlignmentResult OptimizeAlignment(const Polycube& input, const std::vector<Candi
   CheckParameter("Iterations", options.iterations, AlignmentRange::iterations);
   CheckParameter("SolverNodeLimit", static_cast<double>(options.nodeLimit), AlignmentRange::nodeLimit);
   CheckParameter("SolverTimeLimit (seconds)", options.timeLimitSeconds, AlignmentRange::timeLimitSeconds);
-  Optimizer opt(input, options);
-  AlignmentResult result;
-  Polycube current = input;
-  bool haveValid = false; // the input (float) is not a valid integer result
-  std::vector<std::pair<Polycube, Optimizer>> beforeConverged; // at most one
-  const int steps = options.iterations > 0 ? options.iterations : options.maxIterations;
-  auto say = [&](double fraction, const std::string& message) {
-    if (progress)
-      progress(fraction, message);
+}
+
+// The phases of algorithm 5.1 on one input: the steps, the final step (from two starts), the
+// quantization-only reference and the choice of the output.
+class AlignmentRun
+{
+public:
+  AlignmentRun(const Polycube& input, const AlignmentOptions& options,
+    const std::function<void(double, const std::string&)>& progress)
+    : Input(input)
+    , Options(options)
+    , Progress(progress)
+    , Opt(input, options)
+    , Current(input)
+    , Steps(options.iterations > 0 ? options.iterations : options.maxIterations)
+  {
+  }
+
+  // Steps until one aligns nothing (or the given number); throws InputError when step 1 gives no valid
+  // integer polycube.
+  void RunSteps(const std::vector<CandidatePair>* firstPairs, const std::vector<DummyVertex>* firstDummies)
+  {
+    bool haveValid = false; // the input (float) is not a valid integer result
+    for (int step = 1; step <= this->Steps; ++step)
+    {
+      const std::string name = "step" + std::to_string(step);
+      std::vector<CandidatePair> pairs = (step == 1 && firstPairs && !firstPairs->empty())
+        ? *firstPairs
+        : ComputeCandidatePairs(this->Current).pairs;
+      std::vector<DummyVertex> dummies = (step == 1 && firstDummies && !firstDummies->empty())
+        ? *firstDummies
+        : ComputeDummies(this->Current);
+      if (step == 1)
+      {
+        this->StepOnePairs = pairs;
+        this->StepOneDummies = dummies;
+      }
+      this->Opt.KeepLevelPairs(pairs); // pairs level now stay level (the input's alignments are never lost)
+      this->Opt.DroppedThisStep.clear();
+      int guards = 0;
+      const StepSolve s =
+        SolveGuarded(this->Opt, this->Current, this->Options.alpha, this->Options.beta, pairs, dummies, name, guards);
+      StepReport report = this->Opt.Report(std::to_string(step), this->Options.alpha, this->Options.beta, s);
+      report.guards = guards;
+      for (const auto& p : pairs)
+        report.attempts += p.state == PairState::Attract ? 1 : 0;
+      report.attempts -= s.dropped;
+      if (!s.result.hasSolution)
+      {
+        report.validation = "no solution: " + s.result.message;
+        this->Result.steps.push_back(report);
+        this->Result.warnings.push_back(Message("step ", step, " found no solution (", s.result.message, "); stopped"));
+        break;
+      }
+      const Polycube next = Apply(this->Current, s.model, s.result);
+      const ValidationResult v = ValidatePolycube(next, this->Input, this->Options.useTetGen);
+      report.distance = ShapeDistance(next, this->Opt.Target);
+      if (!v.valid)
+      {
+        report.validation = v.failedCheck;
+        this->Result.steps.push_back(report);
+        this->Result.warnings.push_back(Message("step ", step, " was not accepted: ", v.failedCheck));
+        break;
+      }
+      report.accepted = true;
+      report.alignments = this->RecordAlignments(pairs, next);
+      this->Result.totalAlignments += report.alignments;
+      this->Result.steps.push_back(report);
+      if (report.alignments == 0 && this->Options.iterations == 0 && this->Options.finalStep)
+        this->BeforeConverged.emplace_back(this->Current, this->Opt); // the second start of the final step
+      this->Current = next;
+      haveValid = true;
+      this->Say(static_cast<double>(step) / (this->Steps + 2), Message("step ", step, ": ", report.alignments, " alignments"));
+      if (report.alignments == 0 && this->Options.iterations == 0)
+        break; // converged
+    }
+    if (!haveValid)
+    {
+      const std::string why =
+        this->Result.steps.empty() ? std::string("no step ran") : this->Result.steps.back().validation;
+      throw InputError("no valid integer polycube was found: step 1 " + why);
+    }
+    this->Kept = this->Opt.Kept;
+  }
+
+  // The final step (alpha = 1, beta = 0: no attraction; the pairs' half-space rows still guard against
+  // collapse) keeps every pair that is level where it starts. Decision: the last step aligned nothing, so its
+  // polycube only has pairs pulled part-way, some of them level by chance; keeping those helps on some
+  // models and hurts on others (it can even end with more patches than quantization alone). So the final
+  // step runs from both the last step's polycube and the one before it (the last that aligned something,
+  // or the input), and the result with fewer layout patches is kept (ties: the one nearer the input).
+  void RunFinalStep()
+  {
+    std::vector<FinalCandidate> candidates;
+    candidates.push_back(this->FinalFrom(this->Opt, this->Current, 0));
+    for (auto& [from, o] : this->BeforeConverged)
+      candidates.push_back(this->FinalFrom(o, from, candidates.size()));
+    const FinalCandidate* best = &candidates.front();
+    for (const FinalCandidate& c : candidates)
+      if (c.report.accepted &&
+        (!best->report.accepted || c.patches < best->patches ||
+          (c.patches == best->patches && c.report.distance < best->report.distance)))
+        best = &c;
+    this->KeepFinalModel(candidates, best);
+    if (best->report.accepted)
+    {
+      this->Current = best->polycube;
+      this->Kept = best->kept;
+    }
+    else
+      this->Result.warnings.push_back("the final step was not accepted: " + best->report.validation);
+    this->Result.steps.push_back(best->report);
+  }
+
+  // Same grid and constraints as step 1, alpha = 1 and beta = 0 from the start; when it has fewer layout
+  // patches than the steps' result (and KeepFewerPatches), it becomes the output.
+  void RunQuantizationReference()
+  {
+    Optimizer q(this->Input, this->Options);
+    q.KeepLevelPairs(this->StepOnePairs);
+    try
+    {
+      const StepReport report = ShapeOnlyStep(q, this->Input, this->StepOnePairs, this->StepOneDummies, "quantized",
+        "q", this->Input, this->Options.useTetGen, this->Result.quantized);
+      this->Result.hasQuantized = report.accepted;
+      this->Result.steps.push_back(report);
+    }
+    catch (const InputError& e)
+    {
+      this->Result.warnings.push_back(std::string("the quantization-only reference failed: ") + e.what());
+    }
+    if (!this->Result.hasQuantized)
+      return;
+    this->Result.optimizedPatches = UnitGridPatches(this->Result.polycube);
+    this->Result.quantizedPatches = UnitGridPatches(this->Result.quantized);
+    // Decision (README, "Decisions"): the product's aim is the coarsest valid layout, so when quantization
+    // alone does better than the alignment steps (it happens on coarse grids and on inputs already on the
+    // grid), that is the output; the steps' table still says what the steps did.
+    if (this->Options.keepFewerPatches && this->Result.quantizedPatches < this->Result.optimizedPatches)
+    {
+      this->Result.polycube = this->Result.quantized;
+      this->Result.kept = q.Kept;
+      this->Result.outputIsQuantized = true;
+      this->Result.warnings.push_back(Message("quantization alone gives fewer patches than the alignment steps (",
+        this->Result.quantizedPatches, " against ", this->Result.optimizedPatches,
+        "): the output is the quantized polycube (turn KeepFewerPatches off to keep the steps' result)"));
+    }
+  }
+
+  // The steps' (and final step's) result becomes the output.
+  void SetOutput()
+  {
+    this->Result.polycube = this->Current;
+    this->Result.kept = this->Kept;
+    this->Result.valid = true;
+    this->Say(static_cast<double>(this->Steps + 1) / (this->Steps + 2), "final step done");
+  }
+
+  AlignmentResult Result;
+
+private:
+  struct FinalCandidate
+  {
+    StepReport report;
+    Polycube polycube;
+    std::vector<KeptAlignment> kept;
+    int patches = 0;
   };
 
-  std::vector<CandidatePair> stepOnePairs;
-  std::vector<DummyVertex> stepOneDummies;
-  for (int step = 1; step <= steps; ++step)
+  // Each candidate's model is written as final_start<k>.lp; the kept one becomes final.lp.
+  static std::string FinalModelName(size_t k) { return "final_start" + std::to_string(k); }
+
+  FinalCandidate FinalFrom(Optimizer& o, const Polycube& from, size_t index)
   {
-    const std::string name = "step" + std::to_string(step);
-    std::vector<CandidatePair> pairs =
-      (step == 1 && firstPairs && !firstPairs->empty()) ? *firstPairs : ComputeCandidatePairs(current).pairs;
-    std::vector<DummyVertex> dummies =
-      (step == 1 && firstDummies && !firstDummies->empty()) ? *firstDummies : ComputeDummies(current);
-    if (step == 1)
+    const std::vector<CandidatePair> pairs = ComputeCandidatePairs(from).pairs;
+    const std::vector<DummyVertex> dummies = ComputeDummies(from);
+    o.KeepLevelPairs(pairs);
+    FinalCandidate c;
+    c.polycube = from;
+    c.report =
+      ShapeOnlyStep(o, from, pairs, dummies, FinalModelName(index), "f", this->Input, this->Options.useTetGen, c.polycube);
+    c.kept = o.Kept;
+    if (c.report.accepted)
+      c.patches = UnitGridPatches(c.polycube);
+    return c;
+  }
+
+  void KeepFinalModel(const std::vector<FinalCandidate>& candidates, const FinalCandidate* best) const
+  {
+    if (this->Options.modelPrefix.empty())
+      return;
+    std::error_code ignored;
+    for (size_t k = 0; k < candidates.size(); ++k)
     {
-      stepOnePairs = pairs;
-      stepOneDummies = dummies;
+      const std::string file = this->Options.modelPrefix + FinalModelName(k) + ".lp";
+      if (&candidates[k] == best)
+        std::filesystem::rename(file, this->Options.modelPrefix + "final.lp", ignored);
+      else
+        std::filesystem::remove(file, ignored);
     }
-    opt.KeepLevelPairs(pairs); // pairs level now stay level (the input's alignments are never lost)
-    opt.DroppedThisStep.clear();
-    int guards = 0;
-    const StepSolve s = SolveGuarded(opt, current, options.alpha, options.beta, pairs, dummies, name, guards);
-    StepReport report = opt.Report(std::to_string(step), options.alpha, options.beta, s);
-    report.guards = guards;
-    for (const auto& p : pairs)
-      report.attempts += p.state == PairState::Attract ? 1 : 0;
-    report.attempts -= s.dropped;
-    if (!s.result.hasSolution)
-    {
-      report.validation = "no solution: " + s.result.message;
-      result.steps.push_back(report);
-      result.warnings.push_back(Message("step ", step, " found no solution (", s.result.message, "); stopped"));
-      break;
-    }
-    const Polycube next = Apply(current, s.model, s.result);
-    const ValidationResult v = ValidatePolycube(next, input, options.useTetGen);
-    report.distance = ShapeDistance(next, opt.Target);
-    if (!v.valid)
-    {
-      report.validation = v.failedCheck;
-      result.steps.push_back(report);
-      result.warnings.push_back(Message("step ", step, " was not accepted: ", v.failedCheck));
-      break;
-    }
-    report.accepted = true;
+  }
+
+  // The attempts of this step that became aligned; they are kept from now on.
+  int RecordAlignments(const std::vector<CandidatePair>& pairs, const Polycube& next)
+  {
     std::vector<char> dropped(pairs.size(), 0);
-    for (int p : opt.DroppedThisStep)
+    for (int p : this->Opt.DroppedThisStep)
       dropped[p] = 1;
+    int alignments = 0;
     for (size_t p = 0; p < pairs.size(); ++p)
     {
       const CandidatePair& pair = pairs[p];
       if (pair.state == PairState::Attract && !dropped[p] &&
         next.corners[pair.a].position[pair.axis] == next.corners[pair.b].position[pair.axis])
       {
-        ++report.alignments;
-        opt.Add({ std::min(pair.a, pair.b), std::max(pair.a, pair.b), pair.axis });
+        ++alignments;
+        this->Opt.Add({ std::min(pair.a, pair.b), std::max(pair.a, pair.b), pair.axis });
       }
     }
-    result.totalAlignments += report.alignments;
-    result.steps.push_back(report);
-    if (report.alignments == 0 && options.iterations == 0 && options.finalStep)
-      beforeConverged.emplace_back(current, opt); // the second start of the final step (see below)
-    current = next;
-    haveValid = true;
-    say(static_cast<double>(step) / (steps + 2), Message("step ", step, ": ", report.alignments, " alignments"));
-    if (report.alignments == 0 && options.iterations == 0)
-      break; // converged
-  }
-  if (!haveValid)
-  {
-    const std::string why = result.steps.empty() ? std::string("no step ran") : result.steps.back().validation;
-    throw InputError("no valid integer polycube was found: step 1 " + why);
+    return alignments;
   }
 
-  std::vector<KeptAlignment> kept = opt.Kept;
+  void Say(double fraction, const std::string& message) const
+  {
+    if (this->Progress)
+      this->Progress(fraction, message);
+  }
+
+  const Polycube& Input;
+  const AlignmentOptions& Options;
+  const std::function<void(double, const std::string&)>& Progress;
+  Optimizer Opt;
+  Polycube Current;
+  int Steps;
+  std::vector<KeptAlignment> Kept;
+  std::vector<std::pair<Polycube, Optimizer>> BeforeConverged; // at most one
+  std::vector<CandidatePair> StepOnePairs;
+  std::vector<DummyVertex> StepOneDummies;
+};
+
+} // namespace
+
+AlignmentResult OptimizeAlignment(const Polycube& input, const std::vector<CandidatePair>* firstPairs,
+  const std::vector<DummyVertex>* firstDummies, const AlignmentOptions& options,
+  const std::function<void(double, const std::string&)>& progress)
+{
+  const auto start = std::chrono::steady_clock::now();
+  CheckOptions(options);
+  AlignmentRun run(input, options, progress);
+  run.RunSteps(firstPairs, firstDummies);
   if (options.finalStep)
-  {
-    // The final step (alpha = 1, beta = 0: no attraction; the pairs' half-space rows still guard against
-    // collapse) keeps every pair that is level where it starts. Decision: the last step aligned nothing, so its
-    // polycube only has pairs pulled part-way, some of them level by chance; keeping those helps on some
-    // models and hurts on others (it can even end with more patches than quantization alone). So the final
-    // step runs from both the last step's polycube and the one before it (the last that aligned something,
-    // or the input), and the result with fewer layout patches is kept (ties: the one nearer the input).
-    struct Candidate
-    {
-      StepReport report;
-      Polycube polycube;
-      std::vector<KeptAlignment> kept;
-      int patches = 0;
-    };
-    std::vector<Candidate> candidates;
-    // Each candidate's model is written as final_start<k>.lp; the kept one becomes final.lp (below).
-    auto modelName = [](size_t k) { return "final_start" + std::to_string(k); };
-    auto runFinal = [&](Optimizer& o, const Polycube& from) {
-      const std::vector<CandidatePair> pairs = ComputeCandidatePairs(from).pairs;
-      const std::vector<DummyVertex> dummies = ComputeDummies(from);
-      o.KeepLevelPairs(pairs);
-      Candidate c;
-      c.polycube = from;
-      c.report = ShapeOnlyStep(o, from, pairs, dummies, modelName(candidates.size()), "f", input, options.useTetGen,
-        c.polycube);
-      c.kept = o.Kept;
-      if (c.report.accepted)
-        c.patches = UnitGridPatches(c.polycube);
-      candidates.push_back(std::move(c));
-    };
-    runFinal(opt, current);
-    for (auto& [from, o] : beforeConverged)
-      runFinal(o, from);
-    const Candidate* best = &candidates.front();
-    for (const Candidate& c : candidates)
-      if (c.report.accepted &&
-        (!best->report.accepted || c.patches < best->patches ||
-          (c.patches == best->patches && c.report.distance < best->report.distance)))
-        best = &c;
-    if (!options.modelPrefix.empty())
-    {
-      std::error_code ignored;
-      for (size_t k = 0; k < candidates.size(); ++k)
-      {
-        const std::string file = options.modelPrefix + modelName(k) + ".lp";
-        if (&candidates[k] == best)
-          std::filesystem::rename(file, options.modelPrefix + "final.lp", ignored);
-        else
-          std::filesystem::remove(file, ignored);
-      }
-    }
-    if (best->report.accepted)
-    {
-      current = best->polycube;
-      kept = best->kept;
-    }
-    else
-      result.warnings.push_back("the final step was not accepted: " + best->report.validation);
-    result.steps.push_back(best->report);
-  }
-  result.polycube = current;
-  result.kept = kept;
-  result.valid = true;
-  say(static_cast<double>(steps + 1) / (steps + 2), "final step done");
-
+    run.RunFinalStep();
+  run.SetOutput();
   if (options.quantizedReference)
-  {
-    // Same grid and constraints as step 1, alpha = 1 and beta = 0 from the start.
-    Optimizer q(input, options);
-    q.KeepLevelPairs(stepOnePairs);
-    try
-    {
-      const StepReport report = ShapeOnlyStep(q, input, stepOnePairs, stepOneDummies, "quantized", "q", input,
-        options.useTetGen, result.quantized);
-      result.hasQuantized = report.accepted;
-      result.steps.push_back(report);
-    }
-    catch (const InputError& e)
-    {
-      result.warnings.push_back(std::string("the quantization-only reference failed: ") + e.what());
-    }
-    if (result.hasQuantized)
-    {
-      result.optimizedPatches = UnitGridPatches(result.polycube);
-      result.quantizedPatches = UnitGridPatches(result.quantized);
-      // Decision (README, "Decisions"): the product's aim is the coarsest valid layout, so when quantization
-      // alone does better than the alignment steps (it happens on coarse grids and on inputs already on the
-      // grid), that is the output; the steps' table still says what the steps did.
-      if (options.keepFewerPatches && result.quantizedPatches < result.optimizedPatches)
-      {
-        result.polycube = result.quantized;
-        result.kept = q.Kept;
-        result.outputIsQuantized = true;
-        result.warnings.push_back(Message("quantization alone gives fewer patches than the alignment steps (",
-          result.quantizedPatches, " against ", result.optimizedPatches,
-          "): the output is the quantized polycube (turn KeepFewerPatches off to keep the steps' result)"));
-      }
-    }
-  }
-  result.totalSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return result;
+    run.RunQuantizationReference();
+  run.Result.totalSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return run.Result;
 }
 
 } // namespace polycube

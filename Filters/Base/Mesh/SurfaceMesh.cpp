@@ -1,6 +1,7 @@
 #include "Mesh/SurfaceMesh.h"
 
 #include "Common/Error.h"
+#include "Common/UnionFind.h"
 
 #include <algorithm>
 #include <cmath>
@@ -329,16 +330,7 @@ EdgeAdjacency CheckClosedManifold(const SurfaceMesh& mesh, const CleanReport* id
   std::vector<int> slotStart(mesh.polygons.size() + 1, 0);
   for (size_t c = 0; c < mesh.polygons.size(); ++c)
     slotStart[c + 1] = slotStart[c] + static_cast<int>(mesh.polygons[c].size());
-  std::vector<int> parent(slotStart.back());
-  std::iota(parent.begin(), parent.end(), 0);
-  auto find = [&](int x) {
-    while (parent[x] != x)
-    {
-      parent[x] = parent[parent[x]];
-      x = parent[x];
-    }
-    return x;
-  };
+  UnionFind fans(slotStart.back());
   for (size_t c = 0; c < mesh.polygons.size(); ++c)
   {
     const int n = static_cast<int>(mesh.polygons[c].size());
@@ -350,8 +342,8 @@ EdgeAdjacency CheckClosedManifold(const SurfaceMesh& mesh, const CleanReport* id
       // Edge k of c goes poly[k] -> poly[k+1]; in the neighbour it goes poly'[ne+1] -> poly'[ne].
       const int s0 = slotStart[c] + k, s1 = slotStart[c] + (k + 1) % n;
       const int t0 = slotStart[nc] + (ne + 1) % nn, t1 = slotStart[nc] + ne;
-      parent[find(s0)] = find(t0);
-      parent[find(s1)] = find(t1);
+      fans.Union(s0, t0);
+      fans.Union(s1, t1);
     }
   }
   std::vector<int> fanOfPoint(mesh.points.size(), -1);
@@ -360,7 +352,7 @@ EdgeAdjacency CheckClosedManifold(const SurfaceMesh& mesh, const CleanReport* id
     for (size_t k = 0; k < mesh.polygons[c].size(); ++k)
     {
       const int p = mesh.polygons[c][k];
-      const int root = find(slotStart[c] + static_cast<int>(k));
+      const int root = fans.Find(slotStart[c] + static_cast<int>(k));
       if (fanOfPoint[p] < 0)
         fanOfPoint[p] = root;
       else if (fanOfPoint[p] != root)

@@ -1,6 +1,7 @@
 #include "Polycube/PolycubeExtraction.h"
 
 #include "Common/Error.h"
+#include "Common/UnionFind.h"
 #include "Mesh/SelfIntersection.h"
 
 #include <algorithm>
@@ -276,14 +277,7 @@ private:
     auto& faces = this->R.polycube.faces;
     this->R.pointCorner.assign(this->Mesh.points.size(), -1);
     const double tolerance = 2.0 * this->Options.planarityTolerance * this->Diagonal;
-    std::vector<int> plane(faces.size());
-    for (size_t f = 0; f < faces.size(); ++f)
-      plane[f] = static_cast<int>(f);
-    auto find = [&](int f) {
-      while (plane[f] != f)
-        f = plane[f] = plane[plane[f]];
-      return f;
-    };
+    UnionFind plane(faces.size());
     std::vector<std::vector<int>> around(this->Mesh.points.size());
     for (int p = 0; p < static_cast<int>(this->Mesh.points.size()); ++p)
     {
@@ -302,18 +296,18 @@ private:
               "-faces at different planes (faces ", a, " and ", b, " at ", faces[a].coordinate, " and ",
               faces[b].coordinate, ")"));
           }
-          plane[find(a)] = find(b);
+          plane.Union(a, b);
         }
     }
     std::vector<double> sum(faces.size(), 0.0), weight(faces.size(), 0.0);
     for (size_t f = 0; f < faces.size(); ++f)
     {
-      sum[find(static_cast<int>(f))] += this->FaceArea[f] * faces[f].coordinate;
-      weight[find(static_cast<int>(f))] += this->FaceArea[f];
+      sum[plane.Find(static_cast<int>(f))] += this->FaceArea[f] * faces[f].coordinate;
+      weight[plane.Find(static_cast<int>(f))] += this->FaceArea[f];
     }
     for (size_t f = 0; f < faces.size(); ++f)
     {
-      const int root = find(static_cast<int>(f));
+      const int root = plane.Find(static_cast<int>(f));
       if (root != static_cast<int>(f) || weight[f] != this->FaceArea[f])
         faces[f].coordinate = sum[root] / weight[root];
     }

@@ -1,6 +1,7 @@
 #include "Polycube/VoxelPolycube.h"
 
 #include "Common/Error.h"
+#include "Common/UnionFind.h"
 
 #include <algorithm>
 #include <array>
@@ -326,16 +327,7 @@ int JitterFacePlanes(SurfaceMesh& surface, double maxOffset, uint64_t seed)
     planeOf[c] = surface.points[surface.polygons[c][0]][axis];
   }
   // Union the cells of one axis and plane that share a point: one group moves as one plane.
-  std::vector<int> parent(nCells);
-  std::iota(parent.begin(), parent.end(), 0);
-  auto find = [&](int x) {
-    while (parent[x] != x)
-    {
-      parent[x] = parent[parent[x]];
-      x = parent[x];
-    }
-    return x;
-  };
+  UnionFind planes(nCells);
   std::vector<std::vector<int>> cellsOfPoint(surface.points.size());
   for (size_t c = 0; c < nCells; ++c)
     for (int p : surface.polygons[c])
@@ -344,7 +336,7 @@ int JitterFacePlanes(SurfaceMesh& surface, double maxOffset, uint64_t seed)
     for (size_t a = 0; a < cells.size(); ++a)
       for (size_t b = a + 1; b < cells.size(); ++b)
         if (axisOf[cells[a]] == axisOf[cells[b]] && planeOf[cells[a]] == planeOf[cells[b]])
-          parent[find(cells[a])] = find(cells[b]);
+          planes.Union(cells[a], cells[b]);
   // Offsets drawn in order of each group's first cell: deterministic.
   SplitMix64 rng{ seed };
   std::vector<double> offset(nCells, 0.0);
@@ -352,7 +344,7 @@ int JitterFacePlanes(SurfaceMesh& surface, double maxOffset, uint64_t seed)
   int groups = 0;
   for (size_t c = 0; c < nCells; ++c)
   {
-    const int r = find(static_cast<int>(c));
+    const int r = planes.Find(static_cast<int>(c));
     if (!drawn[r])
     {
       drawn[r] = 1;
@@ -365,7 +357,7 @@ int JitterFacePlanes(SurfaceMesh& surface, double maxOffset, uint64_t seed)
   {
     for (int cell : cellsOfPoint[p])
     {
-      moved[p][axisOf[cell]] = planeOf[cell] + offset[find(cell)];
+      moved[p][axisOf[cell]] = planeOf[cell] + offset[planes.Find(cell)];
     }
   }
   surface.points = std::move(moved);
