@@ -18,6 +18,9 @@ target_compile_definitions(PolycubeBaseTests PRIVATE
   POLYCUBE_DATA_DIR="${POLYCUBE_DATA_DIR}"
   POLYCUBE_BAD_DIR="${PROJECT_SOURCE_DIR}/Testing/Data/Bad"
   POLYCUBE_MESH_DIR="${POLYCUBE_MESH_DIR}")
+if(POLYCUBE_SANITIZE)
+  target_compile_definitions(PolycubeBaseTests PRIVATE POLYCUBE_SANITIZED_BUILD)
+endif()
 include(GoogleTest)
 gtest_discover_tests(PolycubeBaseTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "cxx")
 

@@ -164,10 +164,15 @@ TEST_P(DataAlignment, ValidRealKeptAndNoFartherThanStepOne)
     EXPECT_TRUE(s.proven) << GetParam() << " step " << s.step << ": " << s.status;
 }
 
+// Under the sanitizers every step runs about 30 times slower: the bunny (336 corners, 20 s here, 790 s there)
+// is aligned by the main suite only; every other Data model runs in both configurations.
 INSTANTIATE_TEST_SUITE_P(Data, DataAlignment,
   ::testing::Values("cube.obj", "l_prism.obj", "t_prism.obj", "u_prism.obj", "stairs.obj", "tower_misaligned.obj",
     "two_block_tower.obj", "ring.obj", "fandisk_polycube.obj", "eight_polycube.obj", "handle_polycube.obj",
-    "bear_polycube.obj", "man_polycube.obj", "double_torus_polycube.obj", "bunny_polycube.obj",
+    "bear_polycube.obj", "man_polycube.obj", "double_torus_polycube.obj",
+#ifndef POLYCUBE_SANITIZED_BUILD
+    "bunny_polycube.obj",
+#endif
     "skyline_polycube.obj"),
   [](const ::testing::TestParamInfo<const char*>& info) {
     std::string name = info.param;
