@@ -66,6 +66,14 @@ class PluginTest(unittest.TestCase):
         optimized = servermanager.Fetch(solve, idx=0)
         self.assertEqual(optimized.GetFieldData().GetArray("TotalAlignments").GetValue(0), 2)
         self.assertEqual(optimized.GetFieldData().GetArray("InputPatches").GetValue(0), 24)
+        # The results table on its own port, one row per step (steps, final, quantization reference).
+        table = servermanager.Fetch(solve, idx=3)
+        self.assertEqual(table.GetClassName(), "vtkTable")
+        steps = optimized.GetFieldData().GetAbstractArray("StepName")
+        self.assertEqual(table.GetNumberOfRows(), steps.GetNumberOfValues())
+        self.assertEqual([table.GetValueByName(r, "StepName").ToString() for r in range(table.GetNumberOfRows())],
+                         [steps.GetValue(r) for r in range(steps.GetNumberOfValues())])
+        self.assertIsNotNone(table.GetColumnByName("StepObjective"))
 
     def test_macro_builds_the_pipeline_on_the_active_source(self):
         macro = os.path.join(os.path.dirname(PLUGIN_FILE_SOURCE), "Macros", "PolycubeLayoutPipeline.py")
