@@ -89,6 +89,7 @@ constexpr const char* Singular = "Singular";                   // int per point:
 constexpr const char* SeparatrixId = "SeparatrixId";           // int per separatrix polyline (port 1)
 constexpr const char* NumberOfPatches = "NumberOfPatches";     // int (field): the thesis's "# quad"
 constexpr const char* NumberOfSingularVertices = "NumberOfSingularVertices"; // int (field)
+constexpr const char* NumberOfSeparatrices = "NumberOfSeparatrices"; // int (field)
 constexpr const char* NumberOfQuads = "NumberOfQuads";         // int (field)
 constexpr const char* NonRectangularPatches = "NonRectangularPatches"; // int (field): 0 for a valid layout
 

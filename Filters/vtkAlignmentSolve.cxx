@@ -7,8 +7,6 @@
 #include "Alignment/PolycubeValidation.h"
 #include "PolycubeStructure.h"
 #include "PolycubeVTKConversion.h"
-#include "Layout/QuadLayout.h"
-#include "Layout/QuadMesh.h"
 
 #include <vtkCellData.h>
 #include <vtkDoubleArray.h>
@@ -135,11 +133,6 @@ polycube::AlignmentOptions OptionsOf(vtkAlignmentSolve* f)
   options.modelPrefix = f->GetModelFileName();
   return options;
 }
-
-int Patches(const polycube::Polycube& pc, polycube::GridMode mode)
-{
-  return polycube::ComputeQuadLayout(polycube::BuildQuadMesh(pc, mode)).numberOfPatches;
-}
 }
 
 void vtkAlignmentSolve::Execute(vtkInformationVector** inputVector, vtkInformationVector* outputVector)
@@ -192,13 +185,11 @@ void vtkAlignmentSolve::Execute(vtkInformationVector** inputVector, vtkInformati
   PolycubeVTK::AddFieldDouble(fd, A::TotalSeconds, result.totalSeconds);
   PolycubeVTK::AddFieldDouble(fd, A::Valid, result.valid ? 1 : 0);
   PolycubeVTK::AddFieldDouble(fd, A::KeptAlignments, static_cast<double>(result.kept.size()));
-  PolycubeVTK::AddFieldDouble(fd, A::InputPatches, Patches(pc, polycube::GridMode::CornerPlanes));
-  PolycubeVTK::AddFieldDouble(fd, A::OutputPatches, Patches(result.polycube, polycube::GridMode::UnitGrid));
+  PolycubeVTK::AddFieldDouble(fd, A::InputPatches, result.inputPatches);
+  PolycubeVTK::AddFieldDouble(fd, A::OutputPatches, result.outputPatches);
+  PolycubeVTK::AddFieldDouble(fd, A::OptimizedPatches, result.optimizedPatches);
   if (result.hasQuantized)
-  {
     PolycubeVTK::AddFieldDouble(fd, A::QuantizedPatches, result.quantizedPatches);
-    PolycubeVTK::AddFieldDouble(fd, A::OptimizedPatches, result.optimizedPatches);
-  }
   PolycubeVTK::AddFieldInts(fd, A::OutputIsQuantized, { result.outputIsQuantized ? 1 : 0 });
   surface->GetFieldData()->PassData(fd);
   for (const auto& w : result.warnings)

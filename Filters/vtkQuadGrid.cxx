@@ -4,6 +4,7 @@
 #include "PolycubeArrayNames.h"
 #include "PolycubeStructure.h"
 #include "PolycubeVTKConversion.h"
+#include "Layout/BaseComplex.h"
 #include "Layout/QuadLayout.h"
 #include "Layout/QuadMesh.h"
 
@@ -18,6 +19,9 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 
+#include <limits>
+#include <stdexcept>
+
 vtkStandardNewMacro(vtkQuadGrid);
 
 vtkQuadGrid::vtkQuadGrid()
@@ -29,6 +33,7 @@ void vtkQuadGrid::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "GridMode: " << (this->GridMode == UnitGrid ? "UnitGrid" : "CornerPlanes") << "\n";
+  os << indent << "OutputQuads: " << this->OutputQuads << "\n";
 }
 
 std::string vtkQuadGrid::FailurePrefix(bool) const
@@ -36,21 +41,40 @@ std::string vtkQuadGrid::FailurePrefix(bool) const
   return "quad grid failed";
 }
 
-void vtkQuadGrid::Execute(vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+namespace
 {
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
-  vtkPolyData* quads = vtkPolyData::GetData(outputVector, 0);
-  vtkPolyData* separatrices = vtkPolyData::GetData(outputVector, 1);
-  namespace A = PolycubeArrays;
-  PolycubeStructure structure;
-  structure.Read(input);
-  const polycube::Polycube& pc = structure.cube;
-  const polycube::GridMapping& grid = structure.grid;
-  const polycube::QuadMesh mesh = polycube::BuildQuadMesh(pc, static_cast<polycube::GridMode>(this->GridMode));
-  this->UpdateProgress(0.5);
-  const polycube::QuadLayout layout = polycube::ComputeQuadLayout(mesh);
-  this->UpdateProgress(0.9);
+// The separatrices as polylines (world coordinates), with SeparatrixId.
+void WriteSeparatrices(const polycube::BaseComplex& layout, const polycube::GridMapping& grid, vtkPolyData* output)
+{
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> lines;
+  vtkNew<vtkIntArray> separatrixId;
+  separatrixId->SetName(PolycubeArrays::SeparatrixId);
+  for (size_t s = 0; s < layout.separatrices.size(); ++s)
+  {
+    const auto& chain = layout.separatrices[s];
+    lines->InsertNextCell(static_cast<vtkIdType>(chain.size()));
+    for (const polycube::Vec3& p : chain)
+      lines->InsertCellPoint(points->InsertNextPoint(grid.ToWorld(p).data()));
+    separatrixId->InsertNextValue(static_cast<int>(s));
+  }
+  output->SetPoints(points);
+  output->SetLines(lines);
+  output->GetCellData()->AddArray(separatrixId);
+}
 
+// The quad mesh with each quad's patch (world coordinates); returns the number of quads.
+vtkIdType WriteQuads(const polycube::Polycube& pc, polycube::GridMode mode, int64_t patches,
+  const polycube::GridMapping& grid, vtkPolyData* quads, int& nonRectangular)
+{
+  namespace A = PolycubeArrays;
+  const polycube::QuadMesh mesh = polycube::BuildQuadMesh(pc, mode);
+  const polycube::QuadLayout layout = polycube::ComputeQuadLayout(mesh);
+  if (layout.numberOfPatches != patches)
+    throw std::logic_error(polycube::Message("internal error: the quad mesh has ", layout.numberOfPatches,
+      " patches, the layout ", patches, "; please report this polycube"));
+  nonRectangular = layout.nonRectangularPatches;
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   points->SetNumberOfPoints(static_cast<vtkIdType>(mesh.points.size()));
@@ -95,29 +119,40 @@ void vtkQuadGrid::Execute(vtkInformationVector** inputVector, vtkInformationVect
   }
   quads->GetPointData()->AddArray(valence);
   quads->GetPointData()->AddArray(singular);
+  return nQuads;
+}
+}
+
+void vtkQuadGrid::Execute(vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* quads = vtkPolyData::GetData(outputVector, 0);
+  vtkPolyData* separatrices = vtkPolyData::GetData(outputVector, 1);
+  namespace A = PolycubeArrays;
+  PolycubeStructure structure;
+  structure.Read(input);
+  const polycube::BaseComplex layout = polycube::ComputeBaseComplex(structure.cube, true);
+  if (layout.numberOfPatches > std::numeric_limits<int>::max())
+    throw polycube::InputError(polycube::Message("the layout has ", layout.numberOfPatches, " patches, more than "
+      "the NumberOfPatches array holds"));
+  this->ReportProgress(0.3, "layout counted");
+  WriteSeparatrices(layout, structure.grid, separatrices);
+  vtkIdType nQuads = 0;
+  int nonRectangular = 0;
+  if (this->OutputQuads)
+  {
+    nQuads = WriteQuads(structure.cube, static_cast<polycube::GridMode>(this->GridMode), layout.numberOfPatches,
+      structure.grid, quads, nonRectangular);
+    this->ReportProgress(0.9, "quads built");
+  }
   vtkFieldData* fd = quads->GetFieldData();
   fd->PassData(input->GetFieldData());
-  PolycubeVTK::AddFieldInts(fd, A::NumberOfPatches, { layout.numberOfPatches });
+  PolycubeVTK::AddFieldInts(fd, A::NumberOfPatches, { static_cast<int>(layout.numberOfPatches) });
   PolycubeVTK::AddFieldInts(fd, A::NumberOfSingularVertices, { layout.numberOfSingular });
+  PolycubeVTK::AddFieldInts(fd, A::NumberOfSeparatrices, { static_cast<int>(layout.numberOfSeparatrices) });
   PolycubeVTK::AddFieldInts(fd, A::NumberOfQuads, { static_cast<int>(nQuads) });
-  PolycubeVTK::AddFieldInts(fd, A::NonRectangularPatches, { layout.nonRectangularPatches });
-
-  vtkNew<vtkCellArray> lines;
-  vtkNew<vtkIntArray> separatrixId;
-  separatrixId->SetName(A::SeparatrixId);
-  for (size_t s = 0; s < layout.separatrices.size(); ++s)
-  {
-    const auto& chain = layout.separatrices[s];
-    lines->InsertNextCell(static_cast<vtkIdType>(chain.size()));
-    for (int p : chain)
-      lines->InsertCellPoint(p);
-    separatrixId->InsertNextValue(static_cast<int>(s));
-  }
-  separatrices->SetPoints(points);
-  separatrices->SetLines(lines);
-  separatrices->GetCellData()->AddArray(separatrixId);
+  PolycubeVTK::AddFieldInts(fd, A::NonRectangularPatches, { nonRectangular });
   separatrices->GetFieldData()->PassData(fd);
-  if (layout.nonRectangularPatches > 0)
-    vtkWarningMacro(<< layout.nonRectangularPatches << " of " << layout.numberOfPatches
-                    << " patches are not topological rectangles");
+  if (nonRectangular > 0)
+    vtkWarningMacro(<< nonRectangular << " of " << layout.numberOfPatches << " patches are not topological rectangles");
 }

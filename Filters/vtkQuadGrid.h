@@ -8,13 +8,16 @@
  * on a float polycube too and gives the input's layout without quantizing it. Both give the same patches
  * on an integer polycube.
  *
- * On the quad mesh: singular vertices (valence != 4), separatrices traced from each singular vertex along
- * each incident edge straight through regular vertices until a singular vertex, and patches (quads not
- * separated by a separatrix). The number of patches is the thesis's "# quad" (chapter 6).
+ * The layout (base complex) is computed from the faces and planes, without the quads (polycube::
+ * ComputeBaseComplex): singular vertices (valence != 4), separatrices traced from each singular vertex along
+ * each of its grid directions straight on until a singular vertex, and the patches they cut out; the number
+ * of patches is the thesis's "# quad" (chapter 6), the same in both modes. The quads are built only when
+ * OutputQuads is on (default); each gets its patch.
  *
- * Output port 0: the quad mesh in world coordinates; cell data PatchId, PatchColor, FaceId; point data
- * Valence, Singular; field data NumberOfPatches, NumberOfSingularVertices, NumberOfQuads,
- * NonRectangularPatches. Output port 1: the separatrices as polylines (cell data SeparatrixId).
+ * Output port 0: the quad mesh in world coordinates; cell data PatchId, PatchColor (active scalars), FaceId;
+ * point data Valence, Singular; field data NumberOfPatches, NumberOfSingularVertices, NumberOfSeparatrices,
+ * NumberOfQuads, NonRectangularPatches (with OutputQuads off: no cells, the layout's field data only).
+ * Output port 1: the separatrices as polylines in world coordinates (cell data SeparatrixId).
  */
 #ifndef vtkQuadGrid_h
 #define vtkQuadGrid_h
@@ -43,6 +46,14 @@ public:
   void SetGridModeToCornerPlanes() { this->SetGridMode(CornerPlanes); }
   ///@}
 
+  ///@{
+  /// Build the quad mesh (port 0). Off: only the layout's counts and separatrices, at a cost that grows
+  /// with the layout rather than with the quads (large inputs). Default on.
+  vtkSetMacro(OutputQuads, bool);
+  vtkGetMacro(OutputQuads, bool);
+  vtkBooleanMacro(OutputQuads, bool);
+  ///@}
+
 protected:
   vtkQuadGrid();
   ~vtkQuadGrid() override = default;
@@ -51,6 +62,7 @@ protected:
   std::string FailurePrefix(bool badInput) const override;
 
   int GridMode = UnitGrid;
+  bool OutputQuads = true;
 
 private:
   vtkQuadGrid(const vtkQuadGrid&) = delete;

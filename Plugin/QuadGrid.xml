@@ -27,6 +27,11 @@
         <Documentation>UnitGrid: every unit square of the integer polycube (needs integer corners).
           CornerPlanes: grid lines only through the corners' coordinates (any polycube).</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="OutputQuads" command="SetOutputQuads" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Build the quad mesh (output 0). Off: only the layout's counts (field data) and separatrices
+          (output 1), at a cost that grows with the layout rather than with the quads: for very large inputs.</Documentation>
+      </IntVectorProperty>
       <OutputPort name="Quad Mesh" index="0"/>
       <OutputPort name="Separatrices" index="1"/>
       <Hints>

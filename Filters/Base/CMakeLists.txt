@@ -17,6 +17,8 @@ add_library(PolycubeBase STATIC
   Polycube/PolycubeExtraction.cpp
   Polycube/PolycubeGeometry.cpp
   Polycube/VoxelPolycube.cpp
+  Layout/PlaneRanks.cpp
+  Layout/BaseComplex.cpp
   Layout/QuadMesh.cpp
   Layout/QuadLayout.cpp
   Candidates/CornerLUT.cpp

@@ -6,6 +6,7 @@
 #include "Polycube/GridMapping.h"
 #include "Polycube/PolycubeExtraction.h"
 #include "Alignment/PolycubeValidation.h"
+#include "Layout/BaseComplex.h"
 #include "Layout/QuadLayout.h"
 #include "Layout/QuadMesh.h"
 #include "Mesh/SurfaceIO.h"
@@ -25,9 +26,9 @@ Polycube OnGrid(const std::string& name, double spacing, int resolution)
   return polycube::testing::DataPolycubeOnGrid(name, spacing, resolution);
 }
 
-int Patches(const Polycube& pc, GridMode mode)
+int Patches(const Polycube& pc)
 {
-  return ComputeQuadLayout(BuildQuadMesh(pc, mode)).numberOfPatches;
+  return static_cast<int>(LayoutPatches(pc));
 }
 
 const StepReport* Step(const AlignmentResult& r, const std::string& name)
@@ -46,8 +47,8 @@ TEST(Alignment, TowerStepsAlign)
   const AlignmentResult r = OptimizeAlignment(pc, nullptr, nullptr, AlignmentOptions());
   ASSERT_TRUE(r.valid);
   EXPECT_EQ(r.totalAlignments, 2); // the two caps' step corners, on z
-  EXPECT_EQ(Patches(pc, GridMode::CornerPlanes), 24);
-  EXPECT_EQ(Patches(r.polycube, GridMode::UnitGrid), 18); // worked out by hand in TestQuadLayout
+  EXPECT_EQ(Patches(pc), 24);
+  EXPECT_EQ(Patches(r.polycube), 18); // worked out by hand in TestQuadLayout
   ASSERT_NE(Step(r, "1"), nullptr);
   EXPECT_EQ(Step(r, "1")->alignments, 2);
   EXPECT_TRUE(Step(r, "1")->proven);
@@ -157,8 +158,8 @@ TEST_P(DataAlignment, ValidRealKeptAndNoFartherThanStepOne)
   ASSERT_TRUE(first && final);
   EXPECT_TRUE(final->accepted) << final->validation;
   EXPECT_LE(final->distance, first->distance + 1e-9);
-  // Both grid modes give the same layout on the (integer) result.
-  EXPECT_EQ(Patches(r.polycube, GridMode::UnitGrid), Patches(r.polycube, GridMode::CornerPlanes));
+  // The layout count agrees with the patches of the unit-grid quad mesh (QuadGrid's labelling).
+  EXPECT_EQ(Patches(r.polycube), ComputeQuadLayout(BuildQuadMesh(r.polycube, GridMode::UnitGrid)).numberOfPatches);
   // Every solve proven.
   for (const auto& s : r.steps)
     EXPECT_TRUE(s.proven) << GetParam() << " step " << s.step << ": " << s.status;
@@ -192,9 +193,9 @@ TEST(Alignment, AStepThatAlignsNothingNeverMakesTheLayoutWorse)
   ASSERT_NE(Step(r, "1"), nullptr);
   EXPECT_EQ(Step(r, "1")->alignments, 0);
   EXPECT_GT(Step(r, "1")->distance, 0.0); // step 1 did move corners (part-way pulls)
-  EXPECT_EQ(Patches(pc, GridMode::CornerPlanes), 334);
-  EXPECT_EQ(Patches(r.quantized, GridMode::UnitGrid), 334);
-  EXPECT_EQ(Patches(r.polycube, GridMode::UnitGrid), 334);
+  EXPECT_EQ(Patches(pc), 334);
+  EXPECT_EQ(Patches(r.quantized), 334);
+  EXPECT_EQ(Patches(r.polycube), 334);
   ASSERT_NE(Step(r, "f"), nullptr);
   EXPECT_EQ(Step(r, "f")->distance, 0.0); // back on the input exactly
 }
@@ -210,7 +211,7 @@ TEST(Alignment, KeepFewerPatchesOutputsTheQuantizedPolycubeWhenItIsBetter)
   EXPECT_EQ(kept.optimizedPatches, 312);
   EXPECT_EQ(kept.quantizedPatches, 308);
   EXPECT_TRUE(kept.outputIsQuantized);
-  EXPECT_EQ(Patches(kept.polycube, GridMode::UnitGrid), 308);
+  EXPECT_EQ(Patches(kept.polycube), 308);
   EXPECT_TRUE(ValidatePolycube(kept.polycube, pc).valid);
   for (const auto& k : kept.kept) // the alignments reported kept are those of the output
     EXPECT_EQ(kept.polycube.corners[k.a].position[k.axis], kept.polycube.corners[k.b].position[k.axis]);
@@ -218,5 +219,5 @@ TEST(Alignment, KeepFewerPatchesOutputsTheQuantizedPolycubeWhenItIsBetter)
   o.keepFewerPatches = false;
   const AlignmentResult steps = OptimizeAlignment(pc, nullptr, nullptr, o);
   EXPECT_FALSE(steps.outputIsQuantized);
-  EXPECT_EQ(Patches(steps.polycube, GridMode::UnitGrid), 312);
+  EXPECT_EQ(Patches(steps.polycube), 312);
 }

@@ -10,6 +10,7 @@
 #include "Common/Error.h"
 #include "Polycube/GridMapping.h"
 #include "Polycube/PolycubeExtraction.h"
+#include "Layout/BaseComplex.h"
 #include "Layout/QuadLayout.h"
 #include "Layout/QuadMesh.h"
 #include "Mesh/SurfaceIO.h"
@@ -84,7 +85,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
     const polycube::Polycube pc = polycube::PolycubeInGridCoordinates(r.polycube, grid);
     polycube::ComputeCandidatePairs(pc);
     polycube::ComputeDummies(pc);
-    polycube::ComputeQuadLayout(polycube::BuildQuadMesh(pc, polycube::GridMode::CornerPlanes));
+    // Oracle: the layout counted from the faces equals the patches of the corner-plane quad mesh.
+    const int64_t patches = polycube::LayoutPatches(pc);
+    if (patches != polycube::ComputeQuadLayout(polycube::BuildQuadMesh(pc, polycube::GridMode::CornerPlanes)).numberOfPatches)
+      __builtin_trap();
   }
   catch (const polycube::InputError&)
   {

@@ -3,8 +3,7 @@
 #include "Common/Error.h"
 #include "Solver/LPFormat.h"
 #include "Alignment/PolycubeValidation.h"
-#include "Layout/QuadLayout.h"
-#include "Layout/QuadMesh.h"
+#include "Layout/BaseComplex.h"
 
 #include <algorithm>
 #include <chrono>
@@ -268,9 +267,9 @@ StepSolve SolveGuarded(Optimizer& opt, const Polycube& current, double alpha, do
   }
 }
 
-int UnitGridPatches(const Polycube& integerPolycube)
+int Patches(const Polycube& polycube)
 {
-  return ComputeQuadLayout(BuildQuadMesh(integerPolycube, GridMode::UnitGrid)).numberOfPatches;
+  return static_cast<int>(LayoutPatches(polycube));
 }
 
 // A shape-only step (alpha = 1, beta = 0: the final step, and the quantization-only reference): solves,
@@ -420,6 +419,7 @@ public:
     {
       this->Current = best->polycube;
       this->Kept = best->kept;
+      this->CurrentPatches = best->patches;
     }
     else
       this->Result.warnings.push_back("the final step was not accepted: " + best->report.validation);
@@ -445,8 +445,7 @@ public:
     }
     if (!this->Result.hasQuantized)
       return;
-    this->Result.optimizedPatches = UnitGridPatches(this->Result.polycube);
-    this->Result.quantizedPatches = UnitGridPatches(this->Result.quantized);
+    this->Result.quantizedPatches = Patches(this->Result.quantized);
     // Decision (README, "Decisions"): the product's aim is the coarsest valid layout, so when quantization
     // alone does better than the alignment steps (it happens on coarse grids and on inputs already on the
     // grid), that is the output; the steps' table still says what the steps did.
@@ -455,6 +454,7 @@ public:
       this->Result.polycube = this->Result.quantized;
       this->Result.kept = q.Kept;
       this->Result.outputIsQuantized = true;
+      this->Result.outputPatches = this->Result.quantizedPatches;
       this->Result.warnings.push_back(Message("quantization alone gives fewer patches than the alignment steps (",
         this->Result.quantizedPatches, " against ", this->Result.optimizedPatches,
         "): the output is the quantized polycube (turn KeepFewerPatches off to keep the steps' result)"));
@@ -467,6 +467,8 @@ public:
     this->Result.polycube = this->Current;
     this->Result.kept = this->Kept;
     this->Result.valid = true;
+    this->Result.optimizedPatches = this->CurrentPatches >= 0 ? this->CurrentPatches : Patches(this->Current);
+    this->Result.outputPatches = this->Result.optimizedPatches;
     this->Say(static_cast<double>(this->Steps + 1) / (this->Steps + 2), "final step done");
   }
 
@@ -495,7 +497,7 @@ private:
       ShapeOnlyStep(o, from, pairs, dummies, FinalModelName(index), "f", this->Input, this->Options.useTetGen, c.polycube);
     c.kept = o.Kept;
     if (c.report.accepted)
-      c.patches = UnitGridPatches(c.polycube);
+      c.patches = Patches(c.polycube);
     return c;
   }
 
@@ -545,6 +547,7 @@ private:
   const std::function<void(double, const std::string&)>& Progress;
   Optimizer Opt;
   Polycube Current;
+  int CurrentPatches = -1; // of Current, when known
   int Steps;
   std::vector<KeptAlignment> Kept;
   std::vector<std::pair<Polycube, Optimizer>> BeforeConverged; // at most one
@@ -561,6 +564,7 @@ AlignmentResult OptimizeAlignment(const Polycube& input, const std::vector<Candi
   const auto start = std::chrono::steady_clock::now();
   CheckOptions(options);
   AlignmentRun run(input, options, progress);
+  run.Result.inputPatches = Patches(input);
   run.RunSteps(firstPairs, firstDummies);
   if (options.finalStep)
     run.RunFinalStep();

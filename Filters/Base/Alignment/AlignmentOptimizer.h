@@ -82,8 +82,10 @@ struct AlignmentResult
   bool valid = false;                // the returned polycube passed validation
   bool hasQuantized = false;
   Polycube quantized;                // the quantization-only result
-  int optimizedPatches = 0;          // layout patches of the alignment steps' result (with the reference)
-  int quantizedPatches = 0;          // and of the quantized one
+  int inputPatches = 0;              // layout patches of the input polycube (its corner planes)
+  int optimizedPatches = 0;          // of the alignment steps' result
+  int quantizedPatches = 0;          // of the quantized one (with the reference)
+  int outputPatches = 0;             // of `polycube`
   bool outputIsQuantized = false;    // keepFewerPatches chose the quantized polycube as `polycube`
   std::vector<std::string> warnings;
 };
