@@ -270,7 +270,7 @@ void PolycubeStructure::Write(vtkPolyData* output) const
   {
     const auto& face = pc.faces[f];
     const int axis = polycube::LabelAxis(face.label);
-    faceCoordinates->InsertNextValue(grid.origin[axis] + grid.spacing * face.coordinate);
+    faceCoordinates->InsertNextValue(grid.ToWorld(axis, face.coordinate));
     faceLabels->InsertNextValue(face.label);
     for (size_t l = 0; l < face.loops.size(); ++l, ++cell)
     {
@@ -334,7 +334,6 @@ void PolycubeStructure::Read(vtkPolyData* input)
   vtkDataArray* origin = Required<vtkDataArray>(fd, A::GridOrigin, "field");
   vtkDataArray* spacing = Required<vtkDataArray>(fd, A::GridSpacing, "field");
   vtkDataArray* labels = Required<vtkDataArray>(fd, A::FaceLabels, "field");
-  vtkDataArray* coordinates = Required<vtkDataArray>(fd, A::FaceCoordinates, "field");
   vtkDataArray* genus = Required<vtkDataArray>(fd, A::Genus, "field");
   vtkPointData* pd = input->GetPointData();
   vtkDataArray* gridCoords = Required<vtkDataArray>(pd, A::GridCoordinates, "point");
@@ -381,9 +380,7 @@ void PolycubeStructure::Read(vtkPolyData* input)
   pc.faces.resize(nFaces);
   for (vtkIdType f = 0; f < nFaces; ++f)
   {
-    pc.faces[f].label = static_cast<int>(labels->GetComponent(f, 0));
-    const int axis = polycube::LabelAxis(pc.faces[f].label);
-    pc.faces[f].coordinate = (coordinates->GetComponent(f, 0) - grid.origin[axis]) / grid.spacing;
+    pc.faces[f].label = static_cast<int>(labels->GetComponent(f, 0)); // its plane: from its corners (below)
   }
   vtkNew<vtkIdList> ids;
   for (vtkIdType cell = 0; cell < input->GetNumberOfCells(); ++cell)
@@ -437,6 +434,19 @@ void PolycubeStructure::Read(vtkPolyData* input)
         if (std::find(faces.begin(), faces.end(), static_cast<int>(f)) == faces.end())
           faces.push_back(static_cast<int>(f));
       }
+  }
+  // Each face's plane is its corners' (GridCoordinates, exact); FaceCoordinates is for reading only.
+  for (vtkIdType f = 0; f < nFaces; ++f)
+  {
+    auto& face = pc.faces[f];
+    const int axis = polycube::LabelAxis(face.label);
+    face.coordinate = pc.corners[face.loops[0][0]].position[axis];
+    for (const auto& loop : face.loops)
+      for (int c : loop)
+        if (pc.corners[c].position[axis] != face.coordinate)
+          throw polycube::InputError(polycube::Message("face ", f, ": corner ", c, " is not on the face's plane (",
+            polycube::AxisName(axis), " = ", pc.corners[c].position[axis], " instead of ", face.coordinate,
+            " in GridCoordinates)"));
   }
   this->pairs = ReadPairs(input);
   this->dummies = ReadDummies(input);

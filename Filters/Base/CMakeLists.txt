@@ -17,6 +17,7 @@ add_library(PolycubeBase STATIC
   Polycube/PolycubeExtraction.cpp
   Polycube/PolycubeGeometry.cpp
   Polycube/VoxelPolycube.cpp
+  Polycube/BoxUnion.cpp
   Layout/PlaneRanks.cpp
   Layout/BaseComplex.cpp
   Layout/QuadMesh.cpp

@@ -12,7 +12,8 @@ add_executable(PolycubeBaseTests
   TestQuadLayout.cxx
   TestIntegerQP.cxx
   TestCandidatesAndDummies.cxx
-  TestAlignment.cxx)
+  TestAlignment.cxx
+  TestLayoutProperties.cxx)
 target_link_libraries(PolycubeBaseTests PRIVATE PolycubeBase GTest::gtest GTest::gtest_main)
 target_compile_definitions(PolycubeBaseTests PRIVATE
   POLYCUBE_DATA_DIR="${POLYCUBE_DATA_DIR}"

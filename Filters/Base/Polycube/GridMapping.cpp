@@ -2,7 +2,9 @@
 
 #include "Common/Error.h"
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace polycube
 {
@@ -39,11 +41,29 @@ GridMapping MakeGridMapping(const Bounds& bounds, double spacing, int resolution
 
 Polycube PolycubeInGridCoordinates(const Polycube& world, const GridMapping& grid)
 {
+  // World to grid once per plane (each axis's distinct coordinates), then looked up: every corner of a plane
+  // and the face on it get the very same number.
   Polycube onGrid = world;
-  for (auto& c : onGrid.corners)
-    c.position = grid.ToGrid(c.position);
-  for (auto& f : onGrid.faces)
-    f.coordinate = (f.coordinate - grid.origin[LabelAxis(f.label)]) / grid.spacing;
+  for (int a = 0; a < 3; ++a)
+  {
+    std::vector<double> planes;
+    for (const auto& c : world.corners)
+      planes.push_back(c.position[a]);
+    for (const auto& f : world.faces)
+      if (LabelAxis(f.label) == a)
+        planes.push_back(f.coordinate);
+    std::sort(planes.begin(), planes.end());
+    planes.erase(std::unique(planes.begin(), planes.end()), planes.end());
+    std::vector<double> mapped(planes.size());
+    for (size_t i = 0; i < planes.size(); ++i)
+      mapped[i] = grid.ToGrid(a, planes[i]);
+    auto map = [&](double v) { return mapped[std::lower_bound(planes.begin(), planes.end(), v) - planes.begin()]; };
+    for (auto& c : onGrid.corners)
+      c.position[a] = map(c.position[a]);
+    for (auto& f : onGrid.faces)
+      if (LabelAxis(f.label) == a)
+        f.coordinate = map(f.coordinate);
+  }
   return onGrid;
 }
 

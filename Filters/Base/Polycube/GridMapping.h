@@ -15,8 +15,11 @@ struct GridMapping
   Vec3 origin{ 0, 0, 0 };
   double spacing = 1.0;
 
-  Vec3 ToGrid(const Vec3& world) const { return (1.0 / spacing) * (world - origin); }
-  Vec3 ToWorld(const Vec3& grid) const { return origin + spacing * grid; }
+  // One formula per direction, so one world value always maps to one grid value and back.
+  double ToGrid(int axis, double world) const { return (1.0 / spacing) * (world - origin[axis]); }
+  double ToWorld(int axis, double grid) const { return origin[axis] + spacing * grid; }
+  Vec3 ToGrid(const Vec3& world) const { return { ToGrid(0, world[0]), ToGrid(1, world[1]), ToGrid(2, world[2]) }; }
+  Vec3 ToWorld(const Vec3& grid) const { return { ToWorld(0, grid[0]), ToWorld(1, grid[1]), ToWorld(2, grid[2]) }; }
 };
 
 // The largest GridResolution accepted: beyond it the integer model has no practical meaning

@@ -188,22 +188,30 @@ private:
       }
     }
 
-    // Plane of each face: area-weighted mean of its cells' centroids along the axis; then planarity.
-    std::vector<double> sum(faces.size(), 0.0), weight(faces.size(), 0.0);
+    // Plane of each face: area-weighted mean of its cells' centroids along the axis, summed as offsets from
+    // the face's first point, so that a face whose points share one coordinate gets exactly that number (one
+    // plane, one coordinate, bit for bit: a plain mean of equal values can differ in its last bits, and two
+    // faces of one plane would then be two planes); then planarity.
+    std::vector<double> sum(faces.size(), 0.0), weight(faces.size(), 0.0), reference(faces.size(), 0.0);
+    std::vector<char> haveReference(faces.size(), 0);
     for (int c = 0; c < static_cast<int>(this->Mesh.polygons.size()); ++c)
     {
       const int f = this->R.cellFace[c];
       const int axis = LabelAxis(faces[f].label);
-      double centroid = 0.0;
+      if (!haveReference[f])
+      {
+        reference[f] = this->Mesh.points[this->Mesh.polygons[c][0]][axis];
+        haveReference[f] = 1;
+      }
+      double offset = 0.0;
       for (int id : this->Mesh.polygons[c])
-        centroid += this->Mesh.points[id][axis];
-      centroid /= this->CellSize(c);
-      sum[f] += this->CellArea[c] * centroid;
+        offset += this->Mesh.points[id][axis] - reference[f];
+      sum[f] += this->CellArea[c] * (offset / this->CellSize(c));
       weight[f] += this->CellArea[c];
     }
     this->FaceArea = weight;
     for (size_t f = 0; f < faces.size(); ++f)
-      faces[f].coordinate = sum[f] / weight[f];
+      faces[f].coordinate = reference[f] + sum[f] / weight[f];
     const double tolerance = this->Options.planarityTolerance * this->Diagonal;
     for (int c = 0; c < static_cast<int>(this->Mesh.polygons.size()); ++c)
     {
@@ -299,17 +307,20 @@ private:
           plane.Union(a, b);
         }
     }
-    std::vector<double> sum(faces.size(), 0.0), weight(faces.size(), 0.0);
+    // One coordinate per class, the area-weighted mean, as offsets from the root's (exact when they agree).
+    std::vector<double> sum(faces.size(), 0.0), weight(faces.size(), 0.0), reference(faces.size(), 0.0);
+    for (size_t f = 0; f < faces.size(); ++f)
+      reference[f] = faces[plane.Find(static_cast<int>(f))].coordinate;
     for (size_t f = 0; f < faces.size(); ++f)
     {
-      sum[plane.Find(static_cast<int>(f))] += this->FaceArea[f] * faces[f].coordinate;
-      weight[plane.Find(static_cast<int>(f))] += this->FaceArea[f];
+      const int root = plane.Find(static_cast<int>(f));
+      sum[root] += this->FaceArea[f] * (faces[f].coordinate - reference[f]);
+      weight[root] += this->FaceArea[f];
     }
     for (size_t f = 0; f < faces.size(); ++f)
     {
       const int root = plane.Find(static_cast<int>(f));
-      if (root != static_cast<int>(f) || weight[f] != this->FaceArea[f])
-        faces[f].coordinate = sum[root] / weight[root];
+      faces[f].coordinate = reference[f] + sum[root] / weight[root];
     }
     for (int p = 0; p < static_cast<int>(this->Mesh.points.size()); ++p)
     {

@@ -1,6 +1,7 @@
 #include "Polycube/VoxelPolycube.h"
 
 #include "Common/Error.h"
+#include "Common/Random.h"
 #include "Common/UnionFind.h"
 
 #include <algorithm>
@@ -16,19 +17,6 @@ namespace
 {
 
 // splitmix64: a tiny deterministic generator whose output does not depend on the standard library.
-struct SplitMix64
-{
-  uint64_t state;
-  uint64_t Next()
-  {
-    uint64_t z = (this->state += 0x9E3779B97F4A7C15ULL);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-    return z ^ (z >> 31);
-  }
-  double Uniform() { return static_cast<double>(this->Next() >> 11) * (1.0 / 9007199254740992.0); } // [0,1)
-};
-
 const int kNeighbors[6][3] = { { 1, 0, 0 }, { -1, 0, 0 }, { 0, 1, 0 }, { 0, -1, 0 }, { 0, 0, 1 }, { 0, 0, -1 } };
 
 // Labels 6-connected components of voxels whose filled state equals `value`; returns component sizes.
@@ -312,6 +300,11 @@ int JitterFacePlanes(SurfaceMesh& surface, double maxOffset, uint64_t seed)
   {
     throw InputError(Message("the plane offset must be a finite value >= 0; got ", maxOffset));
   }
+  return JitterFacePlanes(surface, [maxOffset](int, double) { return maxOffset; }, seed);
+}
+
+int JitterFacePlanes(SurfaceMesh& surface, const std::function<double(int axis, double plane)>& maxOffset, uint64_t seed)
+{
   const size_t nCells = surface.polygons.size();
   // Per cell: axis and the grid plane it lies on (exact coordinate, since the surface is from voxels).
   std::vector<int> axisOf(nCells);
@@ -348,7 +341,7 @@ int JitterFacePlanes(SurfaceMesh& surface, double maxOffset, uint64_t seed)
     if (!drawn[r])
     {
       drawn[r] = 1;
-      offset[r] = (2.0 * rng.Uniform() - 1.0) * maxOffset;
+      offset[r] = (2.0 * rng.Uniform() - 1.0) * maxOffset(axisOf[r], planeOf[r]);
       ++groups;
     }
   }

@@ -6,6 +6,7 @@
 #include "Mesh/SurfaceMesh.h"
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace polycube
@@ -70,6 +71,8 @@ SurfaceMesh VoxelBoundary(const VoxelGrid& grid, bool triangulate);
 // Moves each face plane of a polycube surface by an independent offset in (-maxOffset, maxOffset) (world
 // units), keeping planes that share a point together. Returns the number of independent planes.
 int JitterFacePlanes(SurfaceMesh& surface, double maxOffset, uint64_t seed);
+// The same with an offset bound per plane (axis, coordinate): for planes on a lattice of uneven spacing.
+int JitterFacePlanes(SurfaceMesh& surface, const std::function<double(int axis, double plane)>& maxOffset, uint64_t seed);
 
 // The whole generator. Throws InputError for bad parameters or when nothing is inside the mesh.
 SurfaceMesh MakeVoxelPolycube(const SurfaceMesh& closedMesh, const VoxelOptions& options, VoxelReport* report);
