@@ -12,7 +12,7 @@ Run after building:  PYTHONPATH=build/lib/python3.11/site-packages /usr/bin/pyth
 import os
 import sys
 
-from polycubelayout import vtkPolycubeOFFReader, vtkVoxelPolycube
+from polycubelayout import vtkPolycubeSurfaceReader, vtkVoxelPolycube
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 MESHES = os.environ.get("POLYCUBE_MESH_DIR", os.path.join(HERE, "..", "..", "shared", "data", "meshes"))
@@ -31,11 +31,12 @@ MODELS = [
 ]
 
 
-def write_obj(path, polydata, comment, scale, shift, z_up):
+def write_obj(path, polydata, comment, scale, shift, z_up=False, script="Data/make_from_meshes.py"):
+    """The polygons of `polydata` as OBJ, scaled and shifted, with float precision (also Data/make_boxes.py)."""
     points = polydata.GetPoints()
     polys = polydata.GetPolys()
     with open(path, "w") as out:
-        out.write("# %s\n# written by Data/make_from_meshes.py\n" % comment)
+        out.write("# %s\n# written by %s\n" % (comment, script))
         for i in range(points.GetNumberOfPoints()):
             p = points.GetPoint(i)
             if z_up:
@@ -52,7 +53,7 @@ def write_obj(path, polydata, comment, scale, shift, z_up):
 
 def main():
     for name, source, resolution, jitter, seed, scale, shift in MODELS:
-        reader = vtkPolycubeOFFReader()
+        reader = vtkPolycubeSurfaceReader()
         reader.SetFileName(os.path.join(MESHES, source))
         voxel = vtkVoxelPolycube()
         voxel.SetInputConnection(reader.GetOutputPort())

@@ -4,12 +4,13 @@ set(classes
   vtkPolycubeAlgorithm
   vtkPolycubeExtract
   vtkPolycubeOBJWriter
-  vtkPolycubeOFFReader
+  vtkPolycubeSurfaceReader
   vtkQuadGrid
   vtkVoronoiAdjacency
   vtkDummyEdges
   vtkAlignmentSolve
-  vtkVoxelPolycube)
+  vtkVoxelPolycube
+  vtkBoxUnionSource)
 
 vtk_module_add_module(PolycubeLayout::Filters
   CLASSES ${classes}

@@ -98,6 +98,9 @@ constexpr const char* VoxelGridSize = "VoxelGridSize";         // int[3]
 constexpr const char* SolidVoxels = "SolidVoxels";             // int
 constexpr const char* RepairVoxels = "RepairVoxels";           // int: voxels added to make it manifold
 constexpr const char* JitterPlanes = "JitterPlanes";           // int: planes given an independent offset
+
+// ---- BoxUnionSource field data ----
+constexpr const char* RandomSeed = "RandomSeed";               // int: the seed that made the union (and Genus)
 }
 
 namespace PolycubeElementTypes

@@ -7,6 +7,7 @@ paraview_add_plugin(PolycubeLayout
   SERVER_MANAGER_XML
     PolycubeExtract.xml
     VoxelPolycube.xml
+    BoxUnionSource.xml
     OFFReader.xml
     QuadGrid.xml
     VoronoiAdjacency.xml

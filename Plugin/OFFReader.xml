@@ -1,6 +1,6 @@
 <ServerManagerConfiguration>
   <ProxyGroup name="sources">
-    <SourceProxy name="PolycubeOFFReader" class="vtkPolycubeOFFReader" label="Polycube OFF Reader">
+    <SourceProxy name="PolycubeOFFReader" class="vtkPolycubeSurfaceReader" label="Polycube OFF Reader">
       <Documentation short_help="Reads an OFF polygon surface.">
         Reads plain OFF surface files (such as the CGAL demo meshes) as polydata.
       </Documentation>

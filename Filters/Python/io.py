@@ -13,8 +13,8 @@ class InputFileError(Exception):
 def surface_reader(path):
     """A VTK reader algorithm for `path`, chosen by extension."""
     ext = os.path.splitext(path)[1].lower()
-    if ext == ".obj":
-        from vtkmodules.vtkIOGeometry import vtkOBJReader as Reader
+    if ext in (".obj", ".off"):  # the library's parsers: errors name the file, the line and what is wrong
+        from .PolycubeLayoutFilters import vtkPolycubeSurfaceReader as Reader
     elif ext == ".ply":
         from vtkmodules.vtkIOPLY import vtkPLYReader as Reader
     elif ext == ".stl":
@@ -23,8 +23,6 @@ def surface_reader(path):
         from vtkmodules.vtkIOXML import vtkXMLPolyDataReader as Reader
     elif ext == ".vtk":
         from vtkmodules.vtkIOLegacy import vtkPolyDataReader as Reader
-    elif ext == ".off":
-        from .PolycubeLayoutFilters import vtkPolycubeOFFReader as Reader
     else:
         raise InputFileError("%s: unsupported extension '%s' (use one of %s)"
                              % (path, ext, ", ".join(SURFACE_EXTENSIONS)))

@@ -12,7 +12,11 @@
 #include "Polycube/GridMapping.h"
 #include "Polycube/PolycubeExtraction.h"
 
+#include "Mesh/SurfaceIO.h"
+
 #include <gtest/gtest.h>
+
+#include <filesystem>
 
 using namespace polycube;
 
@@ -141,4 +145,24 @@ TEST(LayoutProperties, ExactPlanesAndOneCountOnEveryGrid)
   for (int g = 0; g < 4; ++g)
     EXPECT_GT(genusSeen[g], 0) << "genus " << g;
   EXPECT_GT(thinOrHoled, 0);
+}
+
+// Every Data polycube (the box unions among them): exact planes, and the count equals the unit-grid quad
+// mesh's patches of the rank-renumbered polycube.
+TEST(LayoutProperties, DataPolycubes)
+{
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(POLYCUBE_DATA_DIR))
+  {
+    if (entry.path().extension() != ".obj")
+      continue;
+    SCOPED_TRACE(entry.path().filename().string());
+    ++files;
+    const ExtractionResult e = ExtractPolycube(ReadSurface(entry.path().string()), ExtractionOptions());
+    ExpectExactPlanes(e.polycube, "extracted");
+    const GridMapping grid = MakeGridMapping(ComputeBounds(e.surface.points), 0.0, GridOptions().resolution);
+    ExpectExactPlanes(PolycubeInGridCoordinates(e.polycube, grid), "on the grid");
+    EXPECT_EQ(LayoutPatches(e.polycube), QuadPatches(RankedPolycube(e.polycube, RankPlanes(e.polycube))));
+  }
+  EXPECT_GE(files, 20);
 }

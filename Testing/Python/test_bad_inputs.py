@@ -28,6 +28,8 @@ EXPECTED = {
     "only_degenerate.obj": "degenerate",
     "truncated.off": "unexpected end of file",
     "garbage.off": "expected",
+    "garbage.obj": "garbage.obj:1: binary or unreadable data",
+    "nan_coordinate.obj": "vertex 6 has a non-finite coordinate (nan)",
     "self_intersecting.obj": "the surface intersects itself",
 }
 
@@ -39,7 +41,7 @@ class BadInputs(unittest.TestCase):
 
     def test_python_filter_errors_and_empty_output(self):
         for name, text in EXPECTED.items():
-            if name in ("empty.obj", "truncated.off", "garbage.off"):
+            if name in ("empty.obj", "truncated.off", "garbage.off", "garbage.obj", "nan_coordinate.obj"):
                 continue  # the reader's problem: see the command-line test
             reader = surface_reader(os.path.join(BAD, name))
             extract = vtkPolycubeExtract()

@@ -3,7 +3,7 @@ import os
 import unittest
 
 from polycube_testing import HANDMADE, MESH_DIR, ErrorCatcher, data
-from polycubelayout import vtkPolycubeExtract, vtkPolycubeOFFReader, vtkVoxelPolycube
+from polycubelayout import vtkPolycubeExtract, vtkPolycubeSurfaceReader, vtkVoxelPolycube
 from vtkmodules.vtkCommonCore import vtkPoints
 from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
 from vtkmodules.vtkIOGeometry import vtkOBJReader
@@ -157,7 +157,7 @@ class BadInputTest(unittest.TestCase):
 class VoxelAndReaderTest(unittest.TestCase):
     @unittest.skipUnless(os.path.isdir(MESH_DIR), "shared meshes not found")
     def test_off_reader_and_voxel_polycube(self):
-        reader = vtkPolycubeOFFReader()
+        reader = vtkPolycubeSurfaceReader()
         reader.SetFileName(os.path.join(MESH_DIR, "eight.off"))
         reader.Update()
         self.assertEqual(reader.GetOutput().GetNumberOfPoints(), 315)
@@ -173,7 +173,7 @@ class VoxelAndReaderTest(unittest.TestCase):
         self.assertGreater(voxel.GetOutput().GetFieldData().GetArray("JitterPlanes").GetValue(0), 0)
 
     def test_off_reader_errors(self):
-        reader = vtkPolycubeOFFReader()
+        reader = vtkPolycubeSurfaceReader()
         reader.SetFileName(data("README.md"))
         errors = ErrorCatcher(reader)
         reader.Update()

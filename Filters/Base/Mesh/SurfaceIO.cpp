@@ -3,10 +3,12 @@
 #include "Common/Error.h"
 
 #include <cctype>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 
 namespace polycube
@@ -149,6 +151,10 @@ SurfaceMesh ParseOFF(const std::string& text, const std::string& source)
 
 SurfaceMesh ParseOBJ(const std::string& text, const std::string& source)
 {
+  // Statements a surface OBJ may hold besides v and f; others are skipped unless they are not text.
+  static const std::set<std::string> known = { "vt", "vn", "vp", "l", "p", "g", "o", "s", "usemtl", "mtllib",
+    "cstype", "deg", "bmat", "step", "curv", "curv2", "surf", "parm", "trim", "hole", "scrv", "sp", "end", "con",
+    "mg", "bevel", "c_interp", "d_interp", "lod", "shadow_obj", "trace_obj", "ctech", "stech" };
   SurfaceMesh mesh;
   std::istringstream in(text);
   std::string line;
@@ -158,13 +164,26 @@ SurfaceMesh ParseOBJ(const std::string& text, const std::string& source)
     ++number;
     std::istringstream words(line);
     std::string tag;
-    if (!(words >> tag))
+    if (!(words >> tag) || tag[0] == '#')
       continue;
     if (tag == "v")
     {
       Vec3 p;
-      if (!(words >> p[0] >> p[1] >> p[2]))
-        throw InputError(Message(source, ":", number, ": a vertex needs three coordinates"));
+      const long vertex = static_cast<long>(mesh.points.size()) + 1; // OBJ numbers vertices from 1
+      for (int k = 0; k < 3; ++k)
+      {
+        std::string word;
+        if (!(words >> word))
+          throw InputError(Message(source, ":", number, ": vertex ", vertex, " needs three coordinates"));
+        char* end = nullptr;
+        p[k] = std::strtod(word.c_str(), &end);
+        if (end == word.c_str() || *end != '\0')
+          throw InputError(Message(source, ":", number, ": vertex ", vertex, ": '", Quoted(word),
+            "' is not a number"));
+        if (!std::isfinite(p[k]))
+          throw InputError(Message(source, ":", number, ": vertex ", vertex, " has a non-finite coordinate (",
+            Quoted(word), ")"));
+      }
       mesh.points.push_back(p);
     }
     else if (tag == "f")
@@ -177,12 +196,19 @@ SurfaceMesh ParseOBJ(const std::string& text, const std::string& source)
         const long n = static_cast<long>(mesh.points.size());
         const long index = id > 0 ? id - 1 : n + id;
         if (id == 0 || index < 0 || index >= n)
-          throw InputError(Message(source, ":", number, ": face refers to vertex ", ref, " of ", n));
+          throw InputError(Message(source, ":", number, ": face refers to vertex ", Quoted(ref), " of ", n));
         poly.push_back(static_cast<int>(index));
       }
       if (poly.size() < 3)
         throw InputError(Message(source, ":", number, ": a face needs at least 3 vertices"));
       mesh.polygons.push_back(std::move(poly));
+    }
+    else if (!known.count(tag))
+    {
+      for (unsigned char ch : tag)
+        if (ch < 0x20 || ch >= 0x7f)
+          throw InputError(Message(source, ":", number, ": binary or unreadable data ('", Quoted(tag),
+            "'): not a text OBJ file"));
     }
   }
   return mesh;

@@ -58,6 +58,12 @@ def main():
         f.write("OFF\n8 6 0\n0 0 0\n1 0 0\n1 1 0\n")
     with open(os.path.join(HERE, "garbage.off"), "wb") as f:
         f.write(bytes((i * 37 + 11) % 256 for i in range(512)))
+    with open(os.path.join(HERE, "garbage.obj"), "wb") as f:
+        f.write(bytes((i * 53 + 7) % 256 for i in range(512)))
+    # "nan" in an OBJ file: a non-finite coordinate, named with its vertex (VTK's OBJ reader reads a number)
+    nan_obj = [list(v) for v in CUBE_V]
+    nan_obj[5][0] = "nan"
+    obj("nan_coordinate.obj", nan_obj, CUBE_F)
     # A closed, manifold, axis-aligned surface that passes through itself: a strip one unit wide bent four
     # times in the xz-plane (right, up, left, down), its last leg ending half inside its first, extruded
     # along y. Every check that looks at one neighbourhood passes; the walls of the two legs cross.

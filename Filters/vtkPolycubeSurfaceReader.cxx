@@ -1,4 +1,4 @@
-#include "vtkPolycubeOFFReader.h"
+#include "vtkPolycubeSurfaceReader.h"
 
 #include "PolycubeVTKConversion.h"
 #include "Mesh/SurfaceIO.h"
@@ -10,27 +10,27 @@
 
 #include <fstream>
 
-vtkStandardNewMacro(vtkPolycubeOFFReader);
+vtkStandardNewMacro(vtkPolycubeSurfaceReader);
 
-vtkPolycubeOFFReader::vtkPolycubeOFFReader()
+vtkPolycubeSurfaceReader::vtkPolycubeSurfaceReader()
 {
   this->SetNumberOfInputPorts(0);
 }
 
-void vtkPolycubeOFFReader::PrintSelf(ostream& os, vtkIndent indent)
+void vtkPolycubeSurfaceReader::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FileName: " << this->FileName << "\n";
 }
 
-int vtkPolycubeOFFReader::CanReadFile(const char* fileName)
+int vtkPolycubeSurfaceReader::CanReadFile(const char* fileName)
 {
   std::ifstream in(fileName ? fileName : "");
   std::string word;
   return (in >> word) && word == "OFF" ? 1 : 0;
 }
 
-int vtkPolycubeOFFReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+int vtkPolycubeSurfaceReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   output->Initialize();
@@ -41,7 +41,7 @@ int vtkPolycubeOFFReader::RequestData(vtkInformation*, vtkInformationVector**, v
   }
   try
   {
-    PolycubeVTK::FromSurfaceMesh(polycube::ReadOFF(this->FileName), output);
+    PolycubeVTK::FromSurfaceMesh(polycube::ReadSurface(this->FileName), output);
   }
   catch (const std::exception& e)
   {
