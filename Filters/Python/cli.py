@@ -48,6 +48,17 @@ def parse_arguments(argv):
     p.add_argument("--keep-optimized", action="store_true",
                    help="output the alignment steps' result even when quantization alone gives fewer patches "
                         "(by default the one with fewer patches is written; report.json says which)")
+    p.add_argument("--count-only", action="store_true",
+                   help="only count the input's own layout (patches, singular vertices, corners), from its faces "
+                        "and planes without building quads: any size; writes report.json and the separatrices")
+    p.add_argument("--voxelize", type=int, default=d.voxelize, metavar="N",
+                   help="make a polycube of any closed mesh first: N voxels along its longest side "
+                        "(vtkVoxelPolycube; default: the input is a polycube)")
+    p.add_argument("--plane-jitter", type=float, default=d.plane_jitter, metavar="J",
+                   help="with --voxelize: move each face plane by a random offset of at most J voxels, < 0.5 "
+                        "(default %(default)g)")
+    p.add_argument("--seed", type=int, default=d.seed, help="with --voxelize: seed of the plane offsets "
+                                                            "(default %(default)d)")
     p.add_argument("--no-pictures", action="store_true", help="do not render before.png and after.png")
     p.add_argument("--save-models", metavar="DIR", help="write each step's model as an LP file into DIR")
     p.add_argument("-q", "--quiet", action="store_true", help="print only errors")
@@ -61,7 +72,8 @@ def parameters_of(args):
     return pipeline.Parameters(alpha=args.alpha, beta=args.beta, grid_spacing=args.grid_spacing,
                                grid_resolution=args.grid_resolution, max_iterations=args.max_iterations,
                                angle_tolerance=args.angle_tolerance, time_limit=args.time_limit,
-                               node_limit=args.node_limit, keep_fewer_patches=not args.keep_optimized)
+                               node_limit=args.node_limit, keep_fewer_patches=not args.keep_optimized,
+                               voxelize=args.voxelize, plane_jitter=args.plane_jitter, seed=args.seed)
 
 
 def main(argv=None):
@@ -74,8 +86,11 @@ def main(argv=None):
     started = time.time()
     try:
         params = parameters_of(args)
-        result = pipeline.run(args.input, params, log=say, models_dir=args.save_models)
-        pipeline.write_outputs(result, staging, pictures=not args.no_pictures, log=say)
+        if args.count_only:
+            pipeline.write_count_outputs(pipeline.count(args.input, params, log=say), staging)
+        else:
+            result = pipeline.run(args.input, params, log=say, models_dir=args.save_models)
+            pipeline.write_outputs(result, staging, pictures=not args.no_pictures, log=say)
         os.makedirs(output, exist_ok=True)
         for name in sorted(os.listdir(staging)):
             os.replace(os.path.join(staging, name), os.path.join(output, name))

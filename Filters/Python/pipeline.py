@@ -40,6 +40,10 @@ class Parameters:
     node_limit: int = _default("vtkAlignmentSolve", "SolverNodeLimit")  # branch-and-bound nodes per solve
     # output the quantized polycube when its layout has fewer patches
     keep_fewer_patches: bool = _default("vtkAlignmentSolve", "KeepFewerPatches")
+    # > 0: make a polycube of any closed mesh first (vtkVoxelPolycube: voxels along the longest side)
+    voxelize: int = 0
+    plane_jitter: float = _default("vtkVoxelPolycube", "PlaneJitter")  # with voxelize: voxels
+    seed: int = _default("vtkVoxelPolycube", "RandomSeed")  # with voxelize: of the plane offsets
 
 
 def _update(algorithm, name, log):
@@ -88,6 +92,17 @@ def run(input_path, params, log=print, models_dir=None):
         raise
 
 
+def count(input_path, params, log=print):
+    """The input polycube's own layout only (patches, singular vertices, separatrices, corners), counted from
+    its faces and planes without building quads and without optimising: returns the report and the data."""
+    run = _Run(params, log)
+    try:
+        return run.count(input_path)
+    except PipelineError as e:
+        e.timings, e.facts = run.timings, run.facts
+        raise
+
+
 class _Run:
     """One run of the chain, stage by stage; `timings` and `facts` grow as stages finish."""
 
@@ -96,7 +111,7 @@ class _Run:
         self.timings, self.facts = {}, {}
 
     def all(self, input_path, models_dir):
-        reader = self.read(input_path)
+        reader = self.polycube_source(input_path)
         stages = chain.connect_algorithms(reader.GetOutputPort(), PolycubeLayoutFilters, self.params)
         structure = self.extract(stages["PolycubeExtract"])
         input_layout = self.input_layout(stages["PolycubeExtract"])
@@ -120,6 +135,50 @@ class _Run:
             "_keep": (reader, input_layout, stages, watcher),
         }
 
+    def count(self, input_path):
+        source = self.polycube_source(input_path)
+        extract = chain.connect_algorithms(source.GetOutputPort(), PolycubeLayoutFilters, self.params)["PolycubeExtract"]
+        structure = self.extract(extract)
+        layout = PolycubeLayoutFilters.vtkQuadGrid()
+        layout.SetGridModeToCornerPlanes()
+        layout.OutputQuadsOff()  # the count from the faces and planes: any size
+        layout.SetInputConnection(extract.GetOutputPort(0))
+        self.timings["input_layout"] = _update(layout, "QuadGrid (input)", self.log)
+        fields = layout.GetOutput(0)
+        report = {
+            "input": os.path.abspath(input_path),
+            "parameters": {"angle_tolerance": self.params.angle_tolerance, "voxelize": self.params.voxelize or None},
+            "corners": structure.GetNumberOfPoints(),
+            "edges": structure.GetNumberOfLines(),
+            "faces": structure.GetFieldData().GetArray(names.FaceLabels).GetNumberOfTuples(),
+            "genus": _field(structure, names.Genus),
+            "patches": _field(fields, names.NumberOfPatches),
+            "singular_vertices": _field(fields, names.NumberOfSingularVertices),
+            "separatrices": _field(fields, names.NumberOfSeparatrices),
+            "total_time_s": sum(self.timings.values()),
+            "timings_s": self.timings,
+        }
+        self.log("input layout: %d patches, %d singular vertices, %d corners" % (
+            report["patches"], report["singular_vertices"], report["corners"]))
+        return {"report": report, "structure": structure, "separatrices": layout.GetOutput(1),
+                "_keep": (source, extract, layout)}
+
+    def polycube_source(self, input_path):
+        """The input, or (voxelize > 0) the voxel polycube made of it."""
+        reader = self.read(input_path)
+        if not self.params.voxelize:
+            return reader
+        voxel = PolycubeLayoutFilters.vtkVoxelPolycube()
+        voxel.SetInputConnection(reader.GetOutputPort())
+        voxel.SetResolution(self.params.voxelize)
+        voxel.SetPlaneJitter(self.params.plane_jitter)
+        voxel.SetRandomSeed(self.params.seed)
+        self.timings["voxelize"] = _update(voxel, "VoxelPolycube", self.log)
+        self.log("voxelize: %d voxels along the longest side, plane jitter %g (seed %d): %d triangles (%.3f s)" % (
+            self.params.voxelize, self.params.plane_jitter, self.params.seed, voxel.GetOutput().GetNumberOfCells(),
+            self.timings["voxelize"]))
+        return voxel
+
     def read(self, input_path):
         if not os.path.isfile(input_path):
             raise PipelineError("cannot read '%s': no such file" % input_path)
@@ -134,7 +193,13 @@ class _Run:
         return reader
 
     def extract(self, extract):
-        self.timings["extract"] = _update(extract, "PolycubeExtract", self.log)
+        try:
+            self.timings["extract"] = _update(extract, "PolycubeExtract", self.log)
+        except PipelineError as e:
+            if self.params.voxelize:
+                raise
+            raise PipelineError("%s (if the input is an ordinary closed mesh rather than a polycube, --voxelize N "
+                                "makes a polycube of it first: N voxels along its longest side)" % e)
         structure = extract.GetOutput(0)
         self.facts["corners"] = structure.GetNumberOfPoints()
         self.log("extract: %d corners, %d edges, %d faces, genus %d, grid spacing %g (%.3f s)" % (
@@ -302,3 +367,20 @@ def write_outputs(result, folder, pictures=True, log=print):
         f.write("\n")
     with open(out("report.md"), "w") as f:
         f.write(report_markdown(result["report"]))
+
+
+def write_count_outputs(result, folder):
+    """The files of a count-only run: report.json, report.md, input_structure.vtp, input_separatrices.vtp."""
+    os.makedirs(folder, exist_ok=True)
+    out = lambda name: os.path.join(folder, name)  # noqa: E731
+    io.write_vtp(result["structure"], out("input_structure.vtp"))
+    io.write_vtp(result["separatrices"], out("input_separatrices.vtp"))
+    report = result["report"]
+    with open(out("report.json"), "w") as f:
+        json.dump(report, f, indent=1)
+        f.write("\n")
+    with open(out("report.md"), "w") as f:
+        f.write("# PolycubeLayout input layout\n\nInput: `%s`\n\n| corners | edges | faces | genus | patches | "
+                "singular vertices | separatrices |\n|---|---|---|---|---|---|---|\n| %d | %d | %d | %d | %d | %d | %d |\n"
+                % (report["input"], report["corners"], report["edges"], report["faces"], report["genus"],
+                   report["patches"], report["singular_vertices"], report["separatrices"]))

@@ -5,7 +5,7 @@ import subprocess
 import tempfile
 import unittest
 
-from polycube_testing import data
+from polycube_testing import MESH_DIR, data
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 CLI = os.path.join(ROOT, "polycube-layout")
@@ -56,6 +56,34 @@ class CommandLineTest(unittest.TestCase):
                 groups = [l for l in f if l.startswith("g ")]
             self.assertEqual(len(groups), 18)  # one group per patch
             self.assertEqual([n for n in os.listdir(tmp) if n.startswith(".polycube-layout-")], [])
+
+    def test_count_only(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            out = os.path.join(tmp, "out")
+            r = run(data("two_block_tower.obj"), "--count-only", "-o", out)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertIn("input layout: 34 patches, 16 singular vertices, 16 corners", r.stdout)
+            with open(os.path.join(out, "report.json")) as f:
+                report = json.load(f)
+            self.assertEqual((report["patches"], report["singular_vertices"], report["corners"]), (34, 16, 16))
+            self.assertEqual(sorted(os.listdir(out)),
+                             ["input_separatrices.vtp", "input_structure.vtp", "report.json", "report.md"])
+
+    def test_voxelize_an_ordinary_mesh(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            out = os.path.join(tmp, "out")
+            mesh = os.path.join(MESH_DIR, "fandisk.off")
+            r = run(mesh, "-o", out, "--no-pictures")
+            self.assertEqual(r.returncode, 1)
+            self.assertIn("--voxelize N makes a polycube of it first", r.stderr)
+            r = run(mesh, "--voxelize", "8", "--plane-jitter", "0.2", "--seed", "3", "--count-only", "-o", out)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertIn("voxelize: 8 voxels along the longest side, plane jitter 0.2 (seed 3)", r.stdout)
+            with open(os.path.join(out, "report.json")) as f:
+                self.assertGreater(json.load(f)["patches"], 6)
+            r = run(mesh, "--voxelize", "8", "--plane-jitter", "0.6", "-o", os.path.join(tmp, "bad"))
+            self.assertEqual(r.returncode, 1)
+            self.assertIn("PlaneJitter (voxels) must be in [0, 0.5)", r.stderr)
 
     def test_bad_input_fails_cleanly(self):
         with tempfile.TemporaryDirectory() as tmp:
