@@ -18,6 +18,7 @@ add_library(PolycubeBase STATIC
   Polycube/PolycubeGeometry.cpp
   Polycube/VoxelPolycube.cpp
   Polycube/BoxUnion.cpp
+  Polycube/PolycubeSurface.cpp
   Layout/PlaneRanks.cpp
   Layout/BaseComplex.cpp
   Layout/QuadMesh.cpp

@@ -2,7 +2,7 @@
 
 #include "Common/Error.h"
 #include "Polycube/PolycubeExtraction.h"
-#include "Layout/QuadMesh.h"
+#include "Polycube/PolycubeSurface.h"
 
 #define TETLIBRARY // TetGen reports errors by throwing an int instead of calling exit()
 #include <tetgen.h>
@@ -11,19 +11,6 @@
 
 namespace polycube
 {
-
-SurfaceMesh PolycubeSurface(const Polycube& pc)
-{
-  const QuadMesh quads = BuildQuadMesh(pc, GridMode::CornerPlanes);
-  SurfaceMesh s;
-  s.points = quads.points;
-  for (const auto& q : quads.quads)
-  {
-    s.polygons.push_back({ q[0], q[1], q[2] });
-    s.polygons.push_back({ q[0], q[2], q[3] });
-  }
-  return s;
-}
 
 namespace
 {

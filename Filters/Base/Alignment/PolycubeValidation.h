@@ -1,11 +1,12 @@
-// Is an optimised polycube still valid? Its surface is rebuilt from the structure (the corner-plane quad
-// mesh, triangulated), which must be closed and welded; re-extracted, it must have the reference's corners,
+// Is an optimised polycube still valid? Its surface is rebuilt from the structure (each face triangulated,
+// PolycubeSurface), which must be closed and manifold; re-extracted, it must have the reference's corners,
 // edges, faces and genus; and TetGen must tetrahedralize its interior (self-intersection detection on) with a
 // tetrahedra volume equal to the surface's enclosed volume.
 #pragma once
 
 #include "Polycube/Polycube.h"
 #include "Mesh/SurfaceMesh.h"
+#include "Polycube/PolycubeSurface.h"
 
 #include <string>
 
@@ -20,10 +21,6 @@ struct ValidationResult
   double tetrahedraVolume = 0.0;
   long tetrahedra = 0;
 };
-
-// The polycube's surface as triangles (from the corner-plane quad mesh). Throws InputError when the faces do
-// not meet edge to edge.
-SurfaceMesh PolycubeSurface(const Polycube& pc);
 
 ValidationResult ValidatePolycube(const Polycube& candidate, const Polycube& reference, bool useTetGen = true);
 
