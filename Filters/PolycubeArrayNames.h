@@ -13,7 +13,7 @@ constexpr const char* CornerType = "CornerType";               // int: 0 other, 
 constexpr const char* GridCoordinates = "GridCoordinates";     // double[3]: current position on the grid
 constexpr const char* InputGridCoordinates = "InputGridCoordinates"; // double[3]: input polycube's position on the grid
 constexpr const char* SurfacePointId = "SurfacePointId";       // int: the corner's point in the dense surface
-constexpr const char* PointKind = "PointKind";                 // int: 0 corner, 1 dummy vertex (DummyEdges)
+constexpr const char* PointKind = "PointKind";                 // int: 0 corner, 1 dummy vertex, 2 plane guard end (DummyEdges)
 // Cell data (lines: polycube edges; polygons: face loops)
 constexpr const char* ElementType = "ElementType";             // int: see ElementTypes below
 constexpr const char* EdgeAxis = "EdgeAxis";                   // int: 0 x, 1 y, 2 z for edges, -1 otherwise
@@ -33,6 +33,8 @@ constexpr const char* DummySign = "DummySign";                 // int: +1/-1 dir
 constexpr const char* DummyFace = "DummyFace";                 // int: the face its dummy vertex lies on
 constexpr const char* DummyOnEdge = "DummyOnEdge";             // int: the edge it lies on (face boundary), or -1
 constexpr const char* DummySourceEdge = "DummySourceEdge";     // int: the polycube edge that was extended
+constexpr const char* GuardAxis = "GuardAxis";                 // int: the axis of a plane guard, -1 otherwise
+constexpr const char* GuardFaces = "GuardFaces";               // int[2]: the two faces it keeps apart (lower first)
 constexpr const char* ThesisColor = "ThesisColor";             // uchar[3]: the thesis's colours: pairs x red,
                                                                //   y blue, z green, aligned/ignored orange;
                                                                //   dummy edges black; edges grey
@@ -49,6 +51,8 @@ constexpr const char* AttractPairs = "AttractPairs";           // int[3]: pairs 
 constexpr const char* AlignedPairs = "AlignedPairs";           // int: pairs level on some axis (A')
 constexpr const char* ZeroAreaDuals = "ZeroAreaDuals";         // int: Delaunay edges dropped (zero-area face)
 constexpr const char* NumberOfDummies = "NumberOfDummies";     // int
+constexpr const char* NumberOfGuards = "NumberOfGuards";       // int: plane guards (DummyEdges)
+constexpr const char* CandidateMode = "CandidateMode";         // int: 0 Voronoi, 1 PlaneOrder (VoronoiAdjacency)
 
 // ---- results table (field data of vtkAlignmentSolve's outputs) ----
 constexpr const char* StepName = "StepName";                   // string per step: 1, 2, ..., f (final), q (quantization only)
@@ -63,6 +67,8 @@ constexpr const char* StepGap = "StepGap";                     // double per ste
 constexpr const char* StepStatus = "StepStatus";               // string per step ("... (not proven)")
 constexpr const char* StepNodes = "StepNodes";                 // int per step: branch-and-bound nodes
 constexpr const char* StepSeconds = "StepSeconds";             // double per step: solver time
+constexpr const char* StepPatches = "StepPatches";             // int per step: layout patches of its result (-1: none)
+constexpr const char* StepHausdorff = "StepHausdorff";         // double per step: its distance from the input (world; -1: none)
 constexpr const char* StepDistance = "StepDistance";           // double per step: sum of squared corner moves from the input
 constexpr const char* StepAccepted = "StepAccepted";           // int per step: 1 when it passed validation
 constexpr const char* StepValidation = "StepValidation";       // string per step: the failed check
@@ -75,6 +81,10 @@ constexpr const char* QuantizedPatches = "QuantizedPatches";   // double: the qu
 constexpr const char* OptimizedPatches = "OptimizedPatches";   // double: the alignment steps' result's
 constexpr const char* OutputPatches = "OutputPatches";         // double: the output's
 constexpr const char* OutputIsQuantized = "OutputIsQuantized"; // int: 1 when KeepFewerPatches chose the quantized polycube
+constexpr const char* Method = "Method";                       // int: 0 Thesis, 1 PlaneMerge
+constexpr const char* HausdorffDistance = "HausdorffDistance"; // double: the output's symmetric Hausdorff distance from the input (world)
+constexpr const char* HausdorffDistancePercent = "HausdorffDistancePercent"; // double: the same in % of the input's diagonal
+constexpr const char* MaxDistance = "MaxDistance";             // double: the distance PlaneMerge was allowed (world; -1: none, Thesis)
 
 // ---- dense surface (port 1 of PolycubeExtract) ----
 constexpr const char* FaceColor = "FaceColor";                 // int: greedy colour, adjacent faces differ
@@ -109,6 +119,7 @@ constexpr int Edge = 1;      // a polycube edge (line between two corners)
 constexpr int FaceLoop = 2;  // a boundary loop of a polycube face (polygon of corners)
 constexpr int Pair = 3;      // a Voronoi adjacency (candidate alignment) between two corners
 constexpr int DummyEdge = 4; // from a corner to its dummy vertex
+constexpr int PlaneGuard = 5; // between two faces of one axis that face each other (keeps their planes apart)
 }
 
 #endif

@@ -113,6 +113,36 @@ std::vector<polycube::DummyVertex> ReadDummies(vtkPolyData* input)
   return dummies;
 }
 
+std::vector<polycube::PlaneGuard> ReadGuards(vtkPolyData* input, int faces)
+{
+  namespace A = PolycubeArrays;
+  std::vector<polycube::PlaneGuard> guards;
+  vtkCellData* cd = input->GetCellData();
+  vtkDataArray* elementType = cd->GetArray(A::ElementType);
+  vtkDataArray* axis = cd->GetArray(A::GuardAxis);
+  vtkDataArray* onFaces = cd->GetArray(A::GuardFaces);
+  vtkDataArray* gridCoords = input->GetPointData()->GetArray(A::GridCoordinates);
+  if (!elementType || !axis || !onFaces || !gridCoords)
+    return guards;
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType cell = 0; cell < input->GetNumberOfCells(); ++cell)
+  {
+    if (static_cast<int>(elementType->GetComponent(cell, 0)) != PolycubeElementTypes::PlaneGuard)
+      continue;
+    input->GetCellPoints(cell, ids);
+    polycube::PlaneGuard g;
+    g.axis = static_cast<int>(axis->GetComponent(cell, 0));
+    g.faces[0] = static_cast<int>(onFaces->GetComponent(cell, 0));
+    g.faces[1] = static_cast<int>(onFaces->GetComponent(cell, 1));
+    if (ids->GetNumberOfIds() != 2 || g.axis < 0 || g.axis > 2 || g.faces[0] < 0 || g.faces[1] < 0 ||
+      g.faces[0] >= faces || g.faces[1] >= faces)
+      throw polycube::InputError(polycube::Message("plane guard cell ", cell, " is malformed"));
+    gridCoords->GetTuple(ids->GetId(0), g.point.data());
+    guards.push_back(g);
+  }
+  return guards;
+}
+
 std::vector<std::string> ReadWarnings(vtkPolyData* input)
 {
   std::vector<std::string> warnings;
@@ -135,7 +165,9 @@ void PolycubeStructure::Write(vtkPolyData* output) const
   const std::vector<std::string>& warnings = this->warnings;
   const vtkIdType nCorners = static_cast<vtkIdType>(pc.corners.size());
   const vtkIdType nDummies = dummies ? static_cast<vtkIdType>(dummies->size()) : 0;
-  const vtkIdType nPoints = nCorners + nDummies;
+  const vtkIdType nGuards = static_cast<vtkIdType>(this->guards.size());
+  const vtkIdType guardPoints = nCorners + nDummies; // two points per guard, one on each face
+  const vtkIdType nPoints = nCorners + nDummies + 2 * nGuards;
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   points->SetNumberOfPoints(nPoints);
@@ -169,6 +201,19 @@ void PolycubeStructure::Write(vtkPolyData* output) const
     inputCoords->SetTuple(nCorners + d, p.data());
     pointKind->SetValue(nCorners + d, 1);
   }
+  for (vtkIdType g = 0; g < nGuards; ++g)
+  {
+    const polycube::PlaneGuard& guard = this->guards[g];
+    polycube::Vec3 ends[2] = { guard.point, guard.point };
+    ends[1][guard.axis] = pc.faces[guard.faces[1]].coordinate;
+    for (int k = 0; k < 2; ++k)
+    {
+      points->SetPoint(guardPoints + 2 * g + k, grid.ToWorld(ends[k]).data());
+      gridCoords->SetTuple(guardPoints + 2 * g + k, ends[k].data());
+      inputCoords->SetTuple(guardPoints + 2 * g + k, ends[k].data());
+      pointKind->SetValue(guardPoints + 2 * g + k, 2);
+    }
+  }
   output->SetPoints(points);
   vtkPointData* pd = output->GetPointData();
   pd->Initialize();
@@ -188,7 +233,7 @@ void PolycubeStructure::Write(vtkPolyData* output) const
     nLoops += static_cast<vtkIdType>(f.loops.size());
   const vtkIdType nEdges = static_cast<vtkIdType>(pc.edges.size());
   const vtkIdType nPairs = pairs ? static_cast<vtkIdType>(pairs->size()) : 0;
-  const vtkIdType nCells = nEdges + nPairs + nDummies + nLoops;
+  const vtkIdType nCells = nEdges + nPairs + nDummies + nGuards + nLoops;
   vtkIntArray* elementType = NewIntArray(nCells, 1, A::ElementType, 0);
   vtkIntArray* edgeAxis = NewIntArray(nCells, 1, A::EdgeAxis, -1);
   vtkIntArray* edgeFaces = NewIntArray(nCells, 2, A::EdgeFaces, -1);
@@ -204,6 +249,8 @@ void PolycubeStructure::Write(vtkPolyData* output) const
   vtkIntArray* dummyFace = NewIntArray(nCells, 1, A::DummyFace, -1);
   vtkIntArray* dummyOnEdge = NewIntArray(nCells, 1, A::DummyOnEdge, -1);
   vtkIntArray* dummySource = NewIntArray(nCells, 1, A::DummySourceEdge, -1);
+  vtkIntArray* guardAxis = NewIntArray(nCells, 1, A::GuardAxis, -1);
+  vtkIntArray* guardFaces = NewIntArray(nCells, 2, A::GuardFaces, -1);
   vtkNew<vtkDoubleArray> pairDelta;
   pairDelta->SetName(A::PairDelta);
   pairDelta->SetNumberOfTuples(nCells);
@@ -262,6 +309,16 @@ void PolycubeStructure::Write(vtkPolyData* output) const
     dummySource->SetValue(cell, dummy.edge);
     setColor(cell, 0, 0, 0);
   }
+  for (vtkIdType g = 0; g < nGuards; ++g, ++cell)
+  {
+    const vtkIdType ends[2] = { guardPoints + 2 * g, guardPoints + 2 * g + 1 };
+    lines->InsertNextCell(2, ends);
+    elementType->SetValue(cell, PolycubeElementTypes::PlaneGuard);
+    guardAxis->SetValue(cell, this->guards[g].axis);
+    guardFaces->SetTypedComponent(cell, 0, this->guards[g].faces[0]);
+    guardFaces->SetTypedComponent(cell, 1, this->guards[g].faces[1]);
+    setColor(cell, 140, 0, 140);
+  }
   vtkNew<vtkDoubleArray> faceCoordinates;
   faceCoordinates->SetName(A::FaceCoordinates);
   vtkNew<vtkIntArray> faceLabels;
@@ -289,7 +346,7 @@ void PolycubeStructure::Write(vtkPolyData* output) const
   vtkCellData* cd = output->GetCellData();
   cd->Initialize();
   for (vtkIntArray* a : { elementType, edgeAxis, edgeFaces, edgeConvex, faceId, faceLabel, loopRole, pairState, pairAxis,
-         pairAligned, dummyAxis, dummySign, dummyFace, dummyOnEdge, dummySource })
+         pairAligned, dummyAxis, dummySign, dummyFace, dummyOnEdge, dummySource, guardAxis, guardFaces })
   {
     cd->AddArray(a);
     a->Delete();
@@ -449,6 +506,7 @@ void PolycubeStructure::Read(vtkPolyData* input)
             " in GridCoordinates)"));
   }
   this->pairs = ReadPairs(input);
+  this->guards = ReadGuards(input, static_cast<int>(nFaces));
   this->dummies = ReadDummies(input);
   this->warnings = ReadWarnings(input);
 }

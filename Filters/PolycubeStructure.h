@@ -1,12 +1,14 @@
 // The polycube structure as it travels between the filters (port 0 of PolycubeExtract and of every later
 // filter): corners as points, edges as lines, face loops as polygons, with the arrays of
-// PolycubeArrayNames.h; optionally the candidate pairs (VoronoiAdjacency) and dummy edges (DummyEdges).
+// PolycubeArrayNames.h; optionally the candidate pairs (VoronoiAdjacency), dummy edges and plane guards
+// (DummyEdges).
 // Private to the module (not wrapped).
 #ifndef PolycubeStructure_h
 #define PolycubeStructure_h
 
 #include "Candidates/CandidatePairs.h"
 #include "Candidates/DummyEdges.h"
+#include "Candidates/PlaneGuards.h"
 #include "Polycube/GridMapping.h"
 #include "Polycube/Polycube.h"
 
@@ -22,6 +24,7 @@ struct PolycubeStructure
   std::vector<polycube::Vec3> inputGrid;      // the input polycube's grid positions (empty: = current)
   std::vector<polycube::CandidatePair> pairs; // written as ElementType 3 cells when not empty
   std::vector<polycube::DummyVertex> dummies; // ElementType 4 cells and PointKind 1 points when not empty
+  std::vector<polycube::PlaneGuard> guards;   // ElementType 5 cells (two PointKind 2 points each)
   std::vector<std::string> warnings;          // the Warnings field array
 
   // Reads a structure written by Write (or a later filter that keeps its arrays). Throws

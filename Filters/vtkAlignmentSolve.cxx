@@ -1,6 +1,7 @@
 #include "vtkAlignmentSolve.h"
 
 #include "Alignment/AlignmentOptimizer.h"
+#include "Alignment/PlaneMerge.h"
 #include "Common/Error.h"
 #include "PolycubeArrayNames.h"
 #include "PolycubeFilterRanges.h"
@@ -22,12 +23,17 @@
 #include <vtkTable.h>
 
 #include <cmath>
+#include <functional>
 
 vtkStandardNewMacro(vtkAlignmentSolve);
 
 vtkAlignmentSolve::vtkAlignmentSolve()
 {
   this->SetNumberOfOutputPorts(4);
+  this->Method = static_cast<int>(polycube::kDefaultAlignmentMethod);
+  const polycube::DistanceLimit limit;
+  this->MaxDistance = limit.value;
+  this->MaxDistanceUnit = static_cast<int>(limit.unit);
   const polycube::AlignmentOptions defaults;
   this->Alpha = defaults.alpha;
   this->Beta = defaults.beta;
@@ -41,6 +47,7 @@ vtkAlignmentSolve::vtkAlignmentSolve()
   this->SolverTimeLimit = defaults.timeLimitSeconds;
 }
 
+polycubeDefineRangeMacro(vtkAlignmentSolve, MaxDistance, polycube::DistanceRange::value);
 polycubeDefineRangeMacro(vtkAlignmentSolve, Alpha, polycube::AlignmentRange::alpha);
 polycubeDefineRangeMacro(vtkAlignmentSolve, Beta, polycube::AlignmentRange::beta);
 polycubeDefineRangeMacro(vtkAlignmentSolve, MaxIterations, polycube::AlignmentRange::maxIterations);
@@ -51,6 +58,8 @@ polycubeDefineRangeMacro(vtkAlignmentSolve, SolverTimeLimit, polycube::Alignment
 void vtkAlignmentSolve::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "Method: " << (this->Method == PlaneMerge ? "PlaneMerge" : "Thesis") << "\n";
+  os << indent << "MaxDistance: " << this->MaxDistance << (this->MaxDistanceUnit == World ? " (world)" : " (% of the diagonal)") << "\n";
   os << indent << "Alpha: " << this->Alpha << "\n";
   os << indent << "Beta: " << this->Beta << "\n";
   os << indent << "MaxIterations: " << this->MaxIterations << "\n";
@@ -93,7 +102,8 @@ vtkSmartPointer<vtkAbstractArray> Column(const char* name, const std::vector<pol
 }
 
 // The thesis's results table (chapter 6), one row per step.
-std::vector<vtkSmartPointer<vtkAbstractArray>> ResultsColumns(const std::vector<polycube::StepReport>& steps)
+// StepHausdorff in world units (`spacing`: world units per grid unit).
+std::vector<vtkSmartPointer<vtkAbstractArray>> ResultsColumns(const std::vector<polycube::StepReport>& steps, double spacing)
 {
   namespace A = PolycubeArrays;
   using S = polycube::StepReport;
@@ -111,6 +121,8 @@ std::vector<vtkSmartPointer<vtkAbstractArray>> ResultsColumns(const std::vector<
     Column<vtkIntArray>(A::StepNodes, steps, [](const S& s) { return static_cast<int>(s.nodes); }),
     Column<vtkDoubleArray>(A::StepSeconds, steps, [](const S& s) { return s.seconds; }),
     Column<vtkDoubleArray>(A::StepDistance, steps, [](const S& s) { return s.distance; }),
+    Column<vtkIntArray>(A::StepPatches, steps, [](const S& s) { return static_cast<int>(s.patches); }),
+    Column<vtkDoubleArray>(A::StepHausdorff, steps, [spacing](const S& s) { return s.hausdorff < 0 ? -1.0 : s.hausdorff * spacing; }),
     Column<vtkIntArray>(A::StepAccepted, steps, [](const S& s) { return s.accepted ? 1 : 0; }),
     Column<vtkStringArray>(A::StepValidation, steps, [](const S& s) { return s.validation; }),
   };
@@ -133,6 +145,24 @@ polycube::AlignmentOptions OptionsOf(vtkAlignmentSolve* f)
   options.modelPrefix = f->GetModelFileName();
   return options;
 }
+
+// The plane-merging search on the structure (grid units), within the distance the filter asks.
+polycube::AlignmentResult MergeWithin(vtkAlignmentSolve* f, const PolycubeStructure& structure,
+  const polycube::Polycube& input, double maxDistanceWorld, const std::function<void(double, const std::string&)>& progress)
+{
+  polycube::PlaneMergeOptions options;
+  options.maxDistance = maxDistanceWorld / structure.grid.spacing;
+  options.timeLimitSeconds = f->GetSolverTimeLimit();
+  options.useTetGen = f->GetValidateWithTetGen();
+  return polycube::MergePlanes(input, structure.pairs.empty() ? nullptr : &structure.pairs,
+    structure.guards.empty() ? nullptr : &structure.guards, options, progress);
+}
+
+int FieldInt(vtkPolyData* data, const char* name, int otherwise)
+{
+  vtkDataArray* a = data->GetFieldData()->GetArray(name);
+  return a && a->GetNumberOfTuples() > 0 ? static_cast<int>(a->GetComponent(0, 0)) : otherwise;
+}
 }
 
 void vtkAlignmentSolve::Execute(vtkInformationVector** inputVector, vtkInformationVector* outputVector)
@@ -151,10 +181,30 @@ void vtkAlignmentSolve::Execute(vtkInformationVector** inputVector, vtkInformati
     pc.corners[i].position = structure.inputGrid[i];
   for (auto& f : pc.faces)
     f.coordinate = pc.corners[f.loops[0][0]].position[polycube::LabelAxis(f.label)];
+  // Every property is checked, whichever method uses it: an absurd value is an error, not ignored.
+  const polycube::AlignmentOptions thesisOptions = OptionsOf(this);
+  polycube::CheckAlignmentOptions(thesisOptions);
+  polycube::CheckParameter("MaxDistance", this->MaxDistance, polycube::DistanceRange::value);
+  const double diagonal = polycube::PolycubeDiagonal(pc) * structure.grid.spacing; // world units
+  const double maxDistance = this->MaxDistanceUnit == PercentOfDiagonal ? this->MaxDistance / 100.0 * diagonal
+                                                                       : this->MaxDistance;
+  const auto progress = [this](double fraction, const std::string& message) { this->ReportProgress(fraction, message); };
 
-  const polycube::AlignmentResult result = polycube::OptimizeAlignment(pc,
-    structure.pairs.empty() ? nullptr : &structure.pairs, structure.dummies.empty() ? nullptr : &structure.dummies,
-    OptionsOf(this), [this](double fraction, const std::string& message) { this->ReportProgress(fraction, message); });
+  polycube::AlignmentResult result;
+  std::vector<std::string> notes;
+  if (this->Method == PlaneMerge)
+    result = MergeWithin(this, structure, pc, maxDistance, progress);
+  else
+  {
+    // The thesis's step 1 takes the upstream pairs only when they are its own (Voronoi) candidates.
+    const bool voronoi = FieldInt(input, A::CandidateMode, 0) == static_cast<int>(polycube::CandidateMode::Voronoi);
+    if (!voronoi && !structure.pairs.empty())
+      notes.push_back("the input's candidates are not Voronoi pairs: the Thesis method computed its own");
+    const bool usePairs = voronoi && !structure.pairs.empty();
+    result = polycube::OptimizeAlignment(pc, usePairs ? &structure.pairs : nullptr,
+      structure.dummies.empty() ? nullptr : &structure.dummies, thesisOptions, progress);
+  }
+  result.warnings.insert(result.warnings.begin(), notes.begin(), notes.end());
 
   PolycubeStructure optimized;
   optimized.grid = structure.grid;
@@ -176,7 +226,7 @@ void vtkAlignmentSolve::Execute(vtkInformationVector** inputVector, vtkInformati
   }
 
   vtkFieldData* fd = output->GetFieldData();
-  for (const auto& column : ResultsColumns(result.steps))
+  for (const auto& column : ResultsColumns(result.steps, structure.grid.spacing))
   {
     fd->AddArray(column);
     table->AddColumn(column);
@@ -191,6 +241,11 @@ void vtkAlignmentSolve::Execute(vtkInformationVector** inputVector, vtkInformati
   if (result.hasQuantized)
     PolycubeVTK::AddFieldDouble(fd, A::QuantizedPatches, result.quantizedPatches);
   PolycubeVTK::AddFieldInts(fd, A::OutputIsQuantized, { result.outputIsQuantized ? 1 : 0 });
+  PolycubeVTK::AddFieldInts(fd, A::Method, { this->Method });
+  const double hausdorff = result.distance.estimate * structure.grid.spacing;
+  PolycubeVTK::AddFieldDouble(fd, A::HausdorffDistance, hausdorff);
+  PolycubeVTK::AddFieldDouble(fd, A::HausdorffDistancePercent, diagonal > 0 ? 100.0 * hausdorff / diagonal : 0.0);
+  PolycubeVTK::AddFieldDouble(fd, A::MaxDistance, this->Method == PlaneMerge ? maxDistance : -1.0);
   surface->GetFieldData()->PassData(fd);
   for (const auto& w : result.warnings)
     vtkWarningMacro(<< w);

@@ -1,28 +1,40 @@
 /**
  * @class   vtkAlignmentSolve
- * @brief   Aligns a polycube's corners with the thesis's iterative integer QP (chapters 4 and 5.1).
+ * @brief   Aligns a polycube's planes for a coarse layout: plane merging within a distance (default), or
+ *          the thesis's iterative integer QP (chapters 4 and 5.1).
  *
- * Input: a polycube structure on its grid (vtkPolycubeExtract's first output, optionally through
- * vtkVoronoiAdjacency and vtkDummyEdges, whose pairs and dummies are then used for the first step). Each step
- * builds the model of section 4.3 — E_shape weighted by Alpha (always measured against the input polycube),
- * E_align weighted by Beta, and every constraint of 4.2 plus "every corner of a face on the face's plane" —
- * and solves it exactly with the project's integer QP solver. Steps repeat on the new polycube (new pairs and
+ * Input: a polycube structure (vtkPolycubeExtract's first output, optionally through vtkVoronoiAdjacency and
+ * vtkDummyEdges, whose candidates, dummies and plane guards are then used).
+ *
+ * Method PlaneMerge (1, default): the coarsest layout the method finds within MaxDistance (world units, or %
+ * of the input's bounding-box diagonal, MaxDistanceUnit) of the input, measured as the symmetric Hausdorff
+ * distance of the surfaces (CGAL): neighbouring planes along each axis (VoronoiAdjacency's PlaneOrder
+ * candidates) merge unless a plane guard (DummyEdges) keeps them apart; the search and its guarantees are
+ * documented in polycube::MergePlanes. The output planes are where the merged runs lie (real coordinates;
+ * vtkQuadGrid's Graded mode meshes them). MaxDistance 0 gives the input's own layout.
+ *
+ * Method Thesis (0): the thesis's algorithm 5.1, unchanged: each step builds the model of section 4.3 —
+ * E_shape weighted by Alpha (always measured against the input polycube), E_align weighted by Beta, and
+ * every constraint of 4.2 plus "every corner of a face on the face's plane" — and solves it exactly with the
+ * project's integer QP solver, on the integer grid. Steps repeat on the new polycube (new Voronoi pairs and
  * dummies, every alignment so far kept as an equality) until one makes no new alignment or MaxIterations;
- * Iterations > 0 runs exactly that many steps instead (to look at each one). Then the final optimisation
- * (Alpha = 1, Beta = 0, all alignments kept) brings the shape back as close to the input as it can. An
- * infeasible step drops the attempts whose half-space rows conflict (a deletion filter) and says so.
+ * Iterations > 0 runs exactly that many steps instead. Then the final optimisation (Alpha = 1, Beta = 0, all
+ * alignments kept) brings the shape back as close to the input as it can. An infeasible step drops the
+ * attempts whose half-space rows conflict (a deletion filter) and says so. MaxDistance does not apply (the
+ * distance is reported).
  *
  * Every result is validated (closed, manifold, axis-aligned, the input's combinatorics and genus, TetGen
- * volume = enclosed volume); a step that fails is not accepted and the last valid polycube is returned.
+ * volume = enclosed volume); a result that fails is not accepted, never an invalid one is returned.
  *
- * Output port 0: the optimised structure (integer GridCoordinates; points in world coordinates). Port 1: the
- * optimised surface (faces triangulated). Port 2: the quantization-only structure (Alpha = 1, Beta = 0 from
- * the start, same grid and constraints), for comparison. Port 3: the results table as a vtkTable, one row
- * per step (the thesis's chapter-6 table, shown by ParaView's spreadsheet view): StepName, StepAlpha,
+ * Output port 0: the optimised structure (points in world coordinates). Port 1: the optimised surface
+ * (faces triangulated). Port 2: the quantization-only structure (Thesis: Alpha = 1, Beta = 0 from the start,
+ * same grid and constraints), for comparison. Port 3: the results table as a vtkTable, one row per step or
+ * search trial (the thesis's chapter-6 table, shown by ParaView's spreadsheet view): StepName, StepAlpha,
  * StepBeta, StepAttempts, StepAlignments, StepDroppedAttempts, StepObjective, StepBound, StepGap, StepStatus,
- * StepNodes, StepSeconds, StepDistance, StepAccepted, StepValidation. The same columns are also field data
- * of port 0 (for scripts), with TotalAlignments, TotalSeconds, InputPatches, QuantizedPatches,
- * OptimizedPatches, OutputPatches, OutputIsQuantized, Valid.
+ * StepNodes, StepSeconds, StepDistance, StepPatches, StepHausdorff, StepAccepted, StepValidation. The same
+ * columns are also field data of port 0 (for scripts), with Method, TotalAlignments, TotalSeconds,
+ * InputPatches, QuantizedPatches, OptimizedPatches, OutputPatches, OutputIsQuantized, Valid,
+ * HausdorffDistance and HausdorffDistancePercent (of the output from the input, every run), MaxDistance.
  */
 #ifndef vtkAlignmentSolve_h
 #define vtkAlignmentSolve_h
@@ -38,6 +50,42 @@ public:
   static vtkAlignmentSolve* New();
   vtkTypeMacro(vtkAlignmentSolve, vtkPolycubeAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum Methods
+  {
+    Thesis = 0,
+    PlaneMerge = 1
+  };
+  enum DistanceUnits
+  {
+    World = 0,
+    PercentOfDiagonal = 1
+  };
+
+  ///@{
+  /// PlaneMerge (1, default): the coarsest layout within MaxDistance; Thesis (0): algorithm 5.1.
+  vtkSetClampMacro(Method, int, Thesis, PlaneMerge);
+  vtkGetMacro(Method, int);
+  void SetMethodToThesis() { this->SetMethod(Thesis); }
+  void SetMethodToPlaneMerge() { this->SetMethod(PlaneMerge); }
+  ///@}
+
+  ///@{
+  /// How far PlaneMerge may move the surface (symmetric Hausdorff distance to the input), in
+  /// MaxDistanceUnit. Range [0, inf); default 2 (% of the diagonal). 0: the input's own layout.
+  vtkSetMacro(MaxDistance, double);
+  vtkGetMacro(MaxDistance, double);
+  /// The accepted range (values outside it are an error, not clamped).
+  static double GetMaxDistanceMinValue();
+  static double GetMaxDistanceMaxValue();
+  ///@}
+
+  ///@{
+  /// World (0): MaxDistance in world units; PercentOfDiagonal (1, default): in % of the input's
+  /// bounding-box diagonal.
+  vtkSetClampMacro(MaxDistanceUnit, int, World, PercentOfDiagonal);
+  vtkGetMacro(MaxDistanceUnit, int);
+  ///@}
 
   ///@{
   /// Weight of E_shape in the alignment steps. Range (0, 1e6]; default 0.1 (thesis).
@@ -116,7 +164,8 @@ public:
   ///@}
 
   ///@{
-  /// Seconds per solve; 0 (default) for no limit.
+  /// Seconds per solve (Thesis) or for the whole search (PlaneMerge: the best found so far is kept); 0
+  /// (default) for no limit.
   vtkSetMacro(SolverTimeLimit, double);
   vtkGetMacro(SolverTimeLimit, double);
   /// The accepted range (values outside it are an error, not clamped).
@@ -139,7 +188,11 @@ protected:
   void Execute(vtkInformationVector** inputVector, vtkInformationVector* outputVector) override;
   std::string FailurePrefix(bool badInput) const override;
 
-  // Defaults: the library's polycube::AlignmentOptions (set in the constructor).
+  // Defaults: the library's polycube::AlignmentOptions, kDefaultAlignmentMethod and DistanceLimit (set in the
+  // constructor).
+  int Method;
+  double MaxDistance;
+  int MaxDistanceUnit;
   double Alpha;
   double Beta;
   int MaxIterations;

@@ -1,6 +1,7 @@
 #include "vtkDummyEdges.h"
 
 #include "Candidates/DummyEdges.h"
+#include "Candidates/PlaneGuards.h"
 #include "PolycubeArrayNames.h"
 #include "PolycubeStructure.h"
 #include "PolycubeVTKConversion.h"
@@ -32,14 +33,18 @@ void vtkDummyEdges::Execute(vtkInformationVector** inputVector, vtkInformationVe
   structure.Read(input);
   this->UpdateProgress(0.2);
   structure.dummies = polycube::ComputeDummies(structure.cube);
+  this->UpdateProgress(0.6);
+  structure.guards = polycube::ComputePlaneGuards(structure.cube);
   this->UpdateProgress(0.8);
   structure.Write(output);
   // Keep the pair statistics of an upstream VoronoiAdjacency.
   vtkFieldData* in = input->GetFieldData();
   for (const char* name : { PolycubeArrays::NumberOfPairs, PolycubeArrays::AttractPairs,
-         PolycubeArrays::AlignedPairs, PolycubeArrays::ZeroAreaDuals })
+         PolycubeArrays::AlignedPairs, PolycubeArrays::ZeroAreaDuals, PolycubeArrays::CandidateMode })
     if (vtkAbstractArray* a = in->GetAbstractArray(name))
       output->GetFieldData()->AddArray(a);
   PolycubeVTK::AddFieldInts(
     output->GetFieldData(), PolycubeArrays::NumberOfDummies, { static_cast<int>(structure.dummies.size()) });
+  PolycubeVTK::AddFieldInts(
+    output->GetFieldData(), PolycubeArrays::NumberOfGuards, { static_cast<int>(structure.guards.size()) });
 }

@@ -32,7 +32,7 @@ vtkQuadGrid::vtkQuadGrid()
 void vtkQuadGrid::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "GridMode: " << (this->GridMode == UnitGrid ? "UnitGrid" : "CornerPlanes") << "\n";
+  os << indent << "GridMode: " << (this->GridMode == UnitGrid ? "UnitGrid" : this->GridMode == Graded ? "Graded" : "CornerPlanes") << "\n";
   os << indent << "OutputQuads: " << this->OutputQuads << "\n";
 }
 

@@ -2,11 +2,12 @@
  * @class   vtkQuadGrid
  * @brief   The quad mesh of a polycube and its coarse quad layout (base complex), with patch counts.
  *
- * Input: a polycube structure (from vtkPolycubeExtract or vtkAlignmentSolve). GridMode UnitGrid (default)
- * makes every unit square of every face of the integer polycube a quad (thesis computeQuadMesh); GridMode
- * CornerPlanes uses as grid lines only the planes through the corners' distinct coordinates, which works
- * on a float polycube too and gives the input's layout without quantizing it. Both give the same patches
- * on an integer polycube.
+ * Input: a polycube structure (from vtkPolycubeExtract or vtkAlignmentSolve). GridMode Graded (default) uses
+ * the planes through the corners' distinct coordinates with each interval cut into equal cells of at most
+ * one grid unit: any polycube, and on an integer polycube exactly the unit grid. UnitGrid makes every unit
+ * square of every face of an integer polycube a quad (the thesis's computeQuadMesh); CornerPlanes uses only
+ * the corner planes (the coarsest quad mesh). All three give the same patches: the layout depends only on
+ * the planes' order.
  *
  * The layout (base complex) is computed from the faces and planes, without the quads (polycube::
  * ComputeBaseComplex): singular vertices (valence != 4), separatrices traced from each singular vertex along
@@ -35,15 +36,19 @@ public:
   enum GridModes
   {
     UnitGrid = 0,
-    CornerPlanes = 1
+    CornerPlanes = 1,
+    Graded = 2
   };
 
   ///@{
-  /// UnitGrid (0, default): unit squares of the integer polycube; CornerPlanes (1): corner planes only.
-  vtkSetClampMacro(GridMode, int, UnitGrid, CornerPlanes);
+  /// Graded (2, default): the corner planes, each interval cut into equal cells of at most one grid unit
+  /// (any polycube; on an integer polycube exactly the unit grid); UnitGrid (0): unit squares of an integer
+  /// polycube (an error otherwise); CornerPlanes (1): the corner planes only (the coarsest quad mesh).
+  vtkSetClampMacro(GridMode, int, UnitGrid, Graded);
   vtkGetMacro(GridMode, int);
   void SetGridModeToUnitGrid() { this->SetGridMode(UnitGrid); }
   void SetGridModeToCornerPlanes() { this->SetGridMode(CornerPlanes); }
+  void SetGridModeToGraded() { this->SetGridMode(Graded); }
   ///@}
 
   ///@{
@@ -61,7 +66,7 @@ protected:
   void Execute(vtkInformationVector** inputVector, vtkInformationVector* outputVector) override;
   std::string FailurePrefix(bool badInput) const override;
 
-  int GridMode = UnitGrid;
+  int GridMode = Graded;
   bool OutputQuads = true;
 
 private:

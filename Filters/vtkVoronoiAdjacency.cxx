@@ -19,7 +19,8 @@
 vtkStandardNewMacro(vtkVoronoiAdjacency);
 
 vtkVoronoiAdjacency::vtkVoronoiAdjacency()
-  : BoxPadding(polycube::kDefaultBoxPadding)
+  : CandidateMode(static_cast<int>(polycube::kDefaultCandidateMode))
+  , BoxPadding(polycube::kDefaultBoxPadding)
 {
   this->SetNumberOfOutputPorts(2);
 }
@@ -29,6 +30,7 @@ polycubeDefineRangeMacro(vtkVoronoiAdjacency, BoxPadding, polycube::kBoxPaddingR
 void vtkVoronoiAdjacency::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "CandidateMode: " << (this->CandidateMode == PlaneOrder ? "PlaneOrder" : "Voronoi") << "\n";
   os << indent << "BoxPadding: " << this->BoxPadding << "\n";
 }
 
@@ -48,11 +50,11 @@ void vtkVoronoiAdjacency::Execute(vtkInformationVector** inputVector, vtkInforma
   this->UpdateProgress(0.1);
   const polycube::VoronoiResult v = polycube::ComputeCandidatePairs(structure.cube, this->BoxPadding);
   this->UpdateProgress(0.8);
-  structure.pairs = v.pairs;
+  structure.pairs = this->CandidateMode == PlaneOrder ? polycube::ComputePlaneOrderPairs(structure.cube) : v.pairs;
   structure.Write(output);
   const polycube::GridMapping& grid = structure.grid;
   int attract[3] = { 0, 0, 0 }, aligned = 0;
-  for (const auto& p : v.pairs)
+  for (const auto& p : structure.pairs)
   {
     if (p.state == polycube::PairState::Attract)
       ++attract[p.axis];
@@ -60,7 +62,8 @@ void vtkVoronoiAdjacency::Execute(vtkInformationVector** inputVector, vtkInforma
       ++aligned;
   }
   vtkFieldData* fd = output->GetFieldData();
-  PolycubeVTK::AddFieldInts(fd, A::NumberOfPairs, { static_cast<int>(v.pairs.size()) });
+  PolycubeVTK::AddFieldInts(fd, A::NumberOfPairs, { static_cast<int>(structure.pairs.size()) });
+  PolycubeVTK::AddFieldInts(fd, A::CandidateMode, { this->CandidateMode });
   PolycubeVTK::AddFieldInts(fd, A::AttractPairs, { attract[0], attract[1], attract[2] });
   PolycubeVTK::AddFieldInts(fd, A::AlignedPairs, { aligned });
   PolycubeVTK::AddFieldInts(fd, A::ZeroAreaDuals, { v.zeroAreaDuals });

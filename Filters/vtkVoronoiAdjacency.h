@@ -1,8 +1,16 @@
 /**
  * @class   vtkVoronoiAdjacency
- * @brief   The candidate alignments of a polycube: corners whose 3D Voronoi cells share a face.
+ * @brief   The candidate alignments of a polycube: neighbouring planes, or corners whose 3D Voronoi cells
+ *          share a face.
  *
- * Input: a polycube structure (vtkPolycubeExtract's first output, or a later filter's). Computes the 3D
+ * CandidateMode PlaneOrder (default; the candidates of vtkAlignmentSolve's PlaneMerge method): along each
+ * axis, every two neighbouring planes (distinct corner coordinates) are a candidate, one Attract pair each
+ * (a corner of the lower plane and the nearest corner of the upper one), whatever the Voronoi diagram says:
+ * the alignments the thesis's method misses when the corners are far apart across the other axes (its
+ * figure 8.1). The Voronoi edges are still computed for port 1.
+ *
+ * CandidateMode Voronoi (the thesis's 4.1.2; vtkAlignmentSolve's Thesis method): input a polycube structure
+ * (vtkPolycubeExtract's first output, or a later filter's). Computes the 3D
  * Voronoi diagram of the corners (CGAL's exact-predicate Delaunay triangulation; edges whose Voronoi face has
  * zero area — co-spherical corners — are dropped, so the result does not depend on the corners' order), then
  * the thesis's selection (4.1.2): pairs that are the two ends of an edge, or that share an edge-neighbour,
@@ -31,6 +39,20 @@ public:
   ///@{
   /// Padding of the box the Voronoi edges are clipped to, as a fraction of its diagonal. Range [0, 10];
   /// default 0.1.
+  enum CandidateModes
+  {
+    Voronoi = 0,
+    PlaneOrder = 1
+  };
+  ///@{
+  /// PlaneOrder (1, default): every two neighbouring planes along each axis; Voronoi (0): the thesis's
+  /// Voronoi adjacency.
+  vtkSetClampMacro(CandidateMode, int, Voronoi, PlaneOrder);
+  vtkGetMacro(CandidateMode, int);
+  void SetCandidateModeToVoronoi() { this->SetCandidateMode(Voronoi); }
+  void SetCandidateModeToPlaneOrder() { this->SetCandidateMode(PlaneOrder); }
+  ///@}
+
   vtkSetMacro(BoxPadding, double);
   vtkGetMacro(BoxPadding, double);
   /// The accepted range (values outside it are an error, not clamped).
@@ -45,6 +67,7 @@ protected:
   void Execute(vtkInformationVector** inputVector, vtkInformationVector* outputVector) override;
   std::string FailurePrefix(bool badInput) const override;
 
+  int CandidateMode; // default: the library's polycube::kDefaultCandidateMode
   double BoxPadding; // default: the library's polycube::kDefaultBoxPadding
 
 private:

@@ -19,6 +19,7 @@ vtkVoxelPolycube::vtkVoxelPolycube()
 {
   const polycube::VoxelOptions defaults;
   this->Resolution = defaults.resolution;
+  this->Lattice = static_cast<int>(defaults.lattice);
   this->PlaneJitter = defaults.planeJitter;
   this->RandomSeed = static_cast<int>(defaults.seed);
   this->Triangulate = defaults.triangulate;
@@ -31,6 +32,7 @@ void vtkVoxelPolycube::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Resolution: " << this->Resolution << "\n";
+  os << indent << "Lattice: " << (this->Lattice == Uniform ? "Uniform" : "Quantiles") << "\n";
   os << indent << "PlaneJitter: " << this->PlaneJitter << "\n";
   os << indent << "RandomSeed: " << this->RandomSeed << "\n";
   os << indent << "Triangulate: " << this->Triangulate << "\n";
@@ -49,6 +51,7 @@ void vtkVoxelPolycube::Execute(vtkInformationVector** inputVector, vtkInformatio
   polycube::VoxelOptions options;
   options.resolution = this->Resolution;
   options.planeJitter = this->PlaneJitter;
+  options.lattice = static_cast<polycube::VoxelLattice>(this->Lattice);
   options.seed = static_cast<uint64_t>(static_cast<uint32_t>(this->RandomSeed));
   options.triangulate = this->Triangulate;
   polycube::VoxelReport report;

@@ -32,6 +32,19 @@ public:
   static double GetResolutionMaxValue();
   ///@}
 
+  enum Lattices
+  {
+    Uniform = 0,
+    Quantiles = 1
+  };
+  ///@{
+  /// Uniform (0, default): cubes, Resolution along the longest side; Quantiles (1): Resolution intervals per
+  /// axis with lines at quantiles of the mesh's vertex coordinates (planes on no uniform lattice; PlaneJitter
+  /// is then a fraction of each plane's smaller neighbouring interval).
+  vtkSetClampMacro(Lattice, int, Uniform, Quantiles);
+  vtkGetMacro(Lattice, int);
+  ///@}
+
   ///@{
   /// Largest random offset of each face plane, in voxels. Range [0, 0.5); default 0 (exact voxels).
   vtkSetMacro(PlaneJitter, double);
@@ -63,6 +76,7 @@ protected:
 
   // Defaults: the library's polycube::VoxelOptions (set in the constructor).
   int Resolution;
+  int Lattice;
   double PlaneJitter;
   int RandomSeed;
   bool Triangulate;

@@ -20,6 +20,27 @@
         </DataTypeDomain>
         <Documentation>A polycube structure (PolycubeExtract, VoronoiAdjacency or DummyEdges output).</Documentation>
       </InputProperty>
+      <IntVectorProperty name="Method" command="SetMethod" number_of_elements="1" default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Thesis"/>
+          <Entry value="1" text="PlaneMerge"/>
+        </EnumerationDomain>
+        <Documentation>PlaneMerge: the coarsest layout found within MaxDistance of the input (neighbouring planes merged
+          where no plane guard keeps them apart; use VoronoiAdjacency's PlaneOrder candidates). Thesis: the thesis's
+          algorithm 5.1, the integer QP steps on the grid (use VoronoiAdjacency's Voronoi candidates).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="MaxDistance" command="SetMaxDistance" number_of_elements="1" default_values="2">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>PlaneMerge: how far the surface may move (symmetric Hausdorff distance to the input), in
+          MaxDistanceUnit. 0: the input's own layout.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="MaxDistanceUnit" command="SetMaxDistanceUnit" number_of_elements="1" default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="World"/>
+          <Entry value="1" text="PercentOfDiagonal"/>
+        </EnumerationDomain>
+        <Documentation>MaxDistance in world units, or in % of the input's bounding-box diagonal.</Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="Alpha" command="SetAlpha" number_of_elements="1" default_values="0.1">
         <DoubleRangeDomain name="range" min="0" max="1e6"/>
         <Documentation>Weight of E_shape in the alignment steps (thesis: 0.1).</Documentation>
@@ -64,7 +85,8 @@
       <DoubleVectorProperty name="SolverTimeLimit" command="SetSolverTimeLimit" number_of_elements="1"
                             default_values="0" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0"/>
-        <Documentation>Seconds per solve; 0 for no limit.</Documentation>
+        <Documentation>Seconds per solve (Thesis) or for the whole search (PlaneMerge, which keeps the best found);
+          0 for no limit.</Documentation>
       </DoubleVectorProperty>
       <StringVectorProperty name="ModelFileName" command="SetModelFileName" number_of_elements="1"
                             default_values="" panel_visibility="advanced">

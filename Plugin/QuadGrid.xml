@@ -19,13 +19,16 @@
         </DataTypeDomain>
         <Documentation>A polycube structure (PolycubeExtract's or AlignmentSolve's first output).</Documentation>
       </InputProperty>
-      <IntVectorProperty name="GridMode" command="SetGridMode" number_of_elements="1" default_values="0">
+      <IntVectorProperty name="GridMode" command="SetGridMode" number_of_elements="1" default_values="2">
         <EnumerationDomain name="enum">
           <Entry value="0" text="UnitGrid"/>
           <Entry value="1" text="CornerPlanes"/>
+          <Entry value="2" text="Graded"/>
         </EnumerationDomain>
-        <Documentation>UnitGrid: every unit square of the integer polycube (needs integer corners).
-          CornerPlanes: grid lines only through the corners' coordinates (any polycube).</Documentation>
+        <Documentation>Graded: the corner planes, each interval cut into equal cells of at most one grid unit (any
+          polycube; on an integer one exactly the unit grid). UnitGrid: every unit square of an integer polycube.
+          CornerPlanes: grid lines only through the corners' coordinates (the coarsest quad mesh). The layout is the
+          same in all three.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="OutputQuads" command="SetOutputQuads" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>

@@ -20,6 +20,15 @@
         </DataTypeDomain>
         <Documentation>A polycube structure (PolycubeExtract's first output).</Documentation>
       </InputProperty>
+      <IntVectorProperty name="CandidateMode" command="SetCandidateMode" number_of_elements="1" default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Voronoi"/>
+          <Entry value="1" text="PlaneOrder"/>
+        </EnumerationDomain>
+        <Documentation>PlaneOrder: every two neighbouring planes along each axis (the candidates of AlignmentSolve's
+          PlaneMerge method, including the alignments Voronoi adjacency misses). Voronoi: the thesis's Voronoi
+          adjacency and selection (AlignmentSolve's Thesis method).</Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="BoxPadding" command="SetBoxPadding" number_of_elements="1" default_values="0.1">
         <DoubleRangeDomain name="range" min="0" max="10"/>
         <Documentation>Padding of the box the Voronoi edges are clipped to (fraction of its diagonal).</Documentation>

@@ -16,9 +16,10 @@ STAGES = (
     ("PolycubeExtract", "vtkPolycubeExtract", (
         ("AngleTolerance", "angle_tolerance"), ("GridSpacing", "grid_spacing"),
         ("GridResolution", "grid_resolution"))),
-    ("VoronoiAdjacency", "vtkVoronoiAdjacency", ()),
+    ("VoronoiAdjacency", "vtkVoronoiAdjacency", (("CandidateMode", "candidate_mode"),)),
     ("DummyEdges", "vtkDummyEdges", ()),
     ("AlignmentSolve", "vtkAlignmentSolve", (
+        ("Method", "method"), ("MaxDistance", "max_distance"), ("MaxDistanceUnit", "max_distance_unit"),
         ("Alpha", "alpha"), ("Beta", "beta"), ("MaxIterations", "max_iterations"),
         ("SolverTimeLimit", "time_limit"), ("SolverNodeLimit", "node_limit"),
         ("KeepFewerPatches", "keep_fewer_patches"))),

@@ -1,7 +1,7 @@
 # PolycubeBase: the VTK-free algorithm library (plain C++17; Eigen, CGAL and TetGen are private to it), in
 # folders by concept; a folder includes only folders listed before it:
 #   Common (errors, vectors, colouring) < Mesh (surfaces: cleaning, I/O, self-intersection)
-#   < Polycube (the structure, its extraction, geometry, grid mapping, voxel polycubes)
+#   < Polycube (the structure, its extraction, surface, plane order, geometry, grid mapping, generators)
 #   < Layout (quad mesh, base complex) and Candidates (Voronoi pairs, corner LUTs, dummy edges)
 #   < Solver (integer QP: model, presolve, branch-and-bound, LP engine, LP format; needs Common only)
 #   < Alignment (the alignment model, its optimiser, validation of results).
@@ -13,19 +13,21 @@ add_library(PolycubeBase STATIC
   Mesh/SurfaceMesh.cpp
   Mesh/SurfaceIO.cpp
   Mesh/SelfIntersection.cpp
+  Mesh/HausdorffDistance.cpp
   Polycube/GridMapping.cpp
   Polycube/PolycubeExtraction.cpp
   Polycube/PolycubeGeometry.cpp
   Polycube/VoxelPolycube.cpp
   Polycube/BoxUnion.cpp
   Polycube/PolycubeSurface.cpp
-  Layout/PlaneRanks.cpp
+  Polycube/PlaneRanks.cpp
   Layout/BaseComplex.cpp
   Layout/QuadMesh.cpp
   Layout/QuadLayout.cpp
   Candidates/CornerLUT.cpp
   Candidates/CandidatePairs.cpp
   Candidates/DummyEdges.cpp
+  Candidates/PlaneGuards.cpp
   Solver/QPModel.cpp
   Solver/Presolve.cpp
   Solver/DualSimplex.cpp
@@ -34,7 +36,8 @@ add_library(PolycubeBase STATIC
   Solver/LPReader.cpp
   Alignment/AlignmentModel.cpp
   Alignment/PolycubeValidation.cpp
-  Alignment/AlignmentOptimizer.cpp)
+  Alignment/AlignmentOptimizer.cpp
+  Alignment/PlaneMerge.cpp)
 target_include_directories(PolycubeBase PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_features(PolycubeBase PUBLIC cxx_std_17)
 

@@ -8,6 +8,7 @@ folder first and moved into DIR only when the whole run succeeded: a failure lea
 Exit status: 0 on success, 1 on bad input or a failed stage (the message says what and where), 2 on usage.
 """
 import argparse
+import math
 import os
 import shutil
 import sys
@@ -28,6 +29,17 @@ def parse_arguments(argv):
     p.add_argument("input", nargs="?", default=os.environ.get("POLYCUBE_DEFAULT_INPUT"),
                    help="polycube surface (OBJ, PLY, STL, VTP, VTK or OFF)")
     p.add_argument("-o", "--output", default="out", metavar="DIR", help="output folder (default: %(default)s)")
+    p.add_argument("--method", choices=sorted(pipeline.METHODS), default=method_name(d.method),
+                   help="planes: the coarsest layout found within --max-distance of the input (plane merging); "
+                        "thesis: the thesis's algorithm 5.1 (integer QP steps on the grid) (default %(default)s)")
+    limit = p.add_mutually_exclusive_group()
+    limit.add_argument("--max-distance", type=distance, metavar="D",
+                       help="with --method planes: how far the surface may move (symmetric Hausdorff distance to "
+                            "the input), in world units; 0 keeps the input's layout")
+    limit.add_argument("--max-distance-percent", type=distance, metavar="P",
+                       # argparse %-formats help texts: "%%" is a percent sign
+                       help="the same in %% of the input's bounding-box diagonal (default " + "%g" % (
+                           d.max_distance if d.max_distance_unit == pipeline.PERCENT else float("nan")) + "%%)")
     p.add_argument("--alpha", type=float, default=d.alpha,
                    help="weight of E_shape in the alignment steps (default %(default)g)")
     p.add_argument("--beta", type=float, default=d.beta,
@@ -65,11 +77,38 @@ def parse_arguments(argv):
     args = p.parse_args(argv)
     if not args.input:
         p.error("no INPUT given and no bundled default")
+    if args.method == "thesis" and (args.max_distance is not None or args.max_distance_percent is not None):
+        p.error("--max-distance and --max-distance-percent bound --method planes; the thesis method has no distance "
+                "bound (its distance is reported)")
     return args
 
 
+def distance(text):
+    """A distance argument: a finite number >= 0."""
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError("'%s' is not a number" % text)
+    if not math.isfinite(value) or value < 0:
+        raise argparse.ArgumentTypeError("a distance must be a finite number >= 0; got %s" % text)
+    return value
+
+
+def method_name(value):
+    return [name for name, v in pipeline.METHODS.items() if v == value][0]
+
+
 def parameters_of(args):
-    return pipeline.Parameters(alpha=args.alpha, beta=args.beta, grid_spacing=args.grid_spacing,
+    method = pipeline.METHODS[args.method]
+    d = pipeline.Parameters()
+    if args.max_distance is not None:
+        max_distance, unit = args.max_distance, pipeline.WORLD
+    elif args.max_distance_percent is not None:
+        max_distance, unit = args.max_distance_percent, pipeline.PERCENT
+    else:
+        max_distance, unit = d.max_distance, d.max_distance_unit
+    return pipeline.Parameters(method=method, candidate_mode=pipeline.CANDIDATES[method], max_distance=max_distance,
+                               max_distance_unit=unit, alpha=args.alpha, beta=args.beta, grid_spacing=args.grid_spacing,
                                grid_resolution=args.grid_resolution, max_iterations=args.max_iterations,
                                angle_tolerance=args.angle_tolerance, time_limit=args.time_limit,
                                node_limit=args.node_limit, keep_fewer_patches=not args.keep_optimized,

@@ -27,8 +27,22 @@ def _default(class_name, prop):
     return field(default=value)
 
 
+# AlignmentSolve's methods and the candidates each takes from VoronoiAdjacency.
+METHODS = {"planes": PolycubeLayoutFilters.vtkAlignmentSolve.PlaneMerge,
+           "thesis": PolycubeLayoutFilters.vtkAlignmentSolve.Thesis}
+CANDIDATES = {PolycubeLayoutFilters.vtkAlignmentSolve.PlaneMerge: PolycubeLayoutFilters.vtkVoronoiAdjacency.PlaneOrder,
+              PolycubeLayoutFilters.vtkAlignmentSolve.Thesis: PolycubeLayoutFilters.vtkVoronoiAdjacency.Voronoi}
+WORLD = PolycubeLayoutFilters.vtkAlignmentSolve.World
+PERCENT = PolycubeLayoutFilters.vtkAlignmentSolve.PercentOfDiagonal
+
+
 @dataclass
 class Parameters:
+    method: int = _default("vtkAlignmentSolve", "Method")  # METHODS
+    candidate_mode: int = _default("vtkVoronoiAdjacency", "CandidateMode")  # CANDIDATES[method]
+    # PlaneMerge: how far the surface may move, in max_distance_unit (WORLD or PERCENT of the diagonal)
+    max_distance: float = _default("vtkAlignmentSolve", "MaxDistance")
+    max_distance_unit: int = _default("vtkAlignmentSolve", "MaxDistanceUnit")
     alpha: float = _default("vtkAlignmentSolve", "Alpha")
     beta: float = _default("vtkAlignmentSolve", "Beta")
     grid_spacing: float = _default("vtkPolycubeExtract", "GridSpacing")
@@ -246,9 +260,17 @@ class _Run:
         output_patches = _field(stages["QuadGrid"].GetOutput(0), names.NumberOfPatches)
         quantized = fd.GetArray(names.QuantizedPatches)
         quantized_patches = int(quantized.GetValue(0)) if quantized else None
+        diagonal = _diagonal(structure)
+        hausdorff = _field(solved, names.HausdorffDistance)
+        allowed = _field(solved, names.MaxDistance)
+        method = [name for name, value in METHODS.items() if value == params.method][0]
         report = {
             "input": os.path.abspath(input_path),
-            "parameters": {"alpha": params.alpha, "beta": params.beta,
+            "method": method,
+            "parameters": {"method": method,
+                           "max_distance": allowed if allowed is not None and allowed >= 0 else None,
+                           "max_distance_percent": 100.0 * allowed / diagonal if allowed is not None and allowed >= 0 else None,
+                           "alpha": params.alpha, "beta": params.beta,
                            "grid_spacing": _field(structure, names.GridSpacing),
                            "grid_resolution": params.grid_resolution if not params.grid_spacing else None,
                            "max_iterations": params.max_iterations, "angle_tolerance": params.angle_tolerance,
@@ -271,6 +293,9 @@ class _Run:
             "reduction_percent": round(100.0 * (input_patches - output_patches) / input_patches, 2)
             if input_patches else 0.0,
             "total_alignments": int(fd.GetArray(names.TotalAlignments).GetValue(0)),
+            "hausdorff": hausdorff,
+            "hausdorff_percent": _field(solved, names.HausdorffDistancePercent),
+            "diagonal": diagonal,
             "total_time_s": sum(self.timings.values()),
             "timings_s": self.timings,
             "valid": bool(fd.GetArray(names.Valid).GetValue(0)),
@@ -279,12 +304,18 @@ class _Run:
         return report
 
 
+def _diagonal(structure):
+    """The input polycube's bounding-box diagonal (world units)."""
+    b = structure.GetBounds()
+    return sum((b[2 * a + 1] - b[2 * a]) ** 2 for a in range(3)) ** 0.5
+
+
 def _steps(fd):
     """The results table (field data of AlignmentSolve's output) as a list of dicts."""
     steps = []
     for i, name in enumerate(_column(fd, names.StepName)):
         steps.append({
-            "step": name if name in ("f", "q") else int(name),
+            "step": int(name) if name.isdigit() else name,
             "alpha": _column(fd, names.StepAlpha)[i], "beta": _column(fd, names.StepBeta)[i],
             "alignments": _column(fd, names.StepAlignments)[i], "attempts": _column(fd, names.StepAttempts)[i],
             "dropped_attempts": _column(fd, names.StepDroppedAttempts)[i],
@@ -292,24 +323,37 @@ def _steps(fd):
             "status": _column(fd, names.StepStatus)[i], "gap": _column(fd, names.StepGap)[i],
             "nodes": _column(fd, names.StepNodes)[i], "time_s": _column(fd, names.StepSeconds)[i],
             "distance": _column(fd, names.StepDistance)[i], "accepted": bool(_column(fd, names.StepAccepted)[i]),
+            "patches": _column(fd, names.StepPatches)[i], "hausdorff": _column(fd, names.StepHausdorff)[i],
+            "validation": _column(fd, names.StepValidation)[i],
         })
     return steps
 
 
+def _distance(report):
+    return "moved %.4g (%.2f%% of the diagonal)" % (report["hausdorff"], report["hausdorff_percent"])
+
+
 def _summary(report):
+    if report["method"] == "planes":
+        limit = report["parameters"]
+        return "layout: %d patches in the input, %d within %.4g (%.2f%% of the diagonal): %s, %d planes merged" % (
+            report["input_patches"], report["output_patches"], limit["max_distance"], limit["max_distance_percent"],
+            _distance(report), report["total_alignments"])
     if report["output_source"] == "quantized":
         return ("layout: %d patches in the input, %s by quantization alone, %d by the alignment steps (%d "
                 "alignments): the output is the quantized polycube (%.2f%% fewer; --keep-optimized keeps the "
                 "steps' result)" % (report["input_patches"], report["quantized_patches"],
                                     report["optimized_patches"], report["total_alignments"],
                                     report["reduction_percent"]))
-    return "layout: %d patches in the input, %s by quantization alone, %d optimised (%.2f%% fewer), %d alignments" % (
+    return "layout: %d patches in the input, %s by quantization alone, %d optimised (%.2f%% fewer), %d alignments; %s" % (
         report["input_patches"], report["quantized_patches"], report["output_patches"],
-        report["reduction_percent"], report["total_alignments"])
+        report["reduction_percent"], report["total_alignments"], _distance(report))
 
 
 def report_markdown(report):
-    """The thesis's results table (chapter 6) as Markdown."""
+    """The results table as Markdown: the thesis's (chapter 6), or the plane-merging search's."""
+    if report["method"] == "planes":
+        return _planes_markdown(report)
     lines = ["# PolycubeLayout report", "", "Input: `%s`" % report["input"], "",
              "| step | E_shape (alpha) | E_align (beta) | # align. | objective | status | nodes | time (s) |",
              "|---|---|---|---|---|---|---|---|"]
@@ -329,12 +373,36 @@ def report_markdown(report):
                   report["corners"], report["edges"], report["faces"], report["genus"],
                   report["parameters"]["grid_spacing"], report["pairs"], *report["attracting_pairs"],
                   report["dummies"], "yes" if report["valid"] else "no"),
+              "", "Distance of the output from the input (symmetric Hausdorff): %.6g world units, %.3f%% of the "
+              "bounding-box diagonal (the Thesis method has no distance bound)." % (report["hausdorff"],
+                                                                                    report["hausdorff_percent"]),
               "", "\"# quantized quad\" is the quantization-only reference (alpha = 1, beta = 0 from the start, same "
               "grid and constraints): how much of the reduction rounding alone gives."]
     if report.get("output_source") == "quantized":
         lines += ["", "The alignment steps ended with %d patches, more than quantization alone: the output (and "
                   "\"# opt. quad\") is the quantized polycube (`--keep-optimized` writes the steps' result)."
                   % report["optimized_patches"]]
+    return "\n".join(lines) + "\n"
+
+
+def _planes_markdown(report):
+    limit = report["parameters"]
+    lines = ["# PolycubeLayout report", "", "Input: `%s`" % report["input"], "",
+             "Method: plane merging, the coarsest layout found within %.6g world units (%.3f%% of the bounding-box "
+             "diagonal) of the input." % (limit["max_distance"], limit["max_distance_percent"]), "",
+             "| trial | planes merged | patches | distance (world) | within | note |", "|---|---|---|---|---|---|"]
+    for s in report["steps"]:
+        lines.append("| %s | %d | %d | %s | %s | %s |" % (
+            "output" if s["step"] == "f" else s["step"], s["alignments"], s["patches"],
+            "%.6g" % s["hausdorff"] if s["hausdorff"] >= 0 else "-", "yes" if s["accepted"] else "no", s["validation"]))
+    lines += ["", "| # orig. quad | # opt. quad | % red. | planes merged | distance | % of diagonal | tot. time (s) |",
+              "|---|---|---|---|---|---|---|",
+              "| %d | %d | %.2f | %d | %.6g | %.3f | %.6f |" % (
+                  report["input_patches"], report["output_patches"], report["reduction_percent"],
+                  report["total_alignments"], report["hausdorff"], report["hausdorff_percent"], report["total_time_s"]),
+              "", "Corners %d, edges %d, faces %d, genus %d; %d candidate plane pairs, %d dummy edges and plane "
+              "guards. Result valid: %s." % (report["corners"], report["edges"], report["faces"], report["genus"],
+                                             report["pairs"], report["dummies"], "yes" if report["valid"] else "no")]
     return "\n".join(lines) + "\n"
 
 

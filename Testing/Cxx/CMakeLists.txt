@@ -13,7 +13,8 @@ add_executable(PolycubeBaseTests
   TestIntegerQP.cxx
   TestCandidatesAndDummies.cxx
   TestAlignment.cxx
-  TestLayoutProperties.cxx)
+  TestLayoutProperties.cxx
+  TestPlaneMerge.cxx)
 target_link_libraries(PolycubeBaseTests PRIVATE PolycubeBase GTest::gtest GTest::gtest_main)
 target_compile_definitions(PolycubeBaseTests PRIVATE
   POLYCUBE_DATA_DIR="${POLYCUBE_DATA_DIR}"

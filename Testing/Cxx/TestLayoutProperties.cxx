@@ -5,7 +5,7 @@
 #include "Common/Error.h"
 #include "Common/Random.h"
 #include "Layout/BaseComplex.h"
-#include "Layout/PlaneRanks.h"
+#include "Polycube/PlaneRanks.h"
 #include "Layout/QuadLayout.h"
 #include "Layout/QuadMesh.h"
 #include "Polycube/BoxUnion.h"

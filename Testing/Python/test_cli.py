@@ -25,7 +25,8 @@ class CommandLineTest(unittest.TestCase):
         with tempfile.TemporaryDirectory() as tmp:
             out = os.path.join(tmp, "result")
             models = os.path.join(tmp, "models")
-            r = run(data("tower_misaligned.obj"), "-o", out, "--grid-spacing", "0.2", "--save-models", models)
+            r = run(data("tower_misaligned.obj"), "-o", out, "--method", "thesis", "--grid-spacing", "0.2",
+                    "--save-models", models)
             self.assertEqual(r.returncode, 0, r.stderr)
             self.assertIn("step 1: 2 alignments", r.stdout)  # one line per step, as it runs
             for name in ("optimized_polycube.obj", "quadmesh.obj", "report.json", "report.md", "before.png",
@@ -56,6 +57,37 @@ class CommandLineTest(unittest.TestCase):
                 groups = [l for l in f if l.startswith("g ")]
             self.assertEqual(len(groups), 18)  # one group per patch
             self.assertEqual([n for n in os.listdir(tmp) if n.startswith(".polycube-layout-")], [])
+
+    def test_default_method_reports_its_distance(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            out = os.path.join(tmp, "result")
+            r = run(data("tower_misaligned.obj"), "-o", out, "--no-pictures")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertIn("window", r.stdout)  # one line per search stage, as it runs
+            with open(os.path.join(out, "report.json")) as f:
+                report = json.load(f)
+            self.assertEqual(report["method"], "planes")
+            self.assertEqual((report["input_patches"], report["output_patches"]), (24, 18))  # the steps align
+            self.assertAlmostEqual(report["parameters"]["max_distance_percent"], 2.0)
+            self.assertGreater(report["hausdorff"], 0)
+            self.assertLessEqual(report["hausdorff"], report["parameters"]["max_distance"])
+            self.assertAlmostEqual(report["hausdorff_percent"], 100 * report["hausdorff"] / report["diagonal"], 6)
+            with open(os.path.join(out, "report.md")) as f:
+                self.assertIn("plane merging", f.read())
+            # A distance in world units; 0 keeps the input's own layout.
+            r = run(data("tower_misaligned.obj"), "-o", out, "--no-pictures", "--max-distance", "0")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            with open(os.path.join(out, "report.json")) as f:
+                report = json.load(f)
+            self.assertEqual((report["output_patches"], report["hausdorff"]), (24, 0.0))
+
+    def test_distance_usage_errors(self):
+        for args in (["--max-distance", "-1"], ["--max-distance", "nan"], ["--max-distance-percent", "inf"],
+                     ["--max-distance", "abc"], ["--max-distance", "1", "--max-distance-percent", "1"],
+                     ["--method", "thesis", "--max-distance", "1"]):
+            r = run(data("cube.obj"), "-o", "unused", *args)
+            self.assertEqual(r.returncode, 2, (args, r.stderr))
+            self.assertIn("max-distance", r.stderr, args)
 
     def test_count_only(self):
         with tempfile.TemporaryDirectory() as tmp:

@@ -51,12 +51,28 @@ class PluginTest(unittest.TestCase):
         self.assertEqual(structure.GetFieldData().GetArray("Genus").GetValue(0), 2)
         self.assertGreater(structure.GetNumberOfPoints(), 8)
 
+    def test_default_chain_merges_planes_within_the_distance(self):
+        reader = simple.OpenDataFile(data("tower_misaligned.obj"))
+        extract = PolycubeExtract(Input=reader)
+        solve = AlignmentSolve(Input=DummyEdges(Input=VoronoiAdjacency(Input=extract)))
+        layout = QuadGrid(Input=solve)
+        layout.UpdatePipeline()
+        self.assertEqual(servermanager.Fetch(layout, idx=0).GetFieldData().GetArray("NumberOfPatches").GetValue(0), 18)
+        fd = servermanager.Fetch(solve, idx=0).GetFieldData()
+        self.assertEqual(fd.GetArray("Method").GetValue(0), 1)
+        self.assertLessEqual(fd.GetArray("HausdorffDistance").GetValue(0), fd.GetArray("MaxDistance").GetValue(0))
+        self.assertGreater(fd.GetArray("HausdorffDistance").GetValue(0), 0)
+        solve.MaxDistance = 0
+        layout.UpdatePipeline()
+        self.assertEqual(servermanager.Fetch(layout, idx=0).GetFieldData().GetArray("NumberOfPatches").GetValue(0), 24)
+
     def test_whole_chain_through_paraview_simple(self):
+        # The thesis's method: Voronoi candidates, integer QP steps on a 0.2 grid.
         reader = simple.OpenDataFile(data("tower_misaligned.obj"))
         extract = PolycubeExtract(Input=reader, GridSpacing=0.2)
-        voronoi = VoronoiAdjacency(Input=extract)
+        voronoi = VoronoiAdjacency(Input=extract, CandidateMode="Voronoi")
         dummies = DummyEdges(Input=voronoi)
-        solve = AlignmentSolve(Input=dummies)
+        solve = AlignmentSolve(Input=dummies, Method="Thesis")
         self.assertEqual(solve.Alpha, 0.1)
         self.assertEqual(solve.Beta, 1.0)
         layout = QuadGrid(Input=solve)

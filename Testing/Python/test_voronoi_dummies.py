@@ -20,6 +20,7 @@ def chain(name, spacing=0.0):
     if spacing:
         extract.SetGridSpacing(spacing)
     voronoi = vtkVoronoiAdjacency()
+    voronoi.SetCandidateModeToVoronoi()  # the thesis's Voronoi adjacency (PlaneOrder is tested apart)
     voronoi.SetInputConnection(extract.GetOutputPort(0))
     dummies = vtkDummyEdges()
     dummies.SetInputConnection(voronoi.GetOutputPort(0))
@@ -40,7 +41,7 @@ class VoronoiAndDummiesTest(unittest.TestCase):
         self.assertEqual(count(out, "ElementType", 4), 12)  # dummy edges, counted by hand
         self.assertEqual(count(out, "ElementType", 2), 12)  # loops
         kinds = out.GetPointData().GetArray("PointKind")
-        self.assertEqual(sum(kinds.GetValue(i) for i in range(kinds.GetNumberOfTuples())), 12)
+        self.assertEqual(sum(1 for i in range(kinds.GetNumberOfTuples()) if kinds.GetValue(i) == 1), 12)  # dummy vertices
         self.assertEqual(count(out, "DummyOnEdge", -1) - (out.GetNumberOfCells() - 12), 4)  # 8 of 12 on an edge
         pairs = voronoi.GetOutput(0)
         self.assertEqual(count(pairs, "ElementType", 3), pairs.GetFieldData().GetArray("NumberOfPairs").GetValue(0))

@@ -4,6 +4,8 @@
 #include "Solver/LPFormat.h"
 #include "Alignment/PolycubeValidation.h"
 #include "Layout/BaseComplex.h"
+#include "Polycube/PolycubeGeometry.h"
+#include "Polycube/PolycubeSurface.h"
 
 #include <algorithm>
 #include <chrono>
@@ -233,20 +235,6 @@ public:
   std::vector<std::pair<int, int>> Guards; // lazily added anti-collapse pairs of the current step
 };
 
-// Corner pairs at the same position.
-std::vector<std::pair<int, int>> Coincident(const Polycube& pc)
-{
-  std::vector<std::pair<Vec3, int>> sorted;
-  for (size_t i = 0; i < pc.corners.size(); ++i)
-    sorted.push_back({ pc.corners[i].position, static_cast<int>(i) });
-  std::sort(sorted.begin(), sorted.end());
-  std::vector<std::pair<int, int>> same;
-  for (size_t i = 1; i < sorted.size(); ++i)
-    if (sorted[i].first == sorted[i - 1].first)
-      same.push_back({ std::min(sorted[i].second, sorted[i - 1].second), std::max(sorted[i].second, sorted[i - 1].second) });
-  return same;
-}
-
 // Solves a step; while its solution makes corners coincide (a vertex collapse the thesis's rows do not
 // prevent: the two corners were not an attracting pair), guards those pairs with half-space rows and solves
 // again. Returns the last solve.
@@ -259,7 +247,7 @@ StepSolve SolveGuarded(Optimizer& opt, const Polycube& current, double alpha, do
     StepSolve s = opt.Solve(current, alpha, beta, pairs, dummies, name);
     if (!s.result.hasSolution || round >= 20)
       return s;
-    const std::vector<std::pair<int, int>> collapsed = Coincident(Apply(current, s.model, s.result));
+    const std::vector<std::pair<int, int>> collapsed = CoincidentCorners(Apply(current, s.model, s.result));
     if (collapsed.empty())
       return s;
     opt.Guards.insert(opt.Guards.end(), collapsed.begin(), collapsed.end());
@@ -270,6 +258,13 @@ StepSolve SolveGuarded(Optimizer& opt, const Polycube& current, double alpha, do
 int Patches(const Polycube& polycube)
 {
   return static_cast<int>(LayoutPatches(polycube));
+}
+
+// A step's layout patches and its distance from the input (results table).
+void MeasureStep(StepReport& report, const Polycube& input, const Polycube& result)
+{
+  report.patches = LayoutPatches(result);
+  report.hausdorff = PolycubeHausdorffDistance(input, result).estimate;
 }
 
 // A shape-only step (alpha = 1, beta = 0: the final step, and the quantization-only reference): solves,
@@ -293,7 +288,10 @@ StepReport ShapeOnlyStep(Optimizer& opt, const Polycube& from, const std::vector
   report.accepted = v.valid;
   report.validation = v.failedCheck;
   if (v.valid)
+  {
     out = next;
+    MeasureStep(report, input, next);
+  }
   return report;
 }
 
@@ -301,17 +299,6 @@ StepReport ShapeOnlyStep(Optimizer& opt, const Polycube& from, const std::vector
 
 namespace
 {
-
-void CheckOptions(const AlignmentOptions& options)
-{
-  CheckParameter("Alpha", options.alpha, AlignmentRange::alpha,
-    "the shape term is what keeps the polycube near its input");
-  CheckParameter("Beta", options.beta, AlignmentRange::beta);
-  CheckParameter("MaxIterations", options.maxIterations, AlignmentRange::maxIterations);
-  CheckParameter("Iterations", options.iterations, AlignmentRange::iterations);
-  CheckParameter("SolverNodeLimit", static_cast<double>(options.nodeLimit), AlignmentRange::nodeLimit);
-  CheckParameter("SolverTimeLimit (seconds)", options.timeLimitSeconds, AlignmentRange::timeLimitSeconds);
-}
 
 // The phases of algorithm 5.1 on one input: the steps, the final step (from two starts), the
 // quantization-only reference and the choice of the output.
@@ -376,6 +363,7 @@ public:
         break;
       }
       report.accepted = true;
+      MeasureStep(report, this->Input, next);
       report.alignments = this->RecordAlignments(pairs, next);
       this->Result.totalAlignments += report.alignments;
       this->Result.steps.push_back(report);
@@ -557,12 +545,23 @@ private:
 
 } // namespace
 
+void CheckAlignmentOptions(const AlignmentOptions& options)
+{
+  CheckParameter("Alpha", options.alpha, AlignmentRange::alpha,
+    "the shape term is what keeps the polycube near its input");
+  CheckParameter("Beta", options.beta, AlignmentRange::beta);
+  CheckParameter("MaxIterations", options.maxIterations, AlignmentRange::maxIterations);
+  CheckParameter("Iterations", options.iterations, AlignmentRange::iterations);
+  CheckParameter("SolverNodeLimit", static_cast<double>(options.nodeLimit), AlignmentRange::nodeLimit);
+  CheckParameter("SolverTimeLimit (seconds)", options.timeLimitSeconds, AlignmentRange::timeLimitSeconds);
+}
+
 AlignmentResult OptimizeAlignment(const Polycube& input, const std::vector<CandidatePair>* firstPairs,
   const std::vector<DummyVertex>* firstDummies, const AlignmentOptions& options,
   const std::function<void(double, const std::string&)>& progress)
 {
   const auto start = std::chrono::steady_clock::now();
-  CheckOptions(options);
+  CheckAlignmentOptions(options);
   AlignmentRun run(input, options, progress);
   run.Result.inputPatches = Patches(input);
   run.RunSteps(firstPairs, firstDummies);
@@ -571,6 +570,7 @@ AlignmentResult OptimizeAlignment(const Polycube& input, const std::vector<Candi
   run.SetOutput();
   if (options.quantizedReference)
     run.RunQuantizationReference();
+  run.Result.distance = PolycubeHausdorffDistance(input, run.Result.polycube);
   run.Result.totalSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return run.Result;
 }

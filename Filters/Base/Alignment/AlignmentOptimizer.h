@@ -17,16 +17,43 @@
 #include "Alignment/AlignmentModel.h"
 #include "Candidates/CandidatePairs.h"
 #include "Common/ParameterRange.h"
+#include "Mesh/HausdorffDistance.h"
 #include "Candidates/DummyEdges.h"
 #include "Solver/IntegerQP.h"
 #include "Polycube/Polycube.h"
 
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
 
 namespace polycube
 {
+
+// The alignment methods: the thesis's algorithm 5.1 (integer QP steps on a grid), or plane merging (the
+// coarsest layout within a distance, Alignment/PlaneMerge.h; the default).
+enum class AlignmentMethod : int
+{
+  Thesis = 0,
+  PlaneMerge = 1
+};
+constexpr AlignmentMethod kDefaultAlignmentMethod = AlignmentMethod::PlaneMerge;
+
+// How far plane merging may move the surface: in world units, or in % of the input's bounding-box diagonal.
+enum class DistanceUnit : int
+{
+  World = 0,
+  PercentOfDiagonal = 1
+};
+struct DistanceLimit
+{
+  double value = 2.0;
+  DistanceUnit unit = DistanceUnit::PercentOfDiagonal;
+};
+namespace DistanceRange
+{
+constexpr ParameterRange value{ 0.0, std::numeric_limits<double>::infinity() };
+}
 
 struct AlignmentOptions
 {
@@ -68,6 +95,8 @@ struct StepReport
   long nodes = 0;
   double seconds = 0;        // solver time
   double distance = 0;       // sum over corners of |v - v_input|^2 after the step
+  int64_t patches = -1;      // layout patches of the step's polycube (-1: none)
+  double hausdorff = -1;     // its symmetric Hausdorff distance to the input (-1: not measured)
   bool accepted = false;     // passed validation
   std::string validation;    // the failed check when not accepted
 };
@@ -87,6 +116,7 @@ struct AlignmentResult
   int quantizedPatches = 0;          // of the quantized one (with the reference)
   int outputPatches = 0;             // of `polycube`
   bool outputIsQuantized = false;    // keepFewerPatches chose the quantized polycube as `polycube`
+  HausdorffResult distance;          // of `polycube` from the input (symmetric Hausdorff, the input's units)
   std::vector<std::string> warnings;
 };
 
@@ -96,6 +126,9 @@ struct AlignmentResult
 AlignmentResult OptimizeAlignment(const Polycube& input, const std::vector<CandidatePair>* firstPairs,
   const std::vector<DummyVertex>* firstDummies, const AlignmentOptions& options,
   const std::function<void(double, const std::string&)>& progress = nullptr);
+
+// Throws InputError naming the first option outside its range (AlignmentRange).
+void CheckAlignmentOptions(const AlignmentOptions& options);
 
 // Sum over corners of |v - target|^2.
 double ShapeDistance(const Polycube& pc, const std::vector<Vec3>& target);

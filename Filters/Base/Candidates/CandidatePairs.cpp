@@ -2,6 +2,7 @@
 
 #include "Candidates/CornerLUT.h"
 #include "Common/Error.h"
+#include "Polycube/PlaneRanks.h"
 #include "Polycube/PolycubeGeometry.h"
 
 #include <CGAL/Delaunay_triangulation_3.h>
@@ -246,6 +247,45 @@ VoronoiResult ComputeCandidatePairs(const Polycube& pc, double boxPadding)
     if (pair.state == PairState::NotChosen && pair.alignedAxes != 0)
       pair.state = PairState::Aligned; // still kept level where it is level
   return result;
+}
+
+std::vector<CandidatePair> ComputePlaneOrderPairs(const Polycube& pc)
+{
+  const PlaneRanks ranks = RankPlanes(pc);
+  std::vector<CandidatePair> pairs;
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    const size_t levels = ranks.planes[axis].size();
+    std::vector<std::vector<int>> onLevel(levels);
+    for (size_t i = 0; i < pc.corners.size(); ++i)
+      onLevel[ranks.corner[i][axis]].push_back(static_cast<int>(i));
+    for (size_t level = 0; level + 1 < levels; ++level)
+    {
+      const int a = onLevel[level].front();
+      int b = -1;
+      double best = INFINITY;
+      for (int candidate : onLevel[level + 1])
+      {
+        const Vec3 d = pc.corners[candidate].position - pc.corners[a].position;
+        if (Dot(d, d) < best)
+        {
+          best = Dot(d, d);
+          b = candidate;
+        }
+      }
+      CandidatePair p;
+      p.a = a;
+      p.b = b;
+      p.state = PairState::Attract;
+      p.axis = axis;
+      p.delta = ranks.planes[axis][level + 1] - ranks.planes[axis][level];
+      for (int k = 0; k < 3; ++k)
+        if (k != axis && pc.corners[a].position[k] == pc.corners[b].position[k])
+          p.alignedAxes |= 1 << k;
+      pairs.push_back(p);
+    }
+  }
+  return pairs;
 }
 
 } // namespace polycube

@@ -49,8 +49,24 @@ struct VoronoiResult
 constexpr double kDefaultBoxPadding = 0.1;
 constexpr ParameterRange kBoxPaddingRange{ 0.0, 10.0 };
 
+// Where the candidate alignments come from: the thesis's Voronoi adjacency (4.1.2), or the order of the
+// planes along each axis — every two neighbouring planes (distinct corner coordinates), the alignments
+// Voronoi adjacency misses when the corners are far apart across the other axes (the thesis's figure 8.1).
+enum class CandidateMode : int
+{
+  Voronoi = 0,
+  PlaneOrder = 1
+};
+// The candidates of the default alignment method (plane merging).
+constexpr CandidateMode kDefaultCandidateMode = CandidateMode::PlaneOrder;
+
 // Corner positions are used as given (grid coordinates for the filters). Deterministic, and independent of
 // the order of the corners (up to renumbering) and of a translation.
 VoronoiResult ComputeCandidatePairs(const Polycube& pc, double boxPadding = kDefaultBoxPadding);
+
+// PlaneOrder candidates: per axis and per two neighbouring planes, one Attract pair on that axis (a on the
+// lower plane, b on the upper one: the upper plane's corner nearest to the lower plane's first corner),
+// delta = the planes' distance. Sorted by (axis, plane). Deterministic.
+std::vector<CandidatePair> ComputePlaneOrderPairs(const Polycube& pc);
 
 } // namespace polycube

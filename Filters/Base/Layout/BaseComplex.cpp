@@ -1,7 +1,7 @@
 #include "Layout/BaseComplex.h"
 
 #include "Common/Error.h"
-#include "Layout/PlaneRanks.h"
+#include "Polycube/PlaneRanks.h"
 
 #include <algorithm>
 #include <array>

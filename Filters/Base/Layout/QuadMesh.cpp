@@ -1,7 +1,7 @@
 #include "Layout/QuadMesh.h"
 
 #include "Common/Error.h"
-#include "Layout/PlaneRanks.h"
+#include "Polycube/PlaneRanks.h"
 
 #include <algorithm>
 #include <cmath>
@@ -160,6 +160,37 @@ QuadMesh BuildQuadMesh(const Polycube& pc, GridMode mode)
   // Both modes are one computation on integers: CornerPlanes is the unit grid of the ranked polycube (the
   // exact order of the planes), mapped back to the planes' coordinates.
   const PlaneRanks ranks = RankPlanes(pc); // also checks that the loops are planar and axis-aligned
+  if (mode == GridMode::Graded)
+  {
+    // The ranked polycube stretched so that each interval between planes has its number of cells: the unit
+    // grid of that, mapped back (an integer interval of n units gets n cells, so an integer polycube gives
+    // exactly its unit grid).
+    std::vector<int64_t> cells[3]; // per axis: grid index of each plane
+    for (int a = 0; a < 3; ++a)
+    {
+      const auto& p = ranks.planes[a];
+      cells[a].assign(p.size(), 0);
+      for (size_t r = 1; r < p.size(); ++r)
+        cells[a][r] = cells[a][r - 1] + std::max<int64_t>(1, static_cast<int64_t>(std::ceil(p[r] - p[r - 1])));
+    }
+    Polycube stretched = RankedPolycube(pc, ranks);
+    for (auto& c : stretched.corners)
+      for (int a = 0; a < 3; ++a)
+        c.position[a] = static_cast<double>(cells[a][static_cast<size_t>(c.position[a])]);
+    std::array<int64_t, 3> origin, size;
+    QuadMesh mesh = UnitSquares(UnitGridIndices(stretched, origin, size), size);
+    for (auto& point : mesh.points)
+      for (int a = 0; a < 3; ++a)
+      {
+        const int64_t i = static_cast<int64_t>(point[a]);
+        const size_t r = std::upper_bound(cells[a].begin(), cells[a].end(), i) - cells[a].begin() - 1;
+        const auto& p = ranks.planes[a];
+        point[a] = r + 1 < p.size()
+          ? p[r] + static_cast<double>(i - cells[a][r]) * (p[r + 1] - p[r]) / static_cast<double>(cells[a][r + 1] - cells[a][r])
+          : p[r];
+      }
+    return mesh;
+  }
   if (mode == GridMode::CornerPlanes)
   {
     const Polycube ranked = RankedPolycube(pc, ranks);

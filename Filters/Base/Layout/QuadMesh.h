@@ -13,7 +13,9 @@ namespace polycube
 enum class GridMode : int
 {
   UnitGrid = 0,     // every unit square of every face (corners must have integer coordinates)
-  CornerPlanes = 1  // the grid lines are the distinct corner coordinates along each axis (any polycube)
+  CornerPlanes = 1, // the grid lines are the distinct corner coordinates along each axis (any polycube)
+  Graded = 2        // the corner planes, each interval between them cut into equal cells of at most one
+                    // unit (any polycube; on an integer polycube exactly the unit grid)
 };
 
 struct QuadMesh

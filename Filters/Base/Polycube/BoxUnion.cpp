@@ -103,17 +103,7 @@ SurfaceMesh MakeBoxUnion(const BoxUnionOptions& o, BoxUnionReport* report)
     rep.solidCells = voxels.solidVoxels;
     // Each face plane moves by at most planeJitter of the smaller lattice interval beside it, so planes keep
     // their order (thin slabs stay thin, not inverted).
-    auto bound = [&](int axis, double plane) {
-      const auto& lines = g.lines[axis];
-      const size_t i = std::lower_bound(lines.begin(), lines.end(), plane) - lines.begin();
-      double gap = INFINITY;
-      if (i > 0)
-        gap = std::min(gap, lines[i] - lines[i - 1]);
-      if (i + 1 < lines.size())
-        gap = std::min(gap, lines[i + 1] - lines[i]);
-      return o.planeJitter * gap;
-    };
-    rep.jitterPlanes = o.planeJitter > 0 ? JitterFacePlanes(surface, bound, seed) : 0;
+    rep.jitterPlanes = o.planeJitter > 0 ? JitterFacePlanes(surface, NeighbouringIntervalBound(g, o.planeJitter), seed) : 0;
     if (o.triangulate)
     {
       SurfaceMesh triangles;

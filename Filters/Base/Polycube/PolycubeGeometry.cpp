@@ -64,4 +64,17 @@ double ShortestEdge(const Polycube& pc)
   return shortest;
 }
 
+std::vector<std::pair<int, int>> CoincidentCorners(const Polycube& pc)
+{
+  std::vector<std::pair<Vec3, int>> sorted;
+  for (size_t i = 0; i < pc.corners.size(); ++i)
+    sorted.push_back({ pc.corners[i].position, static_cast<int>(i) });
+  std::sort(sorted.begin(), sorted.end());
+  std::vector<std::pair<int, int>> same;
+  for (size_t i = 1; i < sorted.size(); ++i)
+    if (sorted[i].first == sorted[i - 1].first)
+      same.push_back({ std::min(sorted[i].second, sorted[i - 1].second), std::max(sorted[i].second, sorted[i - 1].second) });
+  return same;
+}
+
 } // namespace polycube

@@ -4,6 +4,9 @@
 
 #include "Polycube/Polycube.h"
 
+#include <utility>
+#include <vector>
+
 namespace polycube
 {
 
@@ -14,6 +17,9 @@ bool FaceContains(const Polycube& pc, int face, double u, double w);
 // Strictly inside the solid bounded by the polycube? Even-odd count of crossings of a ray in a fixed
 // generic direction (no axis-aligned degeneracies); points on the surface give either answer.
 bool SolidContains(const Polycube& pc, const Vec3& p);
+
+// Pairs of corners (smaller id first) at exactly the same position: a collapse.
+std::vector<std::pair<int, int>> CoincidentCorners(const Polycube& pc);
 
 // Shortest polycube edge (in the structure's coordinates): the scale of local tests.
 double ShortestEdge(const Polycube& pc);

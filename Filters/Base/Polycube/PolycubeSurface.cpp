@@ -72,8 +72,10 @@ void MarkNesting(CDT& cdt)
 
 } // namespace
 
-SurfaceMesh PolycubeSurface(const Polycube& pc)
+SurfaceMesh PolycubeSurface(const Polycube& pc, std::vector<int>* triangleFace)
 {
+  if (triangleFace)
+    triangleFace->clear();
   SurfaceMesh surface;
   for (const auto& c : pc.corners)
     surface.points.push_back(c.position);
@@ -121,9 +123,24 @@ SurfaceMesh PolycubeSurface(const Polycube& pc)
       if (LabelSign(face.label) < 0)
         std::swap(tri[1], tri[2]);
       surface.polygons.push_back(std::move(tri));
+      if (triangleFace)
+        triangleFace->push_back(static_cast<int>(f));
     }
   }
   return surface;
+}
+
+double PolycubeDiagonal(const Polycube& pc)
+{
+  std::vector<Vec3> points;
+  for (const auto& c : pc.corners)
+    points.push_back(c.position);
+  return ComputeBounds(points).Diagonal();
+}
+
+HausdorffResult PolycubeHausdorffDistance(const Polycube& a, const Polycube& b, double relativeErrorBound)
+{
+  return SymmetricHausdorffDistance(PolycubeSurface(a), PolycubeSurface(b), relativeErrorBound * PolycubeDiagonal(a));
 }
 
 } // namespace polycube

@@ -5,14 +5,25 @@
 // whatever the number of planes (the corner-plane grid would have far more).
 #pragma once
 
+#include "Mesh/HausdorffDistance.h"
 #include "Mesh/SurfaceMesh.h"
 #include "Polycube/Polycube.h"
+
+#include <vector>
 
 namespace polycube
 {
 
 // Points are the corners (same ids and positions); triangles counter-clockwise seen from outside. Throws
 // InputError when a face is not on one plane or its loops are not axis-aligned polygons.
-SurfaceMesh PolycubeSurface(const Polycube& polycube);
+// `triangleFace`, when given, receives each triangle's polycube face.
+SurfaceMesh PolycubeSurface(const Polycube& polycube, std::vector<int>* triangleFace = nullptr);
+
+// The symmetric Hausdorff distance between two polycubes' surfaces (CGAL, Mesh/HausdorffDistance), to within
+// `relativeErrorBound` times the first one's bounding-box diagonal.
+HausdorffResult PolycubeHausdorffDistance(const Polycube& a, const Polycube& b, double relativeErrorBound = 1e-5);
+
+// The bounding-box diagonal of a polycube's corners.
+double PolycubeDiagonal(const Polycube& polycube);
 
 } // namespace polycube

@@ -81,9 +81,11 @@ bool BlockConnected(int mask)
 
 } // namespace
 
-VoxelGrid VoxelizeSurface(const SurfaceMesh& mesh, int resolution)
+namespace
 {
-  CheckParameter("voxel Resolution", resolution, VoxelRange::resolution);
+
+void CheckMeshToVoxelize(const SurfaceMesh& mesh)
+{
   if (mesh.points.empty() || mesh.polygons.empty())
   {
     throw InputError("the mesh to voxelize is empty");
@@ -92,30 +94,41 @@ VoxelGrid VoxelizeSurface(const SurfaceMesh& mesh, int resolution)
     for (double v : mesh.points[i])
       if (!std::isfinite(v))
         throw InputError(Message("point ", i, " of the mesh to voxelize has a non-finite coordinate"));
-  const Bounds b = ComputeBounds(mesh.points);
-  const double longest = b.LongestSide();
-  if (!(longest > 0))
+  if (!(ComputeBounds(mesh.points).LongestSide() > 0))
   {
     throw InputError("the mesh to voxelize has zero extent");
   }
-  const double cell = longest / resolution;
+}
+
+// The voxel whose [lines[k], lines[k+1]) holds v (clamped).
+int Slot(const std::vector<double>& lines, double v)
+{
+  const int k = static_cast<int>(std::upper_bound(lines.begin(), lines.end(), v) - lines.begin()) - 1;
+  return std::min(std::max(k, 0), static_cast<int>(lines.size()) - 2);
+}
+
+} // namespace
+
+VoxelGrid VoxelizeOnLines(const SurfaceMesh& mesh, const std::vector<double> lines[3])
+{
+  CheckMeshToVoxelize(mesh);
   VoxelGrid g;
   for (int a = 0; a < 3; ++a)
   {
-    const double extent = b.max[a] - b.min[a];
-    const int n = std::max(1, static_cast<int>(std::ceil(extent / cell - 1e-9)));
-    // Centred on the mesh, with one empty layer of padding on each side.
-    const double origin = b.min[a] - 0.5 * (n * cell - extent) - cell;
-    for (int i = 0; i <= n + 2; ++i)
-      g.lines[a].push_back(origin + i * cell);
+    g.lines[a] = lines[a];
+    if (g.lines[a].size() < 2 || !std::is_sorted(g.lines[a].begin(), g.lines[a].end()) ||
+      std::adjacent_find(g.lines[a].begin(), g.lines[a].end()) != g.lines[a].end())
+      throw InputError(Message("the voxel lattice along ", AxisName(a), " needs increasing lines"));
   }
   const int n0 = g.Size(0), n1 = g.Size(1), n2 = g.Size(2);
   g.filled.assign(static_cast<size_t>(n0) * n1 * n2, 0);
 
-  // Column (i, j) is the line through the voxel centres, nudged by an irrational fraction of a cell so it
+  // Column (i, j) is the line through the voxel centres, nudged by an irrational fraction of the voxel so it
   // passes through no mesh vertex or edge in practice.
   std::vector<std::vector<double>> crossings(static_cast<size_t>(n0) * n1);
   const double nudgeX = 0.5 + 1e-6 * 0.7071067811865476, nudgeY = 0.5 + 1e-6 * 0.5773502691896258;
+  auto columnX = [&](int i) { return g.lines[0][i] + nudgeX * (g.lines[0][i + 1] - g.lines[0][i]); };
+  auto columnY = [&](int j) { return g.lines[1][j] + nudgeY * (g.lines[1][j + 1] - g.lines[1][j]); };
   for (const auto& poly : mesh.polygons)
   {
     for (size_t t = 1; t + 1 < poly.size(); ++t)
@@ -128,15 +141,13 @@ VoxelGrid VoxelizeSurface(const SurfaceMesh& mesh, int resolution)
         continue; // vertical triangle: no column crosses its interior
       const double xmin = std::min({ p0[0], p1[0], p2[0] }), xmax = std::max({ p0[0], p1[0], p2[0] });
       const double ymin = std::min({ p0[1], p1[1], p2[1] }), ymax = std::max({ p0[1], p1[1], p2[1] });
-      const int i0 = std::max(0, static_cast<int>(std::floor((xmin - g.lines[0][0]) / cell - nudgeX)));
-      const int i1 = std::min(n0 - 1, static_cast<int>(std::ceil((xmax - g.lines[0][0]) / cell - nudgeX)));
-      const int j0 = std::max(0, static_cast<int>(std::floor((ymin - g.lines[1][0]) / cell - nudgeY)));
-      const int j1 = std::min(n1 - 1, static_cast<int>(std::ceil((ymax - g.lines[1][0]) / cell - nudgeY)));
+      const int i0 = std::max(0, Slot(g.lines[0], xmin) - 1), i1 = std::min(n0 - 1, Slot(g.lines[0], xmax) + 1);
+      const int j0 = std::max(0, Slot(g.lines[1], ymin) - 1), j1 = std::min(n1 - 1, Slot(g.lines[1], ymax) + 1);
       for (int j = j0; j <= j1; ++j)
         for (int i = i0; i <= i1; ++i)
         {
-          const double x = g.lines[0][0] + (i + nudgeX) * cell;
-          const double y = g.lines[1][0] + (j + nudgeY) * cell;
+          const double x = columnX(i);
+          const double y = columnY(j);
           const double u = ((x - p0[0]) * (p2[1] - p0[1]) - (p2[0] - p0[0]) * (y - p0[1])) / det;
           const double v = ((p1[0] - p0[0]) * (y - p0[1]) - (x - p0[0]) * (p1[1] - p0[1])) / det;
           if (u < 0 || v < 0 || u + v > 1)
@@ -161,6 +172,49 @@ VoxelGrid VoxelizeSurface(const SurfaceMesh& mesh, int resolution)
       }
     }
   return g;
+}
+
+VoxelGrid VoxelizeSurface(const SurfaceMesh& mesh, int resolution)
+{
+  CheckParameter("voxel Resolution", resolution, VoxelRange::resolution);
+  CheckMeshToVoxelize(mesh);
+  const Bounds b = ComputeBounds(mesh.points);
+  const double cell = b.LongestSide() / resolution;
+  std::vector<double> lines[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    const double extent = b.max[a] - b.min[a];
+    const int n = std::max(1, static_cast<int>(std::ceil(extent / cell - 1e-9)));
+    // Centred on the mesh, with one empty layer of padding on each side.
+    const double origin = b.min[a] - 0.5 * (n * cell - extent) - cell;
+    for (int i = 0; i <= n + 2; ++i)
+      lines[a].push_back(origin + i * cell);
+  }
+  return VoxelizeOnLines(mesh, lines);
+}
+
+std::array<std::vector<double>, 3> QuantileLattice(const SurfaceMesh& mesh, int resolution)
+{
+  CheckParameter("voxel Resolution", resolution, VoxelRange::resolution);
+  CheckMeshToVoxelize(mesh);
+  std::array<std::vector<double>, 3> lines;
+  for (int a = 0; a < 3; ++a)
+  {
+    std::vector<double> values;
+    for (const Vec3& p : mesh.points)
+      values.push_back(p[a]);
+    std::sort(values.begin(), values.end());
+    auto& l = lines[a];
+    for (int i = 0; i <= resolution; ++i)
+      l.push_back(values[static_cast<size_t>(std::llround(static_cast<double>(i) / resolution * (values.size() - 1)))]);
+    l.erase(std::unique(l.begin(), l.end()), l.end());
+    if (l.size() < 2)
+      throw InputError(Message("the mesh is flat along ", AxisName(a), ": no lattice"));
+    // One empty layer of padding on each side.
+    l.insert(l.begin(), l.front() - (l[1] - l[0]));
+    l.push_back(l.back() + (l.back() - l[l.size() - 2]));
+  }
+  return lines;
 }
 
 void RepairVoxels(VoxelGrid& g, VoxelReport* report)
@@ -363,15 +417,32 @@ SurfaceMesh MakeVoxelPolycube(const SurfaceMesh& mesh, const VoxelOptions& optio
     "larger offsets can fold the polycube");
   VoxelReport local;
   VoxelReport& rep = report ? *report : local;
-  VoxelGrid grid = VoxelizeSurface(mesh, options.resolution);
+  const bool uniform = options.lattice == VoxelLattice::Uniform;
+  VoxelGrid grid = uniform ? VoxelizeSurface(mesh, options.resolution)
+                           : VoxelizeOnLines(mesh, QuantileLattice(mesh, options.resolution).data());
   RepairVoxels(grid, &rep);
   SurfaceMesh surface = VoxelBoundary(grid, options.triangulate);
   if (options.planeJitter > 0.0)
   {
     const double cell = grid.lines[0][1] - grid.lines[0][0];
-    rep.jitterPlanes = JitterFacePlanes(surface, options.planeJitter * cell, options.seed);
+    rep.jitterPlanes = uniform ? JitterFacePlanes(surface, options.planeJitter * cell, options.seed)
+                               : JitterFacePlanes(surface, NeighbouringIntervalBound(grid, options.planeJitter), options.seed);
   }
   return surface;
+}
+
+std::function<double(int axis, double plane)> NeighbouringIntervalBound(const VoxelGrid& grid, double fraction)
+{
+  return [lines = grid.lines, fraction](int axis, double plane) {
+    const auto& l = lines[axis];
+    const size_t i = std::lower_bound(l.begin(), l.end(), plane) - l.begin();
+    double gap = INFINITY;
+    if (i > 0)
+      gap = std::min(gap, l[i] - l[i - 1]);
+    if (i + 1 < l.size())
+      gap = std::min(gap, l[i + 1] - l[i]);
+    return fraction * gap;
+  };
 }
 
 } // namespace polycube

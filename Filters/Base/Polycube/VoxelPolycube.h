@@ -5,6 +5,7 @@
 #include "Common/ParameterRange.h"
 #include "Mesh/SurfaceMesh.h"
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <vector>
@@ -32,10 +33,20 @@ struct VoxelGrid
   }
 };
 
+// The voxel lattice: uniform cubes, or lines at quantiles of the mesh's vertex coordinates along each axis
+// (uneven spacing: the planes of the polycube lie on no uniform lattice, as in real polycube maps).
+enum class VoxelLattice : int
+{
+  Uniform = 0,
+  Quantiles = 1
+};
+
 struct VoxelOptions
 {
-  int resolution = 12;       // voxels along the longest side of the input's bounding box
-  double planeJitter = 0.0;  // max random offset of each face plane, in voxels; must be < 0.5
+  int resolution = 12;       // voxels along the longest side of the input's bounding box (Quantiles: per axis)
+  VoxelLattice lattice = VoxelLattice::Uniform;
+  double planeJitter = 0.0;  // max random offset of each face plane, in voxels (Quantiles: of its smaller
+                             // neighbouring interval); must be < 0.5
   uint64_t seed = 1;         // of the offsets (deterministic)
   bool triangulate = true;   // split each boundary square in two triangles
 };
@@ -58,8 +69,13 @@ struct VoxelReport
   int jitterPlanes = 0;            // independent planes that got an offset
 };
 
-// Marks voxels whose centres are inside the closed mesh (parity of crossings along z).
+// Marks voxels whose centres are inside the closed mesh (parity of crossings along z): on a uniform lattice
+// of `resolution` cubes along the longest side, or on given increasing lines per axis.
 VoxelGrid VoxelizeSurface(const SurfaceMesh& closedMesh, int resolution);
+VoxelGrid VoxelizeOnLines(const SurfaceMesh& closedMesh, const std::vector<double> lines[3]);
+// Lines at the quantiles 0, 1/resolution, ..., 1 of the mesh's vertex coordinates per axis, padded by one
+// interval on each side.
+std::array<std::vector<double>, 3> QuantileLattice(const SurfaceMesh& closedMesh, int resolution);
 
 // Keeps the largest 6-connected solid piece, fills cavities, and adds voxels until no edge or vertex of the
 // boundary is non-manifold (every 2x2x2 block has 6-connected solid and empty parts).
@@ -73,6 +89,9 @@ SurfaceMesh VoxelBoundary(const VoxelGrid& grid, bool triangulate);
 int JitterFacePlanes(SurfaceMesh& surface, double maxOffset, uint64_t seed);
 // The same with an offset bound per plane (axis, coordinate): for planes on a lattice of uneven spacing.
 int JitterFacePlanes(SurfaceMesh& surface, const std::function<double(int axis, double plane)>& maxOffset, uint64_t seed);
+
+// A plane offset bound for JitterFacePlanes: `fraction` of the smaller lattice interval beside the plane.
+std::function<double(int axis, double plane)> NeighbouringIntervalBound(const VoxelGrid& grid, double fraction);
 
 // The whole generator. Throws InputError for bad parameters or when nothing is inside the mesh.
 SurfaceMesh MakeVoxelPolycube(const SurfaceMesh& closedMesh, const VoxelOptions& options, VoxelReport* report);

@@ -1,4 +1,4 @@
-#include "Layout/PlaneRanks.h"
+#include "Polycube/PlaneRanks.h"
 
 #include "Common/Error.h"
 
