@@ -8,9 +8,11 @@ from paraview import simple
 from paraview.simple import ColorBy, GetActiveSource, GetActiveViewOrCreate, Hide, Render, ResetCamera, SetActiveSource, Show
 
 
-def build_polycube_layout_pipeline(source=None, alpha=None, beta=None, show=True):
-    """Returns the QuadGrid proxy; `show` displays the layout by patch with its separatrices. alpha and beta
-    default to AlignmentSolve's own defaults."""
+def build_polycube_layout_pipeline(source=None, max_distance=None, max_distance_unit=None, method=None, alpha=None,
+                                   beta=None, show=True):
+    """Returns the QuadGrid proxy; `show` displays the layout by patch with its separatrices. Every parameter
+    defaults to the filters' own: method "PlaneMerge" (or "Thesis") within max_distance (max_distance_unit
+    "PercentOfDiagonal" or "World"); alpha and beta weigh the thesis's steps."""
     try:
         import polycube_chain  # the plugin's own module: the chain is wired there, once
     except ImportError:
@@ -18,8 +20,12 @@ def build_polycube_layout_pipeline(source=None, alpha=None, beta=None, show=True
     source = source or GetActiveSource()
     if source is None:
         raise RuntimeError("select a polycube surface first (the active source)")
+    parameters = {"max_distance": max_distance, "max_distance_unit": max_distance_unit, "method": method,
+                  "alpha": alpha, "beta": beta}
+    if method is not None:  # the candidates each method takes from VoronoiAdjacency
+        parameters["candidate_mode"] = "Voronoi" if method == "Thesis" else "PlaneOrder"
     extract, voronoi, dummies, solve, layout = polycube_chain.connect_proxies(
-        source, simple, {"alpha": alpha, "beta": beta}, registration_names=True)
+        source, simple, parameters, registration_names=True)
     SetActiveSource(layout)
     if not show:
         return layout

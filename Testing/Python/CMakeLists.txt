@@ -56,14 +56,15 @@ polycube_python_test(voronoi_dummies test_voronoi_dummies.py INTERPRETERS "${POL
 polycube_python_test(image.bunny_before_after test_image_bunny_after.py
   INTERPRETERS "${POLYCUBE_SYSTEM_PYTHON}" LABELS "image")
 
-# The alignment filter's LP models of every Data polycube (with the objectives it reports), re-solved by the
+# The thesis method's LP models of every Data polycube (with the objectives it reports), re-solved by the
 # reference solvers in reference.solver_vs_scip_gurobi.
 file(GLOB polycube_data_models RELATIVE "${POLYCUBE_DATA_DIR}" "${POLYCUBE_DATA_DIR}/*.obj")
 foreach(file IN LISTS polycube_data_models)
   get_filename_component(model "${file}" NAME_WE)
   add_test(NAME models.${model}
     COMMAND "${PROJECT_SOURCE_DIR}/polycube-layout" "${POLYCUBE_DATA_DIR}/${file}"
-      -o "${CMAKE_BINARY_DIR}/Testing/Models/${model}" --save-models "${CMAKE_BINARY_DIR}/Testing/Models/${model}"
+      -o "${CMAKE_BINARY_DIR}/Testing/Models/${model}" --method thesis
+      --save-models "${CMAKE_BINARY_DIR}/Testing/Models/${model}"
       --no-pictures -q)
   set_tests_properties(models.${model} PROPERTIES FIXTURES_SETUP alignment_models
     ENVIRONMENT "BUILD_DIR=${CMAKE_BINARY_DIR}" LABELS "solver" TIMEOUT 600)

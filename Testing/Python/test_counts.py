@@ -1,7 +1,9 @@
-"""Count regression over every Data polycube, through the whole chain (pipeline.run): corners, edges, faces,
-genus, pairs (attracting per axis), dummies, alignments per step, patches of the input layout, of the
-quantization-only result and of the optimised one, and the final objective. Compared exactly with
-Testing/Data/counts.json.
+"""Count regression over every Data polycube, through the whole chain (pipeline.run), for both methods,
+compared exactly with Testing/Data/counts.json: the thesis's ("thesis": corners, edges, faces, genus, pairs
+(attracting per axis), dummies, alignments per step, patches of the input layout, of the quantization-only
+result and of the optimised one, and the final objective) and plane merging, the default ("planes": the
+input's and the output's patches, planes merged, the distance moved and the one allowed, in % of the
+diagonal).
 
 Regenerate (then review `git diff Testing/Data/counts.json` before committing):
     POLYCUBE_UPDATE_BASELINES=1 scripts/test.sh -R counts
@@ -17,8 +19,10 @@ from polycubelayout import pipeline
 TABLE = os.path.join(os.path.dirname(BASELINE_DIR), "counts.json")
 
 
-def row_of(path):
-    r = pipeline.run(path, pipeline.Parameters(), log=lambda *a: None)["report"]
+def thesis_row(path):
+    thesis = pipeline.Parameters(method=pipeline.METHODS["thesis"],
+                                 candidate_mode=pipeline.CANDIDATES[pipeline.METHODS["thesis"]])
+    r = pipeline.run(path, thesis, log=lambda *a: None)["report"]
     final = [s for s in r["steps"] if s["step"] == "f"]
     return {
         "corners": r["corners"], "edges": r["edges"], "faces": r["faces"], "genus": r["genus"],
@@ -31,9 +35,21 @@ def row_of(path):
     }
 
 
+def planes_row(path):
+    r = pipeline.run(path, pipeline.Parameters(), log=lambda *a: None)["report"]
+    return {
+        "corners": r["corners"], "genus": r["genus"], "input_patches": r["input_patches"],
+        "output_patches": r["output_patches"], "planes_merged": r["total_alignments"],
+        "hausdorff_percent": float("%.6g" % r["hausdorff_percent"]),
+        "max_distance_percent": float("%.6g" % r["parameters"]["max_distance_percent"]), "valid": r["valid"],
+    }
+
+
 class CountRegression(unittest.TestCase):
     def test_counts_match_the_table(self):
-        table = {os.path.basename(p): row_of(p) for p in sorted(glob.glob(os.path.join(DATA_DIR, "*.obj")))}
+        files = sorted(glob.glob(os.path.join(DATA_DIR, "*.obj")))
+        table = {"thesis": {os.path.basename(p): thesis_row(p) for p in files},
+                 "planes": {os.path.basename(p): planes_row(p) for p in files}}
         if os.environ.get("POLYCUBE_UPDATE_BASELINES") == "1":
             with open(TABLE, "w") as out:
                 json.dump(table, out, indent=1, sort_keys=True)
@@ -41,11 +57,14 @@ class CountRegression(unittest.TestCase):
             print("count table updated:", TABLE)
         with open(TABLE) as f:
             expected = json.load(f)
-        self.assertEqual(sorted(table), sorted(expected), "Data files and table rows differ")
-        for name in sorted(table):
-            self.assertEqual(table[name], expected[name], name)
-            self.assertTrue(table[name]["valid"], name)
-            self.assertLessEqual(table[name]["output_patches"], table[name]["input_patches"], name)
+        for method in ("thesis", "planes"):
+            self.assertEqual(sorted(table[method]), sorted(expected[method]), "Data files and table rows differ")
+            for name, row in sorted(table[method].items()):
+                self.assertEqual(row, expected[method][name], (method, name))
+                self.assertTrue(row["valid"], name)
+                self.assertLessEqual(row["output_patches"], row["input_patches"], name)
+        for name, row in table["planes"].items():
+            self.assertLessEqual(row["hausdorff_percent"], row["max_distance_percent"], name)
 
 
 if __name__ == "__main__":

@@ -44,7 +44,7 @@ class ParaViewGuiSmoke(unittest.TestCase):
         self.assertTrue(report["active_source"], "the macro did not leave its QuadGrid active")
 
         with open(os.path.join(SOURCE_DIR, "Testing", "Data", "counts.json")) as f:
-            expected = json.load(f)[MODEL]
+            expected = json.load(f)["planes"][MODEL]  # the macro runs the default method
         self.assertEqual(report["patches"], expected["output_patches"])
         self.assertEqual(report["non_rectangular"], 0)
 

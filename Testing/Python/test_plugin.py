@@ -103,6 +103,16 @@ class PluginTest(unittest.TestCase):
         mesh = servermanager.Fetch(layout, idx=0)
         self.assertGreater(mesh.GetFieldData().GetArray("NumberOfPatches").GetValue(0), 0)
         self.assertIsNotNone(simple.FindSource("AlignmentSolve"))
+        # The macro's own parameters: no distance keeps the input's layout; the thesis's method on demand.
+        simple.SetActiveSource(reader)
+        layout = namespace["build_polycube_layout_pipeline"](max_distance=0, show=False)
+        layout.UpdatePipeline()
+        self.assertEqual(servermanager.Fetch(layout, idx=0).GetFieldData().GetArray("NumberOfPatches").GetValue(0), 34)
+        simple.SetActiveSource(reader)
+        layout = namespace["build_polycube_layout_pipeline"](method="Thesis", show=False)
+        layout.UpdatePipeline()
+        solve = layout.Input  # QuadGrid's input: this macro call's AlignmentSolve
+        self.assertEqual(servermanager.Fetch(solve, idx=0).GetFieldData().GetArray("Method").GetValue(0), 0)
 
     def test_bad_input_gives_empty_output_not_a_crash(self):
         # A sphere is closed and manifold but its cells are not axis-aligned.

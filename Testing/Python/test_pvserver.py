@@ -67,11 +67,11 @@ class PvServerTest(unittest.TestCase):
         chain = paraview_chain(reader)
         extract, solve, layout = chain[0], chain[3], chain[4]
         with open(os.path.join(SOURCE_DIR, "Testing", "Data", "counts.json")) as f:
-            expected = json.load(f)[MODEL]
+            expected = json.load(f)["planes"][MODEL]  # the default chain
         structure = servermanager.Fetch(extract, idx=0)
         self.assertEqual(structure.GetNumberOfPoints(), expected["corners"])
         optimized = servermanager.Fetch(solve, idx=0).GetFieldData()
-        self.assertEqual(optimized.GetArray("TotalAlignments").GetValue(0), expected["total_alignments"])
+        self.assertEqual(optimized.GetArray("TotalAlignments").GetValue(0), expected["planes_merged"])
         self.assertEqual(optimized.GetArray("InputPatches").GetValue(0), expected["input_patches"])
         self.assertLessEqual(optimized.GetArray("HausdorffDistance").GetValue(0), optimized.GetArray("MaxDistance").GetValue(0))
         mesh = servermanager.Fetch(layout, idx=0).GetFieldData()
