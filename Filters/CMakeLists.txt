@@ -10,7 +10,8 @@ set(classes
   vtkDummyEdges
   vtkAlignmentSolve
   vtkVoxelPolycube
-  vtkBoxUnionSource)
+  vtkBoxUnionSource
+  vtkPolycubeDistance)
 
 vtk_module_add_module(PolycubeLayout::Filters
   CLASSES ${classes}

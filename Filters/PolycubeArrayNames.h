@@ -83,6 +83,7 @@ constexpr const char* OutputPatches = "OutputPatches";         // double: the ou
 constexpr const char* OutputIsQuantized = "OutputIsQuantized"; // int: 1 when KeepFewerPatches chose the quantized polycube
 constexpr const char* Method = "Method";                       // int: 0 Thesis, 1 PlaneMerge
 constexpr const char* HausdorffDistance = "HausdorffDistance"; // double: the output's symmetric Hausdorff distance from the input (world)
+constexpr const char* HausdorffDistanceBound = "HausdorffDistanceBound"; // double: an upper bound of it (PolycubeDistance)
 constexpr const char* HausdorffDistancePercent = "HausdorffDistancePercent"; // double: the same in % of the input's diagonal
 constexpr const char* MaxDistance = "MaxDistance";             // double: the distance PlaneMerge was allowed (world; -1: none, Thesis)
 

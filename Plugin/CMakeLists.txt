@@ -8,6 +8,7 @@ paraview_add_plugin(PolycubeLayout
     PolycubeExtract.xml
     VoxelPolycube.xml
     BoxUnionSource.xml
+    PolycubeDistance.xml
     OFFReader.xml
     QuadGrid.xml
     VoronoiAdjacency.xml

@@ -38,7 +38,7 @@ struct PlaneMergeOptions
   double maxDistance = 0.0;       // in the polycube's own units (the filters' grid units); >= 0
   double timeLimitSeconds = 0.0;  // the whole search; 0: none (reached: the best found so far)
   bool useTetGen = true;          // TetGen volume check of the result
-  double relativeErrorBound = 1e-5; // of the Hausdorff measurement, relative to the bounding-box diagonal
+  double relativeErrorBound = kDefaultRelativeErrorBound; // of the distance measurement, / the diagonal
 };
 
 // `candidates` (any pairs; those in state Attract allow their two levels to merge) and `guards`, when null,

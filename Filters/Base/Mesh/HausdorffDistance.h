@@ -4,6 +4,7 @@
 // the shape move", "how far did it move") are this number.
 #pragma once
 
+#include "Common/ParameterRange.h"
 #include "Mesh/SurfaceMesh.h"
 
 namespace polycube
@@ -18,6 +19,10 @@ struct HausdorffResult
   int fromB[2] = { -1, -1 };
   double UpperBound() const { return this->estimate + this->errorBound; }
 };
+
+// The error bound a measurement uses unless told otherwise, relative to a bounding-box diagonal, and its range.
+constexpr double kDefaultRelativeErrorBound = 1e-5;
+constexpr ParameterRange kRelativeErrorBoundRange{ 0.0, 0.1, false, true };
 
 // Both surfaces must be triangles (PolycubeSurface gives them); errorBound > 0 in the surfaces' units.
 // Throws InputError on an empty or non-triangle surface.

@@ -21,7 +21,8 @@ SurfaceMesh PolycubeSurface(const Polycube& polycube, std::vector<int>* triangle
 
 // The symmetric Hausdorff distance between two polycubes' surfaces (CGAL, Mesh/HausdorffDistance), to within
 // `relativeErrorBound` times the first one's bounding-box diagonal.
-HausdorffResult PolycubeHausdorffDistance(const Polycube& a, const Polycube& b, double relativeErrorBound = 1e-5);
+HausdorffResult PolycubeHausdorffDistance(
+  const Polycube& a, const Polycube& b, double relativeErrorBound = kDefaultRelativeErrorBound);
 
 // The bounding-box diagonal of a polycube's corners.
 double PolycubeDiagonal(const Polycube& polycube);
