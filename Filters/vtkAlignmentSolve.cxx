@@ -172,6 +172,8 @@ void vtkAlignmentSolve::Execute(vtkInformationVector** inputVector, vtkInformati
   vtkPolyData* surface = vtkPolyData::GetData(outputVector, 1);
   vtkPolyData* quantized = vtkPolyData::GetData(outputVector, 2);
   vtkTable* table = vtkTable::GetData(outputVector, 3);
+  CheckChoice("Method", this->Method, { "Thesis", "PlaneMerge" });
+  CheckChoice("MaxDistanceUnit", this->MaxDistanceUnit, { "World", "PercentOfDiagonal" });
   namespace A = PolycubeArrays;
   PolycubeStructure structure;
   structure.Read(input);

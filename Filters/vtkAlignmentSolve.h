@@ -64,7 +64,7 @@ public:
 
   ///@{
   /// PlaneMerge (1, default): the coarsest layout within MaxDistance; Thesis (0): algorithm 5.1.
-  vtkSetClampMacro(Method, int, Thesis, PlaneMerge);
+  vtkSetMacro(Method, int);
   vtkGetMacro(Method, int);
   void SetMethodToThesis() { this->SetMethod(Thesis); }
   void SetMethodToPlaneMerge() { this->SetMethod(PlaneMerge); }
@@ -83,7 +83,7 @@ public:
   ///@{
   /// World (0): MaxDistance in world units; PercentOfDiagonal (1, default): in % of the input's
   /// bounding-box diagonal.
-  vtkSetClampMacro(MaxDistanceUnit, int, World, PercentOfDiagonal);
+  vtkSetMacro(MaxDistanceUnit, int);
   vtkGetMacro(MaxDistanceUnit, int);
   ///@}
 

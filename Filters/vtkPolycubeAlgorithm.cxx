@@ -46,6 +46,21 @@ int vtkPolycubeAlgorithm::RequestData(
   return 1;
 }
 
+void vtkPolycubeAlgorithm::CheckChoice(const char* name, int value, std::initializer_list<const char*> choices)
+{
+  if (value >= 0 && value < static_cast<int>(choices.size()))
+    return;
+  std::string list;
+  int i = 0;
+  for (const char* choice : choices)
+  {
+    if (i > 0)
+      list += i + 1 == static_cast<int>(choices.size()) ? " or " : ", ";
+    list += std::to_string(i++) + " (" + choice + ")";
+  }
+  throw polycube::InputError(std::string(name) + " must be " + list + "; got " + std::to_string(value));
+}
+
 void vtkPolycubeAlgorithm::ReportProgress(double fraction, const std::string& text)
 {
   this->SetProgressText(text.c_str());

@@ -14,6 +14,7 @@
 #include "PolycubeLayoutFiltersModule.h"
 #include "vtkPolyDataAlgorithm.h"
 
+#include <initializer_list>
 #include <string>
 
 class POLYCUBELAYOUTFILTERS_EXPORT vtkPolycubeAlgorithm : public vtkPolyDataAlgorithm
@@ -35,6 +36,10 @@ protected:
 
   // Progress with a one-line description (shown by ParaView, printed by the command line).
   void ReportProgress(double fraction, const std::string& text);
+
+  // An enumeration property (set with vtkSetMacro, so a wrong value is not silently clamped) must be one of
+  // `choices` (0, 1, ...); throws InputError "GridMode must be 0 (UnitGrid), 1 (CornerPlanes) or ...; got 7".
+  static void CheckChoice(const char* name, int value, std::initializer_list<const char*> choices);
 
 private:
   vtkPolycubeAlgorithm(const vtkPolycubeAlgorithm&) = delete;

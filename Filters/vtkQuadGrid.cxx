@@ -128,6 +128,7 @@ void vtkQuadGrid::Execute(vtkInformationVector** inputVector, vtkInformationVect
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkPolyData* quads = vtkPolyData::GetData(outputVector, 0);
   vtkPolyData* separatrices = vtkPolyData::GetData(outputVector, 1);
+  CheckChoice("GridMode", this->GridMode, { "UnitGrid", "CornerPlanes", "Graded" });
   namespace A = PolycubeArrays;
   PolycubeStructure structure;
   structure.Read(input);

@@ -44,7 +44,7 @@ public:
   /// Graded (2, default): the corner planes, each interval cut into equal cells of at most one grid unit
   /// (any polycube; on an integer polycube exactly the unit grid); UnitGrid (0): unit squares of an integer
   /// polycube (an error otherwise); CornerPlanes (1): the corner planes only (the coarsest quad mesh).
-  vtkSetClampMacro(GridMode, int, UnitGrid, Graded);
+  vtkSetMacro(GridMode, int);
   vtkGetMacro(GridMode, int);
   void SetGridModeToUnitGrid() { this->SetGridMode(UnitGrid); }
   void SetGridModeToCornerPlanes() { this->SetGridMode(CornerPlanes); }

@@ -44,6 +44,7 @@ void vtkVoronoiAdjacency::Execute(vtkInformationVector** inputVector, vtkInforma
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   vtkPolyData* voronoi = vtkPolyData::GetData(outputVector, 1);
+  CheckChoice("CandidateMode", this->CandidateMode, { "Voronoi", "PlaneOrder" });
   namespace A = PolycubeArrays;
   PolycubeStructure structure;
   structure.Read(input);

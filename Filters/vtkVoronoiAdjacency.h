@@ -47,7 +47,7 @@ public:
   ///@{
   /// PlaneOrder (1, default): every two neighbouring planes along each axis; Voronoi (0): the thesis's
   /// Voronoi adjacency.
-  vtkSetClampMacro(CandidateMode, int, Voronoi, PlaneOrder);
+  vtkSetMacro(CandidateMode, int);
   vtkGetMacro(CandidateMode, int);
   void SetCandidateModeToVoronoi() { this->SetCandidateMode(Voronoi); }
   void SetCandidateModeToPlaneOrder() { this->SetCandidateMode(PlaneOrder); }

@@ -47,6 +47,7 @@ void vtkVoxelPolycube::Execute(vtkInformationVector** inputVector, vtkInformatio
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  CheckChoice("Lattice", this->Lattice, { "Uniform", "Quantiles" });
   const polycube::SurfaceMesh mesh = PolycubeVTK::ToSurfaceMesh(input, nullptr);
   polycube::VoxelOptions options;
   options.resolution = this->Resolution;

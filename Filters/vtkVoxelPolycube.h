@@ -41,7 +41,7 @@ public:
   /// Uniform (0, default): cubes, Resolution along the longest side; Quantiles (1): Resolution intervals per
   /// axis with lines at quantiles of the mesh's vertex coordinates (planes on no uniform lattice; PlaneJitter
   /// is then a fraction of each plane's smaller neighbouring interval).
-  vtkSetClampMacro(Lattice, int, Uniform, Quantiles);
+  vtkSetMacro(Lattice, int);
   vtkGetMacro(Lattice, int);
   ///@}
 

@@ -234,11 +234,14 @@ class _Run:
         self.timings["adjacency"] = _update(voronoi, "VoronoiAdjacency", self.log)
         pairs = voronoi.GetOutput(0)
         attract = pairs.GetFieldData().GetArray(names.AttractPairs).GetTuple3(0)
-        self.log("adjacency: %d pairs, attracting x %d, y %d, z %d (%.3f s)" % (
-            _field(pairs, names.NumberOfPairs), attract[0], attract[1], attract[2], self.timings["adjacency"]))
+        kind = "Voronoi pairs" if _field(pairs, names.CandidateMode) == PolycubeLayoutFilters.vtkVoronoiAdjacency.Voronoi \
+            else "neighbouring-plane pairs"
+        self.log("adjacency: %d %s, attracting x %d, y %d, z %d (%.3f s)" % (
+            _field(pairs, names.NumberOfPairs), kind, attract[0], attract[1], attract[2], self.timings["adjacency"]))
         self.timings["dummies"] = _update(dummies, "DummyEdges", self.log)
-        self.log("dummies: %d (%.3f s)" % (_field(dummies.GetOutput(), names.NumberOfDummies),
-                                           self.timings["dummies"]))
+        self.log("dummies: %d, plane guards: %d (%.3f s)" % (
+            _field(dummies.GetOutput(), names.NumberOfDummies), _field(dummies.GetOutput(), names.NumberOfGuards),
+            self.timings["dummies"]))
         return pairs
 
     def align(self, solve, models_dir):

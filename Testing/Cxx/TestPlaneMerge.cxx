@@ -8,7 +8,10 @@
 #include "Candidates/PlaneGuards.h"
 #include "Common/Error.h"
 #include "Layout/BaseComplex.h"
+#include "Layout/QuadLayout.h"
 #include "Layout/QuadMesh.h"
+#include "Mesh/SurfaceIO.h"
+#include "Polycube/BoxUnion.h"
 #include "Polycube/PlaneRanks.h"
 #include "Polycube/PolycubeExtraction.h"
 #include "Polycube/PolycubeSurface.h"
@@ -234,6 +237,76 @@ TEST(PlaneMerge, DeterministicAndNoWorseThanTheInput)
       ASSERT_EQ(r1.polycube.corners[i].position, r2.polycube.corners[i].position);
     EXPECT_LE(r1.outputPatches, r1.inputPatches);
     EXPECT_EQ(r1.outputPatches, LayoutPatches(r1.polycube));
+  }
+}
+
+// Under the sanitizers everything runs about 30 times slower: the first cases of the same sample.
+#ifdef POLYCUBE_SANITIZED_BUILD
+constexpr int kGeneratedCases = 3;
+#else
+constexpr int kGeneratedCases = 14;
+#endif
+
+// Polycubes the method was not developed on — box unions of genus 0-3 on uneven lattices with thin slabs,
+// extra vertices and jittered planes, and coarse voxel polycubes on quantile lattices — each checked by
+// recomputing everything from the output's surface alone: it re-extracts to the input's corners, edges,
+// faces and genus with every face one exact plane; its count is the quad mesh's patches of the
+// rank-renumbered polycube; a dense sampling of both surfaces finds no point farther than D; and the
+// output has no more patches than the input.
+TEST(PlaneMerge, GeneratedPolycubesCheckedIndependently)
+{
+  for (int i = 0; i < kGeneratedCases; ++i)
+  {
+    SCOPED_TRACE("case " + std::to_string(i));
+    SurfaceMesh surface;
+    if (i % 7 < 5)
+    {
+      BoxUnionOptions o;
+      o.cells = 5 + i % 3;
+      o.boxes = 5 + i % 4;
+      o.genus = i % 4;
+      o.seed = 11 + 97 * static_cast<uint64_t>(i);
+      surface = MakeBoxUnion(o);
+    }
+    else
+    {
+      VoxelOptions o;
+      o.lattice = VoxelLattice::Quantiles;
+      o.resolution = 5 + i % 4;
+      o.planeJitter = 0.3;
+      o.seed = static_cast<uint64_t>(i);
+      surface = MakeVoxelPolycube(ReadSurface(std::string(POLYCUBE_DATA_DIR) +
+                                    (i % 2 ? "/fandisk_polycube.obj" : "/eight_polycube.obj")),
+        o, nullptr);
+    }
+    const Polycube pc = polycube::testing::PolycubeOnGrid(surface, 0.0, 32);
+    const double d = 0.02 * PolycubeDiagonal(pc);
+    const AlignmentResult r = MergePlanes(pc, nullptr, nullptr, Within(d));
+    ASSERT_TRUE(r.valid);
+    EXPECT_LE(r.outputPatches, r.inputPatches);
+
+    // Validity and counts, from the output surface alone.
+    const SurfaceMesh out = PolycubeSurface(r.polycube);
+    const Polycube again = ExtractPolycube(out, ExtractionOptions()).polycube;
+    EXPECT_EQ(again.corners.size(), pc.corners.size());
+    EXPECT_EQ(again.edges.size(), pc.edges.size());
+    EXPECT_EQ(again.faces.size(), pc.faces.size());
+    EXPECT_EQ(again.genus, pc.genus);
+    for (size_t f = 0; f < again.faces.size(); ++f)
+      for (const auto& loop : again.faces[f].loops)
+        for (int c : loop)
+          ASSERT_EQ(again.corners[c].position[LabelAxis(again.faces[f].label)], again.faces[f].coordinate);
+    const QuadLayout quads = ComputeQuadLayout(BuildQuadMesh(RankedPolycube(again, RankPlanes(again)), GridMode::UnitGrid));
+    EXPECT_EQ(quads.nonRectangularPatches, 0);
+    EXPECT_EQ(quads.numberOfPatches, r.outputPatches);
+
+    // The distance, by brute-force sampling (a lower bound of the true one, up to the sampler's rounding):
+    // within D.
+    const SurfaceMesh in = PolycubeSurface(pc);
+    const double sampled = std::max(SampledOneSided(in, out, 4), SampledOneSided(out, in, 4));
+    const double rounding = 1e-12 * PolycubeDiagonal(pc);
+    EXPECT_LE(sampled, d + rounding);
+    EXPECT_LE(sampled, r.distance.UpperBound() + rounding);
   }
 }
 

@@ -87,6 +87,36 @@ class PythonAgreesWithTheFilters(unittest.TestCase):
         voronoi.Update()
         self.assertTrue(any("BoxPadding must be in [0, 10]" in m for m in errors.messages), errors.messages)
 
+    def test_enumeration_out_of_range_is_an_error_not_a_clamp(self):
+        from polycube_testing import ErrorCatcher, data
+        from vtkmodules.vtkIOGeometry import vtkOBJReader
+        reader = vtkOBJReader()
+        reader.SetFileName(data("cube.obj"))
+        extract = PolycubeLayoutFilters.vtkPolycubeExtract()
+        extract.SetInputConnection(reader.GetOutputPort())
+        cases = [  # (filter, its input, property, the choices the error lists)
+            ("vtkVoronoiAdjacency", extract, "CandidateMode", "0 (Voronoi) or 1 (PlaneOrder)"),
+            ("vtkQuadGrid", extract, "GridMode", "0 (UnitGrid), 1 (CornerPlanes) or 2 (Graded)"),
+            ("vtkVoxelPolycube", reader, "Lattice", "0 (Uniform) or 1 (Quantiles)"),
+            ("vtkAlignmentSolve", None, "Method", "0 (Thesis) or 1 (PlaneMerge)"),
+            ("vtkAlignmentSolve", None, "MaxDistanceUnit", "0 (World) or 1 (PercentOfDiagonal)"),
+        ]
+        for class_name, upstream, prop, choices in cases:
+            for value in (-1, 7):
+                with self.subTest(prop=prop, value=value):
+                    if upstream is None:
+                        upstream = PolycubeLayoutFilters.vtkDummyEdges()
+                        upstream.SetInputConnection(extract.GetOutputPort(0))
+                    instance = getattr(PolycubeLayoutFilters, class_name)()
+                    instance.SetInputConnection(upstream.GetOutputPort(0))
+                    getattr(instance, "Set" + prop)(value)
+                    self.assertEqual(getattr(instance, "Get" + prop)(), value)  # kept as given, refused
+                    errors = ErrorCatcher(instance)
+                    instance.Update()
+                    expected = "%s must be %s; got %d" % (prop, choices, value)
+                    self.assertTrue(any(expected in m for m in errors.messages), (expected, errors.messages))
+                    self.assertEqual(instance.GetOutputDataObject(0).GetNumberOfPoints(), 0)
+
 
 if __name__ == "__main__":
     unittest.main()

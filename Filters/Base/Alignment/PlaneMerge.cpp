@@ -63,7 +63,8 @@ public:
     , Ranks(RankPlanes(input))
     , InputSurface(PolycubeSurface(input, &this->InputTriangleFace))
   {
-    this->ErrorBound = options.relativeErrorBound * PolycubeDiagonal(input);
+    this->Diagonal = PolycubeDiagonal(input);
+    this->ErrorBound = options.relativeErrorBound * this->Diagonal;
     this->SetUpAllowedGaps(candidates);
     this->SetUpGuards(guards);
   }
@@ -94,9 +95,8 @@ public:
           continue; // a wider window that merged nothing more
         seen.push_back(key);
         Candidate c = this->Repaired(this->Evaluate(Message("window ", f), partition));
-        result.steps.push_back(this->Report(c, "runs of span at most " + std::to_string(window)));
-        this->Say(static_cast<double>(done) / total, Message("window ", f, " x 2D: ", c.patches, " patches, distance ",
-          c.distance.estimate));
+        result.steps.push_back(this->Report(c, Message("runs of span at most ", this->Percent(window), "% of the diagonal")));
+        this->Say(static_cast<double>(done) / total, Message("window ", f, " x 2D: ", this->Describe(c)));
         (this->WithinDistance(c) ? accepted : far).push_back(std::move(c));
       }
     std::stable_sort(accepted.begin(), accepted.end(), Better);
@@ -122,7 +122,7 @@ public:
     {
       Candidate refined = this->Refine(accepted.front());
       result.steps.push_back(this->Report(refined, "neighbouring runs merged while the patches fall"));
-      this->Say(static_cast<double>(++done) / total, Message("refined: ", refined.patches, " patches"));
+      this->Say(static_cast<double>(++done) / total, Message("refined: ", this->Describe(refined)));
       if (this->WithinDistance(refined))
         accepted.insert(accepted.begin(), std::move(refined));
       std::stable_sort(accepted.begin(), accepted.end(), Better);
@@ -157,6 +157,18 @@ public:
   }
 
 private:
+  // Messages give lengths in % of the diagonal: the library works in grid units, which the user never sees.
+  double Percent(double gridLength) const { return 100.0 * gridLength / this->Diagonal; }
+
+  // "642 patches at 2.77% of the diagonal (over 2%)"
+  std::string Describe(const Candidate& c) const
+  {
+    if (!c.valid)
+      return Message(c.patches, " patches, not valid: ", c.invalid);
+    return Message(c.patches, " patches at ", this->Percent(c.distance.estimate), "% of the diagonal",
+      this->WithinDistance(c) ? "" : Message(" (over ", this->Percent(this->Options.maxDistance), "%)"));
+  }
+
   static std::string Key(const Partition& p)
   {
     std::string key;
@@ -598,7 +610,7 @@ private:
     r.accepted = this->WithinDistance(c);
     r.validation = !c.valid ? Message(what, "; ", c.invalid)
       : r.accepted         ? what
-                           : Message(what, "; farther than ", this->Options.maxDistance);
+                           : Message(what, "; farther than ", this->Percent(this->Options.maxDistance), "% of the diagonal");
     r.status = "exact (dynamic programme)";
     r.proven = true;
     return r;
@@ -611,6 +623,7 @@ private:
   const PlaneRanks Ranks;
   std::vector<int> InputTriangleFace; // per triangle of InputSurface: its face
   const SurfaceMesh InputSurface;
+  double Diagonal = 0.0;
   double ErrorBound = 0.0;
   std::vector<char> GapAllowed[3];
   std::vector<int> GuardBelow[3];
