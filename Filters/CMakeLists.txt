@@ -6,6 +6,8 @@ set(classes
   vtkPolycubeOBJWriter
   vtkPolycubeSurfaceReader
   vtkQuadGrid
+  vtkHexGrid
+  vtkPolycubeMeditWriter
   vtkVoronoiAdjacency
   vtkDummyEdges
   vtkAlignmentSolve

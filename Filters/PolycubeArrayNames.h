@@ -95,7 +95,8 @@ constexpr const char* InputPointId = "InputPointId";           // int: the input
 // ---- quad mesh and layout (vtkQuadGrid) ----
 constexpr const char* PatchId = "PatchId";                     // int per quad: its layout patch
 constexpr const char* PatchColor = "PatchColor";               // int per quad: greedy colour, neighbours differ
-constexpr const char* Valence = "Valence";                     // int per point: incident edges
+constexpr const char* Valence = "Valence";                     // int per point: incident edges; per singular edge
+                                                               //   of vtkHexGrid (port 1): hexahedra around it
 constexpr const char* Singular = "Singular";                   // int per point: 1 when valence != 4
 constexpr const char* SeparatrixId = "SeparatrixId";           // int per separatrix polyline (port 1)
 constexpr const char* NumberOfPatches = "NumberOfPatches";     // int (field): the thesis's "# quad"
@@ -103,6 +104,15 @@ constexpr const char* NumberOfSingularVertices = "NumberOfSingularVertices"; // 
 constexpr const char* NumberOfSeparatrices = "NumberOfSeparatrices"; // int (field)
 constexpr const char* NumberOfQuads = "NumberOfQuads";         // int (field)
 constexpr const char* NonRectangularPatches = "NonRectangularPatches"; // int (field): 0 for a valid layout
+
+// ---- hex mesh and its blocks (vtkHexGrid) ----
+constexpr const char* BlockId = "BlockId";                     // int per hexahedron (port 0) and per block (port 2)
+constexpr const char* BlockColor = "BlockColor";               // int: greedy colour, blocks sharing a face differ
+constexpr const char* BlockCells = "BlockCells";               // int per block (port 2): its hexahedra
+constexpr const char* NumberOfBlocks = "NumberOfBlocks";       // int (field): the hex base complex's blocks
+constexpr const char* NumberOfHexahedra = "NumberOfHexahedra"; // int (field)
+constexpr const char* NumberOfSingularEdges = "NumberOfSingularEdges"; // int (field): hex-mesh edges
+constexpr const char* NumberOfSheets = "NumberOfSheets";       // int (field): separating sheets
 
 // ---- VoxelPolycube field data ----
 constexpr const char* VoxelGridSize = "VoxelGridSize";         // int[3]

@@ -25,6 +25,7 @@
 vtkStandardNewMacro(vtkQuadGrid);
 
 vtkQuadGrid::vtkQuadGrid()
+  : GridMode(static_cast<int>(polycube::kDefaultGridMode))
 {
   this->SetNumberOfOutputPorts(2);
 }

@@ -66,7 +66,7 @@ protected:
   void Execute(vtkInformationVector** inputVector, vtkInformationVector* outputVector) override;
   std::string FailurePrefix(bool badInput) const override;
 
-  int GridMode = Graded;
+  int GridMode;
   bool OutputQuads = true;
 
 private:

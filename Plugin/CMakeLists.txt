@@ -11,6 +11,7 @@ paraview_add_plugin(PolycubeLayout
     PolycubeDistance.xml
     OFFReader.xml
     QuadGrid.xml
+    HexGrid.xml
     VoronoiAdjacency.xml
     DummyEdges.xml
     AlignmentSolve.xml)

@@ -4,8 +4,9 @@
       <Documentation
         long_help="The quad mesh of a polycube and its coarse quad layout (base complex), with patch counts."
         short_help="Quad mesh and quad layout.">
-        Builds the quad mesh of the polycube (UnitGrid: every unit square of the integer polycube;
-        CornerPlanes: only the planes through the corners) and its base complex: singular vertices,
+        Builds the quad mesh of the polycube (Graded: the corner planes cut into cells of at most one grid unit;
+        UnitGrid: every unit square of an integer polycube; CornerPlanes: only the planes through the corners) and
+        its base complex: singular vertices,
         separatrices and patches. Output 0 is the quad mesh coloured by PatchId/PatchColor; output 1 the
         separatrices. Field data NumberOfPatches is the thesis's "# quad".
       </Documentation>

@@ -1,9 +1,11 @@
 """The PolycubeLayout chain, wired once:
 
     PolycubeExtract -> VoronoiAdjacency -> DummyEdges -> AlignmentSolve -> QuadGrid
+                                                                      \-> HexGrid
 
 as VTK algorithms (`connect_algorithms`, used by polycubelayout.pipeline and so by the command line) or as
-paraview.simple proxies (`connect_proxies`, used by the ParaView macro and the plugin tests). The plugin
+paraview.simple proxies (`connect_proxies` and `connect_branch_proxies`, used by the ParaView macro and the
+plugin tests). The plugin
 embeds this module (`import polycube_chain` once the plugin is loaded); the Python package carries the same
 file as `polycubelayout.chain`.
 
@@ -26,6 +28,11 @@ STAGES = (
     ("QuadGrid", "vtkQuadGrid", ()),
 )
 STAGE_NAMES = tuple(stage for stage, _, _ in STAGES)
+# (stage, VTK class, properties, upstream stage): filters on a stage's first output beside the chain.
+BRANCHES = (
+    ("HexGrid", "vtkHexGrid", (), "AlignmentSolve"),
+)
+BRANCH_NAMES = tuple(stage for stage, _, _, _ in BRANCHES)
 
 
 def _value(parameters, name):
@@ -38,7 +45,7 @@ def _value(parameters, name):
 
 def _properties(stage, parameters):
     """{property: value} of `stage` that `parameters` sets."""
-    for name, _, props in STAGES:
+    for name, _, props in STAGES + tuple(b[:3] for b in BRANCHES):
         if name == stage:
             values = ((prop, _value(parameters, param)) for prop, param in props)
             return {prop: value for prop, value in values if value is not None}
@@ -46,16 +53,22 @@ def _properties(stage, parameters):
 
 
 def connect_algorithms(source_port, classes, parameters=None):
-    """The chain on `source_port` (a vtkAlgorithmOutput); `classes` maps a VTK class name to the class (the
-    polycubelayout module). Returns {stage: algorithm}, not yet updated."""
+    """The chain and its branches on `source_port` (a vtkAlgorithmOutput); `classes` maps a VTK class name
+    to the class (the polycubelayout module). Returns {stage: algorithm}, not yet updated."""
     algorithms, upstream = {}, source_port
-    for stage, class_name, _ in STAGES:
+
+    def make(stage, class_name, port):
         algorithm = getattr(classes, class_name)() if not isinstance(classes, dict) else classes[class_name]()
-        algorithm.SetInputConnection(upstream)
+        algorithm.SetInputConnection(port)
         for prop, value in _properties(stage, parameters).items():
             getattr(algorithm, "Set" + prop)(value)
         algorithms[stage] = algorithm
-        upstream = algorithm.GetOutputPort(0)
+        return algorithm
+
+    for stage, class_name, _ in STAGES:
+        upstream = make(stage, class_name, upstream).GetOutputPort(0)
+    for stage, class_name, _, parent in BRANCHES:
+        make(stage, class_name, algorithms[parent].GetOutputPort(0))
     return algorithms
 
 
@@ -78,3 +91,20 @@ def connect_proxies(source, simple=None, parameters=None, registration_names=Fal
         upstream = getattr(simple, stage)(**options)
         proxies.append(upstream)
     return proxies
+
+
+def connect_branch_proxies(chain_proxies, simple=None, parameters=None, registration_names=False):
+    """The branches (HexGrid) on the proxies connect_proxies returned: {stage: proxy}, not yet updated."""
+    if simple is None:
+        from paraview import simple
+    simple._add_functions(simple.__dict__)
+    by_stage = dict(zip(STAGE_NAMES, chain_proxies))
+    branches = {}
+    for stage, _, _, parent in BRANCHES:
+        if not hasattr(simple, stage):
+            raise RuntimeError("the PolycubeLayout plugin is not loaded (Tools > Manage Plugins); missing %s" % stage)
+        options = dict(_properties(stage, parameters), Input=by_stage[parent])
+        if registration_names:
+            options["registrationName"] = stage
+        branches[stage] = getattr(simple, stage)(**options)
+    return branches

@@ -2,7 +2,7 @@
 # folders by concept; a folder includes only folders listed before it:
 #   Common (errors, vectors, colouring) < Mesh (surfaces: cleaning, I/O, self-intersection)
 #   < Polycube (the structure, its extraction, surface, plane order, geometry, grid mapping, generators)
-#   < Layout (quad mesh, base complex) and Candidates (Voronoi pairs, corner LUTs, dummy edges)
+#   < Layout (lattices, quad and hex meshes, their base complexes) and Candidates (Voronoi pairs, corner LUTs, dummy edges)
 #   < Solver (integer QP: model, presolve, branch-and-bound, LP engine, LP format; needs Common only)
 #   < Alignment (the alignment model, its optimiser, validation of results).
 # The VTK filters link it privately, so none of its dependencies leak into wrapped headers.
@@ -14,6 +14,7 @@ add_library(PolycubeBase STATIC
   Mesh/SurfaceIO.cpp
   Mesh/SelfIntersection.cpp
   Mesh/HausdorffDistance.cpp
+  Mesh/MeditFile.cpp
   Polycube/GridMapping.cpp
   Polycube/PolycubeExtraction.cpp
   Polycube/PolycubeGeometry.cpp
@@ -21,9 +22,12 @@ add_library(PolycubeBase STATIC
   Polycube/BoxUnion.cpp
   Polycube/PolycubeSurface.cpp
   Polycube/PlaneRanks.cpp
+  Layout/Lattice.cpp
   Layout/BaseComplex.cpp
   Layout/QuadMesh.cpp
   Layout/QuadLayout.cpp
+  Layout/HexMesh.cpp
+  Layout/HexBaseComplex.cpp
   Candidates/CornerLUT.cpp
   Candidates/CandidatePairs.cpp
   Candidates/DummyEdges.cpp

@@ -71,7 +71,10 @@ def parse_arguments(argv):
                         "(default %(default)g)")
     p.add_argument("--seed", type=int, default=d.seed, help="with --voxelize: seed of the plane offsets "
                                                             "(default %(default)d)")
-    p.add_argument("--no-pictures", action="store_true", help="do not render before.png and after.png")
+    p.add_argument("--no-pictures", action="store_true",
+                   help="do not render before.png, after.png and after_hex.png")
+    p.add_argument("--no-hex", action="store_true",
+                   help="skip the hex mesh (hexmesh.vtu, hexmesh.mesh) and the hex block counts")
     p.add_argument("--save-models", metavar="DIR", help="write each step's model as an LP file into DIR")
     p.add_argument("-q", "--quiet", action="store_true", help="print only errors")
     args = p.parse_args(argv)
@@ -112,7 +115,8 @@ def parameters_of(args):
                                grid_resolution=args.grid_resolution, max_iterations=args.max_iterations,
                                angle_tolerance=args.angle_tolerance, time_limit=args.time_limit,
                                node_limit=args.node_limit, keep_fewer_patches=not args.keep_optimized,
-                               voxelize=args.voxelize, plane_jitter=args.plane_jitter, seed=args.seed)
+                               voxelize=args.voxelize, plane_jitter=args.plane_jitter, seed=args.seed,
+                               hex=not args.no_hex)
 
 
 def main(argv=None):

@@ -41,6 +41,28 @@ def write_vtp(polydata, path):
         raise IOError("could not write %s" % path)
 
 
+def write_vtu(grid, path):
+    from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridWriter
+    writer = vtkXMLUnstructuredGridWriter()
+    writer.SetFileName(path)
+    writer.SetInputData(grid)
+    writer.SetDataModeToBinary()
+    if not writer.Write():
+        raise IOError("could not write %s" % path)
+
+
+def write_medit(grid, path, reference_array=names.BlockId):
+    """MEDIT .mesh of a hexahedral grid, each hexahedron's reference its `reference_array` value + 1 (see
+    vtkPolycubeMeditWriter)."""
+    from .PolycubeLayoutFilters import vtkPolycubeMeditWriter
+    writer = vtkPolycubeMeditWriter()
+    writer.SetFileName(path)
+    writer.SetReferenceArray(reference_array or "")
+    writer.SetInputData(grid)
+    if not writer.Write():
+        raise IOError("could not write %s" % path)
+
+
 def write_obj(polydata, path, group_array=names.PatchId, group_prefix="patch_"):
     """OBJ of the polygons, one `g` group per value of `group_array` (see vtkPolycubeOBJWriter)."""
     from .PolycubeLayoutFilters import vtkPolycubeOBJWriter

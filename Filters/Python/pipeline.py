@@ -58,6 +58,7 @@ class Parameters:
     voxelize: int = 0
     plane_jitter: float = _default("vtkVoxelPolycube", "PlaneJitter")  # with voxelize: voxels
     seed: int = _default("vtkVoxelPolycube", "RandomSeed")  # with voxelize: of the plane offsets
+    hex: bool = True  # the output's hex mesh and the hex blocks before and after (vtkHexGrid)
 
 
 def _update(algorithm, name, log):
@@ -133,6 +134,7 @@ class _Run:
         watcher = self.align(stages["AlignmentSolve"], models_dir)
         self.output_layout(stages["QuadGrid"])
         report = self.report(input_path, structure, input_layout, pairs, stages)
+        hexes = self.hex_layouts(stages, report) if self.params.hex else None
         extract, voronoi, dummies, solve, layout = (stages[s] for s in chain.STAGE_NAMES)
         return {
             "report": report,
@@ -146,6 +148,9 @@ class _Run:
             "optimized_surface": solve.GetOutput(1),
             "quadmesh": layout.GetOutput(0),
             "separatrices": layout.GetOutput(1),
+            "hexmesh": hexes and hexes.GetOutputDataObject(0),
+            "hex_singular_edges": hexes and hexes.GetOutputDataObject(1),
+            "hex_blocks": hexes and hexes.GetOutputDataObject(2),
             "_keep": (reader, input_layout, stages, watcher),
         }
 
@@ -256,6 +261,37 @@ class _Run:
         # the unit grid of the integer polycube (QuadGrid's default mode)
         self.timings["output_layout"] = _update(layout, "QuadGrid (output)", self.log)
 
+    def hex_layouts(self, stages, report):
+        """The output's hex mesh (HexGrid) and the hex blocks of the input (and, thesis, of the quantized
+        polycube), counted on their corner planes; adds them to the report."""
+        hexes = stages["HexGrid"]
+        self.timings["hex"] = _update(hexes, "HexGrid", self.log)
+        fields = hexes.GetOutputDataObject(0)
+
+        def blocks_of(structure_port, name):
+            count = PolycubeLayoutFilters.vtkHexGrid()
+            count.OutputHexahedraOff()
+            count.SetInputConnection(structure_port)
+            try:
+                self.timings["hex"] += _update(count, name, self.log)
+            except PipelineError as e:
+                # A jittered input's corner planes can make a lattice too large to count: said, not fatal.
+                if _LATTICE_TOO_LARGE not in str(e):
+                    raise
+                self.log("  warning: %s not counted: %s" % (name, e))
+                return None
+            return _field(count.GetOutputDataObject(0), names.NumberOfBlocks)
+
+        report["hex_cells"] = _field(fields, names.NumberOfHexahedra)
+        report["input_hex_blocks"] = blocks_of(stages["PolycubeExtract"].GetOutputPort(0), "HexGrid (input)")
+        report["output_hex_blocks"] = _field(fields, names.NumberOfBlocks)
+        quantized = stages["AlignmentSolve"].GetOutput(2)
+        report["quantized_hex_blocks"] = blocks_of(stages["AlignmentSolve"].GetOutputPort(2), "HexGrid (quantized)") \
+            if quantized.GetNumberOfPoints() > 0 else None
+        self.log("hex: %d hexahedra; blocks: %s in the input, %d in the output (%.3f s)" % (
+            report["hex_cells"], _or_dash(report["input_hex_blocks"]), report["output_hex_blocks"], self.timings["hex"]))
+        return hexes
+
     def report(self, input_path, structure, input_layout, pairs, stages):
         params, solved = self.params, stages["AlignmentSolve"].GetOutput(0)
         fd = solved.GetFieldData()
@@ -305,6 +341,14 @@ class _Run:
         }
         self.log(_summary(report))
         return report
+
+
+# vtkHexGrid's error for a lattice beyond its size limit (polycube::kMaxHexLatticeCells).
+_LATTICE_TOO_LARGE = "lattice cells"
+
+
+def _or_dash(value):
+    return "-" if value is None else str(value)
 
 
 def _diagonal(structure):
@@ -379,6 +423,7 @@ def report_markdown(report):
               "", "Distance of the output from the input (symmetric Hausdorff): %.6g world units, %.3f%% of the "
               "bounding-box diagonal (the Thesis method has no distance bound)." % (report["hausdorff"],
                                                                                     report["hausdorff_percent"]),
+              ] + _hex_markdown(report) + [
               "", "\"# quantized quad\" is the quantization-only reference (alpha = 1, beta = 0 from the start, same "
               "grid and constraints): how much of the reduction rounding alone gives."]
     if report.get("output_source") == "quantized":
@@ -406,7 +451,22 @@ def _planes_markdown(report):
               "", "Corners %d, edges %d, faces %d, genus %d; %d candidate plane pairs, %d dummy edges and plane "
               "guards. Result valid: %s." % (report["corners"], report["edges"], report["faces"], report["genus"],
                                              report["pairs"], report["dummies"], "yes" if report["valid"] else "no")]
+    lines += _hex_markdown(report)
     return "\n".join(lines) + "\n"
+
+
+def _hex_markdown(report):
+    if report.get("hex_cells") is None:
+        return []
+    quantized = "" if report.get("quantized_hex_blocks") is None else \
+        ", %d in the quantized polycube" % report["quantized_hex_blocks"]
+    return ["", "Hex mesh of the output (`hexmesh.vtu`, `hexmesh.mesh`): %d hexahedra; base-complex blocks: %s in "
+            "the input%s, %d in the output." % (report["hex_cells"], _or_dash(report["input_hex_blocks"]), quantized,
+                                                 report["output_hex_blocks"])]
+
+
+# after_hex.png: each block shrunk to this fraction about its centre.
+HEX_PICTURE_SHRINK = 0.8
 
 
 def write_outputs(result, folder, pictures=True, log=print):
@@ -423,6 +483,11 @@ def write_outputs(result, folder, pictures=True, log=print):
     io.write_vtp(result["structure"], out("input_structure.vtp"))
     io.write_vtp(result["input_quadmesh"], out("input_quadmesh.vtp"))
     io.write_vtp(result["input_separatrices"], out("input_separatrices.vtp"))
+    if result.get("hexmesh") is not None:
+        io.write_vtu(result["hexmesh"], out("hexmesh.vtu"))
+        io.write_medit(result["hexmesh"], out("hexmesh.mesh"))
+        io.write_vtu(result["hex_blocks"], out("hex_blocks.vtu"))
+        io.write_vtp(result["hex_singular_edges"], out("hex_singular_edges.vtp"))
     if pictures:
         from .rendering import render_vtp_in_subprocess
         bounds = list(result["surface"].GetBounds())  # the same camera for both pictures
@@ -431,6 +496,9 @@ def write_outputs(result, folder, pictures=True, log=print):
                                      lines_vtp=out("input_separatrices.vtp"))
             render_vtp_in_subprocess(out("quadmesh.vtp"), names.PatchColor, out("after.png"), bounds=bounds,
                                      lines_vtp=out("separatrices.vtp"))
+            if result.get("hexmesh") is not None:  # the blocks apart (shrunk), so the inside shows
+                render_vtp_in_subprocess(out("hex_blocks.vtu"), names.BlockColor, out("after_hex.png"), bounds=bounds,
+                                         lines_vtp=out("hex_singular_edges.vtp"), shrink=HEX_PICTURE_SHRINK)
         except (RuntimeError, OSError) as e:
             raise PipelineError("%s (use --no-pictures to skip the pictures)" % e)
     with open(out("report.json"), "w") as f:

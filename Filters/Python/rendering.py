@@ -182,13 +182,28 @@ def image_difference(png_a, png_b, tolerance=24):
     return differing / float(len(a))
 
 
-def render_vtp_in_subprocess(vtp_path, color_array, png_path, bounds=None, lines_vtp=None, timeout=300):
-    """Renders in a child process, so a failing OpenGL context (no X server, broken driver) is a reported
-    error instead of an abort of the caller. Raises RuntimeError with the child's message."""
+def shrunk_cells(dataset, factor):
+    """Every cell of `dataset` shrunk to `factor` about its centre, as polydata (its surface): blocks apart."""
+    from vtkmodules.vtkFiltersGeneral import vtkShrinkFilter
+    from vtkmodules.vtkFiltersGeometry import vtkGeometryFilter
+    shrink = vtkShrinkFilter()
+    shrink.SetInputData(dataset)
+    shrink.SetShrinkFactor(factor)
+    geometry = vtkGeometryFilter()
+    geometry.SetInputConnection(shrink.GetOutputPort())
+    geometry.Update()
+    return geometry.GetOutput()
+
+
+def render_vtp_in_subprocess(vtp_path, color_array, png_path, bounds=None, lines_vtp=None, shrink=None, timeout=300):
+    """Renders a .vtp (or .vtu: its cells, shrunk by `shrink` when given) in a child process, so a failing
+    OpenGL context (no X server, broken driver) is a reported error instead of an abort of the caller.
+    Raises RuntimeError with the child's message."""
     import json
     import subprocess
     import sys
-    spec = {"vtp": vtp_path, "array": color_array, "png": png_path, "bounds": bounds, "lines": lines_vtp}
+    spec = {"vtp": vtp_path, "array": color_array, "png": png_path, "bounds": bounds, "lines": lines_vtp,
+            "shrink": shrink}
     child = subprocess.run([sys.executable, "-m", "polycubelayout.rendering", json.dumps(spec)],
                            capture_output=True, text=True, timeout=timeout)
     if child.returncode != 0 or not os.path.exists(png_path):
@@ -199,17 +214,26 @@ def render_vtp_in_subprocess(vtp_path, color_array, png_path, bounds=None, lines
 
 def _main(argv):
     import json
-    from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+    from vtkmodules.vtkFiltersGeometry import vtkGeometryFilter
+    from vtkmodules.vtkIOXML import vtkXMLPolyDataReader, vtkXMLUnstructuredGridReader
     spec = json.loads(argv[1])
 
     def load(path):
-        reader = vtkXMLPolyDataReader()
+        reader = vtkXMLUnstructuredGridReader() if path.endswith(".vtu") else vtkXMLPolyDataReader()
         reader.SetFileName(path)
         reader.Update()
         return reader.GetOutput()
 
     lines = [(load(spec["lines"]), (0.05, 0.05, 0.05), 2.0)] if spec.get("lines") else None
-    render_regions(load(spec["vtp"]), spec["array"], spec["png"], bounds=spec.get("bounds"), lines=lines)
+    data = load(spec["vtp"])
+    if spec.get("shrink"):
+        data = shrunk_cells(data, spec["shrink"])
+    elif not data.IsA("vtkPolyData"):
+        geometry = vtkGeometryFilter()
+        geometry.SetInputData(data)
+        geometry.Update()
+        data = geometry.GetOutput()
+    render_regions(data, spec["array"], spec["png"], bounds=spec.get("bounds"), lines=lines)
 
 
 if __name__ == "__main__":

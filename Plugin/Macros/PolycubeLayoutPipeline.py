@@ -10,7 +10,8 @@ from paraview.simple import ColorBy, GetActiveSource, GetActiveViewOrCreate, Hid
 
 def build_polycube_layout_pipeline(source=None, max_distance=None, max_distance_unit=None, method=None, alpha=None,
                                    beta=None, show=True):
-    """Returns the QuadGrid proxy; `show` displays the layout by patch with its separatrices. Every parameter
+    """Returns the QuadGrid proxy; `show` displays the layout by patch with its separatrices, and adds the
+    hex blocks (HexGrid's third output, each block shrunk, hidden: click its eye to see them). Every parameter
     defaults to the filters' own: method "PlaneMerge" (or "Thesis") within max_distance (max_distance_unit
     "PercentOfDiagonal" or "World"); alpha and beta weigh the thesis's steps."""
     try:
@@ -24,8 +25,9 @@ def build_polycube_layout_pipeline(source=None, max_distance=None, max_distance_
                   "alpha": alpha, "beta": beta}
     if method is not None:  # the candidates each method takes from VoronoiAdjacency
         parameters["candidate_mode"] = "Voronoi" if method == "Thesis" else "PlaneOrder"
-    extract, voronoi, dummies, solve, layout = polycube_chain.connect_proxies(
-        source, simple, parameters, registration_names=True)
+    chain = polycube_chain.connect_proxies(source, simple, parameters, registration_names=True)
+    extract, voronoi, dummies, solve, layout = chain
+    hexes = polycube_chain.connect_branch_proxies(chain, simple, parameters, registration_names=True)["HexGrid"]
     SetActiveSource(layout)
     if not show:
         return layout
@@ -44,6 +46,11 @@ def build_polycube_layout_pipeline(source=None, max_distance=None, max_distance_
     separatrices = Show(OutputPort(layout, 1), view)
     separatrices.AmbientColor = separatrices.DiffuseColor = [0.05, 0.05, 0.05]
     separatrices.LineWidth = 2.0
+    # The hex layout: every block of the volume apart, coloured so that neighbouring blocks differ.
+    blocks = simple.Shrink(registrationName="HexBlocks", Input=OutputPort(hexes, 2), ShrinkFactor=0.8)
+    shown_blocks = Show(blocks, view)
+    ColorBy(shown_blocks, ("CELLS", active_cell_scalars(hexes, 2)))
+    shown_blocks.Visibility = 0
     SetActiveSource(layout)
     ResetCamera(view)
     Render(view)

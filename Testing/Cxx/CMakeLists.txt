@@ -14,7 +14,8 @@ add_executable(PolycubeBaseTests
   TestCandidatesAndDummies.cxx
   TestAlignment.cxx
   TestLayoutProperties.cxx
-  TestPlaneMerge.cxx)
+  TestPlaneMerge.cxx
+  TestHexLayout.cxx)
 target_link_libraries(PolycubeBaseTests PRIVATE PolycubeBase GTest::gtest GTest::gtest_main)
 target_compile_definitions(PolycubeBaseTests PRIVATE
   POLYCUBE_DATA_DIR="${POLYCUBE_DATA_DIR}"

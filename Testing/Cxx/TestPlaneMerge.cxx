@@ -227,7 +227,12 @@ TEST(PlaneMerge, ReportedDistanceAgreesWithAnIndependentSampling)
 
 TEST(PlaneMerge, DeterministicAndNoWorseThanTheInput)
 {
-  for (const char* name : { "handle_polycube.obj", "boxes_genus1_polycube.obj" })
+#ifdef POLYCUBE_SANITIZED_BUILD
+  const char* models[] = { "boxes_genus1_polycube.obj" }; // the small one: sanitizers run 30 times slower
+#else
+  const char* models[] = { "handle_polycube.obj", "boxes_genus1_polycube.obj" };
+#endif
+  for (const char* name : models)
   {
     SCOPED_TRACE(name);
     const Polycube pc = polycube::testing::DataPolycubeOnGrid(name, 0.0, 32);

@@ -1,5 +1,5 @@
 // libFuzzer harness: PolycubeExtract's core on raw surface data, then what the next filters compute from a
-// polycube it accepts (Voronoi pairs, dummy edges, the corner-plane quad layout).
+// polycube it accepts (Voronoi pairs, dummy edges, the corner-plane quad layout, the hex blocks).
 //
 // The first byte picks how the rest is read: 0 as OFF text, 1 as OBJ text, otherwise as a compact binary
 // surface (points on a small integer lattice, so that axis-aligned faces are common and the fuzzer gets
@@ -11,6 +11,7 @@
 #include "Polycube/GridMapping.h"
 #include "Polycube/PolycubeExtraction.h"
 #include "Layout/BaseComplex.h"
+#include "Layout/HexBaseComplex.h"
 #include "Layout/QuadLayout.h"
 #include "Layout/QuadMesh.h"
 #include "Mesh/SurfaceIO.h"
@@ -88,6 +89,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
     // Oracle: the layout counted from the faces equals the patches of the corner-plane quad mesh.
     const int64_t patches = polycube::LayoutPatches(pc);
     if (patches != polycube::ComputeQuadLayout(polycube::BuildQuadMesh(pc, polycube::GridMode::CornerPlanes)).numberOfPatches)
+      __builtin_trap();
+    // And the hex blocks: every block a cuboid (a std::logic_error otherwise, which the fuzzer reports), the
+    // same count on the graded grid as on the corner planes.
+    if (polycube::HexBlocks(pc) !=
+      polycube::ComputeHexBaseComplex(polycube::BuildHexMesh(pc, polycube::GridMode::Graded), false).numberOfBlocks)
       __builtin_trap();
   }
   catch (const polycube::InputError&)

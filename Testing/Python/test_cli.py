@@ -31,7 +31,8 @@ class CommandLineTest(unittest.TestCase):
             self.assertIn("step 1: 2 alignments", r.stdout)  # one line per step, as it runs
             for name in ("optimized_polycube.obj", "quadmesh.obj", "report.json", "report.md", "before.png",
                          "after.png", "optimized_polycube.vtp", "quadmesh.vtp", "first_step_pairs_dummies.vtp",
-                         "first_step_voronoi.vtp"):
+                         "first_step_voronoi.vtp", "hexmesh.vtu", "hexmesh.mesh", "hex_blocks.vtu",
+                         "hex_singular_edges.vtp", "after_hex.png"):
                 self.assertTrue(os.path.getsize(os.path.join(out, name)) > 0, name)
             with open(os.path.join(out, "report.json")) as f:
                 report = json.load(f)
@@ -51,6 +52,15 @@ class CommandLineTest(unittest.TestCase):
             self.assertEqual(report["output_patches"], 18)
             self.assertEqual(report["total_alignments"], 2)
             self.assertAlmostEqual(report["reduction_percent"], 25.0)
+            # The volume: the column and its two steps are 6 blocks; aligned, the steps are one slab (4).
+            self.assertEqual((report["input_hex_blocks"], report["quantized_hex_blocks"], report["output_hex_blocks"]),
+                             (6, 6, 4))
+            self.assertGreater(report["hex_cells"], 0)
+            with open(os.path.join(out, "hexmesh.mesh")) as f:
+                text = f.read().split()
+            self.assertEqual(int(text[text.index("Hexahedra") + 1]), report["hex_cells"])
+            with open(os.path.join(out, "report.md")) as f:
+                self.assertIn("6 in the input, 6 in the quantized polycube, 4 in the output", f.read())
             self.assertTrue(report["valid"])
             self.assertEqual(sorted(os.listdir(models)), ["final.lp", "quantized.lp", "step1.lp", "step2.lp"])
             with open(os.path.join(out, "quadmesh.obj")) as f:
@@ -74,6 +84,13 @@ class CommandLineTest(unittest.TestCase):
             self.assertAlmostEqual(report["hausdorff_percent"], 100 * report["hausdorff"] / report["diagonal"], 6)
             with open(os.path.join(out, "report.md")) as f:
                 self.assertIn("plane merging", f.read())
+            self.assertEqual((report["input_hex_blocks"], report["output_hex_blocks"]), (6, 4))
+            self.assertIsNone(report["quantized_hex_blocks"])  # no quantization with plane merging
+            r = run(data("tower_misaligned.obj"), "-o", os.path.join(tmp, "no_hex"), "--no-pictures", "--no-hex")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertFalse(any(n.startswith("hex") for n in os.listdir(os.path.join(tmp, "no_hex"))))
+            with open(os.path.join(tmp, "no_hex", "report.json")) as f:
+                self.assertNotIn("hex_cells", json.load(f))
             # A distance in world units; 0 keeps the input's own layout.
             r = run(data("tower_misaligned.obj"), "-o", out, "--no-pictures", "--max-distance", "0")
             self.assertEqual(r.returncode, 0, r.stderr)

@@ -3,7 +3,8 @@ compared exactly with Testing/Data/counts.json: the thesis's ("thesis": corners,
 (attracting per axis), dummies, alignments per step, patches of the input layout, of the quantization-only
 result and of the optimised one, and the final objective) and plane merging, the default ("planes": the
 input's and the output's patches, planes merged, the distance moved and the one allowed, in % of the
-diagonal).
+diagonal); for both, the hex mesh's cells and the hex blocks of the input, (thesis) the quantized polycube
+and the output (vtkHexGrid).
 
 Regenerate (then review `git diff Testing/Data/counts.json` before committing):
     POLYCUBE_UPDATE_BASELINES=1 scripts/test.sh -R counts
@@ -31,8 +32,13 @@ def thesis_row(path):
         "input_patches": r["input_patches"], "quantized_patches": r["quantized_patches"],
         "output_patches": r["output_patches"], "total_alignments": r["total_alignments"],
         "final_objective": float("%.9g" % final[0]["objective"]) if final else None,
-        "valid": r["valid"],
+        "valid": r["valid"], **hex_columns(r),
     }
+
+
+def hex_columns(report):
+    return {key: report[key] for key in ("hex_cells", "input_hex_blocks", "quantized_hex_blocks", "output_hex_blocks")
+            if report.get(key) is not None}
 
 
 def planes_row(path):
@@ -42,6 +48,7 @@ def planes_row(path):
         "output_patches": r["output_patches"], "planes_merged": r["total_alignments"],
         "hausdorff_percent": float("%.6g" % r["hausdorff_percent"]),
         "max_distance_percent": float("%.6g" % r["parameters"]["max_distance_percent"]), "valid": r["valid"],
+        **hex_columns(r),
     }
 
 

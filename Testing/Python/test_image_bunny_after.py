@@ -1,6 +1,6 @@
 """Image regression of the main job's pictures: the bunny's input layout and its optimised layout, coloured
-by patch from the same camera (Testing/Data/Baseline/bunny_before.png, bunny_after.png), as
-./polycube-layout writes them. POLYCUBE_UPDATE_BASELINES=1 rewrites the baselines."""
+by patch from the same camera, and the output's hex blocks apart (Testing/Data/Baseline/bunny_before.png,
+bunny_after.png, bunny_after_hex.png), as ./polycube-layout writes them. POLYCUBE_UPDATE_BASELINES=1 rewrites the baselines."""
 import os
 import shutil
 import unittest
@@ -17,7 +17,7 @@ class BunnyBeforeAfter(unittest.TestCase):
         result = pipeline.run(data("bunny_polycube.obj"), pipeline.Parameters(), log=lambda *a: None)
         folder = os.path.join(OUTPUT_DIR, "bunny_run")
         pipeline.write_outputs(result, folder, pictures=True, log=lambda *a: None)
-        for name in ("before", "after"):
+        for name in ("before", "after", "after_hex"):
             produced = os.path.join(folder, name + ".png")
             baseline = os.path.join(BASELINE_DIR, "bunny_%s.png" % name)
             if os.environ.get("POLYCUBE_UPDATE_BASELINES") == "1":

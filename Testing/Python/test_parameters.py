@@ -97,6 +97,7 @@ class PythonAgreesWithTheFilters(unittest.TestCase):
         cases = [  # (filter, its input, property, the choices the error lists)
             ("vtkVoronoiAdjacency", extract, "CandidateMode", "0 (Voronoi) or 1 (PlaneOrder)"),
             ("vtkQuadGrid", extract, "GridMode", "0 (UnitGrid), 1 (CornerPlanes) or 2 (Graded)"),
+            ("vtkHexGrid", extract, "GridMode", "0 (UnitGrid), 1 (CornerPlanes) or 2 (Graded)"),
             ("vtkVoxelPolycube", reader, "Lattice", "0 (Uniform) or 1 (Quantiles)"),
             ("vtkAlignmentSolve", None, "Method", "0 (Thesis) or 1 (PlaneMerge)"),
             ("vtkAlignmentSolve", None, "MaxDistanceUnit", "0 (World) or 1 (PercentOfDiagonal)"),

@@ -1,6 +1,7 @@
 """The ParaView plugin through paraview.simple (run by pvpython and pvbatch): the proxies exist under their
 XML names, chain, report errors without crashing, and give the same counts as the wrapped filters."""
 import os
+import tempfile
 import unittest
 
 from polycube_testing import HANDMADE, MESH_DIR, PLUGIN_FILE, data, delete_proxies, paraview_chain
@@ -66,6 +67,23 @@ class PluginTest(unittest.TestCase):
         layout.UpdatePipeline()
         self.assertEqual(servermanager.Fetch(layout, idx=0).GetFieldData().GetArray("NumberOfPatches").GetValue(0), 24)
 
+    def test_hex_grid_and_medit_writer_through_paraview_simple(self):
+        reader = simple.OpenDataFile(data("two_block_tower.obj"))
+        solve = AlignmentSolve(Input=DummyEdges(Input=VoronoiAdjacency(Input=PolycubeExtract(Input=reader))))
+        hexes = HexGrid(Input=solve)
+        self.assertEqual(hexes.GridMode, "Graded")
+        hexes.UpdatePipeline()
+        mesh = servermanager.Fetch(hexes, idx=0)
+        self.assertEqual(mesh.GetClassName(), "vtkUnstructuredGrid")
+        self.assertEqual(mesh.GetFieldData().GetArray("NumberOfBlocks").GetValue(0), 10)
+        self.assertEqual(servermanager.Fetch(hexes, idx=2).GetNumberOfCells(), 10)
+        with tempfile.TemporaryDirectory() as folder:
+            path = os.path.join(folder, "tower.mesh")
+            simple.SaveData(path, proxy=servermanager.OutputPort(hexes, 0))
+            with open(path) as f:
+                tokens = f.read().split()
+        self.assertEqual(int(tokens[tokens.index("Hexahedra") + 1]), mesh.GetNumberOfCells())
+
     def test_whole_chain_through_paraview_simple(self):
         # The thesis's method: Voronoi candidates, integer QP steps on a 0.2 grid.
         reader = simple.OpenDataFile(data("tower_misaligned.obj"))
@@ -103,6 +121,7 @@ class PluginTest(unittest.TestCase):
         mesh = servermanager.Fetch(layout, idx=0)
         self.assertGreater(mesh.GetFieldData().GetArray("NumberOfPatches").GetValue(0), 0)
         self.assertIsNotNone(simple.FindSource("AlignmentSolve"))
+        self.assertIsNotNone(simple.FindSource("HexGrid"))
         # The macro's own parameters: no distance keeps the input's layout; the thesis's method on demand.
         simple.SetActiveSource(reader)
         layout = namespace["build_polycube_layout_pipeline"](max_distance=0, show=False)

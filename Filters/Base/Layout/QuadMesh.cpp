@@ -1,7 +1,6 @@
 #include "Layout/QuadMesh.h"
 
 #include "Common/Error.h"
-#include "Polycube/PlaneRanks.h"
 
 #include <algorithm>
 #include <cmath>
@@ -14,25 +13,15 @@ namespace polycube
 namespace
 {
 
-// Grid points are packed in 21 bits per axis.
-constexpr int64_t kMaxGridIndex = (int64_t(1) << 21) - 1;
-
 uint64_t PointKey(int64_t i, int64_t j, int64_t k)
 {
   return (static_cast<uint64_t>(i) << 42) | (static_cast<uint64_t>(j) << 21) | static_cast<uint64_t>(k);
 }
 
-// The unit grid of an integer polycube (corner coordinates given as integers, shifted so the smallest is 0):
-// every unit square of every face is a quad; points are integer grid indices.
-struct IntegerPolycube
+// Every unit square of the lattice on every face is a quad; points are the lattice's grid points.
+QuadMesh UnitSquares(const Polycube& p, const PolycubeLattice& lattice)
 {
-  const Polycube& pc;
-  std::vector<std::array<int64_t, 3>> corner;
-};
-
-QuadMesh UnitSquares(const IntegerPolycube& ip, const std::array<int64_t, 3>& size)
-{
-  const Polycube& p = ip.pc;
+  const std::array<int64_t, 3>& size = lattice.size;
   QuadMesh mesh;
   std::unordered_map<uint64_t, int> pointId;
   auto point = [&](const std::array<int64_t, 3>& index) {
@@ -40,8 +29,7 @@ QuadMesh UnitSquares(const IntegerPolycube& ip, const std::array<int64_t, 3>& si
     if (inserted)
     {
       it->second = static_cast<int>(mesh.points.size());
-      mesh.points.push_back(
-        { static_cast<double>(index[0]), static_cast<double>(index[1]), static_cast<double>(index[2]) });
+      mesh.points.push_back(lattice.Point(index[0], index[1], index[2]));
     }
     return it->second;
   };
@@ -49,7 +37,7 @@ QuadMesh UnitSquares(const IntegerPolycube& ip, const std::array<int64_t, 3>& si
   {
     const PolycubeFace& face = p.faces[f];
     const int n = LabelAxis(face.label), u = (n + 1) % 3, w = (n + 2) % 3;
-    const int64_t plane = ip.corner[face.loops[0][0]][n];
+    const int64_t plane = lattice.corner[face.loops[0][0]][n];
     // Loop edges along w, as (u, wLow, wHigh): they cross the rows of cells.
     struct Crossing
     {
@@ -60,8 +48,8 @@ QuadMesh UnitSquares(const IntegerPolycube& ip, const std::array<int64_t, 3>& si
     for (const auto& loop : face.loops)
       for (size_t i = 0; i < loop.size(); ++i)
       {
-        const auto& a = ip.corner[loop[i]];
-        const auto& b = ip.corner[loop[(i + 1) % loop.size()]];
+        const auto& a = lattice.corner[loop[i]];
+        const auto& b = lattice.corner[loop[(i + 1) % loop.size()]];
         if (a[u] == b[u])
           crossings.push_back({ a[u], std::min(a[w], b[w]), std::max(a[w], b[w]) });
         wMin = std::min(wMin, a[w]);
@@ -118,95 +106,11 @@ QuadMesh UnitSquares(const IntegerPolycube& ip, const std::array<int64_t, 3>& si
   return mesh;
 }
 
-// Integer grid indices (0-based) from integer-valued coordinates; throws when one is not an integer.
-IntegerPolycube UnitGridIndices(const Polycube& pc, std::array<int64_t, 3>& origin, std::array<int64_t, 3>& size)
-{
-  IntegerPolycube ip{ pc, {} };
-  ip.corner.resize(pc.corners.size());
-  origin = { INT64_MAX, INT64_MAX, INT64_MAX };
-  std::array<int64_t, 3> top{ INT64_MIN, INT64_MIN, INT64_MIN };
-  for (size_t i = 0; i < pc.corners.size(); ++i)
-    for (int a = 0; a < 3; ++a)
-    {
-      const double v = pc.corners[i].position[a];
-      if (!std::isfinite(v) || v != std::round(v) || std::abs(v) > 1e15)
-      {
-        throw InputError(Message("corner ", i, " has the non-integer grid coordinate ", AxisName(a), " = ", v,
-          ": the unit grid needs an integer polycube (run AlignmentSolve first, or use GridMode CornerPlanes)"));
-      }
-      ip.corner[i][a] = static_cast<int64_t>(v);
-      origin[a] = std::min(origin[a], ip.corner[i][a]);
-      top[a] = std::max(top[a], ip.corner[i][a]);
-    }
-  for (int a = 0; a < 3; ++a)
-  {
-    size[a] = top[a] - origin[a];
-    if (size[a] > kMaxGridIndex)
-      throw InputError(Message("the polycube spans ", size[a], " grid cells along ", AxisName(a), "; at most ",
-        kMaxGridIndex, " are supported"));
-  }
-  for (auto& c : ip.corner)
-    for (int a = 0; a < 3; ++a)
-      c[a] -= origin[a];
-  return ip;
-}
-
 } // namespace
 
 QuadMesh BuildQuadMesh(const Polycube& pc, GridMode mode)
 {
-  if (pc.corners.empty() || pc.faces.empty())
-    throw InputError("the polycube has no corners or faces");
-  // Both modes are one computation on integers: CornerPlanes is the unit grid of the ranked polycube (the
-  // exact order of the planes), mapped back to the planes' coordinates.
-  const PlaneRanks ranks = RankPlanes(pc); // also checks that the loops are planar and axis-aligned
-  if (mode == GridMode::Graded)
-  {
-    // The ranked polycube stretched so that each interval between planes has its number of cells: the unit
-    // grid of that, mapped back (an integer interval of n units gets n cells, so an integer polycube gives
-    // exactly its unit grid).
-    std::vector<int64_t> cells[3]; // per axis: grid index of each plane
-    for (int a = 0; a < 3; ++a)
-    {
-      const auto& p = ranks.planes[a];
-      cells[a].assign(p.size(), 0);
-      for (size_t r = 1; r < p.size(); ++r)
-        cells[a][r] = cells[a][r - 1] + std::max<int64_t>(1, static_cast<int64_t>(std::ceil(p[r] - p[r - 1])));
-    }
-    Polycube stretched = RankedPolycube(pc, ranks);
-    for (auto& c : stretched.corners)
-      for (int a = 0; a < 3; ++a)
-        c.position[a] = static_cast<double>(cells[a][static_cast<size_t>(c.position[a])]);
-    std::array<int64_t, 3> origin, size;
-    QuadMesh mesh = UnitSquares(UnitGridIndices(stretched, origin, size), size);
-    for (auto& point : mesh.points)
-      for (int a = 0; a < 3; ++a)
-      {
-        const int64_t i = static_cast<int64_t>(point[a]);
-        const size_t r = std::upper_bound(cells[a].begin(), cells[a].end(), i) - cells[a].begin() - 1;
-        const auto& p = ranks.planes[a];
-        point[a] = r + 1 < p.size()
-          ? p[r] + static_cast<double>(i - cells[a][r]) * (p[r + 1] - p[r]) / static_cast<double>(cells[a][r + 1] - cells[a][r])
-          : p[r];
-      }
-    return mesh;
-  }
-  if (mode == GridMode::CornerPlanes)
-  {
-    const Polycube ranked = RankedPolycube(pc, ranks);
-    std::array<int64_t, 3> origin, size;
-    QuadMesh mesh = UnitSquares(UnitGridIndices(ranked, origin, size), size);
-    for (auto& p : mesh.points)
-      for (int a = 0; a < 3; ++a)
-        p[a] = ranks.planes[a][static_cast<size_t>(p[a])];
-    return mesh;
-  }
-  std::array<int64_t, 3> origin, size;
-  QuadMesh mesh = UnitSquares(UnitGridIndices(pc, origin, size), size);
-  for (auto& p : mesh.points)
-    for (int a = 0; a < 3; ++a)
-      p[a] += static_cast<double>(origin[a]);
-  return mesh;
+  return UnitSquares(pc, MakeLattice(pc, mode));
 }
 
 } // namespace polycube

@@ -1,22 +1,14 @@
-// The quad mesh of a polycube's surface (thesis computeQuadMesh), on the unit grid of an integer polycube or
-// on the coarsest grid made by the planes through the corners' distinct coordinates.
+// The quad mesh of a polycube's surface (thesis computeQuadMesh): every unit square of its lattice (the unit
+// grid of an integer polycube, the corner planes, or the graded corner planes) on every face.
 #pragma once
 
-#include "Polycube/Polycube.h"
+#include "Layout/Lattice.h"
 
 #include <array>
 #include <vector>
 
 namespace polycube
 {
-
-enum class GridMode : int
-{
-  UnitGrid = 0,     // every unit square of every face (corners must have integer coordinates)
-  CornerPlanes = 1, // the grid lines are the distinct corner coordinates along each axis (any polycube)
-  Graded = 2        // the corner planes, each interval between them cut into equal cells of at most one
-                    // unit (any polycube; on an integer polycube exactly the unit grid)
-};
 
 struct QuadMesh
 {

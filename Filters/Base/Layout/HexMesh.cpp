@@ -1,0 +1,120 @@
+#include "Layout/HexMesh.h"
+
+#include "Common/Error.h"
+
+#include <algorithm>
+
+namespace polycube
+{
+
+HexMesh BuildHexMesh(const Polycube& pc, GridMode mode)
+{
+  HexMesh mesh;
+  mesh.lattice = MakeLattice(pc, mode);
+  const auto& size = mesh.lattice.size;
+  const double cells = static_cast<double>(size[0]) * static_cast<double>(size[1]) * static_cast<double>(size[2]);
+  if (cells > static_cast<double>(kMaxHexLatticeCells))
+    throw InputError(Message("the hex grid would have ", cells, " lattice cells (", size[0], " x ", size[1], " x ",
+      size[2], "); at most ", kMaxHexLatticeCells, " are supported: use a coarser grid or GridMode CornerPlanes, "
+      "which has the same blocks"));
+  const int64_t nx = size[0], ny = size[1], nz = size[2];
+  // Per plane x = i and column (j, k): +1 where a -x face enters the solid, -1 where a +x face leaves it.
+  std::vector<int8_t> crossing(static_cast<size_t>((nx + 1) * ny * nz), 0);
+  auto at = [&](int64_t i, int64_t j, int64_t k) -> int8_t& {
+    return crossing[static_cast<size_t>(i + (nx + 1) * (j + ny * k))];
+  };
+  struct Edge
+  {
+    int64_t y, z0, z1;
+  };
+  std::vector<Edge> edges;
+  std::vector<int64_t> ys;
+  for (size_t f = 0; f < pc.faces.size(); ++f)
+  {
+    const PolycubeFace& face = pc.faces[f];
+    if (LabelAxis(face.label) != 0)
+      continue;
+    const int64_t i = mesh.lattice.corner[face.loops[0][0]][0];
+    const int8_t sign = LabelSign(face.label) < 0 ? 1 : -1;
+    // The face's cells, row by row in z: its loop edges along z cross the rows.
+    edges.clear();
+    int64_t zMin = nz, zMax = 0;
+    for (const auto& loop : face.loops)
+      for (size_t c = 0; c < loop.size(); ++c)
+      {
+        const auto& a = mesh.lattice.corner[loop[c]];
+        const auto& b = mesh.lattice.corner[loop[(c + 1) % loop.size()]];
+        if (a[1] == b[1])
+          edges.push_back({ a[1], std::min(a[2], b[2]), std::max(a[2], b[2]) });
+        zMin = std::min(zMin, a[2]);
+        zMax = std::max(zMax, a[2]);
+      }
+    for (int64_t k = zMin; k < zMax; ++k)
+    {
+      ys.clear();
+      for (const auto& e : edges)
+        if (e.z0 <= k && k + 1 <= e.z1)
+          ys.push_back(e.y);
+      std::sort(ys.begin(), ys.end());
+      if (ys.size() % 2 != 0)
+        throw InputError(Message("face ", f, " is not a closed polygon (odd crossings in a row)"));
+      for (size_t r = 0; r + 1 < ys.size(); r += 2)
+        for (int64_t j = ys[r]; j < ys[r + 1]; ++j)
+          at(i, j, k) = static_cast<int8_t>(at(i, j, k) + sign);
+    }
+  }
+  mesh.solid.assign(static_cast<size_t>(nx * ny * nz), 0);
+  for (int64_t k = 0; k < nz; ++k)
+    for (int64_t j = 0; j < ny; ++j)
+    {
+      int inside = 0;
+      for (int64_t i = 0; i <= nx; ++i)
+      {
+        inside += at(i, j, k);
+        if (inside < 0 || inside > 1 || (i == nx && inside != 0))
+        {
+          const Vec3 p = mesh.lattice.Point(i, j, k);
+          throw InputError(Message("the polycube's x faces do not bound a solid along the line y = ", p[1],
+            ", z = ", p[2], " (at x = ", p[0], "): an invalid polycube (open, overlapping or wrongly oriented faces)"));
+        }
+        if (i < nx && inside)
+        {
+          mesh.solid[mesh.Index(i, j, k)] = 1;
+          ++mesh.numberOfHexahedra;
+        }
+      }
+    }
+  return mesh;
+}
+
+HexahedralMesh Hexahedra(const HexMesh& mesh, const std::vector<int32_t>* blockOfCell)
+{
+  const auto& n = mesh.lattice.size;
+  HexahedralMesh out;
+  out.hexahedra.reserve(static_cast<size_t>(mesh.numberOfHexahedra));
+  out.references.reserve(static_cast<size_t>(mesh.numberOfHexahedra));
+  std::vector<int32_t> pointId(static_cast<size_t>((n[0] + 1) * (n[1] + 1) * (n[2] + 1)), -1);
+  auto point = [&](int64_t i, int64_t j, int64_t k) {
+    int32_t& id = pointId[static_cast<size_t>(i + (n[0] + 1) * (j + (n[1] + 1) * k))];
+    if (id < 0)
+    {
+      id = static_cast<int32_t>(out.points.size());
+      out.points.push_back(mesh.lattice.Point(i, j, k));
+    }
+    return static_cast<int>(id);
+  };
+  for (int64_t k = 0; k < n[2]; ++k)
+    for (int64_t j = 0; j < n[1]; ++j)
+      for (int64_t i = 0; i < n[0]; ++i)
+      {
+        const size_t c = mesh.Index(i, j, k);
+        if (!mesh.solid[c])
+          continue;
+        out.hexahedra.push_back({ point(i, j, k), point(i + 1, j, k), point(i + 1, j + 1, k), point(i, j + 1, k),
+          point(i, j, k + 1), point(i + 1, j, k + 1), point(i + 1, j + 1, k + 1), point(i, j + 1, k + 1) });
+        out.references.push_back(blockOfCell ? (*blockOfCell)[c] + 1 : 1);
+      }
+  return out;
+}
+
+} // namespace polycube

@@ -1,0 +1,224 @@
+#include "vtkHexGrid.h"
+
+#include "Common/Error.h"
+#include "Layout/HexBaseComplex.h"
+#include "Layout/HexMesh.h"
+#include "PolycubeArrayNames.h"
+#include "PolycubeStructure.h"
+#include "PolycubeVTKConversion.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkCellType.h>
+#include <vtkDataObject.h>
+#include <vtkFieldData.h>
+#include <vtkTypeInt32Array.h>
+#include <vtkTypeInt64Array.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
+#include <vtkObjectFactory.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkUnstructuredGrid.h>
+
+#include <limits>
+
+vtkStandardNewMacro(vtkHexGrid);
+
+vtkHexGrid::vtkHexGrid()
+  : GridMode(static_cast<int>(polycube::kDefaultGridMode))
+{
+  this->SetNumberOfOutputPorts(3);
+}
+
+void vtkHexGrid::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "GridMode: " << (this->GridMode == UnitGrid ? "UnitGrid" : this->GridMode == Graded ? "Graded" : "CornerPlanes") << "\n";
+  os << indent << "OutputHexahedra: " << this->OutputHexahedra << "\n";
+}
+
+std::string vtkHexGrid::FailurePrefix(bool) const
+{
+  return "hex grid failed";
+}
+
+int vtkHexGrid::FillOutputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), port == 1 ? "vtkPolyData" : "vtkUnstructuredGrid");
+  return 1;
+}
+
+namespace
+{
+namespace A = PolycubeArrays;
+
+vtkNew<vtkIntArray> IntArray(const char* name, vtkIdType n)
+{
+  vtkNew<vtkIntArray> a;
+  a->SetName(name);
+  a->SetNumberOfTuples(n);
+  return a;
+}
+
+// Hexahedra as one cell type: offsets and connectivity in one go, in 32-bit storage when the ids fit (half
+// the memory of VTK's default 64-bit ids: millions of hexahedra).
+template <typename IdArray>
+void SetHexahedraAs(vtkUnstructuredGrid* grid, const std::vector<std::array<int, 8>>& hexahedra)
+{
+  const vtkIdType n = static_cast<vtkIdType>(hexahedra.size());
+  vtkNew<IdArray> offsets, connectivity;
+  offsets->SetNumberOfValues(n + 1);
+  connectivity->SetNumberOfValues(8 * n);
+  for (vtkIdType h = 0; h < n; ++h)
+  {
+    offsets->SetValue(h, static_cast<typename IdArray::ValueType>(8 * h));
+    for (int c = 0; c < 8; ++c)
+      connectivity->SetValue(8 * h + c, hexahedra[static_cast<size_t>(h)][c]);
+  }
+  offsets->SetValue(n, static_cast<typename IdArray::ValueType>(8 * n));
+  vtkNew<vtkCellArray> cells;
+  cells->SetData(offsets, connectivity);
+  vtkNew<vtkUnsignedCharArray> types;
+  types->SetNumberOfValues(n);
+  types->FillValue(VTK_HEXAHEDRON);
+  grid->SetCells(types, cells);
+}
+
+void SetHexahedra(vtkUnstructuredGrid* grid, const std::vector<std::array<int, 8>>& hexahedra)
+{
+  if (8 * static_cast<int64_t>(hexahedra.size()) < std::numeric_limits<vtkTypeInt32>::max())
+    SetHexahedraAs<vtkTypeInt32Array>(grid, hexahedra);
+  else
+    SetHexahedraAs<vtkTypeInt64Array>(grid, hexahedra);
+}
+
+vtkNew<vtkPoints> WorldPoints(const std::vector<polycube::Vec3>& gridPoints, const polycube::GridMapping& grid)
+{
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(static_cast<vtkIdType>(gridPoints.size()));
+  for (size_t i = 0; i < gridPoints.size(); ++i)
+    points->SetPoint(static_cast<vtkIdType>(i), grid.ToWorld(gridPoints[i]).data());
+  return points;
+}
+
+void WriteHexahedra(const polycube::HexMesh& mesh, const polycube::HexBaseComplex& complex,
+  const polycube::GridMapping& grid, vtkUnstructuredGrid* output)
+{
+  const polycube::HexahedralMesh hexes = polycube::Hexahedra(mesh, &complex.blockOfCell);
+  output->SetPoints(WorldPoints(hexes.points, grid));
+  SetHexahedra(output, hexes.hexahedra);
+  const vtkIdType n = static_cast<vtkIdType>(hexes.hexahedra.size());
+  auto blockId = IntArray(A::BlockId, n), blockColor = IntArray(A::BlockColor, n);
+  for (vtkIdType h = 0; h < n; ++h)
+  {
+    const int b = hexes.references[static_cast<size_t>(h)] - 1;
+    blockId->SetValue(h, b);
+    blockColor->SetValue(h, complex.blockColor[static_cast<size_t>(b)]);
+  }
+  output->GetCellData()->AddArray(blockId);
+  output->GetCellData()->AddArray(blockColor);
+  output->GetCellData()->SetActiveScalars(A::BlockColor);
+}
+
+void WriteBlocks(const polycube::HexMesh& mesh, const polycube::HexBaseComplex& complex,
+  const polycube::GridMapping& grid, vtkUnstructuredGrid* output)
+{
+  std::vector<polycube::Vec3> corners;
+  std::vector<std::array<int, 8>> hexahedra;
+  for (const polycube::HexBlock& b : complex.blocks)
+  {
+    const int first = static_cast<int>(corners.size());
+    const int64_t x[2] = { b.low[0], b.high[0] }, y[2] = { b.low[1], b.high[1] }, z[2] = { b.low[2], b.high[2] };
+    const int order[8][3] = { { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 }, { 0, 0, 1 }, { 1, 0, 1 }, { 1, 1, 1 }, { 0, 1, 1 } };
+    std::array<int, 8> hex;
+    for (int c = 0; c < 8; ++c)
+    {
+      corners.push_back(mesh.lattice.Point(x[order[c][0]], y[order[c][1]], z[order[c][2]]));
+      hex[c] = first + c;
+    }
+    hexahedra.push_back(hex);
+  }
+  output->SetPoints(WorldPoints(corners, grid));
+  SetHexahedra(output, hexahedra);
+  const vtkIdType n = static_cast<vtkIdType>(complex.blocks.size());
+  auto blockId = IntArray(A::BlockId, n), blockColor = IntArray(A::BlockColor, n), cells = IntArray(A::BlockCells, n);
+  for (vtkIdType b = 0; b < n; ++b)
+  {
+    blockId->SetValue(b, static_cast<int>(b));
+    blockColor->SetValue(b, complex.blockColor[static_cast<size_t>(b)]);
+    cells->SetValue(b, static_cast<int>(complex.blocks[static_cast<size_t>(b)].cells));
+  }
+  output->GetCellData()->AddArray(blockId);
+  output->GetCellData()->AddArray(blockColor);
+  output->GetCellData()->AddArray(cells);
+  output->GetCellData()->SetActiveScalars(A::BlockColor);
+}
+
+void WriteSingularEdges(const polycube::HexMesh& mesh, const polycube::HexBaseComplex& complex,
+  const polycube::GridMapping& grid, vtkPolyData* output)
+{
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> lines;
+  auto valence = IntArray(A::Valence, static_cast<vtkIdType>(complex.singularRuns.size()));
+  for (size_t r = 0; r < complex.singularRuns.size(); ++r)
+  {
+    const polycube::SingularRun& run = complex.singularRuns[r];
+    auto end = run.start;
+    end[run.axis] += run.length;
+    const vtkIdType ids[2] = { points->InsertNextPoint(grid.ToWorld(mesh.lattice.Point(run.start[0], run.start[1], run.start[2])).data()),
+      points->InsertNextPoint(grid.ToWorld(mesh.lattice.Point(end[0], end[1], end[2])).data()) };
+    lines->InsertNextCell(2, ids);
+    valence->SetValue(static_cast<vtkIdType>(r), run.valence);
+  }
+  output->SetPoints(points);
+  output->SetLines(lines);
+  output->GetCellData()->AddArray(valence);
+}
+
+int Checked(int64_t value, const char* what)
+{
+  if (value > std::numeric_limits<int>::max())
+    throw polycube::InputError(polycube::Message("the hex mesh has ", value, " ", what, ", more than an int array holds"));
+  return static_cast<int>(value);
+}
+}
+
+void vtkHexGrid::Execute(vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkUnstructuredGrid* hexahedra = vtkUnstructuredGrid::GetData(outputVector, 0);
+  vtkPolyData* singular = vtkPolyData::GetData(outputVector, 1);
+  vtkUnstructuredGrid* blocks = vtkUnstructuredGrid::GetData(outputVector, 2);
+  CheckChoice("GridMode", this->GridMode, { "UnitGrid", "CornerPlanes", "Graded" });
+  PolycubeStructure structure;
+  structure.Read(input);
+  // Without the hexahedra the blocks are counted on the corner planes, the cheapest lattice (same blocks).
+  const polycube::GridMode mode =
+    this->OutputHexahedra ? static_cast<polycube::GridMode>(this->GridMode) : polycube::GridMode::CornerPlanes;
+  const polycube::HexMesh mesh = polycube::BuildHexMesh(structure.cube, mode);
+  this->ReportProgress(0.3, "hex cells classified");
+  const polycube::HexBaseComplex complex = polycube::ComputeHexBaseComplex(mesh, true);
+  this->ReportProgress(0.6, "blocks counted");
+  WriteSingularEdges(mesh, complex, structure.grid, singular);
+  WriteBlocks(mesh, complex, structure.grid, blocks);
+  if (this->OutputHexahedra)
+  {
+    WriteHexahedra(mesh, complex, structure.grid, hexahedra);
+    this->ReportProgress(0.9, "hexahedra built");
+  }
+  vtkFieldData* fd = hexahedra->GetFieldData();
+  fd->PassData(input->GetFieldData());
+  PolycubeVTK::AddFieldInts(fd, A::NumberOfBlocks, { Checked(complex.numberOfBlocks, "blocks") });
+  PolycubeVTK::AddFieldInts(fd, A::NumberOfHexahedra,
+    { this->OutputHexahedra ? Checked(complex.numberOfHexahedra, "hexahedra") : 0 });
+  PolycubeVTK::AddFieldInts(fd, A::NumberOfSingularEdges, { Checked(complex.numberOfSingularEdges, "singular edges") });
+  PolycubeVTK::AddFieldInts(fd, A::NumberOfSheets, { Checked(complex.numberOfSheets, "sheets") });
+  singular->GetFieldData()->PassData(fd);
+  blocks->GetFieldData()->PassData(fd);
+}
