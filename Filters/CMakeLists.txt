@@ -8,6 +8,7 @@ set(classes
   vtkQuadGrid
   vtkHexGrid
   vtkPolycubeMeditWriter
+  vtkLayoutTransfer
   vtkVoronoiAdjacency
   vtkDummyEdges
   vtkAlignmentSolve

@@ -91,6 +91,8 @@ constexpr const char* MaxDistance = "MaxDistance";             // double: the di
 constexpr const char* FaceColor = "FaceColor";                 // int: greedy colour, adjacent faces differ
 constexpr const char* InputCellId = "InputCellId";             // int: the input cell a surface cell came from
 constexpr const char* InputPointId = "InputPointId";           // int: the input point a surface point came from
+constexpr const char* InputNumberOfPoints = "InputNumberOfPoints"; // int (field): the input surface's points
+constexpr const char* InputNumberOfCells = "InputNumberOfCells"; // int (field): the input surface's polygons
 
 // ---- quad mesh and layout (vtkQuadGrid) ----
 constexpr const char* PatchId = "PatchId";                     // int per quad: its layout patch
@@ -104,6 +106,15 @@ constexpr const char* NumberOfSingularVertices = "NumberOfSingularVertices"; // 
 constexpr const char* NumberOfSeparatrices = "NumberOfSeparatrices"; // int (field)
 constexpr const char* NumberOfQuads = "NumberOfQuads";         // int (field)
 constexpr const char* NonRectangularPatches = "NonRectangularPatches"; // int (field): 0 for a valid layout
+constexpr const char* InputPolycubePoint = "InputPolycubePoint"; // double[3] per point: its place on the input
+                                                               //   polycube (world; LayoutTransfer's start)
+constexpr const char* InputMapUnlocated = "InputMapUnlocated"; // int (field): points in no triangle of their face
+                                                               //   on the way to the input polycube (nearest used)
+
+// ---- the layout on the model (vtkLayoutTransfer) ----
+constexpr const char* ModelUnlocatedPoints = "ModelUnlocatedPoints"; // int (field): points in no triangle of the
+                                                               //   polycube surface (nearest used)
+constexpr const char* ModelLocationDistance = "ModelLocationDistance"; // double (field): their largest distance
 
 // ---- hex mesh and its blocks (vtkHexGrid) ----
 constexpr const char* BlockId = "BlockId";                     // int per hexahedron (port 0) and per block (port 2)

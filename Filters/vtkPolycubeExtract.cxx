@@ -128,6 +128,9 @@ void vtkPolycubeExtract::Execute(vtkInformationVector** inputVector, vtkInformat
   surface->GetPointData()->AddArray(cornerId);
   surface->GetPointData()->AddArray(inputPoint);
   surface->GetFieldData()->PassData(structure->GetFieldData());
+  // What a model with the same connectivity must have (vtkLayoutTransfer checks it).
+  PolycubeVTK::AddFieldInts(surface->GetFieldData(), A::InputNumberOfPoints, { static_cast<int>(mesh.points.size()) });
+  PolycubeVTK::AddFieldInts(surface->GetFieldData(), A::InputNumberOfCells, { static_cast<int>(mesh.polygons.size()) });
   for (const auto& w : result.warnings)
     vtkWarningMacro(<< w);
 }

@@ -5,11 +5,13 @@
 #include "PolycubeStructure.h"
 #include "PolycubeVTKConversion.h"
 #include "Layout/BaseComplex.h"
+#include "Layout/LayoutTransfer.h"
 #include "Layout/QuadLayout.h"
 #include "Layout/QuadMesh.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
+#include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkInformationVector.h>
 #include <vtkIntArray.h>
@@ -65,10 +67,56 @@ void WriteSeparatrices(const polycube::BaseComplex& layout, const polycube::Grid
   output->GetCellData()->AddArray(separatrixId);
 }
 
-// The quad mesh with each quad's patch (world coordinates); returns the number of quads.
-vtkIdType WriteQuads(const polycube::Polycube& pc, polycube::GridMode mode, int64_t patches,
-  const polycube::GridMapping& grid, vtkPolyData* quads, int& nonRectangular)
+// The input polycube of a structure: its corners at their input positions.
+polycube::Polycube InputPolycube(const PolycubeStructure& structure)
 {
+  polycube::Polycube input = structure.cube;
+  if (structure.inputGrid.size() == input.corners.size())
+    for (size_t c = 0; c < input.corners.size(); ++c)
+      input.corners[c].position = structure.inputGrid[c];
+  for (auto& f : input.faces)
+    f.coordinate = input.corners[f.loops[0][0]].position[polycube::LabelAxis(f.label)];
+  return input;
+}
+
+// Each quad-mesh point's place on the input polycube (world), through its first quad's face: where
+// vtkLayoutTransfer starts from. Returns the points that fell in no triangle of their face.
+int WriteInputPolycubePoints(const PolycubeStructure& structure, const polycube::QuadMesh& mesh, vtkPolyData* quads)
+{
+  std::vector<int> pointFace(mesh.points.size(), -1);
+  for (size_t q = 0; q < mesh.quads.size(); ++q)
+    for (int p : mesh.quads[q])
+      if (pointFace[static_cast<size_t>(p)] < 0)
+        pointFace[static_cast<size_t>(p)] = mesh.quadFace[q];
+  const polycube::Polycube input = InputPolycube(structure);
+  bool moved = false; // straight from PolycubeExtract, the input polycube is this one
+  for (size_t c = 0; c < input.corners.size(); ++c)
+    moved = moved || input.corners[c].position != structure.cube.corners[c].position;
+  vtkNew<vtkDoubleArray> mapped;
+  mapped->SetName(PolycubeArrays::InputPolycubePoint);
+  mapped->SetNumberOfComponents(3);
+  mapped->SetNumberOfTuples(static_cast<vtkIdType>(mesh.points.size()));
+  int unlocated = 0;
+  if (moved)
+  {
+    const polycube::PolycubeDeformationMap map(structure.cube, input);
+    for (size_t p = 0; p < mesh.points.size(); ++p)
+      mapped->SetTypedTuple(static_cast<vtkIdType>(p), structure.grid.ToWorld(map.ToInput(pointFace[p], mesh.points[p])).data());
+    unlocated = map.Unlocated();
+  }
+  else
+    for (size_t p = 0; p < mesh.points.size(); ++p)
+      mapped->SetTypedTuple(static_cast<vtkIdType>(p), structure.grid.ToWorld(mesh.points[p]).data());
+  quads->GetPointData()->AddArray(mapped);
+  return unlocated;
+}
+
+// The quad mesh with each quad's patch (world coordinates); returns the number of quads.
+vtkIdType WriteQuads(const PolycubeStructure& structure, polycube::GridMode mode, int64_t patches, vtkPolyData* quads,
+  int& nonRectangular, int& unlocated)
+{
+  const polycube::Polycube& pc = structure.cube;
+  const polycube::GridMapping& grid = structure.grid;
   namespace A = PolycubeArrays;
   const polycube::QuadMesh mesh = polycube::BuildQuadMesh(pc, mode);
   const polycube::QuadLayout layout = polycube::ComputeQuadLayout(mesh);
@@ -120,6 +168,7 @@ vtkIdType WriteQuads(const polycube::Polycube& pc, polycube::GridMode mode, int6
   }
   quads->GetPointData()->AddArray(valence);
   quads->GetPointData()->AddArray(singular);
+  unlocated = WriteInputPolycubePoints(structure, mesh, quads);
   return nQuads;
 }
 }
@@ -140,11 +189,11 @@ void vtkQuadGrid::Execute(vtkInformationVector** inputVector, vtkInformationVect
   this->ReportProgress(0.3, "layout counted");
   WriteSeparatrices(layout, structure.grid, separatrices);
   vtkIdType nQuads = 0;
-  int nonRectangular = 0;
+  int nonRectangular = 0, unlocated = 0;
   if (this->OutputQuads)
   {
-    nQuads = WriteQuads(structure.cube, static_cast<polycube::GridMode>(this->GridMode), layout.numberOfPatches,
-      structure.grid, quads, nonRectangular);
+    nQuads = WriteQuads(structure, static_cast<polycube::GridMode>(this->GridMode), layout.numberOfPatches, quads,
+      nonRectangular, unlocated);
     this->ReportProgress(0.9, "quads built");
   }
   vtkFieldData* fd = quads->GetFieldData();
@@ -154,6 +203,7 @@ void vtkQuadGrid::Execute(vtkInformationVector** inputVector, vtkInformationVect
   PolycubeVTK::AddFieldInts(fd, A::NumberOfSeparatrices, { static_cast<int>(layout.numberOfSeparatrices) });
   PolycubeVTK::AddFieldInts(fd, A::NumberOfQuads, { static_cast<int>(nQuads) });
   PolycubeVTK::AddFieldInts(fd, A::NonRectangularPatches, { nonRectangular });
+  PolycubeVTK::AddFieldInts(fd, A::InputMapUnlocated, { unlocated });
   separatrices->GetFieldData()->PassData(fd);
   if (nonRectangular > 0)
     vtkWarningMacro(<< nonRectangular << " of " << layout.numberOfPatches << " patches are not topological rectangles");

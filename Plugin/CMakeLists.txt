@@ -12,6 +12,7 @@ paraview_add_plugin(PolycubeLayout
     OFFReader.xml
     QuadGrid.xml
     HexGrid.xml
+    LayoutTransfer.xml
     VoronoiAdjacency.xml
     DummyEdges.xml
     AlignmentSolve.xml)

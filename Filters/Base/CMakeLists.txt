@@ -28,6 +28,7 @@ add_library(PolycubeBase STATIC
   Layout/QuadLayout.cpp
   Layout/HexMesh.cpp
   Layout/HexBaseComplex.cpp
+  Layout/LayoutTransfer.cpp
   Candidates/CornerLUT.cpp
   Candidates/CandidatePairs.cpp
   Candidates/DummyEdges.cpp

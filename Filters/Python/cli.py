@@ -73,6 +73,10 @@ def parse_arguments(argv):
                                                             "(default %(default)d)")
     p.add_argument("--no-pictures", action="store_true",
                    help="do not render before.png, after.png and after_hex.png")
+    p.add_argument("--original", metavar="MODEL",
+                   help="the model the polycube was made from (a polycube map: the polycube's vertices and cells, "
+                        "other positions): also write the layout on it (quadmesh_on_original.obj, "
+                        "after_original.png)")
     p.add_argument("--no-hex", action="store_true",
                    help="skip the hex mesh (hexmesh.vtu, hexmesh.mesh) and the hex block counts")
     p.add_argument("--save-models", metavar="DIR", help="write each step's model as an LP file into DIR")
@@ -80,6 +84,8 @@ def parse_arguments(argv):
     args = p.parse_args(argv)
     if not args.input:
         p.error("no INPUT given and no bundled default")
+    if args.original and args.count_only:
+        p.error("--original carries the optimised layout to the model; --count-only does not optimise")
     if args.method == "thesis" and (args.max_distance is not None or args.max_distance_percent is not None):
         p.error("--max-distance and --max-distance-percent bound --method planes; the thesis method has no distance "
                 "bound (its distance is reported)")
@@ -132,7 +138,7 @@ def main(argv=None):
         if args.count_only:
             pipeline.write_count_outputs(pipeline.count(args.input, params, log=say), staging)
         else:
-            result = pipeline.run(args.input, params, log=say, models_dir=args.save_models)
+            result = pipeline.run(args.input, params, log=say, models_dir=args.save_models, original=args.original)
             pipeline.write_outputs(result, staging, pictures=not args.no_pictures, log=say)
         os.makedirs(output, exist_ok=True)
         for name in sorted(os.listdir(staging)):

@@ -96,12 +96,14 @@ def _watch_progress(algorithm, log):
     return on_progress
 
 
-def run(input_path, params, log=print, models_dir=None):
-    """Runs the whole chain on `input_path`; returns the outputs (VTK data) and the report (a dict).
-    A PipelineError carries `timings` (seconds of the stages that ran) and `facts` (counts known so far)."""
+def run(input_path, params, log=print, models_dir=None, original=None):
+    """Runs the whole chain on `input_path`; returns the outputs (VTK data) and the report (a dict). With
+    `original` (the model the polycube was made from, same connectivity), also the layout on it
+    (vtkLayoutTransfer). A PipelineError carries `timings` (seconds of the stages that ran) and `facts`
+    (counts known so far)."""
     run = _Run(params, log)
     try:
-        return run.all(input_path, models_dir)
+        return run.all(input_path, models_dir, original)
     except PipelineError as e:
         e.timings, e.facts = run.timings, run.facts
         raise
@@ -125,16 +127,21 @@ class _Run:
         self.params, self.log = params, log
         self.timings, self.facts = {}, {}
 
-    def all(self, input_path, models_dir):
+    def all(self, input_path, models_dir, original=None):
+        if original is not None and self.params.voxelize:
+            raise PipelineError("--original needs the polycube map's own polycube (same vertices as the model); a "
+                                "voxel polycube (--voxelize) has none")
         reader = self.polycube_source(input_path)
         stages = chain.connect_algorithms(reader.GetOutputPort(), PolycubeLayoutFilters, self.params)
         structure = self.extract(stages["PolycubeExtract"])
+        model = self.read_original(original, stages["PolycubeExtract"]) if original is not None else None
         input_layout = self.input_layout(stages["PolycubeExtract"])
         pairs = self.candidates(stages["VoronoiAdjacency"], stages["DummyEdges"])
         watcher = self.align(stages["AlignmentSolve"], models_dir)
         self.output_layout(stages["QuadGrid"])
         report = self.report(input_path, structure, input_layout, pairs, stages)
         hexes = self.hex_layouts(stages, report) if self.params.hex else None
+        transfer = self.on_original(original, model, stages, report) if model is not None else None
         extract, voronoi, dummies, solve, layout = (stages[s] for s in chain.STAGE_NAMES)
         return {
             "report": report,
@@ -151,7 +158,9 @@ class _Run:
             "hexmesh": hexes and hexes.GetOutputDataObject(0),
             "hex_singular_edges": hexes and hexes.GetOutputDataObject(1),
             "hex_blocks": hexes and hexes.GetOutputDataObject(2),
-            "_keep": (reader, input_layout, stages, watcher),
+            "quadmesh_on_original": transfer and transfer.GetOutput(0),
+            "separatrices_on_original": transfer and transfer.GetOutput(1),
+            "_keep": (reader, input_layout, stages, watcher, transfer),
         }
 
     def count(self, input_path):
@@ -292,6 +301,43 @@ class _Run:
             report["hex_cells"], _or_dash(report["input_hex_blocks"]), report["output_hex_blocks"], self.timings["hex"]))
         return hexes
 
+    def read_original(self, original, extract):
+        """The model, read before the optimisation so that one of another connectivity fails at once."""
+        if not os.path.isfile(original):
+            raise PipelineError("cannot read the original model '%s': no such file" % original)
+        try:
+            model = io.surface_reader(original)
+        except io.InputFileError as e:
+            raise PipelineError(str(e))
+        self.timings["original"] = _update(model, "read (original)", self.log)
+        surface = extract.GetOutput(1)
+        points, cells = _field(surface, names.InputNumberOfPoints), _field(surface, names.InputNumberOfCells)
+        data = model.GetOutput()
+        if (data.GetNumberOfPoints(), data.GetNumberOfPolys() + data.GetNumberOfStrips()) != (points, cells):
+            raise PipelineError(
+                "--original: the model has %d points and %d cells, the polycube %d and %d: a polycube map keeps the "
+                "model's vertices and cells (vertex i of the polycube is vertex i of the model); is '%s' the model "
+                "the polycube was made from?" % (data.GetNumberOfPoints(), data.GetNumberOfPolys() + data.GetNumberOfStrips(),
+                                                points, cells, original))
+        return model
+
+    def on_original(self, original, model, stages, report):
+        """The output layout carried to the model (vtkLayoutTransfer); adds its counts to the report."""
+        transfer = PolycubeLayoutFilters.vtkLayoutTransfer()
+        transfer.SetInputConnection(stages["QuadGrid"].GetOutputPort(0))
+        transfer.SetModelConnection(model.GetOutputPort())
+        transfer.SetPolycubeSurfaceConnection(stages["PolycubeExtract"].GetOutputPort(1))
+        self.timings["original"] += _update(transfer, "LayoutTransfer", self.log)
+        transfer._model = model  # keep the reader alive
+        mapped = transfer.GetOutput(0)
+        report["original"] = os.path.abspath(original)
+        report["original_patches"] = _field(mapped, names.NumberOfPatches)
+        report["original_singular_vertices"] = _field(mapped, names.NumberOfSingularVertices)
+        report["original_unlocated_points"] = _field(mapped, names.ModelUnlocatedPoints)
+        self.log("on the original: %d patches, %d singular vertices (%.3f s)" % (
+            report["original_patches"], report["original_singular_vertices"], self.timings["original"]))
+        return transfer
+
     def report(self, input_path, structure, input_layout, pairs, stages):
         params, solved = self.params, stages["AlignmentSolve"].GetOutput(0)
         fd = solved.GetFieldData()
@@ -423,7 +469,7 @@ def report_markdown(report):
               "", "Distance of the output from the input (symmetric Hausdorff): %.6g world units, %.3f%% of the "
               "bounding-box diagonal (the Thesis method has no distance bound)." % (report["hausdorff"],
                                                                                     report["hausdorff_percent"]),
-              ] + _hex_markdown(report) + [
+              ] + _hex_markdown(report) + _original_markdown(report) + [
               "", "\"# quantized quad\" is the quantization-only reference (alpha = 1, beta = 0 from the start, same "
               "grid and constraints): how much of the reduction rounding alone gives."]
     if report.get("output_source") == "quantized":
@@ -451,8 +497,15 @@ def _planes_markdown(report):
               "", "Corners %d, edges %d, faces %d, genus %d; %d candidate plane pairs, %d dummy edges and plane "
               "guards. Result valid: %s." % (report["corners"], report["edges"], report["faces"], report["genus"],
                                              report["pairs"], report["dummies"], "yes" if report["valid"] else "no")]
-    lines += _hex_markdown(report)
+    lines += _hex_markdown(report) + _original_markdown(report)
     return "\n".join(lines) + "\n"
+
+
+def _original_markdown(report):
+    if report.get("original") is None:
+        return []
+    return ["", "On the original model `%s` (`quadmesh_on_original.obj`): %d patches, %d singular vertices, as on "
+            "the polycube." % (report["original"], report["original_patches"], report["original_singular_vertices"])]
 
 
 def _hex_markdown(report):
@@ -488,6 +541,10 @@ def write_outputs(result, folder, pictures=True, log=print):
         io.write_medit(result["hexmesh"], out("hexmesh.mesh"))
         io.write_vtu(result["hex_blocks"], out("hex_blocks.vtu"))
         io.write_vtp(result["hex_singular_edges"], out("hex_singular_edges.vtp"))
+    if result.get("quadmesh_on_original") is not None:
+        io.write_vtp(result["quadmesh_on_original"], out("quadmesh_on_original.vtp"))
+        io.write_obj(result["quadmesh_on_original"], out("quadmesh_on_original.obj"))
+        io.write_vtp(result["separatrices_on_original"], out("separatrices_on_original.vtp"))
     if pictures:
         from .rendering import render_vtp_in_subprocess
         bounds = list(result["surface"].GetBounds())  # the same camera for both pictures
@@ -499,6 +556,14 @@ def write_outputs(result, folder, pictures=True, log=print):
             if result.get("hexmesh") is not None:  # the blocks apart (shrunk), so the inside shows
                 render_vtp_in_subprocess(out("hex_blocks.vtu"), names.BlockColor, out("after_hex.png"), bounds=bounds,
                                          lines_vtp=out("hex_singular_edges.vtp"), shrink=HEX_PICTURE_SHRINK)
+            if result.get("quadmesh_on_original") is not None:
+                model = result["quadmesh_on_original"].GetBounds()
+                # The same camera, unless the model lies elsewhere (a polycube map in its own unit box).
+                centre = [(model[2 * a] + model[2 * a + 1]) / 2 for a in range(3)]
+                inside = all(bounds[2 * a] <= centre[a] <= bounds[2 * a + 1] for a in range(3))
+                render_vtp_in_subprocess(out("quadmesh_on_original.vtp"), names.PatchColor, out("after_original.png"),
+                                         bounds=bounds if inside else list(model),
+                                         lines_vtp=out("separatrices_on_original.vtp"))
         except (RuntimeError, OSError) as e:
             raise PipelineError("%s (use --no-pictures to skip the pictures)" % e)
     with open(out("report.json"), "w") as f:

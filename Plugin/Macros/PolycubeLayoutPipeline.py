@@ -1,7 +1,9 @@
 """ParaView macro: builds the whole PolycubeLayout pipeline on the active source, with the thesis's colours.
 
 Load it from the GUI (Macros > Import new macro..., or paste into View > Python Shell) after loading the
-plugin; select a polycube surface (or a VoxelPolycube output) and run it. Works in pvpython/pvbatch too:
+plugin; select a polycube surface (or a VoxelPolycube output) and run it. To see the layout on the model the
+polycube was made from (a polycube map: same vertices and cells), select the polycube, Ctrl-click the model,
+then run it: LayoutTransfer carries the layout to the model. Works in pvpython/pvbatch too:
     from paraview.simple import *; exec(open("Plugin/Macros/PolycubeLayoutPipeline.py").read())
 """
 from paraview import simple
@@ -9,15 +11,19 @@ from paraview.simple import ColorBy, GetActiveSource, GetActiveViewOrCreate, Hid
 
 
 def build_polycube_layout_pipeline(source=None, max_distance=None, max_distance_unit=None, method=None, alpha=None,
-                                   beta=None, show=True):
+                                   beta=None, show=True, original=None):
     """Returns the QuadGrid proxy; `show` displays the layout by patch with its separatrices, and adds the
     hex blocks (HexGrid's third output, each block shrunk, hidden: click its eye to see them). Every parameter
     defaults to the filters' own: method "PlaneMerge" (or "Thesis") within max_distance (max_distance_unit
-    "PercentOfDiagonal" or "World"); alpha and beta weigh the thesis's steps."""
+    "PercentOfDiagonal" or "World"); alpha and beta weigh the thesis's steps. `original` (default: the second
+    of two selected sources) is the model the polycube was made from: the layout is also carried to it."""
     try:
         import polycube_chain  # the plugin's own module: the chain is wired there, once
     except ImportError:
         raise RuntimeError("the PolycubeLayout plugin is not loaded (Tools > Manage Plugins)")
+    selected = selected_sources()
+    if source is None and original is None and len(selected) == 2:
+        source, original = selected
     source = source or GetActiveSource()
     if source is None:
         raise RuntimeError("select a polycube surface first (the active source)")
@@ -28,6 +34,10 @@ def build_polycube_layout_pipeline(source=None, max_distance=None, max_distance_
     chain = polycube_chain.connect_proxies(source, simple, parameters, registration_names=True)
     extract, voronoi, dummies, solve, layout = chain
     hexes = polycube_chain.connect_branch_proxies(chain, simple, parameters, registration_names=True)["HexGrid"]
+    transfer = None
+    if original is not None:
+        transfer = simple.LayoutTransfer(registrationName="LayoutOnModel", Input=layout, Model=original,
+                                         PolycubeSurface=OutputPort(extract, 1))
     SetActiveSource(layout)
     if not show:
         return layout
@@ -51,6 +61,14 @@ def build_polycube_layout_pipeline(source=None, max_distance=None, max_distance_
     shown_blocks = Show(blocks, view)
     ColorBy(shown_blocks, ("CELLS", active_cell_scalars(hexes, 2)))
     shown_blocks.Visibility = 0
+    if transfer is not None:  # the layout on the model, in place of the polycube's (one click brings it back)
+        Hide(original, view)
+        shown.Visibility = separatrices.Visibility = 0
+        on_model = Show(OutputPort(transfer, 0), view)
+        ColorBy(on_model, ("CELLS", active_cell_scalars(transfer)))
+        model_lines = Show(OutputPort(transfer, 1), view)
+        model_lines.AmbientColor = model_lines.DiffuseColor = [0.05, 0.05, 0.05]
+        model_lines.LineWidth = 2.0
     SetActiveSource(layout)
     ResetCamera(view)
     Render(view)
@@ -78,6 +96,15 @@ def show_colors_as_categories(layout, array):
     lut.InterpretValuesAsCategories = 1
     values = [str(v) for v in range(int(color_range[0]), int(color_range[1]) + 1)]
     lut.Annotations = [item for v in values for item in (v, v)]
+
+
+def selected_sources():
+    """The sources selected in the pipeline browser, in the order they were selected."""
+    from paraview import servermanager
+    model = servermanager.ActiveConnection.Session.GetSessionProxyManager().GetSelectionModel("ActiveSources")
+    if model is None:
+        return []
+    return [servermanager._getPyProxy(model.GetSelectedProxy(i)) for i in range(model.GetNumberOfSelectedProxies())]
 
 
 def OutputPort(proxy, index):

@@ -15,7 +15,8 @@ add_executable(PolycubeBaseTests
   TestAlignment.cxx
   TestLayoutProperties.cxx
   TestPlaneMerge.cxx
-  TestHexLayout.cxx)
+  TestHexLayout.cxx
+  TestLayoutTransfer.cxx)
 target_link_libraries(PolycubeBaseTests PRIVATE PolycubeBase GTest::gtest GTest::gtest_main)
 target_compile_definitions(PolycubeBaseTests PRIVATE
   POLYCUBE_DATA_DIR="${POLYCUBE_DATA_DIR}"

@@ -38,6 +38,7 @@ polycube_python_test(image.bunny_faces test_image_bunny_faces.py
 polycube_python_test(parameters test_parameters.py INTERPRETERS "${POLYCUBE_SYSTEM_PYTHON}")
 polycube_python_test(install test_install.py INTERPRETERS "${POLYCUBE_SYSTEM_PYTHON}" LABELS "install")
 polycube_python_test(quad_grid test_quad_grid.py INTERPRETERS "${POLYCUBE_SYSTEM_PYTHON}")
+polycube_python_test(layout_transfer test_layout_transfer.py INTERPRETERS "${POLYCUBE_SYSTEM_PYTHON}")
 polycube_python_test(hex_grid test_hex_grid.py INTERPRETERS "${POLYCUBE_SYSTEM_PYTHON}" "${POLYCUBE_PVPYTHON}")
 polycube_python_test(counts test_counts.py INTERPRETERS "${POLYCUBE_SYSTEM_PYTHON}" LABELS "counts")
 polycube_python_test(image.bunny_layout test_image_bunny_layout.py
@@ -55,6 +56,8 @@ set_tests_properties(reference.solver_vs_scip_gurobi PROPERTIES
   LABELS "solver;reference" TIMEOUT 3600)
 polycube_python_test(voronoi_dummies test_voronoi_dummies.py INTERPRETERS "${POLYCUBE_SYSTEM_PYTHON}" LABELS "image")
 polycube_python_test(image.bunny_before_after test_image_bunny_after.py
+  INTERPRETERS "${POLYCUBE_SYSTEM_PYTHON}" LABELS "image")
+polycube_python_test(image.model_layout test_image_model_layout.py
   INTERPRETERS "${POLYCUBE_SYSTEM_PYTHON}" LABELS "image")
 
 # The thesis method's LP models of every Data polycube (with the objectives it reports), re-solved by the

@@ -106,6 +106,32 @@ class CommandLineTest(unittest.TestCase):
             self.assertEqual(r.returncode, 2, (args, r.stderr))
             self.assertIn("max-distance", r.stderr, args)
 
+    def test_layout_on_the_original_model(self):
+        polycube, model = data(os.path.join("maps", "fandisk_polycube.obj")), data(os.path.join("maps", "fandisk_model.obj"))
+        with tempfile.TemporaryDirectory() as tmp:
+            out = os.path.join(tmp, "result")
+            r = run(polycube, "-o", out, "--original", model, "--no-pictures")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertIn("on the original:", r.stdout)
+            for name in ("quadmesh_on_original.obj", "quadmesh_on_original.vtp", "separatrices_on_original.vtp"):
+                self.assertTrue(os.path.getsize(os.path.join(out, name)) > 0, name)
+            with open(os.path.join(out, "report.json")) as f:
+                report = json.load(f)
+            self.assertEqual(report["original"], os.path.abspath(model))
+            self.assertEqual(report["original_patches"], report["output_patches"])
+            self.assertEqual(report["original_unlocated_points"], 0)
+            with open(os.path.join(out, "quadmesh_on_original.obj")) as f:
+                self.assertEqual(len([l for l in f if l.startswith("g ")]), report["output_patches"])
+            # A model of another connectivity: a clear error before any optimisation, nothing written.
+            wrong = os.path.join(tmp, "wrong")
+            r = run(polycube, "-o", wrong, "--original", data("cube.obj"), "--no-pictures")
+            self.assertEqual(r.returncode, 1)
+            self.assertIn("the model has 8 points and 12 cells, the polycube 1114 and 2224", r.stderr)
+            self.assertFalse(os.path.exists(wrong))
+        r = run(polycube, "-o", "unused", "--original", model, "--count-only")
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("--original", r.stderr)
+
     def test_count_only(self):
         with tempfile.TemporaryDirectory() as tmp:
             out = os.path.join(tmp, "out")

@@ -109,6 +109,28 @@ class PluginTest(unittest.TestCase):
                          [steps.GetValue(r) for r in range(steps.GetNumberOfValues())])
         self.assertIsNotNone(table.GetColumnByName("StepObjective"))
 
+    def test_layout_transfer_and_the_macro_with_a_model(self):
+        polycube = simple.OpenDataFile(data(os.path.join("maps", "fandisk_polycube.obj")))
+        model = simple.OpenDataFile(data(os.path.join("maps", "fandisk_model.obj")))
+        extract = PolycubeExtract(Input=polycube)
+        layout = QuadGrid(Input=AlignmentSolve(Input=DummyEdges(Input=VoronoiAdjacency(Input=extract))))
+        transfer = LayoutTransfer(Input=layout, Model=model, PolycubeSurface=servermanager.OutputPort(extract, 1))
+        transfer.UpdatePipeline()
+        mapped = servermanager.Fetch(transfer, idx=0)
+        expected = servermanager.Fetch(layout, idx=0).GetFieldData().GetArray("NumberOfPatches").GetValue(0)
+        self.assertEqual(mapped.GetFieldData().GetArray("NumberOfPatches").GetValue(0), expected)
+        self.assertNotEqual(mapped.GetBounds(), servermanager.Fetch(layout, idx=0).GetBounds())  # on the model
+        macro = os.path.join(os.path.dirname(PLUGIN_FILE_SOURCE), "Macros", "PolycubeLayoutPipeline.py")
+        namespace = {"__name__": "macro"}
+        with open(macro) as f:
+            exec(compile(f.read(), macro, "exec"), namespace)
+        namespace["build_polycube_layout_pipeline"](source=polycube, original=model, show=False)
+        on_model = simple.FindSource("LayoutOnModel")
+        self.assertIsNotNone(on_model)
+        on_model.UpdatePipeline()
+        self.assertEqual(servermanager.Fetch(on_model, idx=0).GetFieldData().GetArray("NumberOfPatches").GetValue(0),
+                         expected)
+
     def test_macro_builds_the_pipeline_on_the_active_source(self):
         macro = os.path.join(os.path.dirname(PLUGIN_FILE_SOURCE), "Macros", "PolycubeLayoutPipeline.py")
         reader = simple.OpenDataFile(data("two_block_tower.obj"))
