@@ -31,24 +31,23 @@ def surface_reader(path):
     return reader
 
 
-def write_vtp(polydata, path):
-    from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
-    writer = vtkXMLPolyDataWriter()
+def _write(writer, data, path):
     writer.SetFileName(path)
-    writer.SetInputData(polydata)
-    writer.SetDataModeToBinary()
+    writer.SetInputData(data)
+    if hasattr(writer, "SetDataModeToBinary"):
+        writer.SetDataModeToBinary()
     if not writer.Write():
         raise IOError("could not write %s" % path)
+
+
+def write_vtp(polydata, path):
+    from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
+    _write(vtkXMLPolyDataWriter(), polydata, path)
 
 
 def write_vtu(grid, path):
     from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridWriter
-    writer = vtkXMLUnstructuredGridWriter()
-    writer.SetFileName(path)
-    writer.SetInputData(grid)
-    writer.SetDataModeToBinary()
-    if not writer.Write():
-        raise IOError("could not write %s" % path)
+    _write(vtkXMLUnstructuredGridWriter(), grid, path)
 
 
 def write_medit(grid, path, reference_array=names.BlockId):
@@ -56,20 +55,14 @@ def write_medit(grid, path, reference_array=names.BlockId):
     vtkPolycubeMeditWriter)."""
     from .PolycubeLayoutFilters import vtkPolycubeMeditWriter
     writer = vtkPolycubeMeditWriter()
-    writer.SetFileName(path)
     writer.SetReferenceArray(reference_array or "")
-    writer.SetInputData(grid)
-    if not writer.Write():
-        raise IOError("could not write %s" % path)
+    _write(writer, grid, path)
 
 
 def write_obj(polydata, path, group_array=names.PatchId, group_prefix="patch_"):
     """OBJ of the polygons, one `g` group per value of `group_array` (see vtkPolycubeOBJWriter)."""
     from .PolycubeLayoutFilters import vtkPolycubeOBJWriter
     writer = vtkPolycubeOBJWriter()
-    writer.SetFileName(path)
     writer.SetGroupArray(group_array or "")
     writer.SetGroupPrefix(group_prefix)
-    writer.SetInputData(polydata)
-    if not writer.Write():
-        raise IOError("could not write %s" % path)
+    _write(writer, polydata, path)

@@ -20,6 +20,25 @@ def data(name):
     return os.path.join(DATA_DIR, name)
 
 
+# Image regression: at most this fraction of pixels may differ from a baseline (offscreen rendering noise).
+MAX_DIFFERENT_PIXELS = 0.005
+
+
+def assert_matches_baseline(test, produced, name):
+    """Compares the PNG `produced` with Testing/Data/Baseline/`name`; POLYCUBE_UPDATE_BASELINES=1 rewrites the
+    baseline first (review the new picture before committing it)."""
+    import shutil
+    from polycubelayout.rendering import image_difference
+    baseline = os.path.join(BASELINE_DIR, name)
+    if os.environ.get("POLYCUBE_UPDATE_BASELINES") == "1":
+        shutil.copyfile(produced, baseline)
+        print("baseline updated:", baseline)
+    test.assertTrue(os.path.exists(baseline), "no baseline %s; produced %s" % (baseline, produced))
+    diff = image_difference(produced, baseline)
+    test.assertLessEqual(diff, MAX_DIFFERENT_PIXELS,
+                         "%.2f%% of pixels differ from %s (see %s)" % (100 * diff, baseline, produced))
+
+
 # The VTK messages collector of the package, under the tests' name.
 from polycubelayout.messages import VTKMessages as ErrorCatcher  # noqa: E402,F401
 

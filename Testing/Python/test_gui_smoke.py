@@ -8,13 +8,11 @@ import shutil
 import subprocess
 import unittest
 
-from polycube_testing import BASELINE_DIR, OUTPUT_DIR, PLUGIN_FILE, data
-from polycubelayout.rendering import image_difference
+from polycube_testing import OUTPUT_DIR, PLUGIN_FILE, assert_matches_baseline, data
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 SOURCE_DIR = os.path.dirname(os.path.dirname(HERE))
 MODEL = "fandisk_polycube.obj"
-MAX_DIFFERENT_PIXELS = 0.005
 GUI_TIMEOUT_S = 300
 
 
@@ -48,12 +46,7 @@ class ParaViewGuiSmoke(unittest.TestCase):
         self.assertEqual(report["patches"], expected["output_patches"])
         self.assertEqual(report["non_rectangular"], 0)
 
-        baseline = os.path.join(BASELINE_DIR, "gui_fandisk_layout.png")
-        if os.environ.get("POLYCUBE_UPDATE_BASELINES") == "1":
-            shutil.copyfile(screenshot, baseline)
-        self.assertTrue(os.path.exists(baseline), "no baseline %s; produced %s" % (baseline, screenshot))
-        diff = image_difference(screenshot, baseline)
-        self.assertLessEqual(diff, MAX_DIFFERENT_PIXELS, "%.2f%% of pixels differ" % (100 * diff))
+        assert_matches_baseline(self, screenshot, "gui_fandisk_layout.png")
 
 
 if __name__ == "__main__":

@@ -2,14 +2,11 @@
 by patch from the same camera, and the output's hex blocks apart (Testing/Data/Baseline/bunny_before.png,
 bunny_after.png, bunny_after_hex.png), as ./polycube-layout writes them. POLYCUBE_UPDATE_BASELINES=1 rewrites the baselines."""
 import os
-import shutil
 import unittest
 
-from polycube_testing import BASELINE_DIR, OUTPUT_DIR, data
+from polycube_testing import OUTPUT_DIR, assert_matches_baseline, data
 from polycubelayout import pipeline
-from polycubelayout.rendering import image_difference
 
-MAX_DIFFERENT_PIXELS = 0.005
 
 
 class BunnyBeforeAfter(unittest.TestCase):
@@ -19,12 +16,7 @@ class BunnyBeforeAfter(unittest.TestCase):
         pipeline.write_outputs(result, folder, pictures=True, log=lambda *a: None)
         for name in ("before", "after", "after_hex"):
             produced = os.path.join(folder, name + ".png")
-            baseline = os.path.join(BASELINE_DIR, "bunny_%s.png" % name)
-            if os.environ.get("POLYCUBE_UPDATE_BASELINES") == "1":
-                shutil.copyfile(produced, baseline)
-            self.assertTrue(os.path.exists(baseline), "no baseline %s; produced %s" % (baseline, produced))
-            diff = image_difference(produced, baseline)
-            self.assertLessEqual(diff, MAX_DIFFERENT_PIXELS, "%s: %.2f%% of pixels differ" % (name, 100 * diff))
+            assert_matches_baseline(self, produced, "bunny_%s.png" % name)
 
 
 if __name__ == "__main__":

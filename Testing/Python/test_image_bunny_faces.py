@@ -2,16 +2,14 @@
 compared with Testing/Data/Baseline/bunny_faces.png. POLYCUBE_UPDATE_BASELINES=1 rewrites the baseline
 (review the new picture before committing it)."""
 import os
-import shutil
 import sys
 import unittest
 
-from polycube_testing import BASELINE_DIR, OUTPUT_DIR, data
+from polycube_testing import OUTPUT_DIR, assert_matches_baseline, data
 from polycubelayout import vtkPolycubeExtract
-from polycubelayout.rendering import image_difference, render_regions
+from polycubelayout.rendering import render_regions
 from vtkmodules.vtkIOGeometry import vtkOBJReader
 
-MAX_DIFFERENT_PIXELS = 0.005  # fraction: allows anti-aliasing noise, not a moved or recoloured face
 
 
 class BunnyFacesImage(unittest.TestCase):
@@ -25,14 +23,7 @@ class BunnyFacesImage(unittest.TestCase):
         self.assertGreater(surface.GetNumberOfCells(), 0)
         produced = os.path.join(OUTPUT_DIR, "bunny_faces.png")
         render_regions(surface, "FaceColor", produced, edges=True)
-        baseline = os.path.join(BASELINE_DIR, "bunny_faces.png")
-        if os.environ.get("POLYCUBE_UPDATE_BASELINES") == "1":
-            shutil.copyfile(produced, baseline)
-            print("baseline updated:", baseline)
-        self.assertTrue(os.path.exists(baseline), "no baseline %s; produced %s" % (baseline, produced))
-        diff = image_difference(produced, baseline)
-        self.assertLessEqual(diff, MAX_DIFFERENT_PIXELS,
-                             "%.2f%% of pixels differ from %s (see %s)" % (100 * diff, baseline, produced))
+        assert_matches_baseline(self, produced, "bunny_faces.png")
 
 
 if __name__ == "__main__":

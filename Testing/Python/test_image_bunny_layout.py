@@ -2,15 +2,13 @@
 separatrices in black, compared with Testing/Data/Baseline/bunny_layout.png (POLYCUBE_UPDATE_BASELINES=1
 rewrites it)."""
 import os
-import shutil
 import unittest
 
-from polycube_testing import BASELINE_DIR, OUTPUT_DIR, data
+from polycube_testing import OUTPUT_DIR, assert_matches_baseline, data
 from polycubelayout import vtkPolycubeExtract, vtkQuadGrid
 from polycubelayout.io import surface_reader
-from polycubelayout.rendering import image_difference, render_regions
+from polycubelayout.rendering import render_regions
 
-MAX_DIFFERENT_PIXELS = 0.005
 
 
 class BunnyLayoutImage(unittest.TestCase):
@@ -25,12 +23,7 @@ class BunnyLayoutImage(unittest.TestCase):
         produced = os.path.join(OUTPUT_DIR, "bunny_layout.png")
         render_regions(quads.GetOutput(0), "PatchColor", produced,
                        lines=[(quads.GetOutput(1), (0.05, 0.05, 0.05), 2.0)])
-        baseline = os.path.join(BASELINE_DIR, "bunny_layout.png")
-        if os.environ.get("POLYCUBE_UPDATE_BASELINES") == "1":
-            shutil.copyfile(produced, baseline)
-        self.assertTrue(os.path.exists(baseline), "no baseline %s; produced %s" % (baseline, produced))
-        diff = image_difference(produced, baseline)
-        self.assertLessEqual(diff, MAX_DIFFERENT_PIXELS, "%.2f%% of pixels differ (see %s)" % (100 * diff, produced))
+        assert_matches_baseline(self, produced, "bunny_layout.png")
 
 
 if __name__ == "__main__":

@@ -2,14 +2,11 @@
 Data/maps fandisk pair (the polycube, and the model its polycube map came from), coloured by patch with the
 separatrices (Testing/Data/Baseline/fandisk_on_model.png). POLYCUBE_UPDATE_BASELINES=1 rewrites it."""
 import os
-import shutil
 import unittest
 
-from polycube_testing import BASELINE_DIR, OUTPUT_DIR, data
+from polycube_testing import OUTPUT_DIR, assert_matches_baseline, data
 from polycubelayout import pipeline
-from polycubelayout.rendering import image_difference
 
-MAX_DIFFERENT_PIXELS = 0.005
 
 
 class ModelLayoutPicture(unittest.TestCase):
@@ -19,12 +16,7 @@ class ModelLayoutPicture(unittest.TestCase):
         folder = os.path.join(OUTPUT_DIR, "fandisk_on_model")
         pipeline.write_outputs(result, folder, pictures=True, log=lambda *a: None)
         produced = os.path.join(folder, "after_original.png")
-        baseline = os.path.join(BASELINE_DIR, "fandisk_on_model.png")
-        if os.environ.get("POLYCUBE_UPDATE_BASELINES") == "1":
-            shutil.copyfile(produced, baseline)
-        self.assertTrue(os.path.exists(baseline), "no baseline %s; produced %s" % (baseline, produced))
-        diff = image_difference(produced, baseline)
-        self.assertLessEqual(diff, MAX_DIFFERENT_PIXELS, "%.2f%% of pixels differ" % (100 * diff))
+        assert_matches_baseline(self, produced, "fandisk_on_model.png")
 
 
 if __name__ == "__main__":

@@ -2,15 +2,13 @@
 errors, and image regression of each filter's output on the bunny polycube (Testing/Data/Baseline/
 bunny_pairs.png, bunny_dummies.png; POLYCUBE_UPDATE_BASELINES=1 rewrites them)."""
 import os
-import shutil
 import unittest
 
-from polycube_testing import BASELINE_DIR, OUTPUT_DIR, ErrorCatcher, data
+from polycube_testing import ErrorCatcher, OUTPUT_DIR, assert_matches_baseline, data
 from polycubelayout import vtkDummyEdges, vtkPolycubeExtract, vtkVoronoiAdjacency
 from polycubelayout.io import surface_reader
-from polycubelayout.rendering import image_difference, render_regions, select_cells
+from polycubelayout.rendering import render_regions, select_cells
 
-MAX_DIFFERENT_PIXELS = 0.005
 
 
 def chain(name, spacing=0.0):
@@ -67,12 +65,7 @@ class VoronoiAndDummiesTest(unittest.TestCase):
     def check_image(self, name, render):
         produced = os.path.join(OUTPUT_DIR, name)
         render(produced)
-        baseline = os.path.join(BASELINE_DIR, name)
-        if os.environ.get("POLYCUBE_UPDATE_BASELINES") == "1":
-            shutil.copyfile(produced, baseline)
-        self.assertTrue(os.path.exists(baseline), "no baseline %s; produced %s" % (baseline, produced))
-        diff = image_difference(produced, baseline)
-        self.assertLessEqual(diff, MAX_DIFFERENT_PIXELS, "%.2f%% of pixels differ (see %s)" % (100 * diff, produced))
+        assert_matches_baseline(self, produced, name)
 
     def test_images(self):
         _, extract, voronoi, dummies = chain("bunny_polycube.obj")

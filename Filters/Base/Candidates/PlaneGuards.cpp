@@ -1,6 +1,7 @@
 #include "Candidates/PlaneGuards.h"
 
 #include "Common/Error.h"
+#include "Polycube/FaceRows.h"
 #include "Polycube/PlaneRanks.h"
 
 #include <algorithm>
@@ -23,38 +24,12 @@ struct RowSpan
 
 std::vector<RowSpan> ClosedProjection(const Polycube& pc, const PlaneRanks& ranks, int face, int u, int w)
 {
-  struct Crossing
-  {
-    int u, w0, w1;
-  };
-  std::vector<Crossing> crossings;
-  int wMin = INT32_MAX, wMax = INT32_MIN;
-  for (const auto& loop : pc.faces[face].loops)
-    for (size_t i = 0; i < loop.size(); ++i)
-    {
-      const auto& a = ranks.corner[loop[i]];
-      const auto& b = ranks.corner[loop[(i + 1) % loop.size()]];
-      if (a[u] == b[u])
-        crossings.push_back({ a[u], std::min(a[w], b[w]), std::max(a[w], b[w]) });
-      wMin = std::min(wMin, a[w]);
-      wMax = std::max(wMax, a[w]);
-    }
   std::vector<RowSpan> spans;
-  std::vector<int> us;
-  for (int j = wMin; j < wMax; ++j)
-  {
-    us.clear();
-    for (const auto& c : crossings)
-      if (c.w0 <= j && j + 1 <= c.w1)
-        us.push_back(c.u);
-    std::sort(us.begin(), us.end());
-    for (size_t k = 0; k + 1 < us.size(); k += 2)
-    {
-      // the open row and its closure on the two w-planes around it
-      for (int row : { 2 * j, 2 * j + 1, 2 * j + 2 })
-        spans.push_back({ row, 2 * us[k], 2 * us[k + 1] });
-    }
-  }
+  ForEachFaceRow(pc, face, ranks.corner, u, w, [&](int64_t j, int64_t u0, int64_t u1) {
+    // the open row and its closure on the two w-planes around it
+    for (int64_t row : { 2 * j, 2 * j + 1, 2 * j + 2 })
+      spans.push_back({ static_cast<int>(row), static_cast<int>(2 * u0), static_cast<int>(2 * u1) });
+  });
   return spans;
 }
 

@@ -1,6 +1,7 @@
 #include "Layout/HexMesh.h"
 
 #include "Common/Error.h"
+#include "Polycube/FaceRows.h"
 
 #include <algorithm>
 
@@ -23,12 +24,6 @@ HexMesh BuildHexMesh(const Polycube& pc, GridMode mode)
   auto at = [&](int64_t i, int64_t j, int64_t k) -> int8_t& {
     return crossing[static_cast<size_t>(i + (nx + 1) * (j + ny * k))];
   };
-  struct Edge
-  {
-    int64_t y, z0, z1;
-  };
-  std::vector<Edge> edges;
-  std::vector<int64_t> ys;
   for (size_t f = 0; f < pc.faces.size(); ++f)
   {
     const PolycubeFace& face = pc.faces[f];
@@ -36,32 +31,11 @@ HexMesh BuildHexMesh(const Polycube& pc, GridMode mode)
       continue;
     const int64_t i = mesh.lattice.corner[face.loops[0][0]][0];
     const int8_t sign = LabelSign(face.label) < 0 ? 1 : -1;
-    // The face's cells, row by row in z: its loop edges along z cross the rows.
-    edges.clear();
-    int64_t zMin = nz, zMax = 0;
-    for (const auto& loop : face.loops)
-      for (size_t c = 0; c < loop.size(); ++c)
-      {
-        const auto& a = mesh.lattice.corner[loop[c]];
-        const auto& b = mesh.lattice.corner[loop[(c + 1) % loop.size()]];
-        if (a[1] == b[1])
-          edges.push_back({ a[1], std::min(a[2], b[2]), std::max(a[2], b[2]) });
-        zMin = std::min(zMin, a[2]);
-        zMax = std::max(zMax, a[2]);
-      }
-    for (int64_t k = zMin; k < zMax; ++k)
-    {
-      ys.clear();
-      for (const auto& e : edges)
-        if (e.z0 <= k && k + 1 <= e.z1)
-          ys.push_back(e.y);
-      std::sort(ys.begin(), ys.end());
-      if (ys.size() % 2 != 0)
-        throw InputError(Message("face ", f, " is not a closed polygon (odd crossings in a row)"));
-      for (size_t r = 0; r + 1 < ys.size(); r += 2)
-        for (int64_t j = ys[r]; j < ys[r + 1]; ++j)
-          at(i, j, k) = static_cast<int8_t>(at(i, j, k) + sign);
-    }
+    // The face's cells, row by row in z.
+    ForEachFaceRow(pc, static_cast<int>(f), mesh.lattice.corner, 1, 2, [&](int64_t k, int64_t y0, int64_t y1) {
+      for (int64_t j = y0; j < y1; ++j)
+        at(i, j, k) = static_cast<int8_t>(at(i, j, k) + sign);
+    });
   }
   mesh.solid.assign(static_cast<size_t>(nx * ny * nz), 0);
   for (int64_t k = 0; k < nz; ++k)

@@ -1,6 +1,7 @@
 #include "Layout/QuadMesh.h"
 
 #include "Common/Error.h"
+#include "Polycube/FaceRows.h"
 
 #include <algorithm>
 #include <cmath>
@@ -21,7 +22,6 @@ uint64_t PointKey(int64_t i, int64_t j, int64_t k)
 // Every unit square of the lattice on every face is a quad; points are the lattice's grid points.
 QuadMesh UnitSquares(const Polycube& p, const PolycubeLattice& lattice)
 {
-  const std::array<int64_t, 3>& size = lattice.size;
   QuadMesh mesh;
   std::unordered_map<uint64_t, int> pointId;
   auto point = [&](const std::array<int64_t, 3>& index) {
@@ -38,52 +38,25 @@ QuadMesh UnitSquares(const Polycube& p, const PolycubeLattice& lattice)
     const PolycubeFace& face = p.faces[f];
     const int n = LabelAxis(face.label), u = (n + 1) % 3, w = (n + 2) % 3;
     const int64_t plane = lattice.corner[face.loops[0][0]][n];
-    // Loop edges along w, as (u, wLow, wHigh): they cross the rows of cells.
-    struct Crossing
-    {
-      int64_t u, w0, w1;
-    };
-    std::vector<Crossing> crossings;
-    int64_t wMin = size[w], wMax = 0;
-    for (const auto& loop : face.loops)
-      for (size_t i = 0; i < loop.size(); ++i)
+    ForEachFaceRow(p, static_cast<int>(f), lattice.corner, u, w, [&](int64_t j, int64_t u0, int64_t u1) {
+      for (int64_t i = u0; i < u1; ++i)
       {
-        const auto& a = lattice.corner[loop[i]];
-        const auto& b = lattice.corner[loop[(i + 1) % loop.size()]];
-        if (a[u] == b[u])
-          crossings.push_back({ a[u], std::min(a[w], b[w]), std::max(a[w], b[w]) });
-        wMin = std::min(wMin, a[w]);
-        wMax = std::max(wMax, a[w]);
-      }
-    std::vector<int64_t> us;
-    for (int64_t j = wMin; j < wMax; ++j)
-    {
-      us.clear();
-      for (const auto& c : crossings)
-        if (c.w0 <= j && j + 1 <= c.w1)
-          us.push_back(c.u);
-      std::sort(us.begin(), us.end());
-      if (us.size() % 2 != 0)
-        throw InputError(Message("face ", f, " is not a closed polygon (odd crossings in a row)"));
-      for (size_t k = 0; k + 1 < us.size(); k += 2)
-        for (int64_t i = us[k]; i < us[k + 1]; ++i)
+        std::array<int, 4> q;
+        const int du[4] = { 0, 1, 1, 0 }, dw[4] = { 0, 0, 1, 1 };
+        for (int c = 0; c < 4; ++c)
         {
-          std::array<int, 4> q;
-          const int du[4] = { 0, 1, 1, 0 }, dw[4] = { 0, 0, 1, 1 };
-          for (int c = 0; c < 4; ++c)
-          {
-            std::array<int64_t, 3> index;
-            index[n] = plane;
-            index[u] = i + du[c];
-            index[w] = j + dw[c];
-            q[c] = point(index);
-          }
-          if (LabelSign(face.label) < 0)
-            std::reverse(q.begin(), q.end());
-          mesh.quads.push_back(q);
-          mesh.quadFace.push_back(static_cast<int>(f));
+          std::array<int64_t, 3> index;
+          index[n] = plane;
+          index[u] = i + du[c];
+          index[w] = j + dw[c];
+          q[c] = point(index);
         }
-    }
+        if (LabelSign(face.label) < 0)
+          std::reverse(q.begin(), q.end());
+        mesh.quads.push_back(q);
+        mesh.quadFace.push_back(static_cast<int>(f));
+      }
+    });
   }
   // A valid polycube gives a closed, welded surface: each edge in exactly two quads, once each way.
   std::unordered_map<uint64_t, int> directed;
