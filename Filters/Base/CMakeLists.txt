@@ -35,6 +35,7 @@ add_library(PolycubeBase STATIC
   Candidates/PlaneGuards.cpp
   Solver/QPModel.cpp
   Solver/Presolve.cpp
+  Solver/BasisFactor.cpp
   Solver/DualSimplex.cpp
   Solver/BranchAndBound.cpp
   Solver/LPWriter.cpp

@@ -1,6 +1,7 @@
 // The exact integer QP solver: brute-force enumeration on random small models, the edge cases, the LP
 // format round trip, limits and determinism.
 #include "Solver/DualSimplex.h"
+#include "Common/Random.h"
 #include "Common/Error.h"
 #include "Solver/IntegerQP.h"
 #include "Solver/LPFormat.h"
@@ -107,20 +108,24 @@ TEST(IntegerQP, MatchesBruteForceOnRandomModels)
     const int box = 3;
     const Model m = RandomModel(rng, n, box);
     const BruteForce expected = Enumerate(m, -box, box);
-    const Result r = Solve(m);
-    if (!expected.feasible)
+    (expected.feasible ? feasible : infeasible) += 1;
+    for (BasisKind kind : { BasisKind::Sparse, BasisKind::Dense }) // the solver's basis, and the first one
     {
-      ++infeasible;
-      EXPECT_EQ(r.status, Status::Infeasible) << "trial " << trial << "\n" << WriteLP(m);
-      continue;
+      Options options;
+      options.basis = kind;
+      const Result r = Solve(m, options);
+      if (!expected.feasible)
+      {
+        EXPECT_EQ(r.status, Status::Infeasible) << "trial " << trial << "\n" << WriteLP(m);
+        continue;
+      }
+      ASSERT_EQ(r.status, Status::Optimal) << "trial " << trial << " " << r.message << "\n" << WriteLP(m);
+      EXPECT_NEAR(r.objective, expected.best, 1e-9 * std::max(1.0, std::abs(expected.best)))
+        << "trial " << trial << "\n" << WriteLP(m);
+      EXPECT_LE(r.gap, 1e-9);
+      EXPECT_LE(r.bound, r.objective + 1e-12);
+      EXPECT_EQ(m.FirstViolation(r.x), "");
     }
-    ++feasible;
-    ASSERT_EQ(r.status, Status::Optimal) << "trial " << trial << " " << r.message << "\n" << WriteLP(m);
-    EXPECT_NEAR(r.objective, expected.best, 1e-9 * std::max(1.0, std::abs(expected.best)))
-      << "trial " << trial << "\n" << WriteLP(m);
-    EXPECT_LE(r.gap, 1e-9);
-    EXPECT_LE(r.bound, r.objective + 1e-12);
-    EXPECT_EQ(m.FirstViolation(r.x), "");
   }
   EXPECT_GT(feasible, 300);
   EXPECT_GT(infeasible, 10);
@@ -385,16 +390,19 @@ TEST(DualSimplex, SingularBasisRestartsFromTheBoundBasis)
   b.W = 1.0;
   b.epigraph = 3;
   p.terms = { a, b };
-  DualSimplex lp(p);
-  lp.SetBounds({ 0.0, 0.0 }, { 10.0, 10.0 });
-  // A singular basis: the same bound row twice. It must not be used (non-finite values), but replaced.
-  std::vector<RowRef> singular = lp.InitialBasis();
-  singular[1] = singular[0];
-  lp.SetBasis(singular);
-  EXPECT_EQ(lp.Basis(), lp.InitialBasis());
-  ASSERT_EQ(lp.Solve(1000), LPStatus::Optimal);
-  EXPECT_NEAR(lp.X()[0], 3.0, 1e-9);
-  EXPECT_NEAR(lp.X()[1], 4.0, 1e-9);
+  for (BasisKind kind : { BasisKind::Sparse, BasisKind::Dense })
+  {
+    DualSimplex lp(p, MakeBasisFactor(kind));
+    lp.SetBounds({ 0.0, 0.0 }, { 10.0, 10.0 });
+    // A singular basis: the same bound row twice. It must not be used (non-finite values), but replaced.
+    std::vector<RowRef> singular = lp.InitialBasis();
+    singular[1] = singular[0];
+    lp.SetBasis(singular);
+    EXPECT_EQ(lp.Basis(), lp.InitialBasis());
+    ASSERT_EQ(lp.Solve(1000), LPStatus::Optimal);
+    EXPECT_NEAR(lp.X()[0], 3.0, 1e-9);
+    EXPECT_NEAR(lp.X()[1], 4.0, 1e-9);
+  }
 }
 
 TEST(LPFormat, TheWritersConstantReadsBackAsTheConstant)
@@ -439,37 +447,123 @@ TEST(DualSimplex, StopsInsideOneLPWhenAskedAndResumes)
     p.terms.push_back(t);
     p.cost.push_back(1.0);
   }
-  DualSimplex lp(p);
-  lp.SetBounds(std::vector<double>(30, 0.0), std::vector<double>(30, 100.0));
-  lp.SetBasis(lp.InitialBasis());
-  int asked = 0;
-  EXPECT_EQ(lp.Solve(100000, [&] { return ++asked >= 2; }), LPStatus::Stopped);
-  EXPECT_EQ(asked, 2);
-  ASSERT_EQ(lp.Solve(100000), LPStatus::Optimal);
-  for (int i = 0; i < 30; ++i)
-    EXPECT_NEAR(lp.X()[i], 50.0, 1e-9);
+  for (BasisKind kind : { BasisKind::Sparse, BasisKind::Dense })
+  {
+    DualSimplex lp(p, MakeBasisFactor(kind));
+    lp.SetBounds(std::vector<double>(30, 0.0), std::vector<double>(30, 100.0));
+    lp.SetBasis(lp.InitialBasis());
+    int asked = 0;
+    EXPECT_EQ(lp.Solve(100000, [&] { return ++asked >= 2; }), LPStatus::Stopped);
+    EXPECT_EQ(asked, 2);
+    ASSERT_EQ(lp.Solve(100000), LPStatus::Optimal);
+    for (int i = 0; i < 30; ++i)
+      EXPECT_NEAR(lp.X()[i], 50.0, 1e-9);
+  }
 }
 
-TEST(IntegerQP, ModelsTooLargeForTheDenseBasisAreRefusedWithAReason)
+namespace
 {
-  // A chain of 7000 variables pulled to alternating targets: 7000 + 6999 LP columns, past
-  // kMaxDenseLPColumns. The solver must say so at once instead of allocating a 1.5 GB basis inverse.
+// A chain of variables pulled to alternating targets, neighbours tied: 2n - 1 LP columns.
+Model AlternatingChain(int n)
+{
   Model m;
-  for (int i = 0; i < 7000; ++i)
+  for (int i = 0; i < n; ++i)
   {
     m.AddVariable("x" + std::to_string(i), -100, 100);
     m.AddTarget(i, 1.0, (i % 2) ? 3.5 : -2.5);
     if (i > 0)
       m.AddPair(i - 1, i, 0.5);
   }
+  return m;
+}
+} // namespace
+
+TEST(IntegerQP, ADenseBasisTooLargeIsRefusedWithAReasonAndTheSparseOneSolves)
+{
+  // 7000 variables: 20,999 LP columns, past kMaxDenseLPColumns. Forced dense, the solver says so at once
+  // instead of allocating a 3.3 GB inverse (the automatic basis is sparse there; benchmarks/ solve it).
+  Options dense;
+  dense.basis = BasisKind::Dense;
   try
   {
-    Solve(m);
+    Solve(AlternatingChain(7000), dense);
     FAIL() << "expected the size limit";
   }
   catch (const InputError& e)
   {
-    EXPECT_NE(std::string(e.what()).find("too large for this solver"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("too large for a dense LP basis"), std::string::npos) << e.what();
+  }
+  // A chain of the same kind at a size a unit test affords: proven, and the optimum is the dense basis's.
+#ifdef POLYCUBE_SANITIZED_BUILD
+  const int n = 60;
+#else
+  const int n = 250;
+#endif
+  Options sparse;
+  sparse.basis = BasisKind::Sparse;
+  const Result a = Solve(AlternatingChain(n), sparse), b = Solve(AlternatingChain(n), dense);
+  ASSERT_EQ(a.status, Status::Optimal) << a.message;
+  ASSERT_EQ(b.status, Status::Optimal) << b.message;
+  EXPECT_EQ(a.lpColumns, 3 * n - 1);
+  EXPECT_NEAR(a.objective, b.objective, 1e-9 * std::abs(b.objective));
+}
+
+// The sparse basis (LU and product-form row etas) solves as the dense inverse does, through row
+// replacements and refactorizations.
+TEST(BasisFactor, SparseAgreesWithTheDenseInverseThroughRowReplacements)
+{
+  const int n = 60;
+  SplitMix64 rng{ 7 };
+  std::vector<std::vector<std::pair<int, double>>> rows(n);
+  for (int r = 0; r < n; ++r)
+  {
+    rows[r].emplace_back(r, 2.0 + rng.Uniform()); // diagonally dominant: regular
+    for (int k = 0; k < 2; ++k)
+      rows[r].emplace_back(static_cast<int>(rng.Uniform() * n) % n, 0.5 * rng.Uniform() - 0.25);
+  }
+  DenseBasisInverse dense;
+  SparseBasisFactor sparse;
+  ASSERT_TRUE(dense.Factor(n, rows));
+  ASSERT_TRUE(sparse.Factor(n, rows));
+  for (int pivot = 0; pivot < 250; ++pivot)
+  {
+    Eigen::VectorXd h(n);
+    for (int i = 0; i < n; ++i)
+      h[i] = rng.Uniform() - 0.5;
+    ASSERT_LT((dense.Solve(h) - sparse.Solve(h)).norm(), 1e-9 * (1.0 + dense.Solve(h).norm())) << pivot;
+    ASSERT_LT((dense.SolveTransposed(h) - sparse.SolveTransposed(h)).norm(), 1e-9 * (1.0 + dense.SolveTransposed(h).norm()));
+    ASSERT_LT((dense.InverseColumn(pivot % n) - sparse.InverseColumn(pivot % n)).norm(), 1e-9 * (1.0 + dense.InverseColumn(pivot % n).norm()));
+    // Replace a row by a new sparse one with a safe pivot, as the simplex does.
+    const int r = static_cast<int>(rng.Uniform() * n) % n;
+    std::vector<int> cols{ r, static_cast<int>(rng.Uniform() * n) % n };
+    std::vector<double> vals{ 3.0, rng.Uniform() - 0.5 };
+    const Eigen::VectorXd w = dense.SolveTransposed(cols, vals);
+    ASSERT_LT((w - sparse.SolveTransposed(cols, vals)).norm(), 1e-9 * (1.0 + w.norm()));
+    if (std::abs(w[r]) < 1e-3)
+      continue;
+    dense.ReplaceRow(r, w);
+    sparse.ReplaceRow(r, w);
+    rows[r].clear();
+    for (size_t k = 0; k < cols.size(); ++k)
+      rows[r].emplace_back(cols[k], vals[k]);
+    if (sparse.WantsRefactor(pivot % 100 + 1) || pivot % 37 == 36)
+      ASSERT_TRUE(sparse.Factor(n, rows));
+  }
+}
+
+// Every small model of this file's brute-force sweep gives the same optimum on both bases.
+TEST(BasisFactor, DenseAndSparseSolveTheSameModels)
+{
+  for (int n : { 3, 10, 40 })
+  {
+    const Model m = AlternatingChain(n);
+    Options dense, sparse;
+    dense.basis = BasisKind::Dense;
+    sparse.basis = BasisKind::Sparse;
+    const Result a = Solve(m, dense), b = Solve(m, sparse);
+    ASSERT_EQ(a.status, Status::Optimal);
+    ASSERT_EQ(b.status, Status::Optimal);
+    EXPECT_NEAR(a.objective, b.objective, 1e-9 * (1.0 + std::abs(a.objective)));
   }
 }
 

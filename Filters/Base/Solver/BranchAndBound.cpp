@@ -118,11 +118,6 @@ RelaxedProblem BuildRelaxation(const ReducedProblem& red)
   for (const auto& p : red.pairs)
     lp.terms.push_back({ p.i, p.j, p.offset, p.weight, 0.0, -1 });
   lp.numColumns = red.n + static_cast<int>(lp.terms.size());
-  if (lp.numColumns > kMaxDenseLPColumns)
-    throw InputError(Message("the model is too large for this solver: its LP relaxation has ", lp.numColumns,
-      " columns after presolve (at most ", kMaxDenseLPColumns, "; the dense basis inverse would take ",
-      static_cast<long>(8.0 * lp.numColumns * lp.numColumns / (1 << 20)), " MB and each refactorization "
-      "hours); use a coarser grid or a smaller polycube"));
   for (size_t t = 0; t < lp.terms.size(); ++t)
   {
     lp.terms[t].epigraph = red.n + static_cast<int>(t);
@@ -152,7 +147,7 @@ public:
     : Red(red)
     , Limits(options)
     , Start(start)
-    , Engine(MakeLPEngine(lp))
+    , Engine(MakeLPEngine(lp, options.basis))
     , Pseudo(red.n)
     , IterationLimit(200000 + 200L * lp.numColumns)
   {
@@ -457,6 +452,10 @@ Result Solve(const Model& model, const Options& options)
   double margin = 10.0 + 2.0 * red.n;
   const RelaxedProblem lp = BuildRelaxation(red);
   result.lpColumns = lp.numColumns;
+  if (options.basis == BasisKind::Dense && lp.numColumns > kMaxDenseLPColumns)
+    throw InputError(Message("the model is too large for a dense LP basis: its relaxation has ", lp.numColumns,
+      " columns after presolve (at most ", kMaxDenseLPColumns, " dense; the inverse would take ",
+      static_cast<long>(8.0 * lp.numColumns * lp.numColumns / (1 << 20)), " MB): use the automatic (sparse) basis"));
   while (true)
   {
     std::vector<double> lower(red.n), upper(red.n);

@@ -14,8 +14,6 @@ namespace
 constexpr double kFeasibilityTolerance = 1e-9;
 constexpr double kPivotTolerance = 1e-9;
 constexpr double kDualTolerance = 1e-9;
-// Refactor (O(n^3)) about every n pivots, so it costs no more than the O(n^2) updates in between.
-constexpr int kMinRefactorInterval = 100;
 
 double TermMinimum(const ConvexTerm& term)
 {
@@ -24,8 +22,9 @@ double TermMinimum(const ConvexTerm& term)
 }
 } // namespace
 
-DualSimplex::DualSimplex(const RelaxedProblem& problem)
+DualSimplex::DualSimplex(const RelaxedProblem& problem, std::unique_ptr<BasisFactor> factor)
   : P(problem)
+  , Factor(factor ? std::move(factor) : MakeBasisFactor(BasisKind::Sparse))
 {
   this->Lower.assign(problem.numCoordinates, 0.0);
   this->Upper.assign(problem.numCoordinates, 0.0);
@@ -43,7 +42,7 @@ void DualSimplex::SetBounds(const std::vector<double>& lower, const std::vector<
     std::vector<double> vals;
     for (int r = 0; r < this->P.numColumns; ++r)
       this->RowOf(this->BasisRows[r], cols, vals, h[r]);
-    this->Primal = this->Inverse * h;
+    this->Primal = this->Factor->Solve(h);
   }
 }
 
@@ -130,7 +129,7 @@ void DualSimplex::RefactorOrRestart()
 bool DualSimplex::Refactor()
 {
   const int n = this->P.numColumns;
-  Eigen::MatrixXd G = Eigen::MatrixXd::Zero(n, n);
+  std::vector<std::vector<std::pair<int, double>>> rows(n);
   Eigen::VectorXd h(n);
   std::vector<int> cols;
   std::vector<double> vals;
@@ -138,16 +137,17 @@ bool DualSimplex::Refactor()
   {
     this->RowOf(this->BasisRows[r], cols, vals, h[r]);
     for (size_t k = 0; k < cols.size(); ++k)
-      G(r, cols[k]) += vals[k];
+      rows[r].emplace_back(cols[k], vals[k]);
   }
-  this->Inverse = G.partialPivLu().inverse();
-  this->Primal = this->Inverse * h;
+  this->SinceRefactor = 0;
+  if (!this->Factor->Factor(n, rows))
+    return false;
+  this->Primal = this->Factor->Solve(h);
   Eigen::VectorXd c(n);
   for (int j = 0; j < n; ++j)
     c[j] = this->P.cost[j];
-  this->Dual = this->Inverse.transpose() * c;
-  this->SinceRefactor = 0;
-  return this->Primal.allFinite() && this->Dual.allFinite() && this->Inverse.allFinite();
+  this->Dual = this->Factor->SolveTransposed(c);
+  return this->Primal.allFinite() && this->Dual.allFinite();
 }
 
 double DualSimplex::Objective() const
@@ -240,10 +240,8 @@ LPStatus DualSimplex::Solve(long maxIterations, const std::function<bool()>& sto
     }
     double h = 0.0;
     this->RowOf(entering, cols, vals, h);
-    // w: the entering row in the basis rows' coordinates (w = Inverse^T g).
-    Eigen::VectorXd w = Eigen::VectorXd::Zero(n);
-    for (size_t k = 0; k < cols.size(); ++k)
-      w += vals[k] * this->Inverse.row(cols[k]).transpose();
+    // w: the entering row in the basis rows' coordinates (w = B^-T g).
+    const Eigen::VectorXd w = this->Factor->SolveTransposed(cols, vals);
     // Dual ratio test (Harris, two passes): keep lambda - theta w >= 0, allowing each lambda a tolerance of
     // kDualTolerance; among the rows that reach the bound first within it, take the largest pivot w_i —
     // small pivots make the basis ill-conditioned.
@@ -272,23 +270,19 @@ LPStatus DualSimplex::Solve(long maxIterations, const std::function<bool()>& sto
       return LPStatus::Infeasible;
     }
     ++this->TotalIterations;
-    // Pivot: row `leaving` of the basis becomes the entering row (rank-one update of the inverse).
-    const double pivot = w[leaving];
+    // Pivot: row `leaving` of the basis becomes the entering row.
     const double lhs = [&] {
       double s = 0.0;
       for (size_t k = 0; k < cols.size(); ++k)
         s += vals[k] * this->Primal[cols[k]];
       return s;
     }();
-    Eigen::VectorXd u = this->Inverse.col(leaving);
-    Eigen::VectorXd z = w;
-    z[leaving] -= 1.0;
-    this->Inverse.noalias() -= (u / pivot) * z.transpose();
+    this->Factor->ReplaceRow(leaving, w);
     this->Dual -= theta * w;
     this->Dual[leaving] = theta;
     this->BasisRows[leaving] = entering;
-    this->Primal += this->Inverse.col(leaving) * (h - lhs);
-    if (++this->SinceRefactor >= std::max(kMinRefactorInterval, n))
+    this->Primal += this->Factor->InverseColumn(leaving) * (h - lhs);
+    if (this->Factor->WantsRefactor(++this->SinceRefactor))
     {
       const long restarts = this->Restarts;
       this->RefactorOrRestart();
@@ -310,9 +304,9 @@ LPStatus DualSimplex::Solve(long maxIterations, const std::function<bool()>& sto
   return LPStatus::IterationLimit;
 }
 
-std::unique_ptr<LPEngine> MakeLPEngine(const RelaxedProblem& problem)
+std::unique_ptr<LPEngine> MakeLPEngine(const RelaxedProblem& problem, BasisKind basis)
 {
-  return std::make_unique<DualSimplex>(problem);
+  return std::make_unique<DualSimplex>(problem, MakeBasisFactor(basis));
 }
 
 } // namespace qp

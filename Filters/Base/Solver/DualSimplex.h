@@ -1,10 +1,10 @@
-// The dense dual simplex LP engine: keeps an explicit inverse of the n x n basis matrix, updated by rank-one
-// pivots and refactorized every max(100, n) pivots; Harris ratio test; Bland's rule under degeneracy.
+// The dual simplex LP engine: the n x n basis matrix of the active rows kept by a BasisFactor (an explicit
+// inverse with rank-one updates for small models, a sparse LU with product-form updates for large ones);
+// Harris ratio test; Bland's rule under degeneracy.
 #pragma once
 
+#include "Solver/BasisFactor.h"
 #include "Solver/LPEngine.h"
-
-#include <Eigen/Dense>
 
 namespace polycube
 {
@@ -14,7 +14,8 @@ namespace qp
 class DualSimplex : public LPEngine
 {
 public:
-  explicit DualSimplex(const RelaxedProblem& problem);
+  // `factor`: the basis representation (default: the sparse LU).
+  explicit DualSimplex(const RelaxedProblem& problem, std::unique_ptr<BasisFactor> factor = nullptr);
 
   void SetBounds(const std::vector<double>& lower, const std::vector<double>& upper) override;
   std::vector<RowRef> InitialBasis() const override;
@@ -28,14 +29,14 @@ public:
 
 private:
   void RowOf(const RowRef& ref, std::vector<int>& cols, std::vector<double>& vals, double& rhs) const;
-  bool Refactor();          // false when the basis is singular (non-finite inverse)
+  bool Refactor();          // false when the basis is singular
   void RefactorOrRestart(); // refactors; on a singular basis restarts from InitialBasis()
   bool FindViolatedRow(RowRef& ref, double& violation) const;
 
   const RelaxedProblem& P;
   std::vector<double> Lower, Upper;
   std::vector<RowRef> BasisRows;
-  Eigen::MatrixXd Inverse;  // of the basis matrix (rows of the active set)
+  std::unique_ptr<BasisFactor> Factor; // of the basis matrix (rows of the active set)
   Eigen::VectorXd Primal;   // x
   Eigen::VectorXd Dual;     // lambda per basis row
   long TotalIterations = 0;

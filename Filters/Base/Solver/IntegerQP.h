@@ -15,6 +15,7 @@
 // models are reported as infeasible with a reason. Deterministic: same model, same answer.
 #pragma once
 
+#include "Solver/LPEngine.h"
 #include "Solver/QPModel.h"
 
 #include <string>
@@ -35,9 +36,8 @@ enum class Status : int
 };
 const char* StatusName(Status status);
 
-// The LP relaxation keeps a dense inverse of its basis (lpColumns^2 doubles): past this many columns the
-// solver stops with an error saying so instead of allocating gigabytes and refactoring for hours. A
-// sparse factorization would lift it (README, "Limits").
+// A dense basis inverse takes lpColumns^2 doubles: asked for (BasisKind::Dense) past this many columns the
+// solver stops with an error saying so instead of allocating gigabytes.
 constexpr int kMaxDenseLPColumns = 12000;
 
 // Branch-and-bound nodes per solve unless told otherwise (the solver's command line and the alignment).
@@ -48,6 +48,7 @@ struct Options
   long maxNodes = kDefaultNodeLimit; // branch-and-bound nodes at most
   double timeLimitSeconds = 0.0;  // 0: no limit
   double relativeGap = 1e-9;      // proof tolerance: (objective - bound) / max(1, |objective|)
+  BasisKind basis = BasisKind::Sparse; // the LP's basis representation (LPEngine.h)
 };
 
 struct Result
@@ -60,7 +61,7 @@ struct Result
   double gap = kInfinity;   // relative; 0 when proven optimal
   long nodes = 0;
   long lpIterations = 0;
-  int lpColumns = 0;        // columns of the LP relaxation after presolve (its basis is dense: n x n)
+  int lpColumns = 0;        // columns of the LP relaxation after presolve
   double seconds = 0.0;
   std::string message;      // for Infeasible/Unbounded: the reason; for limits: what stopped it
   // Infeasible: the rows that cannot hold together, when known (indices into the model's rows, ascending).

@@ -103,8 +103,16 @@ public:
   virtual const std::vector<int>& CertificateRows() const = 0;
 };
 
+// How the engine keeps its basis (BasisFactor.h). Sparse is faster at every size measured (benchmarks/
+// solver_benchmark.py) and gives the same answers; the dense inverse stays for cross-checks.
+enum class BasisKind : int
+{
+  Sparse = 0,
+  Dense = 1
+};
+
 // The engine the solver uses for `problem` (which must outlive it).
-std::unique_ptr<LPEngine> MakeLPEngine(const RelaxedProblem& problem);
+std::unique_ptr<LPEngine> MakeLPEngine(const RelaxedProblem& problem, BasisKind basis = BasisKind::Sparse);
 
 } // namespace qp
 } // namespace polycube

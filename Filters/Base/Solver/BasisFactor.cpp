@@ -1,0 +1,156 @@
+#include "Solver/BasisFactor.h"
+
+#include "Solver/LPEngine.h"
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+
+namespace polycube
+{
+namespace qp
+{
+
+namespace
+{
+// Dense: refactor (O(n^3)) about every n pivots, so it costs no more than the O(n^2) updates in between.
+constexpr int kMinDenseRefactorInterval = 100;
+// Sparse: refactor when the etas hold more nonzeros than this many factorizations, or after this many pivots.
+constexpr double kEtaToFactorRatio = 4.0;
+constexpr int kMaxSparseRefactorInterval = 100;
+} // namespace
+
+bool DenseBasisInverse::Factor(int n, const std::vector<std::vector<std::pair<int, double>>>& rows)
+{
+  Eigen::MatrixXd G = Eigen::MatrixXd::Zero(n, n);
+  for (int r = 0; r < n; ++r)
+    for (const auto& [c, v] : rows[r])
+      G(r, c) += v;
+  this->Inverse = G.partialPivLu().inverse();
+  return this->Inverse.allFinite();
+}
+
+Eigen::VectorXd DenseBasisInverse::SolveTransposed(const std::vector<int>& cols, const std::vector<double>& vals) const
+{
+  Eigen::VectorXd w = Eigen::VectorXd::Zero(this->Inverse.rows());
+  for (size_t k = 0; k < cols.size(); ++k)
+    w += vals[k] * this->Inverse.row(cols[k]).transpose();
+  return w;
+}
+
+void DenseBasisInverse::ReplaceRow(int r, const Eigen::VectorXd& w)
+{
+  Eigen::VectorXd u = this->Inverse.col(r);
+  Eigen::VectorXd z = w;
+  z[r] -= 1.0;
+  this->Inverse.noalias() -= (u / w[r]) * z.transpose();
+}
+
+bool DenseBasisInverse::WantsRefactor(int pivotsSinceFactor) const
+{
+  return pivotsSinceFactor >= std::max<int>(kMinDenseRefactorInterval, static_cast<int>(this->Inverse.rows()));
+}
+
+bool SparseBasisFactor::Factor(int n, const std::vector<std::vector<std::pair<int, double>>>& rows)
+{
+  this->N = n;
+  this->Etas.clear();
+  this->EtaNonZeros = 0;
+  this->FactorNonZeros = 0;
+  if (n == 0)
+    return true; // nothing to factor (SparseLU divides by the size)
+  std::vector<Eigen::Triplet<double>> entries;
+  for (int r = 0; r < n; ++r)
+    for (const auto& [c, v] : rows[r])
+      entries.emplace_back(r, c, v);
+  Eigen::SparseMatrix<double> B(n, n);
+  B.setFromTriplets(entries.begin(), entries.end());
+  B.makeCompressed();
+  this->LU.analyzePattern(B);
+  this->LU.factorize(B);
+  if (this->LU.info() != Eigen::Success)
+    return false;
+  this->FactorNonZeros = static_cast<long>(this->LU.nnzL() + this->LU.nnzU());
+  // A rank-deficient basis can factorize with a tiny pivot: check that solves stay finite.
+  const Eigen::VectorXd probe = this->LU.solve(Eigen::VectorXd::Ones(n));
+  return probe.allFinite();
+}
+
+Eigen::VectorXd SparseBasisFactor::Solve(const Eigen::VectorXd& h) const
+{
+  // B_k^-1 = B_0^-1 F_1^-1 ... F_k^-1: the last eta first. F^-1 y changes y_r only.
+  if (this->N == 0)
+    return Eigen::VectorXd(0);
+  Eigen::VectorXd y = h;
+  for (auto e = this->Etas.rbegin(); e != this->Etas.rend(); ++e)
+  {
+    double s = y[e->row];
+    for (size_t k = 0; k < e->index.size(); ++k)
+      s -= e->value[k] * y[e->index[k]];
+    y[e->row] = s / e->pivot;
+  }
+  return this->LU.solve(y);
+}
+
+Eigen::VectorXd SparseBasisFactor::SolveTransposed(const std::vector<int>& cols, const std::vector<double>& vals) const
+{
+  Eigen::VectorXd g = Eigen::VectorXd::Zero(this->N);
+  for (size_t k = 0; k < cols.size(); ++k)
+    g[cols[k]] += vals[k];
+  return this->SolveTransposed(g);
+}
+
+Eigen::VectorXd SparseBasisFactor::SolveTransposed(const Eigen::VectorXd& g) const
+{
+  // B_k^-T = F_k^-T ... F_1^-T B_0^-T: the first eta first. F^-T y: v_r = y_r / w_r, v_j = y_j - w_j v_r.
+  if (this->N == 0)
+    return Eigen::VectorXd(0);
+  Eigen::VectorXd v = this->LU.transpose().solve(g);
+  for (const Eta& e : this->Etas)
+  {
+    const double vr = v[e.row] / e.pivot;
+    v[e.row] = vr;
+    if (vr != 0.0)
+      for (size_t k = 0; k < e.index.size(); ++k)
+        v[e.index[k]] -= e.value[k] * vr;
+  }
+  return v;
+}
+
+Eigen::VectorXd SparseBasisFactor::InverseColumn(int r) const
+{
+  Eigen::VectorXd unit = Eigen::VectorXd::Zero(this->N);
+  unit[r] = 1.0;
+  return this->Solve(unit);
+}
+
+void SparseBasisFactor::ReplaceRow(int r, const Eigen::VectorXd& w)
+{
+  Eta e;
+  e.row = r;
+  e.pivot = w[r];
+  for (int j = 0; j < this->N; ++j)
+    if (j != r && w[j] != 0.0)
+    {
+      e.index.push_back(j);
+      e.value.push_back(w[j]);
+    }
+  this->EtaNonZeros += static_cast<long>(e.index.size()) + 1;
+  this->Etas.push_back(std::move(e));
+}
+
+bool SparseBasisFactor::WantsRefactor(int pivotsSinceFactor) const
+{
+  return pivotsSinceFactor >= kMaxSparseRefactorInterval ||
+    static_cast<double>(this->EtaNonZeros) > kEtaToFactorRatio * static_cast<double>(this->FactorNonZeros + this->N);
+}
+
+std::unique_ptr<BasisFactor> MakeBasisFactor(BasisKind kind)
+{
+  if (kind == BasisKind::Dense)
+    return std::make_unique<DenseBasisInverse>();
+  return std::make_unique<SparseBasisFactor>();
+}
+
+} // namespace qp
+} // namespace polycube

@@ -1,0 +1,86 @@
+// The basis matrix of the dual simplex (its n active rows, n = columns) as the simplex needs it: solves with
+// it and with its transpose, and the replacement of one row at a pivot. Two representations:
+//   SparseBasisFactor  a sparse LU of the basis (Eigen's SparseLU) with product-form row etas between
+//                      refactorizations (memory proportional to the nonzeros): the solver's;
+//   DenseBasisInverse  the explicit inverse, rank-one updates (O(n^2) memory and per pivot): the solver's
+//                      first engine, kept to cross-check the sparse one.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+#include <Eigen/SparseLU>
+
+#include <memory>
+#include <vector>
+
+namespace polycube
+{
+namespace qp
+{
+
+class BasisFactor
+{
+public:
+  virtual ~BasisFactor() = default;
+  // B from its rows (rows[r]: (column, value) pairs). False when B is singular (numerically).
+  virtual bool Factor(int n, const std::vector<std::vector<std::pair<int, double>>>& rows) = 0;
+  // x = B^-1 h.
+  virtual Eigen::VectorXd Solve(const Eigen::VectorXd& h) const = 0;
+  // w = B^-T g, g given sparse, or dense.
+  virtual Eigen::VectorXd SolveTransposed(const std::vector<int>& cols, const std::vector<double>& vals) const = 0;
+  virtual Eigen::VectorXd SolveTransposed(const Eigen::VectorXd& g) const = 0;
+  // B^-1 e_r: the direction x moves in when row r's right-hand side grows.
+  virtual Eigen::VectorXd InverseColumn(int r) const = 0;
+  // Row r of B replaced by g, where w = B^-T g (so w_r, the pivot, is not 0).
+  virtual void ReplaceRow(int r, const Eigen::VectorXd& w) = 0;
+  // Whether the updates since the last Factor call for a refactorization now.
+  virtual bool WantsRefactor(int pivotsSinceFactor) const = 0;
+};
+
+class DenseBasisInverse : public BasisFactor
+{
+public:
+  bool Factor(int n, const std::vector<std::vector<std::pair<int, double>>>& rows) override;
+  Eigen::VectorXd Solve(const Eigen::VectorXd& h) const override { return this->Inverse * h; }
+  Eigen::VectorXd SolveTransposed(const std::vector<int>& cols, const std::vector<double>& vals) const override;
+  Eigen::VectorXd SolveTransposed(const Eigen::VectorXd& g) const override { return this->Inverse.transpose() * g; }
+  Eigen::VectorXd InverseColumn(int r) const override { return this->Inverse.col(r); }
+  void ReplaceRow(int r, const Eigen::VectorXd& w) override;
+  bool WantsRefactor(int pivotsSinceFactor) const override;
+
+private:
+  Eigen::MatrixXd Inverse;
+};
+
+class SparseBasisFactor : public BasisFactor
+{
+public:
+  bool Factor(int n, const std::vector<std::vector<std::pair<int, double>>>& rows) override;
+  Eigen::VectorXd Solve(const Eigen::VectorXd& h) const override;
+  Eigen::VectorXd SolveTransposed(const std::vector<int>& cols, const std::vector<double>& vals) const override;
+  Eigen::VectorXd SolveTransposed(const Eigen::VectorXd& g) const override;
+  Eigen::VectorXd InverseColumn(int r) const override;
+  void ReplaceRow(int r, const Eigen::VectorXd& w) override;
+  bool WantsRefactor(int pivotsSinceFactor) const override;
+
+private:
+  // After k pivots B_k = F_k ... F_1 B_0, F_i the identity but for row r_i = w_i^T.
+  struct Eta
+  {
+    int row;
+    double pivot;               // w_r
+    std::vector<int> index;     // the other nonzeros of w
+    std::vector<double> value;
+  };
+  int N = 0;
+  mutable Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> LU; // its transposed solve is not const
+  long FactorNonZeros = 0;
+  long EtaNonZeros = 0;
+  std::vector<Eta> Etas;
+};
+
+enum class BasisKind : int;
+std::unique_ptr<BasisFactor> MakeBasisFactor(BasisKind kind);
+
+} // namespace qp
+} // namespace polycube
