@@ -1,8 +1,8 @@
 #!/usr/bin/python3
 """Pipeline benchmark: the time of every stage, peak memory and SCIP on the same step models, in one run.
 
-Models: every Data polycube, and generated "skyline" polycubes of growing size (Data/make_skyline.py, each
-face plane then moved by up to 0.25 cells with vtkVoxelPolycube, as the Data polycubes from meshes were),
+The thesis's method (its integer QP steps; plane merging has none). Models: every Data polycube, and
+generated "skyline" polycubes of growing size (Data/make_skyline.py, each face plane then moved by up to 0.25 cells with vtkVoxelPolycube, as the Data polycubes from meshes were),
 up to about 10,000 corners. Each model runs in a child process (so that its peak memory is its own):
 read, extract, adjacency, dummies, each alignment step's solve, the final step's solve, the rest of the
 alignment filter (model building, validation with TetGen), quad grid and layout (timed apart by the
@@ -42,7 +42,10 @@ def run_one(path, models_dir, time_limit, grid_resolution):
     from polycubelayout import pipeline
     from polycubelayout.PolycubeLayoutFilters import vtkQuadGrid
     rss_imported = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
-    params = pipeline.Parameters(time_limit=time_limit, grid_resolution=grid_resolution)
+    # The thesis's method: this benchmark measures its integer QP steps (plane merging has none); no hex mesh.
+    thesis = pipeline.METHODS["thesis"]
+    params = pipeline.Parameters(method=thesis, candidate_mode=pipeline.CANDIDATES[thesis], time_limit=time_limit,
+                                 grid_resolution=grid_resolution, hex=False)
     try:
         result = pipeline.run(path, params, log=lambda *a: None, models_dir=models_dir)
     except pipeline.PipelineError as e:  # the stages that ran, and why the rest did not

@@ -240,8 +240,18 @@ class _Run:
         layout = PolycubeLayoutFilters.vtkQuadGrid()
         layout.SetGridModeToCornerPlanes()  # the input's own layout, not quantized
         layout.SetInputConnection(extract.GetOutputPort(0))
+        # Counted first without quads (cheap at any size); the quads (input_quadmesh.vtp, before.png) only
+        # when they fit: a jittered input's corner planes can make tens of millions.
+        layout.OutputQuadsOff()
         self.timings["input_layout"] = _update(layout, "QuadGrid (input)", self.log)
-        self.log("input layout: %d patches" % _field(layout.GetOutput(0), names.NumberOfPatches))
+        patches = _field(layout.GetOutput(0), names.NumberOfPatches)
+        if patches <= INPUT_QUAD_MESH_PATCH_LIMIT:
+            layout.OutputQuadsOn()
+            self.timings["input_layout"] += _update(layout, "QuadGrid (input)", self.log)
+            self.log("input layout: %d patches" % patches)
+        else:
+            self.log("input layout: %d patches (its quad mesh is not built above %d patches: no "
+                     "input_quadmesh.vtp, no before.png)" % (patches, INPUT_QUAD_MESH_PATCH_LIMIT))
         return layout
 
     def candidates(self, voronoi, dummies):
@@ -389,6 +399,10 @@ class _Run:
         return report
 
 
+# Above this many input patches the input's quad mesh (at least as many quads, ~250 bytes each in VTK) is
+# not built: the count alone is reported.
+INPUT_QUAD_MESH_PATCH_LIMIT = 1000000
+
 # vtkHexGrid's error for a lattice beyond its size limit (polycube::kMaxHexLatticeCells).
 _LATTICE_TOO_LARGE = "lattice cells"
 
@@ -534,7 +548,9 @@ def write_outputs(result, folder, pictures=True, log=print):
     io.write_vtp(result["first_step"], out("first_step_pairs_dummies.vtp"))
     io.write_vtp(result["voronoi_edges"], out("first_step_voronoi.vtp"))
     io.write_vtp(result["structure"], out("input_structure.vtp"))
-    io.write_vtp(result["input_quadmesh"], out("input_quadmesh.vtp"))
+    input_quads = result["input_quadmesh"].GetNumberOfCells() > 0  # not built for huge inputs
+    if input_quads:
+        io.write_vtp(result["input_quadmesh"], out("input_quadmesh.vtp"))
     io.write_vtp(result["input_separatrices"], out("input_separatrices.vtp"))
     if result.get("hexmesh") is not None:
         io.write_vtu(result["hexmesh"], out("hexmesh.vtu"))
@@ -549,8 +565,9 @@ def write_outputs(result, folder, pictures=True, log=print):
         from .rendering import render_vtp_in_subprocess
         bounds = list(result["surface"].GetBounds())  # the same camera for both pictures
         try:
-            render_vtp_in_subprocess(out("input_quadmesh.vtp"), names.PatchColor, out("before.png"), bounds=bounds,
-                                     lines_vtp=out("input_separatrices.vtp"))
+            if input_quads:
+                render_vtp_in_subprocess(out("input_quadmesh.vtp"), names.PatchColor, out("before.png"), bounds=bounds,
+                                         lines_vtp=out("input_separatrices.vtp"))
             render_vtp_in_subprocess(out("quadmesh.vtp"), names.PatchColor, out("after.png"), bounds=bounds,
                                      lines_vtp=out("separatrices.vtp"))
             if result.get("hexmesh") is not None:  # the blocks apart (shrunk), so the inside shows

@@ -14,6 +14,8 @@ namespace
 constexpr double kFeasibilityTolerance = 1e-9;
 constexpr double kPivotTolerance = 1e-9;
 constexpr double kDualTolerance = 1e-9;
+// From this many candidate rows on, the most violated row is looked for a segment at a time.
+constexpr size_t kPartialPricingRows = 40000;
 
 double TermMinimum(const ConvexTerm& term)
 {
@@ -158,54 +160,86 @@ double DualSimplex::Objective() const
   return value;
 }
 
+// Candidate k of the row set, in RowRef order: the explicit rows, the lower bounds, the upper bounds, then
+// one secant per term (the one at the current point). Returns its violation and the row's norm.
+void DualSimplex::Candidate(size_t k, RowRef& ref, double& violation, double& norm) const
+{
+  const Eigen::VectorXd& x = this->Primal;
+  const size_t rows = this->P.rows.size(), nc = static_cast<size_t>(this->P.numCoordinates);
+  if (k < rows)
+  {
+    const SparseRow& row = this->P.rows[k];
+    double lhs = 0.0, norm2 = 0.0;
+    for (size_t i = 0; i < row.cols.size(); ++i)
+    {
+      lhs += row.vals[i] * x[row.cols[i]];
+      norm2 += row.vals[i] * row.vals[i];
+    }
+    ref = { RowRef::Explicit, static_cast<int>(k), 0 };
+    violation = row.rhs - lhs;
+    norm = std::sqrt(norm2);
+    return;
+  }
+  k -= rows;
+  if (k < 2 * nc)
+  {
+    const int j = static_cast<int>(k % nc);
+    const bool lower = k < nc;
+    ref = { lower ? RowRef::Lower : RowRef::Upper, j, 0 };
+    violation = lower ? this->Lower[j] - x[j] : x[j] - this->Upper[j];
+    norm = 1.0;
+    return;
+  }
+  k -= 2 * nc;
+  const ConvexTerm& term = this->P.terms[k];
+  const double v = x[term.i] - (term.j >= 0 ? x[term.j] : 0.0) + term.offset;
+  const double a = std::floor(v);
+  const double s = term.Value(a + 1.0) - term.Value(a);
+  const double interpolated = term.Value(a) + s * (v - a);
+  ref = { RowRef::Secant, static_cast<int>(k), static_cast<int64_t>(a) };
+  violation = interpolated - x[term.epigraph];
+  norm = std::sqrt(1.0 + s * s * (term.j >= 0 ? 2.0 : 1.0));
+}
+
 // The most violated row (violation scaled by the row's norm); in Bland mode the first violated one in the
-// fixed order of RowRef, which guarantees termination under degeneracy.
+// fixed order of RowRef, which guarantees termination under degeneracy. Large LPs price partially: from
+// where the last search stopped, a segment at a time, the most violated row of the first segments that
+// have one (a full scan costs as much as the rest of an iteration; optimality still takes a full scan).
 bool DualSimplex::FindViolatedRow(RowRef& best, double& bestViolation) const
 {
   bestViolation = 0.0;
   bool found = false;
-  const Eigen::VectorXd& x = this->Primal;
-  auto consider = [&](const RowRef& ref, double violation, double norm) {
-    if (violation <= kFeasibilityTolerance * (1.0 + norm))
-      return false;
-    const double scaled = violation / norm;
-    if (!found || (!this->Bland && scaled > bestViolation))
-    {
-      best = ref;
-      bestViolation = scaled;
-      found = true;
-    }
-    return this->Bland; // stop at the first one in Bland mode
-  };
-  for (size_t r = 0; r < this->P.rows.size(); ++r)
+  const size_t total = this->P.rows.size() + 2 * static_cast<size_t>(this->P.numCoordinates) + this->P.terms.size();
+  const bool partial = !this->Bland && total >= kPartialPricingRows;
+  const size_t segment = partial ? std::max<size_t>(kPartialPricingRows / 4, total / 16) : total;
+  size_t start = partial ? this->PricingCursor % total : 0;
+  for (size_t scanned = 0; scanned < total;)
   {
-    const SparseRow& row = this->P.rows[r];
-    double lhs = 0.0, norm2 = 0.0;
-    for (size_t k = 0; k < row.cols.size(); ++k)
+    const size_t count = std::min(segment, total - scanned);
+    for (size_t i = 0; i < count; ++i)
     {
-      lhs += row.vals[k] * x[row.cols[k]];
-      norm2 += row.vals[k] * row.vals[k];
+      RowRef ref;
+      double violation, norm;
+      this->Candidate((start + i) % total, ref, violation, norm);
+      if (violation <= kFeasibilityTolerance * (1.0 + norm))
+        continue;
+      const double scaled = violation / norm;
+      if (!found || (!this->Bland && scaled > bestViolation))
+      {
+        best = ref;
+        bestViolation = scaled;
+        found = true;
+      }
+      if (this->Bland)
+        return true; // the first one in Bland mode
     }
-    if (consider({ RowRef::Explicit, static_cast<int>(r), 0 }, row.rhs - lhs, std::sqrt(norm2)))
+    scanned += count;
+    start = (start + count) % total;
+    if (found && partial)
+    {
+      this->PricingCursor = start;
       return true;
-  }
-  // Scanned in RowRef order (all lower bounds, then all upper bounds), as Bland's rule needs.
-  for (int j = 0; j < this->P.numCoordinates; ++j)
-    if (consider({ RowRef::Lower, j, 0 }, this->Lower[j] - x[j], 1.0))
-      return true;
-  for (int j = 0; j < this->P.numCoordinates; ++j)
-    if (consider({ RowRef::Upper, j, 0 }, x[j] - this->Upper[j], 1.0))
-      return true;
-  for (size_t k = 0; k < this->P.terms.size(); ++k)
-  {
-    const ConvexTerm& term = this->P.terms[k];
-    const double v = x[term.i] - (term.j >= 0 ? x[term.j] : 0.0) + term.offset;
-    const double a = std::floor(v);
-    const double s = term.Value(a + 1.0) - term.Value(a);
-    const double interpolated = term.Value(a) + s * (v - a);
-    const double norm = std::sqrt(1.0 + s * s * (term.j >= 0 ? 2.0 : 1.0));
-    if (consider({ RowRef::Secant, static_cast<int>(k), static_cast<int64_t>(a) }, interpolated - x[term.epigraph], norm))
-      return true;
+    }
   }
   return found;
 }

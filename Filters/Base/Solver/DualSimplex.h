@@ -32,6 +32,7 @@ private:
   bool Refactor();          // false when the basis is singular
   void RefactorOrRestart(); // refactors; on a singular basis restarts from InitialBasis()
   bool FindViolatedRow(RowRef& ref, double& violation) const;
+  void Candidate(size_t k, RowRef& ref, double& violation, double& norm) const;
 
   const RelaxedProblem& P;
   std::vector<double> Lower, Upper;
@@ -45,6 +46,7 @@ private:
   int Repairs = 0;
   long Restarts = 0; // restarts from the bound basis after a singular refactorization (RefactorOrRestart)
   std::vector<int> InfeasibleRows;
+  mutable size_t PricingCursor = 0; // partial pricing: where the next search starts
 };
 
 } // namespace qp
