@@ -2,8 +2,8 @@
 """Pipeline benchmark: the time of every stage, peak memory and SCIP on the same step models, in one run.
 
 The thesis's method (its integer QP steps; plane merging has none). Models: every Data polycube, and
-generated "skyline" polycubes of growing size (Data/make_skyline.py, each face plane then moved by up to 0.25 cells with vtkVoxelPolycube, as the Data polycubes from meshes were),
-up to about 10,000 corners. Each model runs in a child process (so that its peak memory is its own):
+generated "skyline" polycubes of growing size (Data/make_skyline.py, each face plane then moved by up to
+0.25 cells with vtkVoxelPolycube, as the Data polycubes from meshes were), up to about 10,000 corners. Each model runs in a child process (so that its peak memory is its own):
 read, extract, adjacency, dummies, each alignment step's solve, the final step's solve, the rest of the
 alignment filter (model building, validation with TetGen), quad grid and layout (timed apart by the
 filter's progress events), peak resident memory. Then SCIP (pyscipopt, build/venv) solves each step's

@@ -132,6 +132,25 @@ class CommandLineTest(unittest.TestCase):
         self.assertEqual(r.returncode, 2)
         self.assertIn("--original", r.stderr)
 
+    def test_a_huge_input_layout_is_counted_not_meshed(self):
+        # Above INPUT_QUAD_MESH_PATCH_LIMIT input patches the input's quad mesh is not built (a jittered
+        # 10,000-corner input has 22 M quads); here the limit is lowered to see it on a small model.
+        from polycubelayout import pipeline
+        limit = pipeline.INPUT_QUAD_MESH_PATCH_LIMIT
+        pipeline.INPUT_QUAD_MESH_PATCH_LIMIT = 10
+        try:
+            logged = []
+            result = pipeline.run(data("tower_misaligned.obj"), pipeline.Parameters(hex=False), log=logged.append)
+        finally:
+            pipeline.INPUT_QUAD_MESH_PATCH_LIMIT = limit
+        self.assertEqual(result["report"]["input_patches"], 24)  # still counted
+        self.assertEqual(result["input_quadmesh"].GetNumberOfCells(), 0)
+        self.assertTrue(any("its quad mesh is not built above 10 patches" in line for line in logged), logged)
+        with tempfile.TemporaryDirectory() as tmp:
+            pipeline.write_outputs(result, tmp, pictures=False)
+            self.assertNotIn("input_quadmesh.vtp", os.listdir(tmp))
+            self.assertIn("input_separatrices.vtp", os.listdir(tmp))
+
     def test_count_only(self):
         with tempfile.TemporaryDirectory() as tmp:
             out = os.path.join(tmp, "out")
