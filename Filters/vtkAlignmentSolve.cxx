@@ -120,6 +120,7 @@ std::vector<vtkSmartPointer<vtkAbstractArray>> ResultsColumns(const std::vector<
     Column<vtkStringArray>(A::StepStatus, steps, [](const S& s) { return s.status + (s.proven ? "" : " (not proven)"); }),
     Column<vtkIntArray>(A::StepNodes, steps, [](const S& s) { return static_cast<int>(s.nodes); }),
     Column<vtkDoubleArray>(A::StepSeconds, steps, [](const S& s) { return s.seconds; }),
+    Column<vtkIntArray>(A::StepSolves, steps, [](const S& s) { return s.solves; }),
     Column<vtkDoubleArray>(A::StepDistance, steps, [](const S& s) { return s.distance; }),
     Column<vtkIntArray>(A::StepPatches, steps, [](const S& s) { return static_cast<int>(s.patches); }),
     Column<vtkDoubleArray>(A::StepHausdorff, steps, [spacing](const S& s) { return s.hausdorff < 0 ? -1.0 : s.hausdorff * spacing; }),

@@ -71,8 +71,8 @@ def run_one(path, models_dir, time_limit, grid_resolution):
         "corners": report["corners"], "faces": report["faces"], "pairs": report["pairs"],
         "dummies": report["dummies"], "read": t["read"], "extract": t["extract"], "adjacency": t["adjacency"],
         "dummies_s": t["dummies"], "input_layout": t["input_layout"],
-        "steps": [{k: s[k] for k in ("step", "time_s", "nodes", "status", "gap", "alignments")} for s in steps],
-        "alignment_other": t["alignment"] - solve_time,
+        "steps": [{k: s[k] for k in ("step", "time_s", "nodes", "solves", "status", "gap", "alignments")} for s in steps],
+        "alignment_other": t["alignment"] - solve_time, "solve": solve_time,
         "quad_mesh": marks.get(0.5, end) - start, "layout": marks.get(0.9, end) - marks.get(0.5, start),
         "total": report["total_time_s"],
         "input_patches": report["input_patches"], "quantized_patches": report["quantized_patches"],
@@ -156,8 +156,9 @@ def main():
     use_scip = not args.no_scip and os.path.exists(VENV_PYTHON)
     print("# pipeline benchmark: %d models, solve time limit %g s (SCIP: %g s), SCIP %s" % (
         len(models), args.time_limit, args.scip_time_limit, "on" if use_scip else "off (no build/venv or --no-scip)"))
-    print("# times in seconds; 'steps' lists each alignment step's solve (* not proven: limit reached), "
-          "'align. rest' is model building and validation (TetGen)")
+    print("# times in seconds; 'steps' lists each alignment step's solver time ([n]: over n solver runs, the "
+          "re-solves after guarding collapsed corners; * not proven: a limit reached, with the gap), 'align. rest' "
+          "is model building and validation (TetGen)")
     print("| model | corners | read | extract | input layout | adjacency | dummies | steps | final | align. rest "
           "| quad grid | layout | total | peak MB | patches in → quant. → out | SCIP/ours per step |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
@@ -183,7 +184,10 @@ def main():
             continue
         numbered = [s for s in f["steps"] if isinstance(s["step"], int)]
         final = [s for s in f["steps"] if s["step"] == "f"]
-        mark = lambda s: fmt(s["time_s"]) + ("" if s["status"] == "optimal" or s["status"] == "infeasible" else "*")
+        def mark(s):
+            proven = s["status"] in ("optimal", "infeasible")
+            return fmt(s["time_s"]) + ("[%d]" % s["solves"] if s["solves"] > 1 else "") + (
+                "" if proven else "* (gap %.1e)" % s["gap"] if s["gap"] < float("inf") else "* (no solution)")
         ratios = []
         if use_scip:
             for s in numbered + final:
@@ -210,7 +214,7 @@ def main():
     generated = [r for r in rows if r["name"].startswith("skyline k=")]
     if len(generated) >= 2:
         print("\n# growth with the number of corners (generated models; least-squares power law t = c * n^p)")
-        for key in ("extract", "input_layout", "adjacency", "dummies_s", "quad_mesh", "layout", "total"):
+        for key in ("extract", "input_layout", "adjacency", "dummies_s", "solve", "quad_mesh", "layout", "total"):
             have = [r for r in generated if r.get(key) is not None]  # failed runs: the stages that ran
             if len(have) < 2:
                 continue

@@ -429,6 +429,7 @@ def _steps(fd):
             "objective": _column(fd, names.StepObjective)[i], "bound": _column(fd, names.StepBound)[i],
             "status": _column(fd, names.StepStatus)[i], "gap": _column(fd, names.StepGap)[i],
             "nodes": _column(fd, names.StepNodes)[i], "time_s": _column(fd, names.StepSeconds)[i],
+            "solves": _column(fd, names.StepSolves)[i],
             "distance": _column(fd, names.StepDistance)[i], "accepted": bool(_column(fd, names.StepAccepted)[i]),
             "patches": _column(fd, names.StepPatches)[i], "hausdorff": _column(fd, names.StepHausdorff)[i],
             "validation": _column(fd, names.StepValidation)[i],

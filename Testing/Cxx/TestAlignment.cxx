@@ -6,6 +6,8 @@
 #include "Polycube/GridMapping.h"
 #include "Polycube/PolycubeExtraction.h"
 #include "Alignment/PolycubeValidation.h"
+#include "Candidates/CandidatePairs.h"
+#include "Candidates/DummyEdges.h"
 #include "Layout/BaseComplex.h"
 #include "Layout/QuadLayout.h"
 #include "Layout/QuadMesh.h"
@@ -105,6 +107,7 @@ TEST(Alignment, InfeasibleStepIsResolvedByDroppingAttempts)
   const AlignmentResult r = OptimizeAlignment(pc, nullptr, nullptr, AlignmentOptions());
   ASSERT_NE(Step(r, "1"), nullptr);
   EXPECT_GT(Step(r, "1")->droppedAttempts, 0);
+  EXPECT_GE(Step(r, "1")->solves, 3); // the step's model, feasibility checks, the model without the dropped
   EXPECT_TRUE(Step(r, "1")->accepted);
   EXPECT_TRUE(r.valid);
   EXPECT_TRUE(ValidatePolycube(r.polycube, pc).valid);
@@ -160,9 +163,38 @@ TEST_P(DataAlignment, ValidRealKeptAndNoFartherThanStepOne)
   EXPECT_LE(final->distance, first->distance + 1e-9);
   // The layout count agrees with the patches of the unit-grid quad mesh (QuadGrid's labelling).
   EXPECT_EQ(Patches(r.polycube), ComputeQuadLayout(BuildQuadMesh(r.polycube, GridMode::UnitGrid)).numberOfPatches);
-  // Every solve proven.
+  // Every solve proven; every step's report counts its solves.
   for (const auto& s : r.steps)
+  {
     EXPECT_TRUE(s.proven) << GetParam() << " step " << s.step << ": " << s.status;
+    EXPECT_GE(s.solves, 1) << GetParam() << " step " << s.step;
+  }
+  // A step on the result (on the grid): the result itself, the model's start, satisfies every row of it, so a
+  // solve stopped at its first node still has a solution.
+  AlignmentModelInput in;
+  std::vector<Vec3> target;
+  for (const auto& c : pc.corners)
+    target.push_back(c.position);
+  const std::vector<CandidatePair> pairs = ComputeCandidatePairs(r.polycube).pairs;
+  const std::vector<DummyVertex> dummies = ComputeDummies(r.polycube);
+  in.current = &r.polycube;
+  in.target = &target;
+  in.alpha = 0.1;
+  in.beta = 1.0;
+  in.pairs = &pairs;
+  in.dummies = &dummies;
+  in.kept = &r.kept;
+  const AlignmentModel m = BuildAlignmentModel(in);
+  std::vector<long long> start;
+  for (double v : m.current)
+    start.push_back(std::llround(v));
+  EXPECT_EQ(m.model.FirstViolation(start), "") << GetParam();
+  qp::Options firstNode;
+  firstNode.maxNodes = 1;
+  const qp::Result solved = qp::Solve(m.model, firstNode, &start);
+  EXPECT_TRUE(solved.startUsed) << GetParam();
+  EXPECT_TRUE(solved.hasSolution) << GetParam();
+  EXPECT_LE(solved.objective, m.model.Objective(start) + 1e-9) << GetParam();
 }
 
 // Under the sanitizers every step runs about 30 times slower: the bunny (336 corners, 20 s here, 790 s there)

@@ -23,6 +23,7 @@ struct BruteForce
 {
   bool feasible = false;
   double best = kInfinity;
+  std::vector<long long> first; // the first feasible point in enumeration order (usually not optimal)
 };
 
 // Enumerates every integer point of the box [lo, hi]^n.
@@ -36,6 +37,8 @@ BruteForce Enumerate(const Model& m, int lo, int hi)
     {
       if (m.FirstViolation(x).empty())
       {
+        if (!r.feasible)
+          r.first = x;
         r.feasible = true;
         r.best = std::min(r.best, m.Objective(x));
       }
@@ -129,6 +132,65 @@ TEST(IntegerQP, MatchesBruteForceOnRandomModels)
   }
   EXPECT_GT(feasible, 300);
   EXPECT_GT(infeasible, 10);
+}
+
+TEST(IntegerQP, AStartingPointIsUsedWhenFeasibleAndNeverChangesTheOptimum)
+{
+  std::mt19937 rng(20261216);
+  int used = 0, ignored = 0;
+  for (int trial = 0; trial < 300; ++trial)
+  {
+    const int n = 1 + trial % 4;
+    const Model m = RandomModel(rng, n, 3);
+    const BruteForce expected = Enumerate(m, -3, 3);
+    if (!expected.feasible)
+      continue;
+    std::vector<long long> infeasible = expected.first;
+    infeasible[0] = 100; // beyond the variable's bound
+    for (const std::vector<long long>* start : { &expected.first, static_cast<const std::vector<long long>*>(&infeasible) })
+    {
+      const Result r = Solve(m, Options(), start);
+      ASSERT_EQ(r.status, Status::Optimal) << "trial " << trial << "\n" << WriteLP(m);
+      EXPECT_NEAR(r.objective, expected.best, 1e-9 * std::max(1.0, std::abs(expected.best))) << "trial " << trial;
+      EXPECT_EQ(r.startUsed, start == &expected.first) << "trial " << trial;
+      (r.startUsed ? used : ignored) += 1;
+    }
+  }
+  EXPECT_GT(used, 100);
+  EXPECT_GT(ignored, 100);
+}
+
+TEST(IntegerQP, AStartingPointGivesASolutionAtAnyLimit)
+{
+  // Coupled variables with fractional targets (more than one node is needed); the start is all zeros.
+  std::mt19937 rng(5);
+  Model m;
+  const int n = 30;
+  std::uniform_real_distribution<double> t(-3, 3);
+  for (int i = 0; i < n; ++i)
+  {
+    m.AddVariable("x" + std::to_string(i), -10, 10);
+    m.AddTarget(i, 1.0, t(rng) + 0.5);
+  }
+  for (int r = 0; r < n; ++r)
+    m.AddRow("c" + std::to_string(r), { { r, 3 }, { (r + 1) % n, 2 }, { (r + 7) % n, -2 } }, Sense::LessEqual, 1);
+  const std::vector<long long> zeros(n, 0);
+  ASSERT_EQ(m.FirstViolation(zeros), "");
+  Options limited;
+  limited.maxNodes = 1;
+  const Result r = Solve(m, limited, &zeros);
+  const Result full = Solve(m);
+  ASSERT_EQ(full.status, Status::Optimal);
+  ASSERT_TRUE(r.hasSolution);
+  EXPECT_TRUE(r.startUsed);
+  EXPECT_LE(r.objective, m.Objective(zeros) + 1e-12);
+  EXPECT_GE(r.objective, full.objective - 1e-9);
+  EXPECT_LE(r.bound, full.objective + 1e-9);
+  if (r.status != Status::Optimal)
+  {
+    EXPECT_EQ(r.status, Status::NodeLimit);
+    EXPECT_GE(r.gap, 0.0);
+  }
 }
 
 TEST(IntegerQP, PositiveCycleIsInfeasibleWithTheCycleNamed)

@@ -45,7 +45,8 @@ class CommandLineTest(unittest.TestCase):
             for key in ("alpha", "beta", "grid_spacing", "max_iterations"):
                 self.assertIn(key, report["parameters"])
             for step in report["steps"]:
-                for key in ("step", "alpha", "beta", "alignments", "objective", "status", "gap", "nodes", "time_s"):
+                for key in ("step", "alpha", "beta", "alignments", "objective", "status", "gap", "nodes", "time_s",
+                            "solves"):
                     self.assertIn(key, step)
             self.assertEqual(report["corners"], 16)
             self.assertEqual(report["input_patches"], 24)

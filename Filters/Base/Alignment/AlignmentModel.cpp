@@ -62,7 +62,10 @@ AlignmentModel BuildAlignmentModel(const AlignmentModelInput& in)
   m.cornerVariable.resize(n);
   for (int i = 0; i < n; ++i)
     for (int k = 0; k < 3; ++k)
+    {
       m.cornerVariable[i][k] = model.AddVariable(std::string(axisName[k]) + std::to_string(i));
+      m.current.push_back(pc.corners[i].position[k]);
+    }
   auto var = [&](int corner, int axis) { return m.cornerVariable[corner][axis]; };
   auto equal = [&](const std::string& name, int a, int b) {
     if (a != b)
@@ -136,9 +139,12 @@ AlignmentModel BuildAlignmentModel(const AlignmentModelInput& in)
       const DummyVertex& dummy = (*in.dummies)[d];
       const std::string id = std::to_string(d);
       std::array<int, 3> dv;
-      for (int k = 0; k < 3; ++k)
-        dv[k] = model.AddVariable(std::string("d") + axisName[k] + id);
       const int faceCorner = pc.faces[dummy.face].loops[0][0];
+      for (int k = 0; k < 3; ++k)
+      {
+        dv[k] = model.AddVariable(std::string("d") + axisName[k] + id);
+        m.current.push_back(pc.corners[k == dummy.axis ? faceCorner : dummy.corner].position[k]);
+      }
       equal("dummy" + id + "_on_f" + std::to_string(dummy.face), dv[dummy.axis], var(faceCorner, dummy.axis));
       for (int k = 0; k < 3; ++k)
         if (k != dummy.axis)

@@ -52,6 +52,10 @@ struct AlignmentModel
   std::vector<std::array<int, 3>> cornerVariable; // per corner: its x, y, z variables
   std::vector<std::vector<int>> pairRows;         // per pair: its half-space rows (indices into model.rows)
   std::vector<int> pairOfRow;                     // per row: the pair whose half-space row it is, or -1
+  // Per variable: its value at the step's polycube (corners where they are, dummies where their edge meets
+  // the face). Rounded, it is the solver's start: a solution whenever the step's polycube is on the grid,
+  // since every row holds there (the half-space rows are built from these positions).
+  std::vector<double> current;
 };
 
 AlignmentModel BuildAlignmentModel(const AlignmentModelInput& input);

@@ -33,11 +33,16 @@ namespace
 
 // Solves; when the solver fails internally, the model is saved as an LP file and the error names it, so it
 // can be attached to a bug report.
-qp::Result SolveOrReport(const qp::Model& model, const qp::Options& options)
+qp::Result SolveOrReport(const AlignmentModel& m, const qp::Options& options)
 {
+  const qp::Model& model = m.model;
+  // The step's polycube, rounded to the grid, as the start (ignored by the solver when it is not a solution).
+  std::vector<long long> start;
+  for (double v : m.current)
+    start.push_back(std::abs(v) <= qp::kMaxIntegerBound ? std::llround(v) : 0);
   try
   {
-    return qp::Solve(model, options);
+    return qp::Solve(model, options, &start);
   }
   catch (const std::runtime_error& e)
   {
@@ -108,7 +113,7 @@ public:
     s.model = BuildAlignmentModel(in);
     if (!this->Options.modelPrefix.empty())
       qp::WriteLPFile(s.model.model, this->Options.modelPrefix + name + ".lp", "PolycubeLayout step " + name);
-    s.result = SolveOrReport(s.model.model, this->SolverOptions);
+    s.result = this->Run(s.model, this->SolverOptions);
     if (s.result.status != qp::Status::Infeasible)
       return s;
     // Which attempts? First: is the model feasible with none of them?
@@ -127,7 +132,7 @@ public:
       return BuildAlignmentModel(test);
     };
     auto feasibleWith = [&](const std::vector<char>& enabled) {
-      return SolveOrReport(feasibilityModel(enabled).model, feasibility).status != qp::Status::Infeasible;
+      return this->Run(feasibilityModel(enabled), feasibility).status != qp::Status::Infeasible;
     };
     std::vector<char> none(pairs.size(), 0);
     if (!feasibleWith(none))
@@ -176,7 +181,7 @@ public:
           throw std::logic_error("deletion filter found no conflicting attempt");
       }
       lastModel = feasibilityModel(enabled);
-      last = SolveOrReport(lastModel.model, feasibility);
+      last = this->Run(lastModel, feasibility);
       if (last.status != qp::Status::Infeasible)
         break;
     }
@@ -184,7 +189,7 @@ public:
     s.model = BuildAlignmentModel(in);
     if (!this->Options.modelPrefix.empty())
       qp::WriteLPFile(s.model.model, this->Options.modelPrefix + name + ".lp", "PolycubeLayout step " + name);
-    s.result = SolveOrReport(s.model.model, this->SolverOptions);
+    s.result = this->Run(s.model, this->SolverOptions);
     for (size_t p = 0; p < pairs.size(); ++p)
       if (!enabled[p] && pairs[p].state == PairState::Attract)
         this->DroppedThisStep.push_back(static_cast<int>(p));
@@ -203,9 +208,27 @@ public:
     r.objective = s.result.objective;
     r.bound = s.result.bound;
     r.gap = s.result.gap;
-    r.nodes = s.result.nodes;
-    r.seconds = s.result.seconds;
+    r.nodes = this->StepNodes;
+    r.seconds = this->StepSeconds;
+    r.solves = this->StepSolves;
     return r;
+  }
+
+  // One solve, counted in the step's totals (a step's report covers every solve it took).
+  qp::Result Run(const AlignmentModel& m, const qp::Options& options)
+  {
+    qp::Result r = SolveOrReport(m, options);
+    this->StepNodes += r.nodes;
+    this->StepSeconds += r.seconds;
+    ++this->StepSolves;
+    return r;
+  }
+  void StartStep()
+  {
+    this->Guards.clear();
+    this->StepNodes = 0;
+    this->StepSeconds = 0;
+    this->StepSolves = 0;
   }
 
   void KeepLevelPairs(const std::vector<CandidatePair>& pairs)
@@ -233,6 +256,9 @@ public:
   std::set<KeptAlignment> KeptSet;
   std::vector<int> DroppedThisStep;
   std::vector<std::pair<int, int>> Guards; // lazily added anti-collapse pairs of the current step
+  long StepNodes = 0;                       // the current step's solves so far
+  double StepSeconds = 0;
+  int StepSolves = 0;
 };
 
 // Solves a step; while its solution makes corners coincide (a vertex collapse the thesis's rows do not
@@ -241,7 +267,7 @@ public:
 StepSolve SolveGuarded(Optimizer& opt, const Polycube& current, double alpha, double beta,
   const std::vector<CandidatePair>& pairs, const std::vector<DummyVertex>& dummies, const std::string& name, int& guards)
 {
-  opt.Guards.clear();
+  opt.StartStep();
   for (int round = 0;; ++round)
   {
     StepSolve s = opt.Solve(current, alpha, beta, pairs, dummies, name);

@@ -92,8 +92,9 @@ struct StepReport
   double objective = 0, bound = 0, gap = 0;
   std::string status;        // the solver's status
   bool proven = false;
-  long nodes = 0;
-  double seconds = 0;        // solver time
+  long nodes = 0;            // branch-and-bound nodes over all the step's solves
+  double seconds = 0;        // solver time over all the step's solves
+  int solves = 0;            // solver runs: the step's model, re-solves after guarding, feasibility checks
   double distance = 0;       // sum over corners of |v - v_input|^2 after the step
   int64_t patches = -1;      // layout patches of the step's polycube (-1: none)
   double hausdorff = -1;     // its symmetric Hausdorff distance to the input (-1: not measured)

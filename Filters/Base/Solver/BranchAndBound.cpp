@@ -1,5 +1,6 @@
 // Branch-and-bound on the piecewise-linear relaxation of the presolved model (see IntegerQP.h): best-bound
-// node order with a dive into the nearer child, pseudo-cost branching, rounding for incumbents, and an
+// node order with a dive into the nearer child, pseudo-cost branching, rounding for incumbents (the first
+// one may be a given start), and an
 // artificial box for variables without finite bounds that is widened while the optimum touches it.
 #include "Solver/IntegerQP.h"
 
@@ -138,6 +139,7 @@ struct SearchOutcome
   bool touchedBox = false;         // the incumbent sits on the artificial box
   std::string infeasibleWhy;       // the root LP's contradiction, when it had one
   std::vector<int> conflictRows;   // its model rows
+  bool seeded = false;             // the search started from the given solution
 };
 
 class BranchAndBound
@@ -153,9 +155,11 @@ public:
   {
   }
 
-  // Searches with the artificial box at `margin` beyond the targets.
+  // Searches within the bounds (the artificial box included); `seed` (reduced, centred), when given and
+  // feasible, is the first incumbent.
   SearchOutcome Search(const std::vector<double>& lower, const std::vector<double>& upper,
-    const std::vector<bool>& artificialLower, const std::vector<bool>& artificialUpper)
+    const std::vector<bool>& artificialLower, const std::vector<bool>& artificialUpper,
+    const std::vector<double>* seed)
   {
     Node root{ lower, upper, {}, -kInfinity, 0, 0 };
     this->Engine->SetBounds(lower, upper);
@@ -163,6 +167,13 @@ public:
     this->Current = root;
     this->HaveCurrent = true;
     this->Warm = false;
+    if (seed && this->Feasible(*seed))
+    {
+      this->IncumbentValue = this->ReducedObjective(*seed);
+      this->Out.incumbent = *seed;
+      this->Out.haveIncumbent = true;
+      this->Out.seeded = true;
+    }
     while (this->HaveCurrent || !this->Open.empty())
     {
       if (!this->HaveCurrent && !this->PopOpenNode())
@@ -404,6 +415,26 @@ std::pair<double, double> TargetRange(const ReducedProblem& red)
   return { low, high };
 }
 
+// A solution of the model in the reduced, centred variables; false when it is not one (a row or bound
+// violated, or two variables of one class that differ by other than their offsets).
+bool ReduceSolution(const Model& model, const ReducedProblem& red, const std::vector<long long>& x,
+  std::vector<double>& reduced)
+{
+  if (x.size() != model.variables.size() || !model.FirstViolation(x).empty())
+    return false;
+  reduced.assign(red.n, kInfinity);
+  for (size_t i = 0; i < x.size(); ++i)
+  {
+    const int k = red.classOf[i];
+    const double value = static_cast<double>(x[i]) - red.offsetOf[i] - red.centre[k];
+    if (reduced[k] == kInfinity)
+      reduced[k] = value;
+    else if (reduced[k] != value)
+      return false;
+  }
+  return std::all_of(reduced.begin(), reduced.end(), [](double v) { return std::isfinite(v); });
+}
+
 // The solution in the original variables, checked against the original model.
 void SetSolution(const Model& model, const ReducedProblem& red, const std::vector<double>& incumbent, Result& result)
 {
@@ -425,7 +456,7 @@ void SetSolution(const Model& model, const ReducedProblem& red, const std::vecto
 
 } // namespace
 
-Result Solve(const Model& model, const Options& options)
+Result Solve(const Model& model, const Options& options, const std::vector<long long>* startingPoint)
 {
   const Clock::time_point start = Clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
@@ -456,6 +487,8 @@ Result Solve(const Model& model, const Options& options)
     throw InputError(Message("the model is too large for a dense LP basis: its relaxation has ", lp.numColumns,
       " columns after presolve (at most ", kMaxDenseLPColumns, " dense; the inverse would take ",
       static_cast<long>(8.0 * lp.numColumns * lp.numColumns / (1 << 20)), " MB): use the automatic (sparse) basis"));
+  std::vector<double> seed;
+  const bool haveSeed = startingPoint && ReduceSolution(model, red, *startingPoint, seed);
   while (true)
   {
     std::vector<double> lower(red.n), upper(red.n);
@@ -468,7 +501,8 @@ Result Solve(const Model& model, const Options& options)
       upper[k] = artificialUpper[k] ? std::ceil(targetHigh + margin) : red.upper[k];
     }
     BranchAndBound search(red, lp, options, start);
-    const SearchOutcome out = search.Search(lower, upper, artificialLower, artificialUpper);
+    const SearchOutcome out = search.Search(lower, upper, artificialLower, artificialUpper, haveSeed ? &seed : nullptr);
+    result.startUsed = out.seeded;
     result.nodes += search.Nodes;
     result.lpIterations += search.LPIterations();
     if (out.touchedBox && margin < 1e12)

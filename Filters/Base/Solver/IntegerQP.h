@@ -66,11 +66,15 @@ struct Result
   std::string message;      // for Infeasible/Unbounded: the reason; for limits: what stopped it
   // Infeasible: the rows that cannot hold together, when known (indices into the model's rows, ascending).
   std::vector<int> conflictRows;
+  bool startUsed = false;   // the starting point satisfied the model and was the first incumbent
 
   bool Proven() const { return this->status == Status::Optimal || this->status == Status::Infeasible; }
 };
 
-Result Solve(const Model& model, const Options& options = Options());
+// `start`, when given (one value per model variable), is a known solution: when it satisfies every bound and
+// row it is the first incumbent, so a limit never leaves the search without a solution and nodes are pruned
+// against it from the first; otherwise it is ignored. The answer at the end is exact either way.
+Result Solve(const Model& model, const Options& options = Options(), const std::vector<long long>* start = nullptr);
 
 } // namespace qp
 } // namespace polycube
