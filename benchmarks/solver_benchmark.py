@@ -1,10 +1,11 @@
 #!/usr/bin/env python3
 """Solver benchmark: our exact integer QP solver against SCIP and Gurobi on the same LP files, in one run.
 
-Models: every LP file the alignment filter writes for the Data polycubes (./polycube-layout --save-models),
-and random polycube-like models with 180 to 720 variables (Testing/Python/polycube_models.py). For each:
-variables, rows, our nodes and time, SCIP's and Gurobi's time (Gurobi only up to 200 variables, its size-
-limited licence) with the ratio reference/ours, and whether each proved optimality within the time limit.
+Models: every LP file the alignment filter writes for the Data polycubes (./polycube-layout --method thesis
+--save-models), and random polycube-like models with 180 to 720 variables (Testing/Python/polycube_models.py).
+For each: variables, rows, our nodes and time, SCIP's and Gurobi's time (Gurobi only up to 200 variables,
+its size-limited licence) with the ratio reference/ours, and whether each proved optimality within the time
+limit.
 Not a test: it prints figures (see BENCHMARKS.md for a run and the machine).
 
     build/venv/bin/python benchmarks/solver_benchmark.py [--time-limit 60] [--models-only | --random-only]
@@ -61,8 +62,9 @@ def main():
         for data in sorted(glob.glob(os.path.join(ROOT, "Data", "*_polycube.obj"))):
             name = os.path.basename(data)[:-4]
             folder = os.path.join(work, name)
-            subprocess.run([os.path.join(ROOT, "polycube-layout"), data, "-o", folder, "--save-models", folder,
-                            "--no-pictures", "-q"], check=True)
+            # The thesis's method writes the models (plane merging, the default, has no integer QP).
+            subprocess.run([os.path.join(ROOT, "polycube-layout"), data, "-o", folder, "--method", "thesis",
+                            "--save-models", folder, "--no-pictures", "--no-hex", "-q"], check=True)
             files += [(name + "/" + os.path.basename(f)[:-3], f) for f in sorted(glob.glob(os.path.join(folder, "*.lp")))]
     if not args.models_only:
         for seed, planes in ((1, 60), (2, 120), (3, 240)):

@@ -99,6 +99,22 @@ Model RandomModel(std::mt19937& rng, int n, int box)
   return m;
 }
 
+// n coupled variables with fractional targets: more than one node is needed.
+Model CoupledModel(int n)
+{
+  std::mt19937 rng(5);
+  Model m;
+  std::uniform_real_distribution<double> t(-3, 3);
+  for (int i = 0; i < n; ++i)
+  {
+    m.AddVariable("x" + std::to_string(i), -10, 10);
+    m.AddTarget(i, 1.0, t(rng) + 0.5);
+  }
+  for (int r = 0; r < n; ++r)
+    m.AddRow("c" + std::to_string(r), { { r, 3 }, { (r + 1) % n, 2 }, { (r + 7) % n, -2 } }, Sense::LessEqual, 1);
+  return m;
+}
+
 } // namespace
 
 TEST(IntegerQP, MatchesBruteForceOnRandomModels)
@@ -162,18 +178,9 @@ TEST(IntegerQP, AStartingPointIsUsedWhenFeasibleAndNeverChangesTheOptimum)
 
 TEST(IntegerQP, AStartingPointGivesASolutionAtAnyLimit)
 {
-  // Coupled variables with fractional targets (more than one node is needed); the start is all zeros.
-  std::mt19937 rng(5);
-  Model m;
+  // The start is all zeros.
   const int n = 30;
-  std::uniform_real_distribution<double> t(-3, 3);
-  for (int i = 0; i < n; ++i)
-  {
-    m.AddVariable("x" + std::to_string(i), -10, 10);
-    m.AddTarget(i, 1.0, t(rng) + 0.5);
-  }
-  for (int r = 0; r < n; ++r)
-    m.AddRow("c" + std::to_string(r), { { r, 3 }, { (r + 1) % n, 2 }, { (r + 7) % n, -2 } }, Sense::LessEqual, 1);
+  const Model m = CoupledModel(n);
   const std::vector<long long> zeros(n, 0);
   ASSERT_EQ(m.FirstViolation(zeros), "");
   Options limited;
@@ -339,18 +346,8 @@ TEST(IntegerQP, CouplingRowsNeedBranchingAndStayExact)
 
 TEST(IntegerQP, NodeLimitIsReportedAsNotProven)
 {
-  // Many coupled variables with fractional targets: more than one node is needed.
-  std::mt19937 rng(5);
-  Model m;
   const int n = 30;
-  std::uniform_real_distribution<double> t(-3, 3);
-  for (int i = 0; i < n; ++i)
-  {
-    m.AddVariable("x" + std::to_string(i), -10, 10);
-    m.AddTarget(i, 1.0, t(rng) + 0.5);
-  }
-  for (int r = 0; r < n; ++r)
-    m.AddRow("c" + std::to_string(r), { { r, 3 }, { (r + 1) % n, 2 }, { (r + 7) % n, -2 } }, Sense::LessEqual, 1);
+  const Model m = CoupledModel(n);
   Options limited;
   limited.maxNodes = 2;
   const Result r = Solve(m, limited);
