@@ -113,6 +113,43 @@ TEST(Alignment, InfeasibleStepIsResolvedByDroppingAttempts)
   EXPECT_TRUE(ValidatePolycube(r.polycube, pc).valid);
 }
 
+TEST(Alignment, TheStartRoundsOffGridPlanesInOrder)
+{
+  // A step of 0.2 cells (z = 2.2 to 2.4 at x = 1.4): plain rounding puts both planes on z = 2 (an edge of
+  // length 0, not a solution); rounding in order keeps them apart, so the solver starts from a solution.
+  const Polycube pc = polycube::testing::PolycubeOnGrid(
+    polycube::testing::PrismFromProfile({ { 0, 0 }, { 0, 2.2 }, { 1.4, 2.2 }, { 1.4, 2.4 }, { 3.1, 2.4 }, { 3.1, 0 } }, 1.7),
+    1.0);
+  const std::vector<std::array<long long, 3>> rounded = RoundInOrder(pc);
+  for (size_t c = 0; c < pc.corners.size(); ++c)
+  {
+    const Vec3& p = pc.corners[c].position;
+    EXPECT_EQ(rounded[c][0], p[0] == 0 ? 0 : p[0] < 2 ? 1 : 3);
+    EXPECT_EQ(rounded[c][1], p[1] == 0 ? 0 : 2);
+    EXPECT_EQ(rounded[c][2], p[2] == 0 ? 0 : p[2] < 2.3 ? 2 : 3);
+  }
+  std::vector<Vec3> target;
+  for (const auto& c : pc.corners)
+    target.push_back(c.position);
+  const std::vector<CandidatePair> noPairs;
+  const std::vector<DummyVertex> dummies = ComputeDummies(pc);
+  AlignmentModelInput in;
+  in.current = &pc;
+  in.target = &target;
+  in.pairs = &noPairs;
+  in.dummies = &dummies;
+  const AlignmentModel m = BuildAlignmentModel(in);
+  EXPECT_EQ(m.model.FirstViolation(m.start), "");
+  std::vector<long long> plain = m.start; // the corners rounded one by one
+  for (size_t c = 0; c < pc.corners.size(); ++c)
+    for (int k = 0; k < 3; ++k)
+      plain[m.cornerVariable[c][k]] = std::llround(pc.corners[c].position[k]);
+  EXPECT_EQ(m.model.FirstViolation(plain).rfind("length_e", 0), 0u) << m.model.FirstViolation(plain);
+  qp::Options firstNode;
+  firstNode.maxNodes = 1;
+  EXPECT_TRUE(qp::Solve(m.model, firstNode, &m.start).startUsed);
+}
+
 TEST(Alignment, BadParameters)
 {
   const Polycube pc = OnGrid("cube.obj", 0.25, 0);
@@ -185,9 +222,7 @@ TEST_P(DataAlignment, ValidRealKeptAndNoFartherThanStepOne)
   in.dummies = &dummies;
   in.kept = &r.kept;
   const AlignmentModel m = BuildAlignmentModel(in);
-  std::vector<long long> start;
-  for (double v : m.current)
-    start.push_back(std::llround(v));
+  const std::vector<long long>& start = m.start;
   EXPECT_EQ(m.model.FirstViolation(start), "") << GetParam();
   qp::Options firstNode;
   firstNode.maxNodes = 1;

@@ -20,6 +20,31 @@ std::array<int, 3> IntegerDirection(const Vec3& d)
   return r;
 }
 
+std::vector<std::array<long long, 3>> RoundInOrder(const Polycube& pc)
+{
+  std::vector<std::array<long long, 3>> rounded(pc.corners.size());
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    std::vector<double> values;
+    for (const auto& c : pc.corners)
+      values.push_back(c.position[axis]);
+    std::sort(values.begin(), values.end());
+    values.erase(std::unique(values.begin(), values.end()), values.end());
+    std::vector<long long> to(values.size());
+    for (size_t i = 0; i < values.size(); ++i)
+    {
+      const double v = std::abs(values[i]) <= qp::kMaxIntegerBound ? values[i] : 0.0;
+      to[i] = std::llround(v);
+      if (i > 0)
+        to[i] = std::max(to[i], to[i - 1] + 1);
+    }
+    for (size_t c = 0; c < pc.corners.size(); ++c)
+      rounded[c][axis] =
+        to[std::lower_bound(values.begin(), values.end(), pc.corners[c].position[axis]) - values.begin()];
+  }
+  return rounded;
+}
+
 namespace
 {
 // 4.2.4: a plane through the mid-point of a and b, normal to their (integer-rounded) direction; a stays on
@@ -59,12 +84,13 @@ AlignmentModel BuildAlignmentModel(const AlignmentModelInput& in)
   static const char* axisName[3] = { "x", "y", "z" };
   using Terms = std::vector<std::pair<int, double>>;
   const int n = static_cast<int>(pc.corners.size());
+  const std::vector<std::array<long long, 3>> rounded = RoundInOrder(pc);
   m.cornerVariable.resize(n);
   for (int i = 0; i < n; ++i)
     for (int k = 0; k < 3; ++k)
     {
       m.cornerVariable[i][k] = model.AddVariable(std::string(axisName[k]) + std::to_string(i));
-      m.current.push_back(pc.corners[i].position[k]);
+      m.start.push_back(rounded[i][k]);
     }
   auto var = [&](int corner, int axis) { return m.cornerVariable[corner][axis]; };
   auto equal = [&](const std::string& name, int a, int b) {
@@ -143,7 +169,7 @@ AlignmentModel BuildAlignmentModel(const AlignmentModelInput& in)
       for (int k = 0; k < 3; ++k)
       {
         dv[k] = model.AddVariable(std::string("d") + axisName[k] + id);
-        m.current.push_back(pc.corners[k == dummy.axis ? faceCorner : dummy.corner].position[k]);
+        m.start.push_back(rounded[k == dummy.axis ? faceCorner : dummy.corner][k]);
       }
       equal("dummy" + id + "_on_f" + std::to_string(dummy.face), dv[dummy.axis], var(faceCorner, dummy.axis));
       for (int k = 0; k < 3; ++k)

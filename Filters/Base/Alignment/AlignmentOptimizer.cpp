@@ -36,13 +36,9 @@ namespace
 qp::Result SolveOrReport(const AlignmentModel& m, const qp::Options& options)
 {
   const qp::Model& model = m.model;
-  // The step's polycube, rounded to the grid, as the start (ignored by the solver when it is not a solution).
-  std::vector<long long> start;
-  for (double v : m.current)
-    start.push_back(std::abs(v) <= qp::kMaxIntegerBound ? std::llround(v) : 0);
   try
   {
-    return qp::Solve(model, options, &start);
+    return qp::Solve(model, options, &m.start); // the step's polycube on the grid (AlignmentModel::start)
   }
   catch (const std::runtime_error& e)
   {
