@@ -139,15 +139,14 @@ TEST(Alignment, TheStartRoundsOffGridPlanesInOrder)
   in.pairs = &noPairs;
   in.dummies = &dummies;
   const AlignmentModel m = BuildAlignmentModel(in);
-  EXPECT_EQ(m.model.FirstViolation(m.start), "");
-  std::vector<long long> plain = m.start; // the corners rounded one by one
-  for (size_t c = 0; c < pc.corners.size(); ++c)
-    for (int k = 0; k < 3; ++k)
-      plain[m.cornerVariable[c][k]] = std::llround(pc.corners[c].position[k]);
+  ASSERT_EQ(m.starts.size(), 2u);
+  const std::vector<long long>& plain = m.starts[0]; // the nearest integers
   EXPECT_EQ(m.model.FirstViolation(plain).rfind("length_e", 0), 0u) << m.model.FirstViolation(plain);
+  EXPECT_EQ(m.model.FirstViolation(m.starts[1]), "");
+  ASSERT_EQ(m.Start(), &m.starts[1]);
   qp::Options firstNode;
   firstNode.maxNodes = 1;
-  EXPECT_TRUE(qp::Solve(m.model, firstNode, &m.start).startUsed);
+  EXPECT_TRUE(qp::Solve(m.model, firstNode, m.Start()).startUsed);
 }
 
 TEST(Alignment, BadParameters)
@@ -222,7 +221,8 @@ TEST_P(DataAlignment, ValidRealKeptAndNoFartherThanStepOne)
   in.dummies = &dummies;
   in.kept = &r.kept;
   const AlignmentModel m = BuildAlignmentModel(in);
-  const std::vector<long long>& start = m.start;
+  ASSERT_NE(m.Start(), nullptr) << GetParam();
+  const std::vector<long long>& start = *m.Start();
   EXPECT_EQ(m.model.FirstViolation(start), "") << GetParam();
   qp::Options firstNode;
   firstNode.maxNodes = 1;

@@ -71,6 +71,14 @@ std::vector<int> AddHalfSpaceRows(qp::Model& model, const Polycube& pc, const st
 }
 } // namespace
 
+const std::vector<long long>* AlignmentModel::Start() const
+{
+  for (const auto& s : this->starts)
+    if (this->model.FirstViolation(s).empty())
+      return &s;
+  return nullptr;
+}
+
 AlignmentModel BuildAlignmentModel(const AlignmentModelInput& in)
 {
   const Polycube& pc = *in.current;
@@ -84,13 +92,25 @@ AlignmentModel BuildAlignmentModel(const AlignmentModelInput& in)
   static const char* axisName[3] = { "x", "y", "z" };
   using Terms = std::vector<std::pair<int, double>>;
   const int n = static_cast<int>(pc.corners.size());
-  const std::vector<std::array<long long, 3>> rounded = RoundInOrder(pc);
+  std::vector<std::array<long long, 3>> nearest(n);
+  for (int i = 0; i < n; ++i)
+    for (int k = 0; k < 3; ++k)
+    {
+      const double v = pc.corners[i].position[k];
+      nearest[i][k] = std::llround(std::abs(v) <= qp::kMaxIntegerBound ? v : 0.0);
+    }
+  const std::vector<std::array<long long, 3>> rounded[2] = { nearest, RoundInOrder(pc) };
+  m.starts.assign(2, {});
+  auto startAt = [&](int corner, int axis) {
+    for (int r = 0; r < 2; ++r)
+      m.starts[r].push_back(rounded[r][corner][axis]);
+  };
   m.cornerVariable.resize(n);
   for (int i = 0; i < n; ++i)
     for (int k = 0; k < 3; ++k)
     {
       m.cornerVariable[i][k] = model.AddVariable(std::string(axisName[k]) + std::to_string(i));
-      m.start.push_back(rounded[i][k]);
+      startAt(i, k);
     }
   auto var = [&](int corner, int axis) { return m.cornerVariable[corner][axis]; };
   auto equal = [&](const std::string& name, int a, int b) {
@@ -169,7 +189,7 @@ AlignmentModel BuildAlignmentModel(const AlignmentModelInput& in)
       for (int k = 0; k < 3; ++k)
       {
         dv[k] = model.AddVariable(std::string("d") + axisName[k] + id);
-        m.start.push_back(rounded[k == dummy.axis ? faceCorner : dummy.corner][k]);
+        startAt(k == dummy.axis ? faceCorner : dummy.corner, k);
       }
       equal("dummy" + id + "_on_f" + std::to_string(dummy.face), dv[dummy.axis], var(faceCorner, dummy.axis));
       for (int k = 0; k < 3; ++k)

@@ -52,18 +52,20 @@ struct AlignmentModel
   std::vector<std::array<int, 3>> cornerVariable; // per corner: its x, y, z variables
   std::vector<std::vector<int>> pairRows;         // per pair: its half-space rows (indices into model.rows)
   std::vector<int> pairOfRow;                     // per row: the pair whose half-space row it is, or -1
-  // Per variable: the step's polycube rounded to the grid in order (corners where they are, dummies where
-  // their edge meets the face), the solver's start. On each axis the distinct corner coordinates, in
-  // increasing order, go to the nearest integer at least one above the previous one's: on-grid polycubes
-  // are unchanged (every row holds there: the half-space rows are built from these positions), and off
-  // the grid planes closer than a cell stay apart, so edges and dummies keep lengths >= 1. The solver
-  // ignores the start when a row fails anyway (a half-space row moved across by the rounding).
-  std::vector<long long> start;
+  // Candidate starts for the solver, per variable: the step's polycube on the grid (corners where they are,
+  // dummies where their edge meets the face), rounded two ways: each coordinate to its nearest integer,
+  // and in order (RoundInOrder). On-grid polycubes are unchanged by both, and every row holds there (the
+  // half-space rows are built from these positions). Off the grid, the nearest integers keep the shape
+  // (planes a jitter apart merge), rounding in order keeps planes closer than a cell apart (edges and
+  // dummies >= 1). The first that satisfies the model is the start (Start()); none may.
+  std::vector<std::vector<long long>> starts;
+  const std::vector<long long>* Start() const;
 };
 
 AlignmentModel BuildAlignmentModel(const AlignmentModelInput& input);
 
-// The corners of `pc` rounded to the grid in order (see AlignmentModel::start): per corner and axis.
+// The corners of `pc` rounded to the grid in order: on each axis the distinct corner coordinates, in
+// increasing order, go to the nearest integer at least one above the previous one's. Per corner and axis.
 std::vector<std::array<long long, 3>> RoundInOrder(const Polycube& pc);
 
 // The integer direction used by the half-space rows of a pair: d scaled so its largest component is 8 and

@@ -38,7 +38,7 @@ qp::Result SolveOrReport(const AlignmentModel& m, const qp::Options& options)
   const qp::Model& model = m.model;
   try
   {
-    return qp::Solve(model, options, &m.start); // the step's polycube on the grid (AlignmentModel::start)
+    return qp::Solve(model, options, m.Start()); // the step's polycube on the grid (AlignmentModel::starts)
   }
   catch (const std::runtime_error& e)
   {
