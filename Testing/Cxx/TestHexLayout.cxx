@@ -190,14 +190,8 @@ TEST(HexMesh, CubeRefinedIsEightHexahedraWithTwelveSingularEdgeRuns)
 // (the corner planes, the graded grid, and the unit grid of the rank-renumbered polycube, also refined).
 TEST(HexMesh, FillsEveryDataPolycubeAndEveryLatticeAgrees)
 {
-  int files = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(POLYCUBE_DATA_DIR))
-  {
-    if (entry.path().extension() != ".obj")
-      continue;
-    SCOPED_TRACE(entry.path().filename().string());
-    ++files;
-    const Polycube pc = polycube::testing::DataPolycubeOnGrid(entry.path().filename().string(), 0.0, 32);
+  const int files = polycube::testing::ForEachDataFile([&](const std::string& name, const std::string& path) {
+    const Polycube pc = polycube::testing::DataPolycubeOnGrid(name, 0.0, 32);
     const HexMesh graded = BuildHexMesh(pc, GridMode::Graded);
     EXPECT_NEAR(HexVolume(graded), SignedVolume(PolycubeSurface(pc)), 1e-9 * HexVolume(graded));
     EXPECT_EQ(HexBoundary(graded), QuadFaces(BuildQuadMesh(pc, GridMode::Graded)));
@@ -215,7 +209,7 @@ TEST(HexMesh, FillsEveryDataPolycubeAndEveryLatticeAgrees)
       f.coordinate *= 3;
     EXPECT_EQ(ComputeHexBaseComplex(BuildHexMesh(ranked, GridMode::UnitGrid), false).numberOfBlocks, g.numberOfBlocks);
     EXPECT_GE(g.numberOfBlocks, 1);
-  }
+  });
   EXPECT_GE(files, 20);
 }
 

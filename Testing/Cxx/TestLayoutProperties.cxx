@@ -13,10 +13,10 @@
 #include "Polycube/PolycubeExtraction.h"
 
 #include "Mesh/SurfaceIO.h"
+#include "TestMeshes.h"
 
 #include <gtest/gtest.h>
 
-#include <filesystem>
 
 using namespace polycube;
 
@@ -151,18 +151,12 @@ TEST(LayoutProperties, ExactPlanesAndOneCountOnEveryGrid)
 // mesh's patches of the rank-renumbered polycube.
 TEST(LayoutProperties, DataPolycubes)
 {
-  int files = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(POLYCUBE_DATA_DIR))
-  {
-    if (entry.path().extension() != ".obj")
-      continue;
-    SCOPED_TRACE(entry.path().filename().string());
-    ++files;
-    const ExtractionResult e = ExtractPolycube(ReadSurface(entry.path().string()), ExtractionOptions());
+  const int files = polycube::testing::ForEachDataFile([&](const std::string& name, const std::string& path) {
+    const ExtractionResult e = ExtractPolycube(ReadSurface(path), ExtractionOptions());
     ExpectExactPlanes(e.polycube, "extracted");
     const GridMapping grid = MakeGridMapping(ComputeBounds(e.surface.points), 0.0, GridOptions().resolution);
     ExpectExactPlanes(PolycubeInGridCoordinates(e.polycube, grid), "on the grid");
     EXPECT_EQ(LayoutPatches(e.polycube), QuadPatches(RankedPolycube(e.polycube, RankPlanes(e.polycube))));
-  }
+  });
   EXPECT_GE(files, 20);
 }

@@ -6,7 +6,10 @@
 #include "Mesh/SurfaceIO.h"
 #include "Mesh/SurfaceMesh.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
+#include <filesystem>
 #include <string>
 
 #include <algorithm>
@@ -74,6 +77,24 @@ inline Polycube PolycubeOnGrid(const SurfaceMesh& mesh, double spacing, int reso
   for (auto& f : pc.faces)
     f.coordinate = pc.corners[f.loops[0][0]].position[LabelAxis(f.label)];
   return pc;
+}
+
+// Calls visit(file name, path) for every Data/*.obj in name order, each under a SCOPED_TRACE of its name;
+// returns how many.
+template <typename Visit>
+int ForEachDataFile(Visit visit)
+{
+  std::vector<std::filesystem::path> files;
+  for (const auto& entry : std::filesystem::directory_iterator(POLYCUBE_DATA_DIR))
+    if (entry.path().extension() == ".obj")
+      files.push_back(entry.path());
+  std::sort(files.begin(), files.end());
+  for (const auto& file : files)
+  {
+    SCOPED_TRACE(file.filename().string());
+    visit(file.filename().string(), file.string());
+  }
+  return static_cast<int>(files.size());
 }
 
 // A Data/ file's polycube on the grid.
