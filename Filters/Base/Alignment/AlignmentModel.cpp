@@ -20,6 +20,16 @@ std::array<int, 3> IntegerDirection(const Vec3& d)
   return r;
 }
 
+namespace
+{
+// The nearest integer; 0 beyond the solver's integer range (llround is undefined there; the start is checked
+// against the model like any other).
+long long NearestInteger(double v)
+{
+  return std::llround(std::abs(v) <= qp::kMaxIntegerBound ? v : 0.0);
+}
+} // namespace
+
 std::vector<std::array<long long, 3>> RoundInOrder(const Polycube& pc)
 {
   std::vector<std::array<long long, 3>> rounded(pc.corners.size());
@@ -33,8 +43,7 @@ std::vector<std::array<long long, 3>> RoundInOrder(const Polycube& pc)
     std::vector<long long> to(values.size());
     for (size_t i = 0; i < values.size(); ++i)
     {
-      const double v = std::abs(values[i]) <= qp::kMaxIntegerBound ? values[i] : 0.0;
-      to[i] = std::llround(v);
+      to[i] = NearestInteger(values[i]);
       if (i > 0)
         to[i] = std::max(to[i], to[i - 1] + 1);
     }
@@ -95,10 +104,7 @@ AlignmentModel BuildAlignmentModel(const AlignmentModelInput& in)
   std::vector<std::array<long long, 3>> nearest(n);
   for (int i = 0; i < n; ++i)
     for (int k = 0; k < 3; ++k)
-    {
-      const double v = pc.corners[i].position[k];
-      nearest[i][k] = std::llround(std::abs(v) <= qp::kMaxIntegerBound ? v : 0.0);
-    }
+      nearest[i][k] = NearestInteger(pc.corners[i].position[k]);
   const std::vector<std::array<long long, 3>> rounded[2] = { nearest, RoundInOrder(pc) };
   m.starts.assign(2, {});
   auto startAt = [&](int corner, int axis) {

@@ -1,7 +1,7 @@
 // Branch-and-bound on the piecewise-linear relaxation of the presolved model (see IntegerQP.h): best-bound
 // node order with a dive into the nearer child, pseudo-cost branching, rounding for incumbents (the first
-// one may be a given start), and an
-// artificial box for variables without finite bounds that is widened while the optimum touches it.
+// one may be a given start), and an artificial box for variables without finite bounds that is widened
+// while the optimum touches it.
 #include "Solver/IntegerQP.h"
 
 #include "Common/Error.h"
