@@ -175,7 +175,8 @@ public:
 
   ///@{
   /// When set, each model is written as a CPLEX LP file: <ModelFileName>step1.lp, ..., final.lp,
-  /// quantized.lp (a folder path ending in "/" gives DIR/step1.lp ...).
+  /// quantized.lp (a folder path ending in "/" gives DIR/step1.lp ...), each with the solver's start as
+  /// step1.start, ... (polycube-solve MODEL.lp --start MODEL.start repeats the solve).
   vtkSetStdStringFromCharMacro(ModelFileName);
   vtkGetCharFromStdStringMacro(ModelFileName);
   ///@}

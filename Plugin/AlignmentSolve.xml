@@ -90,7 +90,7 @@
       </DoubleVectorProperty>
       <StringVectorProperty name="ModelFileName" command="SetModelFileName" number_of_elements="1"
                             default_values="" panel_visibility="advanced">
-        <Documentation>When set, each step's model is written as an LP file: prefix + step1.lp, ..., final.lp.</Documentation>
+        <Documentation>When set, each step's model is written as an LP file: prefix + step1.lp, ..., final.lp, quantized.lp, with the solver's start as prefix + step1.start, ... (polycube-solve --start).</Documentation>
       </StringVectorProperty>
       <OutputPort name="Optimized Structure" index="0"/>
       <OutputPort name="Optimized Surface" index="1"/>

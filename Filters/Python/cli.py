@@ -79,7 +79,9 @@ def parse_arguments(argv):
                         "after_original.png)")
     p.add_argument("--no-hex", action="store_true",
                    help="skip the hex mesh (hexmesh.vtu, hexmesh.mesh) and the hex block counts")
-    p.add_argument("--save-models", metavar="DIR", help="write each step's model as an LP file into DIR")
+    p.add_argument("--save-models", metavar="DIR",
+                   help="write each step's model as an LP file into DIR, with the solver's start (STEP.start, for "
+                   "polycube-solve --start)")
     p.add_argument("-q", "--quiet", action="store_true", help="print only errors")
     args = p.parse_args(argv)
     if not args.input:

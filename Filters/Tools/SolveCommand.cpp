@@ -1,8 +1,10 @@
 // polycube-solve: solves an integer QP model in CPLEX LP format with the project's exact solver.
 //
-//   polycube-solve MODEL.lp [--node-limit N] [--time-limit SECONDS] [--solution FILE] [--quiet]
+//   polycube-solve MODEL.lp [--node-limit N] [--time-limit SECONDS] [--start SOLUTION] [--solution FILE] [--quiet]
 //   polycube-solve MODEL.lp --evaluate SOLUTION   (objective and first violated row of a solution, e.g. another
 //                                                   solver's; SOLUTION has "name = value" or "name value" lines)
+// --start: a known solution (the alignment filter saves each step's next to its model, STEP.start), the
+// first incumbent when it satisfies the model, as in the filter's own solve.
 //
 // Prints status, objective, bound, gap, nodes, LP iterations and time; the solution (name = value per line)
 // goes to FILE, or to standard output unless --quiet. Exit status 0 when the model was solved (whatever
@@ -25,7 +27,9 @@ namespace
 {
 int Usage()
 {
-  std::cerr << "usage: polycube-solve MODEL.lp [--node-limit N] [--time-limit SECONDS] [--solution FILE] [--quiet]\n";
+  std::cerr << "usage: polycube-solve MODEL.lp [--node-limit N] [--time-limit SECONDS] [--start SOLUTION] "
+               "[--solution FILE] [--quiet]\n"
+               "       polycube-solve MODEL.lp --evaluate SOLUTION\n";
   return 2;
 }
 }
@@ -33,7 +37,7 @@ int Usage()
 int main(int argc, char** argv)
 {
   using namespace polycube;
-  std::string model, solutionFile, evaluateFile;
+  std::string model, solutionFile, evaluateFile, startFile;
   qp::Options options;
   bool quiet = false;
   for (int i = 1; i < argc; ++i)
@@ -44,7 +48,8 @@ int main(int argc, char** argv)
       Usage();
       return 0;
     }
-    if ((arg == "--node-limit" || arg == "--time-limit" || arg == "--solution" || arg == "--evaluate") && i + 1 >= argc)
+    if ((arg == "--node-limit" || arg == "--time-limit" || arg == "--solution" || arg == "--evaluate" ||
+          arg == "--start") && i + 1 >= argc)
       return Usage();
     if (arg == "--node-limit")
       options.maxNodes = std::atol(argv[++i]);
@@ -54,6 +59,8 @@ int main(int argc, char** argv)
       solutionFile = argv[++i];
     else if (arg == "--evaluate")
       evaluateFile = argv[++i];
+    else if (arg == "--start")
+      startFile = argv[++i];
     else if (arg == "--quiet")
       quiet = true;
     else if (!arg.empty() && arg[0] == '-')
@@ -68,45 +75,29 @@ int main(int argc, char** argv)
     const qp::Model m = qp::ReadLPFile(model);
     if (!evaluateFile.empty())
     {
-      std::ifstream in(evaluateFile);
-      if (!in)
-        throw InputError("cannot open '" + evaluateFile + "'");
-      std::map<std::string, double> values;
-      std::string line;
-      while (std::getline(in, line))
-      {
-        for (char& c : line)
-          if (c == '=')
-            c = ' ';
-        std::istringstream words(line);
-        std::string name;
-        double value;
-        if (words >> name >> value)
-          values[name] = value;
-      }
-      std::vector<long long> x(m.variables.size(), 0);
-      int missing = 0, fractional = 0;
-      for (size_t i = 0; i < m.variables.size(); ++i)
-      {
-        const auto it = values.find(m.variables[i].name);
-        if (it == values.end())
-        {
-          ++missing;
-          continue;
-        }
-        x[i] = std::llround(it->second);
-        fractional += std::abs(it->second - static_cast<double>(x[i])) > 1e-6 ? 1 : 0;
-      }
-      const std::string violated = m.FirstViolation(x);
+      const qp::SolutionValues s = qp::ReadSolutionFile(m, evaluateFile);
+      const std::string violated = m.FirstViolation(s.x);
       std::cout.precision(17);
-      std::cout << "objective: " << m.Objective(x) << "\nmissing variables: " << missing
-                << "\nfractional values: " << fractional << "\nfeasible: " << (violated.empty() ? "yes" : "no, violates " + violated)
+      std::cout << "objective: " << m.Objective(s.x) << "\nmissing variables: " << s.missing
+                << "\nfractional values: " << s.fractional << "\nfeasible: " << (violated.empty() ? "yes" : "no, violates " + violated)
                 << "\n";
       return 0;
     }
-    const qp::Result r = qp::Solve(m, options);
+    qp::SolutionValues start;
+    if (!startFile.empty())
+      start = qp::ReadSolutionFile(m, startFile);
+    const qp::Result r = qp::Solve(m, options, startFile.empty() ? nullptr : &start.x);
     std::cout.precision(17);
     std::cout << "status: " << qp::StatusName(r.status) << (r.Proven() ? " (proven)" : " (not proven)") << "\n";
+    if (!startFile.empty())
+    {
+      const std::string violated = start.missing > 0 ? std::to_string(start.missing) + " variables missing"
+                                                     : m.FirstViolation(start.x);
+      std::cout << "start: "
+                << (r.startUsed ? std::string("used")
+                                : "not used: " + (violated.empty() ? "outside the search box" : "violates " + violated))
+                << "\n";
+    }
     if (!r.message.empty())
       std::cout << "message: " << r.message << "\n";
     if (r.hasSolution)

@@ -9,6 +9,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <functional>
 #include <cstdlib>
 #include <random>
@@ -642,6 +644,35 @@ TEST(LPFormat, NamesThatReadAsNumbersOrKeywordsAreRenamed)
   EXPECT_EQ(read.variables[1].name, "v_End");
   EXPECT_EQ(read.variables[6].name, "x");
   EXPECT_EQ(polycube::qp::WriteLP(read), once);
+}
+
+TEST(LPFormat, SolutionFilesUseTheLPNamesAndReadBackForTheReadModel)
+{
+  polycube::qp::Model m;
+  for (const char* name : { "inf", "End", "x" })
+    m.AddVariable(name, -5, 5);
+  m.AddRow("r", { { 0, 1.0 }, { 2, -1.0 } }, polycube::qp::Sense::GreaterEqual, 1.0);
+  const std::string lp = (std::filesystem::temp_directory_path() / "polycube_solution_test.lp").string();
+  const std::string file = (std::filesystem::temp_directory_path() / "polycube_solution_test.start").string();
+  polycube::qp::WriteLPFile(m, lp);
+  const std::vector<long long> x{ 3, -4, 2 };
+  polycube::qp::WriteSolutionFile(m, x, file);
+  const polycube::qp::Model read = polycube::qp::ReadLPFile(lp);
+  const polycube::qp::SolutionValues back = polycube::qp::ReadSolutionFile(read, file);
+  EXPECT_EQ(back.x, x);
+  EXPECT_EQ(back.missing, 0);
+  EXPECT_EQ(back.fractional, 0);
+  const polycube::qp::Result r = polycube::qp::Solve(read, polycube::qp::Options(), &back.x);
+  EXPECT_TRUE(r.startUsed);
+  EXPECT_EQ(r.status, polycube::qp::Status::Optimal);
+  // A file without one of the variables: counted as missing.
+  { std::ofstream partial(file); partial << "v_inf = 1\nx 0.5\n"; }
+  const polycube::qp::SolutionValues some = polycube::qp::ReadSolutionFile(read, file);
+  EXPECT_EQ(some.missing, 1);
+  EXPECT_EQ(some.fractional, 1);
+  EXPECT_THROW(polycube::qp::WriteSolutionFile(m, { 1 }, file), polycube::InputError);
+  std::filesystem::remove(lp);
+  std::filesystem::remove(file);
 }
 
 TEST(IntegerQP, ValuesBeyondTheIntegerRangeAreRefused)

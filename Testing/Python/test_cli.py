@@ -49,6 +49,15 @@ class CommandLineTest(unittest.TestCase):
                             "solves"):
                     self.assertIn(key, step)
             self.assertEqual(report["corners"], 16)
+            # Each saved model with its start: polycube-solve repeats the filter's solve.
+            solve = os.path.join(os.environ.get("BUILD_DIR", os.path.join(ROOT, "build")), "bin", "polycube-solve")
+            step1 = os.path.join(models, "step1")
+            r = subprocess.run([solve, step1 + ".lp", "--start", step1 + ".start", "--quiet"], capture_output=True,
+                               text=True, timeout=60)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertIn("start: used", r.stdout)
+            objective = float(r.stdout.split("objective: ")[1].split()[0])
+            self.assertAlmostEqual(objective, report["steps"][0]["objective"], places=9)
             self.assertEqual(report["input_patches"], 24)
             self.assertEqual(report["output_patches"], 18)
             self.assertEqual(report["total_alignments"], 2)
@@ -63,7 +72,8 @@ class CommandLineTest(unittest.TestCase):
             with open(os.path.join(out, "report.md")) as f:
                 self.assertIn("6 in the input, 6 in the quantized polycube, 4 in the output", f.read())
             self.assertTrue(report["valid"])
-            self.assertEqual(sorted(os.listdir(models)), ["final.lp", "quantized.lp", "step1.lp", "step2.lp"])
+            self.assertEqual(sorted(os.listdir(models)), ["final.lp", "final.start", "quantized.lp", "quantized.start",
+                                                          "step1.lp", "step1.start", "step2.lp", "step2.start"])
             with open(os.path.join(out, "quadmesh.obj")) as f:
                 groups = [l for l in f if l.startswith("g ")]
             self.assertEqual(len(groups), 18)  # one group per patch

@@ -107,8 +107,7 @@ public:
     in.attemptEnabled.assign(pairs.size(), 1);
     StepSolve s;
     s.model = BuildAlignmentModel(in);
-    if (!this->Options.modelPrefix.empty())
-      qp::WriteLPFile(s.model.model, this->Options.modelPrefix + name + ".lp", "PolycubeLayout step " + name);
+    this->Save(s.model, name);
     s.result = this->Run(s.model, this->SolverOptions);
     if (s.result.status != qp::Status::Infeasible)
       return s;
@@ -183,8 +182,7 @@ public:
     }
     in.attemptEnabled = enabled;
     s.model = BuildAlignmentModel(in);
-    if (!this->Options.modelPrefix.empty())
-      qp::WriteLPFile(s.model.model, this->Options.modelPrefix + name + ".lp", "PolycubeLayout step " + name);
+    this->Save(s.model, name);
     s.result = this->Run(s.model, this->SolverOptions);
     for (size_t p = 0; p < pairs.size(); ++p)
       if (!enabled[p] && pairs[p].state == PairState::Attract)
@@ -208,6 +206,21 @@ public:
     r.seconds = this->StepSeconds;
     r.solves = this->StepSolves;
     return r;
+  }
+
+  // With a model prefix: the step's model as <prefix><name>.lp, and its start (when it has one) as
+  // <prefix><name>.start, so `polycube-solve MODEL.lp --start MODEL.start` repeats the filter's solve.
+  void Save(const AlignmentModel& m, const std::string& name) const
+  {
+    if (this->Options.modelPrefix.empty())
+      return;
+    const std::string file = this->Options.modelPrefix + name;
+    qp::WriteLPFile(m.model, file + ".lp", "PolycubeLayout step " + name);
+    std::error_code ignored;
+    if (const std::vector<long long>* start = m.Start())
+      qp::WriteSolutionFile(m.model, *start, file + ".start");
+    else
+      std::filesystem::remove(file + ".start", ignored); // not an earlier solve's
   }
 
   // One solve, counted in the step's totals (a step's report covers every solve it took).
@@ -493,7 +506,7 @@ private:
     int patches = 0;
   };
 
-  // Each candidate's model is written as final_start<k>.lp; the kept one becomes final.lp.
+  // Each candidate's model is written as final_start<k>.lp (and .start); the kept one becomes final.lp.
   static std::string FinalModelName(size_t k) { return "final_start" + std::to_string(k); }
 
   FinalCandidate FinalFrom(Optimizer& o, const Polycube& from, size_t index)
@@ -517,13 +530,14 @@ private:
       return;
     std::error_code ignored;
     for (size_t k = 0; k < candidates.size(); ++k)
-    {
-      const std::string file = this->Options.modelPrefix + FinalModelName(k) + ".lp";
-      if (&candidates[k] == best)
-        std::filesystem::rename(file, this->Options.modelPrefix + "final.lp", ignored);
-      else
-        std::filesystem::remove(file, ignored);
-    }
+      for (const char* extension : { ".lp", ".start" })
+      {
+        const std::string file = this->Options.modelPrefix + FinalModelName(k) + extension;
+        if (&candidates[k] == best)
+          std::filesystem::rename(file, this->Options.modelPrefix + "final" + extension, ignored);
+        else
+          std::filesystem::remove(file, ignored);
+      }
   }
 
   // The attempts of this step that became aligned; they are kept from now on.

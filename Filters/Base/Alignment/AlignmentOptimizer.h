@@ -67,7 +67,8 @@ struct AlignmentOptions
   bool useTetGen = true;        // TetGen volume check of every result
   long nodeLimit = qp::kDefaultNodeLimit; // per solve
   double timeLimitSeconds = 0;  // per solve; 0: none
-  std::string modelPrefix;      // when set: each model is written to <prefix>step1.lp, ..., final.lp, quantized.lp
+  std::string modelPrefix;      // when set: each model is written to <prefix>step1.lp, ..., final.lp, quantized.lp,
+                                // and its solver start to <prefix>step1.start, ... (polycube-solve --start)
 };
 
 // The accepted ranges (OptimizeAlignment checks them).

@@ -13,6 +13,7 @@
 #include "Solver/IntegerQP.h"
 
 #include <string>
+#include <vector>
 
 namespace polycube
 {
@@ -28,6 +29,21 @@ void WriteLPFile(const Model& model, const std::string& fileName, const std::str
 // Throws InputError with the source name and line on malformed or unsupported input.
 Model ParseLP(const std::string& text, const std::string& sourceName);
 Model ReadLPFile(const std::string& fileName);
+
+// The variables' names as WriteLP writes them (made safe for the format, unique).
+std::vector<std::string> LPNames(const Model& model);
+
+// Solution files: one "name = value" line per variable, the names as in the LP file (LPNames), so a
+// solution written for a model can be read back for the model read from its LP file.
+void WriteSolutionFile(const Model& model, const std::vector<long long>& x, const std::string& fileName);
+struct SolutionValues
+{
+  std::vector<long long> x; // per model variable, rounded to the nearest integer (0 when missing)
+  int missing = 0;          // variables without a (finite, in-range) value
+  int fractional = 0;       // values more than 1e-6 from an integer
+};
+// Reads "name = value" or "name value" lines; other lines and unknown names are ignored.
+SolutionValues ReadSolutionFile(const Model& model, const std::string& fileName);
 
 } // namespace qp
 } // namespace polycube

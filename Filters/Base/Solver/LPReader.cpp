@@ -591,6 +591,38 @@ Model ParseLP(const std::string& text, const std::string& sourceName)
   return LPParser(text, sourceName).Parse();
 }
 
+SolutionValues ReadSolutionFile(const Model& model, const std::string& fileName)
+{
+  std::ifstream in(fileName);
+  if (!in)
+    throw InputError(Message("cannot open '", fileName, "'"));
+  std::map<std::string, double> values;
+  std::string line;
+  while (std::getline(in, line))
+  {
+    std::replace(line.begin(), line.end(), '=', ' ');
+    std::istringstream words(line);
+    std::string name;
+    double value;
+    if (words >> name >> value)
+      values[name] = value;
+  }
+  SolutionValues r;
+  r.x.assign(model.variables.size(), 0);
+  for (size_t i = 0; i < model.variables.size(); ++i)
+  {
+    const auto it = values.find(model.variables[i].name);
+    if (it == values.end() || !std::isfinite(it->second) || std::abs(it->second) > kMaxIntegerBound)
+    {
+      ++r.missing;
+      continue;
+    }
+    r.x[i] = std::llround(it->second);
+    r.fractional += std::abs(it->second - static_cast<double>(r.x[i])) > 1e-6 ? 1 : 0;
+  }
+  return r;
+}
+
 Model ReadLPFile(const std::string& fileName)
 {
   std::ifstream in(fileName, std::ios::binary);

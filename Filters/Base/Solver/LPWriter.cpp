@@ -81,6 +81,30 @@ private:
 
 } // namespace
 
+std::vector<std::string> LPNames(const Model& model)
+{
+  std::set<std::string> used{ kConstantName };
+  std::vector<std::string> names;
+  for (const auto& v : model.variables)
+    names.push_back(SafeName(v.name, used));
+  return names;
+}
+
+void WriteSolutionFile(const Model& model, const std::vector<long long>& x, const std::string& fileName)
+{
+  if (x.size() != model.variables.size())
+    throw InputError(Message("a solution of ", x.size(), " values for a model of ", model.variables.size(),
+      " variables"));
+  std::ofstream out(fileName);
+  if (!out)
+    throw InputError(Message("cannot write '", fileName, "'"));
+  const std::vector<std::string> names = LPNames(model);
+  for (size_t i = 0; i < x.size(); ++i)
+    out << names[i] << " = " << x[i] << "\n";
+  if (!out)
+    throw InputError(Message("writing '", fileName, "' failed"));
+}
+
 std::string WriteLP(const Model& input, const std::string& title)
 {
   // The format has no (x - t)^2 terms: targets are expanded to w x^2 - 2 w t x + w t^2.
@@ -92,10 +116,7 @@ std::string WriteLP(const Model& input, const std::string& title)
     model.constant += t.weight * t.value * t.value;
   }
   model.targets.clear();
-  std::set<std::string> used{ kConstantName };
-  std::vector<std::string> names;
-  for (const auto& v : model.variables)
-    names.push_back(SafeName(v.name, used));
+  const std::vector<std::string> names = LPNames(model);
   std::ostringstream out;
   out << "\\ " << (title.empty() ? std::string("PolycubeLayout integer QP model") : title) << "\n";
   out << "\\ " << model.variables.size() << " integer variables, " << model.rows.size() << " rows, "
