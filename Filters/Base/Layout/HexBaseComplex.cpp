@@ -165,51 +165,39 @@ HexBaseComplex ComputeHexBaseComplex(const HexMesh& mesh, bool keepBlockOfCell)
   const auto& size = mesh.lattice.size;
   // Hexahedra joined across every inner face that is not on a sheet.
   UnionFind sets(mesh.solid.size());
-  for (int64_t k = 0; k < size[2]; ++k)
-    for (int64_t j = 0; j < size[1]; ++j)
-      for (int64_t i = 0; i < size[0]; ++i)
+  mesh.ForEachSolidCell([&](int64_t i, int64_t j, int64_t k, size_t c) {
+    const int64_t next[3][3] = { { i + 1, j, k }, { i, j + 1, k }, { i, j, k + 1 } };
+    for (int a = 0; a < 3; ++a)
+      if (mesh.Solid(next[a][0], next[a][1], next[a][2]))
       {
-        const size_t c = mesh.Index(i, j, k);
-        if (!mesh.solid[c])
-          continue;
-        const int64_t next[3][3] = { { i + 1, j, k }, { i, j + 1, k }, { i, j, k + 1 } };
-        for (int a = 0; a < 3; ++a)
-          if (mesh.Solid(next[a][0], next[a][1], next[a][2]))
-          {
-            const size_t n = mesh.Index(next[a][0], next[a][1], next[a][2]);
-            if (!(sheet[n] & (1u << a)))
-              sets.Union(static_cast<int>(n), static_cast<int>(c));
-          }
+        const size_t n = mesh.Index(next[a][0], next[a][1], next[a][2]);
+        if (!(sheet[n] & (1u << a)))
+          sets.Union(static_cast<int>(n), static_cast<int>(c));
       }
+  });
   // Blocks numbered in the order of their first cell; each one's box and cell count.
   std::vector<int32_t> blockOfCell(mesh.solid.size(), -1);
   std::vector<int32_t> blockOfRoot(mesh.solid.size(), -1);
-  for (int64_t k = 0; k < size[2]; ++k)
-    for (int64_t j = 0; j < size[1]; ++j)
-      for (int64_t i = 0; i < size[0]; ++i)
-      {
-        const size_t c = mesh.Index(i, j, k);
-        if (!mesh.solid[c])
-          continue;
-        int32_t& b = blockOfRoot[static_cast<size_t>(sets.Find(static_cast<int>(c)))];
-        if (b < 0)
-        {
-          b = static_cast<int32_t>(result.blocks.size());
-          HexBlock block;
-          block.low = { i, j, k };
-          block.high = { i + 1, j + 1, k + 1 };
-          result.blocks.push_back(block);
-        }
-        HexBlock& block = result.blocks[static_cast<size_t>(b)];
-        const int64_t p[3] = { i, j, k };
-        for (int a = 0; a < 3; ++a)
-        {
-          block.low[a] = std::min(block.low[a], p[a]);
-          block.high[a] = std::max(block.high[a], p[a] + 1);
-        }
-        ++block.cells;
-        blockOfCell[c] = b;
-      }
+  mesh.ForEachSolidCell([&](int64_t i, int64_t j, int64_t k, size_t c) {
+    int32_t& b = blockOfRoot[static_cast<size_t>(sets.Find(static_cast<int>(c)))];
+    if (b < 0)
+    {
+      b = static_cast<int32_t>(result.blocks.size());
+      HexBlock block;
+      block.low = { i, j, k };
+      block.high = { i + 1, j + 1, k + 1 };
+      result.blocks.push_back(block);
+    }
+    HexBlock& block = result.blocks[static_cast<size_t>(b)];
+    const int64_t p[3] = { i, j, k };
+    for (int a = 0; a < 3; ++a)
+    {
+      block.low[a] = std::min(block.low[a], p[a]);
+      block.high[a] = std::max(block.high[a], p[a] + 1);
+    }
+    ++block.cells;
+    blockOfCell[c] = b;
+  });
   blockOfRoot = std::vector<int32_t>();
   result.numberOfBlocks = static_cast<int64_t>(result.blocks.size());
   for (size_t b = 0; b < result.blocks.size(); ++b)

@@ -77,17 +77,11 @@ HexahedralMesh Hexahedra(const HexMesh& mesh, const std::vector<int32_t>* blockO
     }
     return static_cast<int>(id);
   };
-  for (int64_t k = 0; k < n[2]; ++k)
-    for (int64_t j = 0; j < n[1]; ++j)
-      for (int64_t i = 0; i < n[0]; ++i)
-      {
-        const size_t c = mesh.Index(i, j, k);
-        if (!mesh.solid[c])
-          continue;
-        out.hexahedra.push_back({ point(i, j, k), point(i + 1, j, k), point(i + 1, j + 1, k), point(i, j + 1, k),
-          point(i, j, k + 1), point(i + 1, j, k + 1), point(i + 1, j + 1, k + 1), point(i, j + 1, k + 1) });
-        out.references.push_back(blockOfCell ? (*blockOfCell)[c] + 1 : 1);
-      }
+  mesh.ForEachSolidCell([&](int64_t i, int64_t j, int64_t k, size_t c) {
+    out.hexahedra.push_back({ point(i, j, k), point(i + 1, j, k), point(i + 1, j + 1, k), point(i, j + 1, k),
+      point(i, j, k + 1), point(i + 1, j, k + 1), point(i + 1, j + 1, k + 1), point(i, j + 1, k + 1) });
+    out.references.push_back(blockOfCell ? (*blockOfCell)[c] + 1 : 1);
+  });
   return out;
 }
 

@@ -27,6 +27,20 @@ struct HexMesh
     return i >= 0 && j >= 0 && k >= 0 && i < this->lattice.size[0] && j < this->lattice.size[1] &&
       k < this->lattice.size[2] && this->solid[this->Index(i, j, k)] != 0;
   }
+  // visit(i, j, k, index) for every cell inside, in lattice-cell order (the order of cell and block numbers).
+  template <typename Visit>
+  void ForEachSolidCell(Visit visit) const
+  {
+    const auto& size = this->lattice.size;
+    for (int64_t k = 0; k < size[2]; ++k)
+      for (int64_t j = 0; j < size[1]; ++j)
+        for (int64_t i = 0; i < size[0]; ++i)
+        {
+          const size_t c = this->Index(i, j, k);
+          if (this->solid[c])
+            visit(i, j, k, c);
+        }
+  }
 };
 
 // The lattice cells at most this many (about 1.3 GB of hex mesh and layout work at most).

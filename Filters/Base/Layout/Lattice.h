@@ -21,6 +21,9 @@ enum class GridMode : int
                     // unit (any polycube; on an integer polycube exactly the unit grid)
 };
 
+// The modes' names, in enum order (the filters' GridMode property: its check and PrintSelf).
+inline const std::vector<const char*> kGridModeNames{ "UnitGrid", "CornerPlanes", "Graded" };
+
 // The meshes' default: any polycube, and the unit grid on an integer one.
 constexpr GridMode kDefaultGridMode = GridMode::Graded;
 
