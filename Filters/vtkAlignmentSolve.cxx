@@ -55,10 +55,17 @@ polycubeDefineRangeMacro(vtkAlignmentSolve, Iterations, polycube::AlignmentRange
 polycubeDefineRangeMacro(vtkAlignmentSolve, SolverNodeLimit, polycube::AlignmentRange::nodeLimit);
 polycubeDefineRangeMacro(vtkAlignmentSolve, SolverTimeLimit, polycube::AlignmentRange::timeLimitSeconds);
 
+namespace
+{
+// The enumeration properties' names, in value order.
+const std::vector<const char*> kMethodNames{ "Thesis", "PlaneMerge" };
+const std::vector<const char*> kMaxDistanceUnitNames{ "World", "PercentOfDiagonal" };
+} // namespace
+
 void vtkAlignmentSolve::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Method: " << (this->Method == PlaneMerge ? "PlaneMerge" : "Thesis") << "\n";
+  os << indent << "Method: " << ChoiceName(this->Method, kMethodNames) << "\n";
   os << indent << "MaxDistance: " << this->MaxDistance << (this->MaxDistanceUnit == World ? " (world)" : " (% of the diagonal)") << "\n";
   os << indent << "Alpha: " << this->Alpha << "\n";
   os << indent << "Beta: " << this->Beta << "\n";
@@ -173,8 +180,8 @@ void vtkAlignmentSolve::Execute(vtkInformationVector** inputVector, vtkInformati
   vtkPolyData* surface = vtkPolyData::GetData(outputVector, 1);
   vtkPolyData* quantized = vtkPolyData::GetData(outputVector, 2);
   vtkTable* table = vtkTable::GetData(outputVector, 3);
-  CheckChoice("Method", this->Method, { "Thesis", "PlaneMerge" });
-  CheckChoice("MaxDistanceUnit", this->MaxDistanceUnit, { "World", "PercentOfDiagonal" });
+  CheckChoice("Method", this->Method, kMethodNames);
+  CheckChoice("MaxDistanceUnit", this->MaxDistanceUnit, kMaxDistanceUnitNames);
   namespace A = PolycubeArrays;
   PolycubeStructure structure;
   structure.Read(input);

@@ -37,7 +37,7 @@ vtkHexGrid::vtkHexGrid()
 void vtkHexGrid::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "GridMode: " << (this->GridMode == UnitGrid ? "UnitGrid" : this->GridMode == Graded ? "Graded" : "CornerPlanes") << "\n";
+  os << indent << "GridMode: " << ChoiceName(this->GridMode, polycube::kGridModeNames) << "\n";
   os << indent << "OutputHexahedra: " << this->OutputHexahedra << "\n";
 }
 
@@ -195,7 +195,7 @@ void vtkHexGrid::Execute(vtkInformationVector** inputVector, vtkInformationVecto
   vtkUnstructuredGrid* hexahedra = vtkUnstructuredGrid::GetData(outputVector, 0);
   vtkPolyData* singular = vtkPolyData::GetData(outputVector, 1);
   vtkUnstructuredGrid* blocks = vtkUnstructuredGrid::GetData(outputVector, 2);
-  CheckChoice("GridMode", this->GridMode, { "UnitGrid", "CornerPlanes", "Graded" });
+  CheckChoice("GridMode", this->GridMode, polycube::kGridModeNames);
   PolycubeStructure structure;
   structure.Read(input);
   // Without the hexahedra the blocks are counted on the corner planes, the cheapest lattice (same blocks).

@@ -46,7 +46,12 @@ int vtkPolycubeAlgorithm::RequestData(
   return 1;
 }
 
-void vtkPolycubeAlgorithm::CheckChoice(const char* name, int value, std::initializer_list<const char*> choices)
+const char* vtkPolycubeAlgorithm::ChoiceName(int value, const std::vector<const char*>& choices)
+{
+  return value >= 0 && value < static_cast<int>(choices.size()) ? choices[value] : "(invalid)";
+}
+
+void vtkPolycubeAlgorithm::CheckChoice(const char* name, int value, const std::vector<const char*>& choices)
 {
   if (value >= 0 && value < static_cast<int>(choices.size()))
     return;

@@ -14,8 +14,8 @@
 #include "PolycubeLayoutFiltersModule.h"
 #include "vtkPolyDataAlgorithm.h"
 
-#include <initializer_list>
 #include <string>
+#include <vector>
 
 class POLYCUBELAYOUTFILTERS_EXPORT vtkPolycubeAlgorithm : public vtkPolyDataAlgorithm
 {
@@ -38,8 +38,11 @@ protected:
   void ReportProgress(double fraction, const std::string& text);
 
   // An enumeration property (set with vtkSetMacro, so a wrong value is not silently clamped) must be one of
-  // `choices` (0, 1, ...); throws InputError "GridMode must be 0 (UnitGrid), 1 (CornerPlanes) or ...; got 7".
-  static void CheckChoice(const char* name, int value, std::initializer_list<const char*> choices);
+  // `choices`, its names in value order (0, 1, ...), defined once per property; throws InputError
+  // "GridMode must be 0 (UnitGrid), 1 (CornerPlanes) or ...; got 7".
+  static void CheckChoice(const char* name, int value, const std::vector<const char*>& choices);
+  // The name of `value` among `choices` (PrintSelf), or "(invalid)".
+  static const char* ChoiceName(int value, const std::vector<const char*>& choices);
 
 private:
   vtkPolycubeAlgorithm(const vtkPolycubeAlgorithm&) = delete;

@@ -35,7 +35,7 @@ vtkQuadGrid::vtkQuadGrid()
 void vtkQuadGrid::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "GridMode: " << (this->GridMode == UnitGrid ? "UnitGrid" : this->GridMode == Graded ? "Graded" : "CornerPlanes") << "\n";
+  os << indent << "GridMode: " << ChoiceName(this->GridMode, polycube::kGridModeNames) << "\n";
   os << indent << "OutputQuads: " << this->OutputQuads << "\n";
 }
 
@@ -178,7 +178,7 @@ void vtkQuadGrid::Execute(vtkInformationVector** inputVector, vtkInformationVect
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkPolyData* quads = vtkPolyData::GetData(outputVector, 0);
   vtkPolyData* separatrices = vtkPolyData::GetData(outputVector, 1);
-  CheckChoice("GridMode", this->GridMode, { "UnitGrid", "CornerPlanes", "Graded" });
+  CheckChoice("GridMode", this->GridMode, polycube::kGridModeNames);
   namespace A = PolycubeArrays;
   PolycubeStructure structure;
   structure.Read(input);

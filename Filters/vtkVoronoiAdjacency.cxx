@@ -27,10 +27,15 @@ vtkVoronoiAdjacency::vtkVoronoiAdjacency()
 
 polycubeDefineRangeMacro(vtkVoronoiAdjacency, BoxPadding, polycube::kBoxPaddingRange);
 
+namespace
+{
+const std::vector<const char*> kCandidateModeNames{ "Voronoi", "PlaneOrder" }; // in value order
+} // namespace
+
 void vtkVoronoiAdjacency::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "CandidateMode: " << (this->CandidateMode == PlaneOrder ? "PlaneOrder" : "Voronoi") << "\n";
+  os << indent << "CandidateMode: " << ChoiceName(this->CandidateMode, kCandidateModeNames) << "\n";
   os << indent << "BoxPadding: " << this->BoxPadding << "\n";
 }
 
@@ -44,7 +49,7 @@ void vtkVoronoiAdjacency::Execute(vtkInformationVector** inputVector, vtkInforma
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   vtkPolyData* voronoi = vtkPolyData::GetData(outputVector, 1);
-  CheckChoice("CandidateMode", this->CandidateMode, { "Voronoi", "PlaneOrder" });
+  CheckChoice("CandidateMode", this->CandidateMode, kCandidateModeNames);
   namespace A = PolycubeArrays;
   PolycubeStructure structure;
   structure.Read(input);

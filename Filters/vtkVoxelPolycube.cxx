@@ -28,11 +28,16 @@ vtkVoxelPolycube::vtkVoxelPolycube()
 polycubeDefineRangeMacro(vtkVoxelPolycube, Resolution, polycube::VoxelRange::resolution);
 polycubeDefineRangeMacro(vtkVoxelPolycube, PlaneJitter, polycube::VoxelRange::planeJitter);
 
+namespace
+{
+const std::vector<const char*> kLatticeNames{ "Uniform", "Quantiles" }; // in value order
+} // namespace
+
 void vtkVoxelPolycube::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Resolution: " << this->Resolution << "\n";
-  os << indent << "Lattice: " << (this->Lattice == Uniform ? "Uniform" : "Quantiles") << "\n";
+  os << indent << "Lattice: " << ChoiceName(this->Lattice, kLatticeNames) << "\n";
   os << indent << "PlaneJitter: " << this->PlaneJitter << "\n";
   os << indent << "RandomSeed: " << this->RandomSeed << "\n";
   os << indent << "Triangulate: " << this->Triangulate << "\n";
@@ -47,7 +52,7 @@ void vtkVoxelPolycube::Execute(vtkInformationVector** inputVector, vtkInformatio
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
-  CheckChoice("Lattice", this->Lattice, { "Uniform", "Quantiles" });
+  CheckChoice("Lattice", this->Lattice, kLatticeNames);
   const polycube::SurfaceMesh mesh = PolycubeVTK::ToSurfaceMesh(input, nullptr);
   polycube::VoxelOptions options;
   options.resolution = this->Resolution;
