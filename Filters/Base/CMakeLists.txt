@@ -38,6 +38,7 @@ add_library(PolycubeBase STATIC
   Solver/BasisFactor.cpp
   Solver/DualSimplex.cpp
   Solver/BranchAndBound.cpp
+  Solver/BlockDescent.cpp
   Solver/LPWriter.cpp
   Solver/LPReader.cpp
   Alignment/AlignmentModel.cpp

@@ -28,7 +28,7 @@ namespace
 int Usage()
 {
   std::cerr << "usage: polycube-solve MODEL.lp [--node-limit N] [--time-limit SECONDS] [--start SOLUTION] "
-               "[--solution FILE] [--quiet]\n"
+               "[--branching reliability|pseudocost] [--solution FILE] [--quiet]\n"
                "       polycube-solve MODEL.lp --evaluate SOLUTION\n";
   return 2;
 }
@@ -49,12 +49,19 @@ int main(int argc, char** argv)
       return 0;
     }
     if ((arg == "--node-limit" || arg == "--time-limit" || arg == "--solution" || arg == "--evaluate" ||
-          arg == "--start") && i + 1 >= argc)
+          arg == "--start" || arg == "--branching") && i + 1 >= argc)
       return Usage();
     if (arg == "--node-limit")
       options.maxNodes = std::atol(argv[++i]);
     else if (arg == "--time-limit")
       options.timeLimitSeconds = std::atof(argv[++i]);
+    else if (arg == "--branching")
+    {
+      const std::string how = argv[++i];
+      if (how != "reliability" && how != "pseudocost")
+        return Usage();
+      options.branching = how == "reliability" ? qp::Branching::Reliability : qp::Branching::PseudoCost;
+    }
     else if (arg == "--solution")
       solutionFile = argv[++i];
     else if (arg == "--evaluate")
@@ -102,11 +109,11 @@ int main(int argc, char** argv)
       std::cout << "message: " << r.message << "\n";
     if (r.hasSolution)
       std::cout << "objective: " << r.objective << "\n";
-    std::cout << "bound: " << r.bound << "\n";
+    std::cout << "bound: " << r.bound << "\nroot bound: " << r.rootBound << "\n";
     if (r.hasSolution)
       std::cout << "gap: " << r.gap << "\n";
     std::cout << "variables: " << m.variables.size() << "\nrows: " << m.rows.size() << "\n";
-    std::cout << "nodes: " << r.nodes << "\nlp iterations: " << r.lpIterations << "\nlp columns: " << r.lpColumns << "\n";
+    std::cout << "nodes: " << r.nodes << "\nblock solves: " << r.blockSolves << "\nstrong branchings: " << r.strongBranchings << "\nlp iterations: " << r.lpIterations << "\nlp columns: " << r.lpColumns << "\n";
     std::cout << "time: " << r.seconds << " s\n";
     if (r.hasSolution)
     {

@@ -11,6 +11,7 @@ add_executable(PolycubeBaseTests
   TestVoxelPolycube.cxx
   TestQuadLayout.cxx
   TestIntegerQP.cxx
+  TestSolverSearch.cxx
   TestCandidatesAndDummies.cxx
   TestAlignment.cxx
   TestLayoutProperties.cxx

@@ -130,10 +130,13 @@ TEST(IntegerQP, MatchesBruteForceOnRandomModels)
     const Model m = RandomModel(rng, n, box);
     const BruteForce expected = Enumerate(m, -box, box);
     (expected.feasible ? feasible : infeasible) += 1;
-    for (BasisKind kind : { BasisKind::Sparse, BasisKind::Dense }) // the solver's basis, and the first one
+    // The solver's basis and branching, the first basis, and plain pseudo-cost branching.
+    for (const auto& [kind, branching] : { std::pair{ BasisKind::Sparse, Branching::Reliability },
+           std::pair{ BasisKind::Dense, Branching::Reliability }, std::pair{ BasisKind::Sparse, Branching::PseudoCost } })
     {
       Options options;
       options.basis = kind;
+      options.branching = branching;
       const Result r = Solve(m, options);
       if (!expected.feasible)
       {

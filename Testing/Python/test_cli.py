@@ -58,6 +58,16 @@ class CommandLineTest(unittest.TestCase):
             self.assertIn("start: used", r.stdout)
             objective = float(r.stdout.split("objective: ")[1].split()[0])
             self.assertAlmostEqual(objective, report["steps"][0]["objective"], places=9)
+            # Either branching rule proves the same optimum; a rule that does not exist is a usage error.
+            r = subprocess.run([solve, step1 + ".lp", "--branching", "pseudocost", "--quiet"], capture_output=True,
+                               text=True, timeout=60)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertIn("status: optimal (proven)", r.stdout)
+            self.assertIn("strong branchings: 0\n", r.stdout)
+            self.assertAlmostEqual(float(r.stdout.split("objective: ")[1].split()[0]), objective, places=9)
+            r = subprocess.run([solve, step1 + ".lp", "--branching", "best"], capture_output=True, text=True, timeout=60)
+            self.assertEqual(r.returncode, 2)
+            self.assertIn("--branching reliability|pseudocost", r.stderr)
             self.assertEqual(report["input_patches"], 24)
             self.assertEqual(report["output_patches"], 18)
             self.assertEqual(report["total_alignments"], 2)

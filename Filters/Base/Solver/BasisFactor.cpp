@@ -145,6 +145,16 @@ bool SparseBasisFactor::WantsRefactor(int pivotsSinceFactor) const
     static_cast<double>(this->EtaNonZeros) > kEtaToFactorRatio * static_cast<double>(this->FactorNonZeros + this->N);
 }
 
+bool SparseBasisFactor::KeepFirstPivots(int pivots)
+{
+  if (pivots < 0 || pivots > static_cast<int>(this->Etas.size()))
+    return false;
+  for (size_t k = pivots; k < this->Etas.size(); ++k)
+    this->EtaNonZeros -= static_cast<long>(this->Etas[k].index.size()) + 1;
+  this->Etas.resize(pivots);
+  return true;
+}
+
 std::unique_ptr<BasisFactor> MakeBasisFactor(BasisKind kind)
 {
   if (kind == BasisKind::Dense)

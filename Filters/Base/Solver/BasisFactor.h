@@ -35,6 +35,9 @@ public:
   virtual void ReplaceRow(int r, const Eigen::VectorXd& w) = 0;
   // Whether the updates since the last Factor call for a refactorization now.
   virtual bool WantsRefactor(int pivotsSinceFactor) const = 0;
+  // Undo the row replacements after the first `pivots` since the last Factor call; false when this
+  // representation cannot (the caller then factors again).
+  virtual bool KeepFirstPivots(int pivots) = 0;
 };
 
 class DenseBasisInverse : public BasisFactor
@@ -47,6 +50,7 @@ public:
   Eigen::VectorXd InverseColumn(int r) const override { return this->Inverse.col(r); }
   void ReplaceRow(int r, const Eigen::VectorXd& w) override;
   bool WantsRefactor(int pivotsSinceFactor) const override;
+  bool KeepFirstPivots(int) override { return false; } // the updates overwrite the inverse
 
 private:
   Eigen::MatrixXd Inverse;
@@ -62,6 +66,7 @@ public:
   Eigen::VectorXd InverseColumn(int r) const override;
   void ReplaceRow(int r, const Eigen::VectorXd& w) override;
   bool WantsRefactor(int pivotsSinceFactor) const override;
+  bool KeepFirstPivots(int pivots) override; // drops the later etas
 
 private:
   // After k pivots B_k = F_k ... F_1 B_0, F_i the identity but for row r_i = w_i^T.

@@ -1,12 +1,14 @@
 // Branch-and-bound on the piecewise-linear relaxation of the presolved model (see IntegerQP.h): best-bound
-// node order with a dive into the nearer child, pseudo-cost branching, rounding for incumbents (the first
-// one may be a given start), and an artificial box for variables without finite bounds that is widened
-// while the optimum touches it.
+// node order with a dive into the nearer child, reliability branching (pseudo-costs, learnt by strong
+// branching while they are unknown), rounding for incumbents (the first one may be a given start), and an
+// artificial box for variables without finite bounds that is widened while the optimum touches it.
 #include "Solver/IntegerQP.h"
 
 #include "Common/Error.h"
 #include "Solver/LPEngine.h"
 #include "Solver/Presolve.h"
+#include "Solver/ReducedSearch.h"
+#include "Solver/BlockDescent.h"
 
 #include <algorithm>
 #include <chrono>
@@ -40,7 +42,13 @@ const char* StatusName(Status status)
 namespace
 {
 
-using Clock = std::chrono::steady_clock;
+// Reliability branching (BranchAndBound::LearnPseudoCosts): a variable's pseudo-cost is trusted after one
+// observation per direction; at most 32 candidates per node, 30 dual simplex iterations per trial child
+// (measured on the 3,954- and 9,472-corner skyline step 1: 8 candidates or 2 observations take more nodes
+// and more time, 64 candidates no fewer; BENCHMARKS.md).
+constexpr int kReliable = 1;
+constexpr size_t kStrongCandidates = 32;
+constexpr long kStrongIterations = 30;
 
 struct Node
 {
@@ -103,7 +111,8 @@ struct NodeOrder
   }
 };
 
-// The relaxation of the presolved problem: one epigraph column per convex term.
+} // namespace
+
 RelaxedProblem BuildRelaxation(const ReducedProblem& red)
 {
   RelaxedProblem lp;
@@ -128,19 +137,38 @@ RelaxedProblem BuildRelaxation(const ReducedProblem& red)
   return lp;
 }
 
-// What one search (one artificial box) ended with.
-struct SearchOutcome
+double ReducedObjective(const ReducedProblem& red, const std::vector<double>& x)
 {
-  Status stop = Status::Optimal;   // Optimal: the tree was exhausted; else the limit that stopped it
-  bool haveIncumbent = false;
-  std::vector<double> incumbent;   // reduced, centred variables
-  double closedBound = kInfinity;  // min LP bound of the nodes pruned by bound
-  double openBound = kInfinity;    // min bound of the nodes left open by a limit
-  bool touchedBox = false;         // the incumbent sits on the artificial box
-  std::string infeasibleWhy;       // the root LP's contradiction, when it had one
-  std::vector<int> conflictRows;   // its model rows
-  bool seeded = false;             // the search started from the given solution
-};
+  long double value = red.constant;
+  for (int k = 0; k < red.n; ++k)
+    value += red.W[k] * x[k] * x[k] + red.b[k] * x[k];
+  for (const auto& p : red.pairs)
+  {
+    const long double d = x[p.i] - x[p.j] + p.offset;
+    value += p.weight * d * d;
+  }
+  return static_cast<double>(value);
+}
+
+bool ReducedFeasible(
+  const ReducedProblem& red, const std::vector<double>& x, const std::vector<double>& lower, const std::vector<double>& upper)
+{
+  for (int k = 0; k < red.n; ++k)
+    if (x[k] < lower[k] || x[k] > upper[k])
+      return false;
+  for (const auto& row : red.rows)
+  {
+    long double lhs = 0.0;
+    for (size_t c = 0; c < row.cols.size(); ++c)
+      lhs += static_cast<long double>(row.vals[c]) * x[row.cols[c]];
+    if (lhs < row.rhs - 1e-9 * (1.0 + std::abs(row.rhs)))
+      return false;
+  }
+  return true;
+}
+
+namespace
+{
 
 class BranchAndBound
 {
@@ -153,6 +181,8 @@ public:
     , Pseudo(red.n)
     , IterationLimit(200000 + 200L * lp.numColumns)
   {
+    for (auto& b : this->StrongBound)
+      b.assign(red.n, { -1L, -kInfinity });
   }
 
   // Searches within the bounds (the artificial box included); `seed` (reduced, centred), when given and
@@ -198,6 +228,7 @@ public:
   }
 
   long Nodes = 0;
+  long StrongBranchings = 0;
   long LPIterations() const { return this->Engine->Iterations(); }
 
 private:
@@ -256,6 +287,8 @@ private:
       return;
     }
     const double value = this->Engine->Objective() + this->Red.constant;
+    if (this->Nodes == 1)
+      this->Out.rootBound = value;
     if (this->Current.branchVariable >= 0)
       this->Pseudo.Update(this->Current.branchVariable, this->Current.branchUp, this->Current.branchDistance,
         value - this->Current.bound);
@@ -264,13 +297,14 @@ private:
       this->Out.closedBound = std::min(this->Out.closedBound, value);
       return;
     }
-    const int branch = this->ChooseBranchAndRound();
+    const Eigen::VectorXd x = this->Engine->X(); // strong branching moves the engine; this is the node's point
+    const int branch = this->ChooseBranchAndRound(x, value);
     if (branch < 0)
     {
       this->Out.closedBound = std::min(this->Out.closedBound, value);
       return;
     }
-    this->Branch(branch, value);
+    this->Branch(branch, x[branch], value);
   }
 
   void ExplainRootInfeasibility()
@@ -288,49 +322,80 @@ private:
       " cannot hold together (LP relaxation infeasible)";
   }
 
-  double ReducedObjective(const std::vector<double>& x) const
-  {
-    long double value = this->Red.constant;
-    for (int k = 0; k < this->Red.n; ++k)
-      value += this->Red.W[k] * x[k] * x[k] + this->Red.b[k] * x[k];
-    for (const auto& p : this->Red.pairs)
-    {
-      const long double d = x[p.i] - x[p.j] + p.offset;
-      value += p.weight * d * d;
-    }
-    return static_cast<double>(value);
-  }
+  double ReducedObjective(const std::vector<double>& x) const { return qp::ReducedObjective(this->Red, x); }
 
   bool Feasible(const std::vector<double>& x) const
   {
-    for (int k = 0; k < this->Red.n; ++k)
-      if (x[k] < this->Current.lower[k] || x[k] > this->Current.upper[k])
-        return false;
-    for (const auto& row : this->Red.rows)
+    return qp::ReducedFeasible(this->Red, x, this->Current.lower, this->Current.upper);
+  }
+
+  // The bound of the child of the current node with x_k <= floor(v) (up: >= ceil(v)) after at most
+  // kStrongIterations dual simplex iterations: the basis stays dual feasible, so it is a lower bound even
+  // when the LP is not finished. Infinity when the child is infeasible. The engine is left on the child.
+  double StrongChildBound(int k, bool up, double v)
+  {
+    std::vector<double> lower = this->Current.lower, upper = this->Current.upper;
+    (up ? lower[k] : upper[k]) = up ? std::ceil(v) : std::floor(v);
+    this->Engine->SetBounds(lower, upper);
+    const LPStatus status = this->Engine->Solve(kStrongIterations);
+    return status == LPStatus::Infeasible ? kInfinity : this->Engine->Objective() + this->Red.constant;
+  }
+
+  // Reliability branching: candidates whose pseudo-costs are not yet learnt (fewer than kReliable
+  // observations in a direction) are tried on both sides for a few iterations first (strong branching), the
+  // most fractional kStrongCandidates of them; what they show becomes their pseudo-costs. Early in the tree
+  // the pseudo-costs are guesses, and the first branchings decide the size of the tree.
+  void LearnPseudoCosts(const std::vector<int>& fractional, const Eigen::VectorXd& x, double value)
+  {
+    std::vector<std::pair<double, int>> unreliable;
+    for (int k : fractional)
+      if (std::min(this->Pseudo.count[0][k], this->Pseudo.count[1][k]) < kReliable)
+      {
+        const double fraction = x[k] - std::floor(x[k]);
+        unreliable.push_back({ -std::min(fraction, 1.0 - fraction), k });
+      }
+    if (unreliable.empty())
+      return;
+    std::sort(unreliable.begin(), unreliable.end());
+    if (unreliable.size() > kStrongCandidates)
+      unreliable.resize(kStrongCandidates);
+    this->Engine->SaveState();
+    for (const auto& [priority, k] : unreliable)
     {
-      long double lhs = 0.0;
-      for (size_t c = 0; c < row.cols.size(); ++c)
-        lhs += static_cast<long double>(row.vals[c]) * x[row.cols[c]];
-      if (lhs < row.rhs - 1e-9 * (1.0 + std::abs(row.rhs)))
-        return false;
+      if (this->TimeUp())
+        break;
+      for (const bool up : { false, true })
+      {
+        const double bound = this->StrongChildBound(k, up, x[k]);
+        this->StrongBound[up][k] = { this->Nodes, bound };
+        const double distance = up ? std::ceil(x[k]) - x[k] : x[k] - std::floor(x[k]);
+        // An infeasible child counts as a large gain (its branch closes at once).
+        this->Pseudo.Update(k, up, distance, std::isfinite(bound) ? bound - value : 1e6 * (1.0 + std::abs(value)));
+        this->Engine->RestoreState();
+      }
+      ++this->StrongBranchings;
     }
-    return true;
   }
 
   // The branching variable by pseudo-cost score (-1 when the LP point is integral); the rounded LP point
   // becomes the incumbent when it is feasible and better (exact at integral LP points).
-  int ChooseBranchAndRound()
+  int ChooseBranchAndRound(const Eigen::VectorXd& x, double value)
   {
-    const Eigen::VectorXd& x = this->Engine->X();
     std::vector<double> rounded(this->Red.n);
-    int branch = -1;
-    double bestScore = -1.0;
+    std::vector<int> fractional;
     for (int k = 0; k < this->Red.n; ++k)
     {
       rounded[k] = std::round(x[k]);
+      if (std::abs(x[k] - rounded[k]) > 1e-7)
+        fractional.push_back(k);
+    }
+    if (!fractional.empty() && this->Limits.branching == Branching::Reliability)
+      this->LearnPseudoCosts(fractional, x, value);
+    int branch = -1;
+    double bestScore = -1.0;
+    for (int k : fractional)
+    {
       const double fraction = x[k] - std::floor(x[k]);
-      if (std::abs(x[k] - rounded[k]) <= 1e-7)
-        continue;
       const double down = std::max(1e-6, this->Pseudo.Estimate(k, false) * fraction);
       const double up = std::max(1e-6, this->Pseudo.Estimate(k, true) * (1.0 - fraction));
       const double score = down * up;
@@ -355,14 +420,18 @@ private:
 
   // Two children on `branch`; dive into the nearer side (warm: the engine's basis is the child's), keep the
   // other open.
-  void Branch(int branch, double value)
+  void Branch(int branch, double v, double value)
   {
-    const double v = this->Engine->X()[branch];
     Node down = this->Current, up = this->Current;
     down.upper[branch] = std::floor(v);
     up.lower[branch] = std::ceil(v);
     down.basis = up.basis = this->Engine->Basis();
     down.bound = up.bound = value;
+    // A child tried by strong branching at this node starts with the bound the trial proved.
+    if (this->StrongBound[0][branch].first == this->Nodes)
+      down.bound = std::max(value, this->StrongBound[0][branch].second);
+    if (this->StrongBound[1][branch].first == this->Nodes)
+      up.bound = std::max(value, this->StrongBound[1][branch].second);
     down.depth = up.depth = this->Current.depth + 1;
     down.id = this->NextId++;
     up.id = this->NextId++;
@@ -384,6 +453,8 @@ private:
   std::unique_ptr<LPEngine> Engine;
   PseudoCosts Pseudo;
   long IterationLimit;
+  // Per direction and variable: the node where strong branching last tried it and the child's bound then.
+  std::vector<std::pair<long, double>> StrongBound[2];
   std::priority_queue<Node, std::vector<Node>, NodeOrder> Open;
   Node Current;
   bool HaveCurrent = false;
@@ -456,6 +527,49 @@ void SetSolution(const Model& model, const ReducedProblem& red, const std::vecto
 
 } // namespace
 
+SearchOutcome SolveReduced(
+  const ReducedProblem& red, const Options& options, Clock::time_point start, const std::vector<double>* seed)
+{
+  // Artificial box for unbounded variables. Unit-step chains through every variable reach at most ~n beyond
+  // the targets; a solution that touches the box makes it 16 times wider and solves again. A tight box keeps
+  // the LP's numbers small.
+  const auto [targetLow, targetHigh] = TargetRange(red);
+  double margin = 10.0 + 2.0 * red.n;
+  const RelaxedProblem lp = BuildRelaxation(red);
+  if (options.basis == BasisKind::Dense && lp.numColumns > kMaxDenseLPColumns)
+    throw InputError(Message("the model is too large for a dense LP basis: its relaxation has ", lp.numColumns,
+      " columns after presolve (at most ", kMaxDenseLPColumns, " dense; the inverse would take ",
+      static_cast<long>(8.0 * lp.numColumns * lp.numColumns / (1 << 20)), " MB): use the automatic (sparse) basis"));
+  long nodes = 0, lpIterations = 0, strongBranchings = 0;
+  while (true)
+  {
+    std::vector<double> lower(red.n), upper(red.n);
+    std::vector<bool> artificialLower(red.n), artificialUpper(red.n);
+    for (int k = 0; k < red.n; ++k)
+    {
+      artificialLower[k] = !std::isfinite(red.lower[k]);
+      artificialUpper[k] = !std::isfinite(red.upper[k]);
+      lower[k] = artificialLower[k] ? std::floor(targetLow - margin) : red.lower[k];
+      upper[k] = artificialUpper[k] ? std::ceil(targetHigh + margin) : red.upper[k];
+    }
+    BranchAndBound search(red, lp, options, start);
+    SearchOutcome out = search.Search(lower, upper, artificialLower, artificialUpper, seed);
+    nodes += search.Nodes;
+    strongBranchings += search.StrongBranchings;
+    lpIterations += search.LPIterations();
+    if (out.touchedBox && margin < 1e12)
+    {
+      margin *= 16.0;
+      continue; // the artificial box limited the solution: widen it and solve again
+    }
+    out.nodes = nodes;
+    out.lpIterations = lpIterations;
+    out.strongBranchings = strongBranchings;
+    out.lpColumns = lp.numColumns;
+    return out;
+  }
+}
+
 Result Solve(const Model& model, const Options& options, const std::vector<long long>* startingPoint)
 {
   const Clock::time_point start = Clock::now();
@@ -475,83 +589,63 @@ Result Solve(const Model& model, const Options& options, const std::vector<long 
     result.seconds = elapsed();
     return result;
   }
-
-  // Artificial box for unbounded variables. Unit-step chains through every variable reach at most ~n beyond
-  // the targets; a solution that touches the box makes it 16 times wider and solves again. A tight box keeps
-  // the LP's numbers small.
-  const auto [targetLow, targetHigh] = TargetRange(red);
-  double margin = 10.0 + 2.0 * red.n;
-  const RelaxedProblem lp = BuildRelaxation(red);
-  result.lpColumns = lp.numColumns;
-  if (options.basis == BasisKind::Dense && lp.numColumns > kMaxDenseLPColumns)
-    throw InputError(Message("the model is too large for a dense LP basis: its relaxation has ", lp.numColumns,
-      " columns after presolve (at most ", kMaxDenseLPColumns, " dense; the inverse would take ",
-      static_cast<long>(8.0 * lp.numColumns * lp.numColumns / (1 << 20)), " MB): use the automatic (sparse) basis"));
   std::vector<double> seed;
   const bool haveSeed = startingPoint && ReduceSolution(model, red, *startingPoint, seed);
-  while (true)
+  if (haveSeed)
   {
-    std::vector<double> lower(red.n), upper(red.n);
-    std::vector<bool> artificialLower(red.n), artificialUpper(red.n);
-    for (int k = 0; k < red.n; ++k)
-    {
-      artificialLower[k] = !std::isfinite(red.lower[k]);
-      artificialUpper[k] = !std::isfinite(red.upper[k]);
-      lower[k] = artificialLower[k] ? std::floor(targetLow - margin) : red.lower[k];
-      upper[k] = artificialUpper[k] ? std::ceil(targetHigh + margin) : red.upper[k];
-    }
-    BranchAndBound search(red, lp, options, start);
-    const SearchOutcome out = search.Search(lower, upper, artificialLower, artificialUpper, haveSeed ? &seed : nullptr);
-    result.startUsed = out.seeded;
-    result.nodes += search.Nodes;
-    result.lpIterations += search.LPIterations();
-    if (out.touchedBox && margin < 1e12)
-    {
-      margin *= 16.0;
-      continue; // the artificial box limited the solution: widen it and solve again
-    }
-    result.seconds = elapsed();
-    if (out.touchedBox)
-    {
-      result.status = Status::Unbounded;
-      result.message = "the objective keeps decreasing as variables grow without bound";
-      return result;
-    }
-    if (!out.haveIncumbent)
-    {
-      if (out.stop == Status::Optimal)
-      {
-        result.status = Status::Infeasible;
-        result.message = out.infeasibleWhy.empty()
-          ? "no integer point satisfies the rows (the LP relaxation is feasible, every branch is not)"
-          : out.infeasibleWhy;
-        result.conflictRows = out.conflictRows;
-      }
-      else
-      {
-        result.status = out.stop;
-        result.bound = out.openBound;
-        result.message = Message("stopped by the ", StatusName(out.stop), " before any solution was found");
-      }
-      return result;
-    }
-    SetSolution(model, red, out.incumbent, result);
-    result.bound = std::min({ out.closedBound, out.openBound, result.objective });
-    result.gap = (result.objective - result.bound) / std::max(1.0, std::abs(result.objective));
+    const BlockDescentStats improved = ImproveByBlocks(red, options, start, seed);
+    result.nodes += improved.nodes;
+    result.lpIterations += improved.lpIterations;
+    result.blockSolves = improved.solves;
+  }
+  const SearchOutcome out = SolveReduced(red, options, start, haveSeed ? &seed : nullptr);
+  result.startUsed = out.seeded;
+  result.rootBound = out.rootBound;
+  result.nodes += out.nodes;
+  result.strongBranchings += out.strongBranchings;
+  result.lpIterations += out.lpIterations;
+  result.lpColumns = out.lpColumns;
+  result.seconds = elapsed();
+  if (out.touchedBox)
+  {
+    result.status = Status::Unbounded;
+    result.message = "the objective keeps decreasing as variables grow without bound";
+    return result;
+  }
+  if (!out.haveIncumbent)
+  {
     if (out.stop == Status::Optimal)
     {
-      result.status = Status::Optimal;
-      if (result.gap <= options.relativeGap)
-        result.gap = std::max(0.0, result.gap);
+      result.status = Status::Infeasible;
+      result.message = out.infeasibleWhy.empty()
+        ? "no integer point satisfies the rows (the LP relaxation is feasible, every branch is not)"
+        : out.infeasibleWhy;
+      result.conflictRows = out.conflictRows;
     }
     else
     {
       result.status = out.stop;
-      result.message = Message("stopped by the ", StatusName(out.stop), ": best solution found, not proven optimal");
+      result.bound = out.openBound;
+      result.message = Message("stopped by the ", StatusName(out.stop), " before any solution was found");
     }
-    result.seconds = elapsed();
     return result;
   }
+  SetSolution(model, red, out.incumbent, result);
+  result.bound = std::min({ out.closedBound, out.openBound, result.objective });
+  result.gap = (result.objective - result.bound) / std::max(1.0, std::abs(result.objective));
+  if (out.stop == Status::Optimal)
+  {
+    result.status = Status::Optimal;
+    if (result.gap <= options.relativeGap)
+      result.gap = std::max(0.0, result.gap);
+  }
+  else
+  {
+    result.status = out.stop;
+    result.message = Message("stopped by the ", StatusName(out.stop), ": best solution found, not proven optimal");
+  }
+  result.seconds = elapsed();
+  return result;
 }
 
 } // namespace qp

@@ -30,6 +30,20 @@ DualSimplex::DualSimplex(const RelaxedProblem& problem, std::unique_ptr<BasisFac
 {
   this->Lower.assign(problem.numCoordinates, 0.0);
   this->Upper.assign(problem.numCoordinates, 0.0);
+  // The explicit rows packed once (pricing scans them every iteration).
+  this->RowStart.push_back(0);
+  for (const SparseRow& row : problem.rows)
+  {
+    double norm2 = 0.0;
+    for (size_t i = 0; i < row.cols.size(); ++i)
+    {
+      this->RowCols.push_back(row.cols[i]);
+      this->RowVals.push_back(row.vals[i]);
+      norm2 += row.vals[i] * row.vals[i];
+    }
+    this->RowStart.push_back(static_cast<int>(this->RowCols.size()));
+    this->RowNorm.push_back(std::sqrt(norm2));
+  }
 }
 
 void DualSimplex::SetBounds(const std::vector<double>& lower, const std::vector<double>& upper)
@@ -142,6 +156,7 @@ bool DualSimplex::Refactor()
       rows[r].emplace_back(cols[k], vals[k]);
   }
   this->SinceRefactor = 0;
+  ++this->Factorizations;
   if (!this->Factor->Factor(n, rows))
     return false;
   this->Primal = this->Factor->Solve(h);
@@ -152,12 +167,42 @@ bool DualSimplex::Refactor()
   return this->Primal.allFinite() && this->Dual.allFinite();
 }
 
+void DualSimplex::SaveState()
+{
+  this->Saved = { this->Lower, this->Upper, this->BasisRows, this->Primal, this->Dual, this->SinceRefactor,
+    this->Factorizations };
+}
+
+void DualSimplex::RestoreState()
+{
+  this->Lower = this->Saved.lower;
+  this->Upper = this->Saved.upper;
+  this->BasisRows = this->Saved.basis;
+  // The same factorization with the later etas dropped is the saved basis exactly.
+  if (this->Saved.factorizations == this->Factorizations && this->Factor->KeepFirstPivots(this->Saved.sinceRefactor))
+  {
+    this->Primal = this->Saved.primal;
+    this->Dual = this->Saved.dual;
+    this->SinceRefactor = this->Saved.sinceRefactor;
+    return;
+  }
+  this->RefactorOrRestart();
+}
+
 double DualSimplex::Objective() const
 {
   double value = 0.0;
   for (int j = 0; j < this->P.numColumns; ++j)
     value += this->P.cost[j] * this->Primal[j];
   return value;
+}
+
+double DualSimplex::ExplicitViolation(size_t k) const
+{
+  double lhs = 0.0;
+  for (int i = this->RowStart[k]; i < this->RowStart[k + 1]; ++i)
+    lhs += this->RowVals[i] * this->Primal[this->RowCols[i]];
+  return this->P.rows[k].rhs - lhs;
 }
 
 // Candidate k of the row set, in RowRef order: the explicit rows, the lower bounds, the upper bounds, then
@@ -168,16 +213,9 @@ void DualSimplex::Candidate(size_t k, RowRef& ref, double& violation, double& no
   const size_t rows = this->P.rows.size(), nc = static_cast<size_t>(this->P.numCoordinates);
   if (k < rows)
   {
-    const SparseRow& row = this->P.rows[k];
-    double lhs = 0.0, norm2 = 0.0;
-    for (size_t i = 0; i < row.cols.size(); ++i)
-    {
-      lhs += row.vals[i] * x[row.cols[i]];
-      norm2 += row.vals[i] * row.vals[i];
-    }
     ref = { RowRef::Explicit, static_cast<int>(k), 0 };
-    violation = row.rhs - lhs;
-    norm = std::sqrt(norm2);
+    violation = this->ExplicitViolation(k);
+    norm = this->RowNorm[k];
     return;
   }
   k -= rows;
@@ -213,14 +251,23 @@ bool DualSimplex::FindViolatedRow(RowRef& best, double& bestViolation) const
   const bool partial = !this->Bland && total >= kPartialPricingRows;
   const size_t segment = partial ? std::max<size_t>(kPartialPricingRows / 4, total / 16) : total;
   size_t start = partial ? this->PricingCursor % total : 0;
-  for (size_t scanned = 0; scanned < total;)
-  {
-    const size_t count = std::min(segment, total - scanned);
-    for (size_t i = 0; i < count; ++i)
+  const size_t explicitRows = this->P.rows.size();
+  // Candidates [lo, hi) in order; true when Bland's rule stops at the first violated one.
+  auto scan = [&](size_t lo, size_t hi) {
+    for (size_t k = lo; k < hi; ++k)
     {
-      RowRef ref;
       double violation, norm;
-      this->Candidate((start + i) % total, ref, violation, norm);
+      if (k < explicitRows) // the bulk, tested before a RowRef is made
+      {
+        violation = this->ExplicitViolation(k);
+        norm = this->RowNorm[k];
+        if (violation <= kFeasibilityTolerance * (1.0 + norm))
+          continue;
+        if (found && !this->Bland && violation / norm <= bestViolation)
+          continue;
+      }
+      RowRef ref;
+      this->Candidate(k, ref, violation, norm);
       if (violation <= kFeasibilityTolerance * (1.0 + norm))
         continue;
       const double scaled = violation / norm;
@@ -233,6 +280,14 @@ bool DualSimplex::FindViolatedRow(RowRef& best, double& bestViolation) const
       if (this->Bland)
         return true; // the first one in Bland mode
     }
+    return false;
+  };
+  for (size_t scanned = 0; scanned < total;)
+  {
+    const size_t count = std::min(segment, total - scanned);
+    const size_t end = start + count;
+    if (scan(start, std::min(end, total)) || (end > total && scan(0, end - total)))
+      return true;
     scanned += count;
     start = (start + count) % total;
     if (found && partial)

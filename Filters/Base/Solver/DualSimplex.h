@@ -21,6 +21,8 @@ public:
   std::vector<RowRef> InitialBasis() const override;
   void SetBasis(const std::vector<RowRef>& basis) override;
   const std::vector<RowRef>& Basis() const override { return this->BasisRows; }
+  void SaveState() override;
+  void RestoreState() override;
   LPStatus Solve(long maxIterations, const std::function<bool()>& stop = {}) override;
   const Eigen::VectorXd& X() const override { return this->Primal; }
   double Objective() const override;
@@ -33,8 +35,11 @@ private:
   void RefactorOrRestart(); // refactors; on a singular basis restarts from InitialBasis()
   bool FindViolatedRow(RowRef& ref, double& violation) const;
   void Candidate(size_t k, RowRef& ref, double& violation, double& norm) const;
+  double ExplicitViolation(size_t k) const; // rhs - row . x of explicit row k (> 0: violated)
 
   const RelaxedProblem& P;
+  std::vector<int> RowStart, RowCols; // the explicit rows, compressed: row k's terms are [RowStart[k], RowStart[k+1])
+  std::vector<double> RowVals, RowNorm;
   std::vector<double> Lower, Upper;
   std::vector<RowRef> BasisRows;
   std::unique_ptr<BasisFactor> Factor; // of the basis matrix (rows of the active set)
@@ -47,6 +52,15 @@ private:
   long Restarts = 0; // restarts from the bound basis after a singular refactorization (RefactorOrRestart)
   std::vector<int> InfeasibleRows;
   mutable size_t PricingCursor = 0; // partial pricing: where the next search starts
+  long Factorizations = 0;  // Refactor calls so far: a saved state's etas are valid while this stays
+  struct State
+  {
+    std::vector<double> lower, upper;
+    std::vector<RowRef> basis;
+    Eigen::VectorXd primal, dual;
+    int sinceRefactor = 0;
+    long factorizations = -1;
+  } Saved;
 };
 
 } // namespace qp

@@ -5,10 +5,12 @@
 //   w_ij (x_i - x_j)^2             (pair terms, w_ij >= 0)
 // plus a constant; linear rows (<=, >=, =). Strict rows are turned into exact non-strict integer rows
 // (AddStrictRow; the model is QPModel.h). Method: exact presolve (Presolve.h: equalities merged, positive
-// cycles of difference rows detected), then branch-and-bound (BranchAndBound.cpp) on the relaxation that replaces every convex term by its
+// cycles of difference rows detected, rows divided by their coefficients' gcd), then branch-and-bound
+// (BranchAndBound.cpp: reliability branching) on the relaxation that replaces every convex term by its
 // piecewise-linear interpolation at the integers — whose matrix is totally unimodular when no row couples
 // variables other than by differences, so the root is usually already integral — solved by a warm-started
-// dual simplex with lazily generated secant rows (an LPEngine, LPEngine.h; DualSimplex.h).
+// dual simplex with lazily generated secant rows (an LPEngine, LPEngine.h; DualSimplex.h). A given start is
+// first improved by block descent (BlockDescent.h), a heuristic that only ever gives a better incumbent.
 //
 // The answer is exact: either proven optimal (objective and lower bound equal within `relativeGap`), or, at
 // a node/time limit, the best solution found with its bound and gap flagged as not proven; infeasible
@@ -43,12 +45,21 @@ constexpr int kMaxDenseLPColumns = 12000;
 // Branch-and-bound nodes per solve unless told otherwise (the solver's command line and the alignment).
 constexpr long kDefaultNodeLimit = 1000000;
 
+// How branch-and-bound picks the variable it branches on (BranchAndBound.cpp): by pseudo-costs, the average
+// bound gain per unit of rounding each variable has shown so far.
+enum class Branching : int
+{
+  Reliability = 0, // pseudo-costs learnt first by strong branching (trial solves of both children)
+  PseudoCost = 1   // pseudo-costs learnt only from the nodes solved (fewer LP iterations per node, more nodes)
+};
+
 struct Options
 {
   long maxNodes = kDefaultNodeLimit; // branch-and-bound nodes at most
   double timeLimitSeconds = 0.0;  // 0: no limit
   double relativeGap = 1e-9;      // proof tolerance: (objective - bound) / max(1, |objective|)
   BasisKind basis = BasisKind::Sparse; // the LP's basis representation (LPEngine.h)
+  Branching branching = Branching::Reliability;
 };
 
 struct Result
@@ -59,8 +70,11 @@ struct Result
   double objective = kInfinity;
   double bound = -kInfinity;
   double gap = kInfinity;   // relative; 0 when proven optimal
+  double rootBound = -kInfinity; // the root LP's bound (after its cuts): how much the tree had to close
   long nodes = 0;
-  long lpIterations = 0;
+  long lpIterations = 0;     // of the nodes' and the strong branching's LPs
+  long strongBranchings = 0; // candidates tried on both sides (Branching::Reliability)
+  long blockSolves = 0;      // sub-problems the start was improved by (BlockDescent.h)
   int lpColumns = 0;        // columns of the LP relaxation after presolve
   double seconds = 0.0;
   std::string message;      // for Infeasible/Unbounded: the reason; for limits: what stopped it

@@ -92,6 +92,10 @@ public:
   virtual std::vector<RowRef> InitialBasis() const = 0;
   virtual void SetBasis(const std::vector<RowRef>& basis) = 0;
   virtual const std::vector<RowRef>& Basis() const = 0;
+  // Remember the bounds, basis and point; RestoreState goes back to them (without refactoring the basis
+  // when it can), for trial solves such as strong branching.
+  virtual void SaveState() = 0;
+  virtual void RestoreState() = 0;
 
   // `stop`, when given, is asked every few iterations (a time limit reached inside one LP solve).
   virtual LPStatus Solve(long maxIterations, const std::function<bool()>& stop = {}) = 0;

@@ -58,6 +58,26 @@ bool IsIntegral(double v)
   return std::isfinite(v) && v == std::floor(v);
 }
 
+// `row` (integer coefficients and right-hand side) divided by the gcd of its coefficients, the right-hand
+// side rounded up: the same integer points. Left alone beyond 2^52, where doubles stop being exact integers.
+void DivideByCommonFactor(SparseRow& row)
+{
+  long long g = 0;
+  for (double a : row.vals)
+  {
+    if (!(std::abs(a) <= kMaxIntegerBound))
+      return;
+    g = std::gcd(g, static_cast<long long>(std::abs(a)));
+  }
+  if (g <= 1 || !(std::abs(row.rhs) <= kMaxIntegerBound))
+    return;
+  for (double& a : row.vals)
+    a = static_cast<double>(static_cast<long long>(a) / g);
+  const long long rhs = static_cast<long long>(row.rhs);
+  // ceil(rhs / g) for either sign (integer division truncates towards zero)
+  row.rhs = static_cast<double>(rhs / g + ((rhs % g != 0 && rhs > 0) ? 1 : 0));
+}
+
 } // namespace
 
 ReducedProblem Presolve(const Model& model)
@@ -278,8 +298,11 @@ ReducedProblem Presolve(const Model& model)
       bool coefficientsIntegral = true;
       for (double a : sparse.vals)
         coefficientsIntegral = coefficientsIntegral && IsIntegral(a);
-      // An integer combination of integers is >= value iff it is >= ceil(value).
+      // An integer combination of integers is >= value iff it is >= ceil(value); and with g the gcd of the
+      // coefficients, iff (sum / g) >= ceil(ceil(value) / g): a stronger row for the LP, the same integers.
       sparse.rhs = coefficientsIntegral ? std::ceil(value - 1e-9) : value;
+      if (coefficientsIntegral)
+        DivideByCommonFactor(sparse);
       red.rows.push_back(std::move(sparse));
       red.rowIntegral.push_back(coefficientsIntegral);
     }

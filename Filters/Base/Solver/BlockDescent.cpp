@@ -1,0 +1,193 @@
+#include "Solver/BlockDescent.h"
+
+#include "Common/GraphColoring.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace polycube
+{
+namespace qp
+{
+
+namespace
+{
+
+bool IsDifferenceRow(const SparseRow& row)
+{
+  return row.cols.size() == 2 && row.vals[0] == -row.vals[1];
+}
+
+// The problem over the variables of `inBlock` (free[k] >= 0: their new index), every other variable fixed at
+// x: rows with one free variable become its bounds, rows without any are dropped (x satisfies them), pair
+// terms with one free variable become its own quadratic terms. The constant is left out.
+ReducedProblem Restrict(const ReducedProblem& red, const std::vector<int>& free, int n, const std::vector<double>& x)
+{
+  ReducedProblem sub;
+  sub.n = n;
+  sub.W.assign(n, 0.0);
+  sub.b.assign(n, 0.0);
+  sub.lower.assign(n, 0.0);
+  sub.upper.assign(n, 0.0);
+  for (int k = 0; k < red.n; ++k)
+    if (free[k] >= 0)
+    {
+      sub.W[free[k]] = red.W[k];
+      sub.b[free[k]] = red.b[k];
+      sub.lower[free[k]] = red.lower[k];
+      sub.upper[free[k]] = red.upper[k];
+    }
+  for (const auto& p : red.pairs)
+  {
+    const int i = free[p.i], j = free[p.j];
+    if (i >= 0 && j >= 0)
+      sub.pairs.push_back({ i, j, p.offset, p.weight });
+    else if (i >= 0) // w (x_i - c)^2, c = x_j - offset
+    {
+      sub.W[i] += p.weight;
+      sub.b[i] -= 2.0 * p.weight * (x[p.j] - p.offset);
+    }
+    else if (j >= 0) // w (x_j - c)^2, c = x_i + offset
+    {
+      sub.W[j] += p.weight;
+      sub.b[j] -= 2.0 * p.weight * (x[p.i] + p.offset);
+    }
+  }
+  for (size_t r = 0; r < red.rows.size(); ++r)
+  {
+    const SparseRow& row = red.rows[r];
+    SparseRow part;
+    part.name = row.name;
+    part.origin = row.origin;
+    long double fixed = 0.0;
+    for (size_t c = 0; c < row.cols.size(); ++c)
+      if (free[row.cols[c]] >= 0)
+      {
+        part.cols.push_back(free[row.cols[c]]);
+        part.vals.push_back(row.vals[c]);
+      }
+      else
+        fixed += static_cast<long double>(row.vals[c]) * x[row.cols[c]];
+    if (part.cols.empty())
+      continue;
+    const double rhs = static_cast<double>(row.rhs - fixed);
+    const bool integral = red.rowIntegral.empty() || red.rowIntegral[r];
+    if (part.cols.size() == 1)
+    {
+      // a x >= rhs: a bound, rounded to the integers as presolve rounds them
+      const int k = part.cols[0];
+      const double a = part.vals[0];
+      if (a > 0)
+        sub.lower[k] = std::max(sub.lower[k], std::ceil(rhs / a - 1e-9));
+      else
+        sub.upper[k] = std::min(sub.upper[k], std::floor(rhs / a + 1e-9));
+      continue;
+    }
+    part.rhs = integral ? std::ceil(rhs - 1e-9) : rhs;
+    sub.rows.push_back(std::move(part));
+    sub.rowIntegral.push_back(integral);
+  }
+  return sub;
+}
+
+double Elapsed(Clock::time_point start)
+{
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+} // namespace
+
+std::vector<std::vector<int>> FreeSets(const ReducedProblem& red)
+{
+  // Two variables conflict when a coupling row (one that is not a difference row) holds both.
+  std::vector<std::vector<int>> conflicts(red.n);
+  bool coupled = false;
+  for (const auto& row : red.rows)
+  {
+    if (IsDifferenceRow(row))
+      continue;
+    coupled = true;
+    for (int i : row.cols)
+      for (int j : row.cols)
+        if (i != j)
+          conflicts[i].push_back(j);
+  }
+  if (!coupled)
+    return {}; // all rows are difference rows: the relaxation is integral already
+  for (auto& c : conflicts)
+  {
+    std::sort(c.begin(), c.end());
+    c.erase(std::unique(c.begin(), c.end()), c.end());
+  }
+  // Each colour of a greedy colouring, grown to a maximal set without conflicts.
+  const std::vector<int> colour = GreedyColoring(conflicts);
+  const int colours = red.n > 0 ? *std::max_element(colour.begin(), colour.end()) + 1 : 0;
+  std::vector<std::vector<int>> sets;
+  for (int c = 0; c < colours; ++c)
+  {
+    std::vector<char> in(red.n, 0);
+    for (int k = 0; k < red.n; ++k)
+      in[k] = colour[k] == c;
+    for (int k = 0; k < red.n; ++k)
+      if (!in[k] && std::none_of(conflicts[k].begin(), conflicts[k].end(), [&](int j) { return in[j] != 0; }))
+        in[k] = 1;
+    std::vector<int> set;
+    for (int k = 0; k < red.n; ++k)
+      if (in[k])
+        set.push_back(k);
+    sets.push_back(std::move(set));
+  }
+  return sets;
+}
+
+BlockDescentStats ImproveByBlocks(
+  const ReducedProblem& red, const Options& options, Clock::time_point start, std::vector<double>& x)
+{
+  BlockDescentStats stats;
+  const std::vector<std::vector<int>> sets = FreeSets(red);
+  stats.sets = static_cast<int>(sets.size());
+  const double deadline = options.timeLimitSeconds > 0 ? kBlockDescentTimeShare * options.timeLimitSeconds : 0.0;
+  Options sub = options;
+  sub.maxNodes = std::min<long>(options.maxNodes, kBlockDescentNodes);
+  sub.timeLimitSeconds = deadline;
+  double value = ReducedObjective(red, x);
+  for (int pass = 0; pass < kBlockDescentPasses && !sets.empty(); ++pass)
+  {
+    const double before = value;
+    for (const std::vector<int>& members : sets)
+    {
+      if (deadline > 0 && Elapsed(start) >= deadline)
+        return stats;
+      std::vector<int> free(red.n, -1);
+      for (size_t m = 0; m < members.size(); ++m)
+        free[members[m]] = static_cast<int>(m);
+      const ReducedProblem part = Restrict(red, free, static_cast<int>(members.size()), x);
+      std::vector<double> seed(members.size());
+      for (size_t m = 0; m < members.size(); ++m)
+        seed[m] = x[members[m]];
+      const SearchOutcome out = SolveReduced(part, sub, start, &seed);
+      ++stats.solves;
+      stats.nodes += out.nodes;
+      stats.lpIterations += out.lpIterations;
+      if (!out.haveIncumbent || out.touchedBox)
+        continue;
+      std::vector<double> candidate = x;
+      for (size_t m = 0; m < members.size(); ++m)
+        candidate[members[m]] = out.incumbent[m];
+      const double candidateValue = ReducedObjective(red, candidate);
+      // Kept only when better and feasible in the whole problem (the rows were rewritten in floating point).
+      if (candidateValue < value && ReducedFeasible(red, candidate, red.lower, red.upper))
+      {
+        x = std::move(candidate);
+        value = candidateValue;
+      }
+    }
+    if (!(value < before - 1e-9 * std::max(1.0, std::abs(before))))
+      break;
+  }
+  return stats;
+}
+
+} // namespace qp
+} // namespace polycube

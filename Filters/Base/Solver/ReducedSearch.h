@@ -1,0 +1,51 @@
+// Branch-and-bound on a presolved problem (BranchAndBound.cpp), for the solver's entry point (qp::Solve) and
+// its primal heuristic (BlockDescent.h), which solves sub-problems of the same form.
+#pragma once
+
+#include "Solver/IntegerQP.h"
+#include "Solver/Presolve.h"
+
+#include <chrono>
+#include <string>
+#include <vector>
+
+namespace polycube
+{
+namespace qp
+{
+
+using Clock = std::chrono::steady_clock;
+
+// What one search of a reduced problem ended with.
+struct SearchOutcome
+{
+  Status stop = Status::Optimal;   // Optimal: the tree was exhausted; else the limit that stopped it
+  bool haveIncumbent = false;
+  std::vector<double> incumbent;   // reduced, centred variables
+  double closedBound = kInfinity;  // min LP bound of the nodes pruned by bound
+  double openBound = kInfinity;    // min bound of the nodes left open by a limit
+  double rootBound = -kInfinity;   // the root LP's value
+  bool touchedBox = false;         // the incumbent sits on the artificial box (after the widest box: unbounded)
+  std::string infeasibleWhy;       // the root LP's contradiction, when it had one
+  std::vector<int> conflictRows;   // its model rows
+  bool seeded = false;             // the search started from the given solution
+  long nodes = 0, lpIterations = 0, strongBranchings = 0; // over all boxes
+  int lpColumns = 0;
+};
+
+// Searches `red` within an artificial box for its unbounded variables, widened while the incumbent touches
+// it. `seed` (reduced, centred), when given and feasible, is the first incumbent. The time limit of
+// `options` counts from `start`.
+SearchOutcome SolveReduced(
+  const ReducedProblem& red, const Options& options, Clock::time_point start, const std::vector<double>* seed);
+
+// The relaxation branch-and-bound solves: one epigraph column per convex term of `red`.
+RelaxedProblem BuildRelaxation(const ReducedProblem& red);
+
+// The reduced objective at x, and whether x satisfies the rows and the given bounds.
+double ReducedObjective(const ReducedProblem& red, const std::vector<double>& x);
+bool ReducedFeasible(
+  const ReducedProblem& red, const std::vector<double>& x, const std::vector<double>& lower, const std::vector<double>& upper);
+
+} // namespace qp
+} // namespace polycube

@@ -1,0 +1,227 @@
+// How the solver searches, beyond its exactness (TestIntegerQP.cxx): presolve's common-factor rounding,
+// the LP engine's saved state for strong branching, reliability against plain pseudo-cost branching, and the
+// block descent that improves a start.
+#include "Solver/BlockDescent.h"
+#include "Solver/DualSimplex.h"
+#include "Solver/IntegerQP.h"
+#include "Solver/Presolve.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+#include <random>
+
+using namespace polycube;
+using namespace polycube::qp;
+
+namespace
+{
+
+// Shaped like an alignment step: three "axes" of n ordered planes each (difference rows, length >= 1),
+// fractional targets, attracting pairs within an axis, and coupling rows a x_i + b y_i >= r tying two axes
+// of a corner (the half-space rows), all satisfied by `start`, which is far from optimal.
+Model AxesModel(int n, unsigned seed, std::vector<long long>& start)
+{
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> jitter(-0.4, 0.4);
+  std::uniform_int_distribution<int> coefficient(1, 8), pick(0, n - 1), axis(0, 2);
+  Model m;
+  start.clear();
+  for (int a = 0; a < 3; ++a)
+    for (int i = 0; i < n; ++i)
+    {
+      m.AddVariable("v" + std::to_string(a) + "_" + std::to_string(i));
+      m.AddTarget(a * n + i, 1.0, 2.0 * i + jitter(rng));
+      start.push_back(3 * i); // spread out: every difference row holds with room
+      if (i > 0)
+        m.AddRow("len" + std::to_string(a) + "_" + std::to_string(i), { { a * n + i, 1 }, { a * n + i - 1, -1 } },
+          Sense::GreaterEqual, 1);
+    }
+  for (int p = 0; p < n; ++p)
+  {
+    const int a = axis(rng), i = pick(rng), j = pick(rng);
+    if (i != j)
+      m.AddPair(a * n + i, a * n + j, 0.5);
+  }
+  for (int r = 0; r < 2 * n; ++r)
+  {
+    const int a = axis(rng), b = (a + 1 + r % 2) % 3, i = pick(rng);
+    const double ca = coefficient(rng), cb = coefficient(rng);
+    const int x = a * n + i, y = b * n + i;
+    // holds at the start with a slack of 2 (the start is feasible), binding near the targets
+    m.AddRow("couple" + std::to_string(r), { { x, ca }, { y, cb } }, Sense::GreaterEqual,
+      ca * start[x] + cb * start[y] - 2.0);
+  }
+  return m;
+}
+
+} // namespace
+
+TEST(Presolve, RowsAreDividedByTheirCoefficientsCommonFactor)
+{
+  // 4x + 6y >= 5 holds for the same integers as 2x + 3y >= 3 (5/2 rounded up).
+  Model m;
+  const int x = m.AddVariable("x"), y = m.AddVariable("y");
+  m.AddTarget(x, 1.0, 0.3);
+  m.AddTarget(y, 1.0, 0.3);
+  m.AddRow("r", { { x, 4 }, { y, 6 } }, Sense::GreaterEqual, 5);
+  m.AddRow("s", { { x, -4 }, { y, 6 } }, Sense::GreaterEqual, -7); // -2x + 3y >= ceil(-3.5) = -3
+  const ReducedProblem red = Presolve(m);
+  ASSERT_EQ(red.rows.size(), 2u);
+  EXPECT_EQ(red.rows[0].vals, (std::vector<double>{ 2, 3 }));
+  EXPECT_EQ(red.rows[1].vals, (std::vector<double>{ -2, 3 }));
+  // The rows are in the centred variables: their right-hand sides moved by the centres (here 0).
+  EXPECT_EQ(red.centre, (std::vector<double>{ 0, 0 }));
+  EXPECT_EQ(red.rows[0].rhs, 3.0);
+  EXPECT_EQ(red.rows[1].rhs, -3.0);
+  const Result r = Solve(m);
+  ASSERT_EQ(r.status, Status::Optimal);
+  EXPECT_EQ(m.FirstViolation(r.x), "");
+  // The root's bound is the tighter row's. The relaxation interpolates each (v - 0.3)^2 between 0 and 1:
+  // 0.09 + 0.4 v. With 2x + 3y >= 3 its minimum is at (0, 1), 0.58, the integer optimum; with 4x + 6y >= 5
+  // it would be at (0, 5/6), 0.18 + 0.4 * 5/6 = 0.513.
+  EXPECT_NEAR(r.rootBound, 0.58, 1e-12);
+  EXPECT_NEAR(r.objective, 0.58, 1e-12);
+  EXPECT_EQ(r.nodes, 1);
+}
+
+TEST(DualSimplex, RestoreStateReturnsToTheSavedBasisAndPoint)
+{
+  std::vector<long long> start;
+  const Model m = AxesModel(12, 3, start);
+  const ReducedProblem red = Presolve(m);
+  const RelaxedProblem p = BuildRelaxation(red);
+  for (BasisKind kind : { BasisKind::Sparse, BasisKind::Dense })
+  {
+    DualSimplex lp(p, MakeBasisFactor(kind));
+    std::vector<double> lower(red.n, -100.0), upper(red.n, 100.0);
+    lp.SetBounds(lower, upper);
+    lp.SetBasis(lp.InitialBasis());
+    ASSERT_EQ(lp.Solve(100000), LPStatus::Optimal);
+    const std::vector<RowRef> basis = lp.Basis();
+    const Eigen::VectorXd x = lp.X();
+    const double objective = lp.Objective();
+    lp.SaveState();
+    for (int trial = 0; trial < 5; ++trial)
+    {
+      std::vector<double> up = lower;
+      up[trial] = std::ceil(x[trial]) + 1.0; // a child's bound, then a few pivots
+      lp.SetBounds(up, upper);
+      lp.Solve(3 + trial);
+      lp.RestoreState();
+      EXPECT_EQ(lp.Basis(), basis);
+      EXPECT_NEAR((lp.X() - x).norm(), 0.0, 1e-9);
+      EXPECT_NEAR(lp.Objective(), objective, 1e-9 * (1.0 + std::abs(objective)));
+      // and it goes on from there: already optimal
+      const long before = lp.Iterations();
+      ASSERT_EQ(lp.Solve(100000), LPStatus::Optimal);
+      EXPECT_EQ(lp.Iterations(), before);
+    }
+  }
+}
+
+TEST(IntegerQP, ReliabilityAndPseudoCostBranchingProveTheSameOptimum)
+{
+  long reliabilityNodes = 0, pseudoCostNodes = 0;
+  for (unsigned seed = 1; seed <= 6; ++seed)
+  {
+    std::vector<long long> start;
+    const Model m = AxesModel(10, seed, start);
+    Options reliability, pseudoCost;
+    pseudoCost.branching = Branching::PseudoCost;
+    const Result a = Solve(m, reliability), b = Solve(m, pseudoCost);
+    ASSERT_EQ(a.status, Status::Optimal) << "seed " << seed;
+    ASSERT_EQ(b.status, Status::Optimal) << "seed " << seed;
+    EXPECT_NEAR(a.objective, b.objective, 1e-9 * (1.0 + std::abs(a.objective))) << "seed " << seed;
+    EXPECT_EQ(b.strongBranchings, 0);
+    EXPECT_EQ(m.FirstViolation(a.x), "");
+    reliabilityNodes += a.nodes;
+    pseudoCostNodes += b.nodes;
+    if (a.nodes > 1)
+      EXPECT_GT(a.strongBranchings, 0) << "seed " << seed;
+  }
+  std::cout << "nodes: reliability " << reliabilityNodes << ", pseudo-costs " << pseudoCostNodes << "\n";
+  EXPECT_GT(pseudoCostNodes, 6); // the models need branching
+  EXPECT_LE(reliabilityNodes, pseudoCostNodes);
+}
+
+TEST(BlockDescent, FreeSetsHoldEveryCouplingRowAtMostOnceAndAreMaximal)
+{
+  std::vector<long long> start;
+  const Model m = AxesModel(15, 7, start);
+  const ReducedProblem red = Presolve(m);
+  const std::vector<std::vector<int>> sets = FreeSets(red);
+  ASSERT_GE(sets.size(), 2u);
+  std::vector<int> covered(red.n, 0);
+  for (const auto& set : sets)
+  {
+    std::vector<char> in(red.n, 0);
+    for (int k : set)
+      in[k] = 1, covered[k] = 1;
+    for (const auto& row : red.rows)
+    {
+      const bool difference = row.cols.size() == 2 && row.vals[0] == -row.vals[1];
+      int free = 0;
+      for (int k : row.cols)
+        free += in[k];
+      if (!difference)
+        EXPECT_LE(free, 1) << row.name;
+    }
+    // maximal: every variable outside shares a coupling row with one inside
+    for (int k = 0; k < red.n; ++k)
+      if (!in[k])
+      {
+        bool blocked = false;
+        for (const auto& row : red.rows)
+          if (!(row.cols.size() == 2 && row.vals[0] == -row.vals[1]) &&
+            std::find(row.cols.begin(), row.cols.end(), k) != row.cols.end())
+            for (int j : row.cols)
+              blocked = blocked || (j != k && in[j]);
+        EXPECT_TRUE(blocked) << "variable " << k;
+      }
+  }
+  for (int k = 0; k < red.n; ++k)
+    EXPECT_TRUE(covered[k]) << "variable " << k << " is never free";
+  // Without coupling rows there is nothing to descend on.
+  Model chain;
+  chain.AddVariable("a");
+  chain.AddVariable("b");
+  chain.AddRow("d", { { 1, 1 }, { 0, -1 } }, Sense::GreaterEqual, 1);
+  chain.AddTarget(0, 1.0, 0.2);
+  EXPECT_TRUE(FreeSets(Presolve(chain)).empty());
+}
+
+TEST(BlockDescent, ImprovesAFeasibleStartWhichStaysFeasibleAndTheOptimumIsUnchanged)
+{
+  int improved = 0;
+  for (unsigned seed = 11; seed <= 16; ++seed)
+  {
+    std::vector<long long> start;
+    const Model m = AxesModel(20, seed, start);
+    ASSERT_EQ(m.FirstViolation(start), "");
+    const ReducedProblem red = Presolve(m);
+    std::vector<double> x(red.n);
+    for (size_t i = 0; i < start.size(); ++i)
+      x[red.classOf[i]] = static_cast<double>(start[i]) - red.offsetOf[i] - red.centre[red.classOf[i]];
+    const double before = ReducedObjective(red, x);
+    const BlockDescentStats stats = ImproveByBlocks(red, Options(), Clock::now(), x);
+    EXPECT_GT(stats.solves, 0);
+    EXPECT_TRUE(ReducedFeasible(red, x, red.lower, red.upper)) << "seed " << seed;
+    const double after = ReducedObjective(red, x);
+    EXPECT_LE(after, before);
+    improved += after < before - 1e-9;
+    for (double v : x)
+      EXPECT_EQ(v, std::round(v));
+    // The solve from the start proves the optimum found without it.
+    const Result withStart = Solve(m, Options(), &start), without = Solve(m);
+    ASSERT_EQ(withStart.status, Status::Optimal);
+    ASSERT_EQ(without.status, Status::Optimal);
+    EXPECT_TRUE(withStart.startUsed);
+    EXPECT_GT(withStart.blockSolves, 0);
+    EXPECT_EQ(without.blockSolves, 0);
+    EXPECT_NEAR(withStart.objective, without.objective, 1e-9 * (1.0 + std::abs(without.objective)));
+    EXPECT_LE(withStart.objective, m.Objective(start));
+  }
+  EXPECT_EQ(improved, 6); // the start is far from optimal every time
+}
