@@ -3,7 +3,8 @@
 
 Models: every LP file the alignment filter writes for the Data polycubes (./polycube-layout --method thesis
 --save-models), and random polycube-like models with 180 to 720 variables (Testing/Python/polycube_models.py).
-For each: variables, rows, our nodes and time, SCIP's and Gurobi's time (Gurobi only up to 200 variables,
+For each: variables, rows, our nodes and time (reliability branching, the default, then plain pseudo-cost
+branching beside it: `polycube-solve --branching`), SCIP's and Gurobi's time (Gurobi only up to 200 variables,
 its size-limited licence) with the ratio reference/ours, and whether each proved optimality within the time
 limit.
 Not a test: it prints figures (see BENCHMARKS.md for a run and the machine).
@@ -28,9 +29,10 @@ from reference_solvers import gurobi, scip  # noqa: E402
 SOLVE = os.path.join(ROOT, "build", "bin", "polycube-solve")
 
 
-def ours(path):
+def ours(path, branching="reliability"):
     start = time.perf_counter()
-    out = subprocess.run([SOLVE, "--quiet", path], capture_output=True, text=True, check=True).stdout
+    out = subprocess.run([SOLVE, "--quiet", "--branching", branching, path], capture_output=True, text=True,
+                         check=True).stdout
     wall = time.perf_counter() - start
     f = dict(re.findall(r"^(\w[\w ]*): (.*)$", out, re.M))
     return {"status": f["status"], "objective": float(f.get("objective", "nan")), "nodes": int(f["nodes"]),
@@ -72,15 +74,17 @@ def main():
             with open(path, "w") as f:
                 f.write(polycube_like_lp(seed, planes_per_axis=planes, pairs=planes // 2, coupling=planes // 4))
             files.append(("polycube-like %d vars" % (3 * planes), path))
-    print("| model | vars | rows | nodes | ours (s) | SCIP (s) | SCIP/ours | Gurobi (s) | Gurobi/ours |")
-    print("|---|---|---|---|---|---|---|---|---|")
+    print("| model | vars | rows | nodes | ours (s) | pseudo-cost nodes | pseudo-cost (s) | SCIP (s) | SCIP/ours "
+          "| Gurobi (s) | Gurobi/ours |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
     for label, path in files:
         mine = ours(path)
+        plain = ours(path, "pseudocost")
         s_time, s_ratio = cell(scip(path, args.time_limit), mine)
         g_time, g_ratio = cell(gurobi(path, args.time_limit), mine)
-        print("| %s | %d | %d | %d | %.3f | %s | %s | %s | %s |" % (
-            label, mine["variables"], mine["rows"], mine["nodes"], mine["time"], s_time, s_ratio, g_time, g_ratio),
-            flush=True)
+        print("| %s | %d | %d | %d | %.3f | %d | %.3f | %s | %s | %s | %s |" % (
+            label, mine["variables"], mine["rows"], mine["nodes"], mine["time"], plain["nodes"], plain["time"],
+            s_time, s_ratio, g_time, g_ratio), flush=True)
     print("\n(limit): the reference did not prove optimality within %g s (ratio shown as '>'); ≠: objectives differ."
           % args.time_limit)
 
