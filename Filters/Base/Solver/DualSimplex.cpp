@@ -205,20 +205,12 @@ double DualSimplex::ExplicitViolation(size_t k) const
   return this->P.rows[k].rhs - lhs;
 }
 
-// Candidate k of the row set, in RowRef order: the explicit rows, the lower bounds, the upper bounds, then
-// one secant per term (the one at the current point). Returns its violation and the row's norm.
-void DualSimplex::Candidate(size_t k, RowRef& ref, double& violation, double& norm) const
+// Candidate k of the row set after the explicit rows, in RowRef order: the lower bounds, the upper bounds,
+// then one secant per term (the one at the current point). Returns its violation and the row's norm.
+void DualSimplex::BoundOrSecantCandidate(size_t k, RowRef& ref, double& violation, double& norm) const
 {
   const Eigen::VectorXd& x = this->Primal;
-  const size_t rows = this->P.rows.size(), nc = static_cast<size_t>(this->P.numCoordinates);
-  if (k < rows)
-  {
-    ref = { RowRef::Explicit, static_cast<int>(k), 0 };
-    violation = this->ExplicitViolation(k);
-    norm = this->RowNorm[k];
-    return;
-  }
-  k -= rows;
+  const size_t nc = static_cast<size_t>(this->P.numCoordinates);
   if (k < 2 * nc)
   {
     const int j = static_cast<int>(k % nc);
@@ -256,18 +248,16 @@ bool DualSimplex::FindViolatedRow(RowRef& best, double& bestViolation) const
   auto scan = [&](size_t lo, size_t hi) {
     for (size_t k = lo; k < hi; ++k)
     {
+      RowRef ref;
       double violation, norm;
-      if (k < explicitRows) // the bulk, tested before a RowRef is made
+      if (k < explicitRows) // the bulk, inline
       {
+        ref = { RowRef::Explicit, static_cast<int>(k), 0 };
         violation = this->ExplicitViolation(k);
         norm = this->RowNorm[k];
-        if (violation <= kFeasibilityTolerance * (1.0 + norm))
-          continue;
-        if (found && !this->Bland && violation / norm <= bestViolation)
-          continue;
       }
-      RowRef ref;
-      this->Candidate(k, ref, violation, norm);
+      else
+        this->BoundOrSecantCandidate(k - explicitRows, ref, violation, norm);
       if (violation <= kFeasibilityTolerance * (1.0 + norm))
         continue;
       const double scaled = violation / norm;

@@ -34,7 +34,7 @@ private:
   bool Refactor();          // false when the basis is singular
   void RefactorOrRestart(); // refactors; on a singular basis restarts from InitialBasis()
   bool FindViolatedRow(RowRef& ref, double& violation) const;
-  void Candidate(size_t k, RowRef& ref, double& violation, double& norm) const;
+  void BoundOrSecantCandidate(size_t k, RowRef& ref, double& violation, double& norm) const;
   double ExplicitViolation(size_t k) const; // rhs - row . x of explicit row k (> 0: violated)
 
   const RelaxedProblem& P;
