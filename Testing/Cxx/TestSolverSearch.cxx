@@ -161,11 +161,10 @@ TEST(BlockDescent, FreeSetsHoldEveryCouplingRowAtMostOnceAndAreMaximal)
       in[k] = 1, covered[k] = 1;
     for (const auto& row : red.rows)
     {
-      const bool difference = row.cols.size() == 2 && row.vals[0] == -row.vals[1];
       int free = 0;
       for (int k : row.cols)
         free += in[k];
-      if (!difference)
+      if (!IsDifferenceRow(row))
         EXPECT_LE(free, 1) << row.name;
     }
     // maximal: every variable outside shares a coupling row with one inside
@@ -174,8 +173,7 @@ TEST(BlockDescent, FreeSetsHoldEveryCouplingRowAtMostOnceAndAreMaximal)
       {
         bool blocked = false;
         for (const auto& row : red.rows)
-          if (!(row.cols.size() == 2 && row.vals[0] == -row.vals[1]) &&
-            std::find(row.cols.begin(), row.cols.end(), k) != row.cols.end())
+          if (!IsDifferenceRow(row) && std::find(row.cols.begin(), row.cols.end(), k) != row.cols.end())
             for (int j : row.cols)
               blocked = blocked || (j != k && in[j]);
         EXPECT_TRUE(blocked) << "variable " << k;

@@ -14,11 +14,6 @@ namespace qp
 namespace
 {
 
-bool IsDifferenceRow(const SparseRow& row)
-{
-  return row.cols.size() == 2 && row.vals[0] == -row.vals[1];
-}
-
 // The problem over the variables of `inBlock` (free[k] >= 0: their new index), every other variable fixed at
 // x: rows with one free variable become its bounds, rows without any are dropped (x satisfies them), pair
 // terms with one free variable become its own quadratic terms. The constant is left out.
@@ -98,6 +93,11 @@ double Elapsed(Clock::time_point start)
 
 } // namespace
 
+bool IsDifferenceRow(const SparseRow& row)
+{
+  return row.cols.size() == 2 && row.vals[0] == -row.vals[1];
+}
+
 std::vector<std::vector<int>> FreeSets(const ReducedProblem& red)
 {
   // Two variables conflict when a coupling row (one that is not a difference row) holds both.
@@ -170,6 +170,7 @@ BlockDescentStats ImproveByBlocks(
       ++stats.solves;
       stats.nodes += out.nodes;
       stats.lpIterations += out.lpIterations;
+      stats.strongBranchings += out.strongBranchings;
       if (!out.haveIncumbent || out.touchedBox)
         continue;
       std::vector<double> candidate = x;

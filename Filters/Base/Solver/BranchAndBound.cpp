@@ -596,6 +596,7 @@ Result Solve(const Model& model, const Options& options, const std::vector<long 
     const BlockDescentStats improved = ImproveByBlocks(red, options, start, seed);
     result.nodes += improved.nodes;
     result.lpIterations += improved.lpIterations;
+    result.strongBranchings += improved.strongBranchings;
     result.blockSolves = improved.solves;
   }
   const SearchOutcome out = SolveReduced(red, options, start, haveSeed ? &seed : nullptr);
