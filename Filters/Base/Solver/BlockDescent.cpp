@@ -70,16 +70,16 @@ ReducedProblem Restrict(const ReducedProblem& red, const std::vector<int>& free,
     const bool integral = red.rowIntegral.empty() || red.rowIntegral[r];
     if (part.cols.size() == 1)
     {
-      // a x >= rhs: a bound, rounded to the integers as presolve rounds them
+      // a x >= rhs: a bound of x
       const int k = part.cols[0];
       const double a = part.vals[0];
       if (a > 0)
-        sub.lower[k] = std::max(sub.lower[k], std::ceil(rhs / a - 1e-9));
+        sub.lower[k] = std::max(sub.lower[k], IntegerBound(a, rhs));
       else
-        sub.upper[k] = std::min(sub.upper[k], std::floor(rhs / a + 1e-9));
+        sub.upper[k] = std::min(sub.upper[k], IntegerBound(a, rhs));
       continue;
     }
-    part.rhs = integral ? std::ceil(rhs - 1e-9) : rhs;
+    part.rhs = integral ? IntegerRightHandSide(rhs) : rhs;
     sub.rows.push_back(std::move(part));
     sub.rowIntegral.push_back(integral);
   }
@@ -146,7 +146,6 @@ BlockDescentStats ImproveByBlocks(
 {
   BlockDescentStats stats;
   const std::vector<std::vector<int>> sets = FreeSets(red);
-  stats.sets = static_cast<int>(sets.size());
   const double deadline = options.timeLimitSeconds > 0 ? kBlockDescentTimeShare * options.timeLimitSeconds : 0.0;
   Options sub = options;
   sub.maxNodes = std::min<long>(options.maxNodes, kBlockDescentNodes);

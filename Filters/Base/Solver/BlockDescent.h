@@ -21,7 +21,6 @@ namespace qp
 struct BlockDescentStats
 {
   long solves = 0, nodes = 0, lpIterations = 0, strongBranchings = 0;
-  int sets = 0;
 };
 
 // a x_i - a x_j >= r: a row of the network part; every other row is a coupling row.

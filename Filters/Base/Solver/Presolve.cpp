@@ -80,6 +80,16 @@ void DivideByCommonFactor(SparseRow& row)
 
 } // namespace
 
+double IntegerBound(double a, double value)
+{
+  return a > 0 ? std::ceil(value / a - 1e-9) : std::floor(value / a + 1e-9);
+}
+
+double IntegerRightHandSide(double value)
+{
+  return std::ceil(value - 1e-9);
+}
+
 ReducedProblem Presolve(const Model& model)
 {
   const int nOriginal = static_cast<int>(model.variables.size());
@@ -280,27 +290,24 @@ ReducedProblem Presolve(const Model& model)
         const int k = coefficient.begin()->first;
         const double a = sign * coefficient.begin()->second;
         if (a > 0)
-          tightenLower(k, std::ceil(value / a - 1e-9), "row " + row.name, static_cast<int>(r));
+          tightenLower(k, IntegerBound(a, value), "row " + row.name, static_cast<int>(r));
         else
-          tightenUpper(k, std::floor(value / a + 1e-9), "row " + row.name, static_cast<int>(r));
+          tightenUpper(k, IntegerBound(a, value), "row " + row.name, static_cast<int>(r));
         continue;
       }
       SparseRow sparse;
       sparse.name = row.name;
       sparse.origin = static_cast<int>(r);
-      bool integral = IsIntegral(value);
+      bool coefficientsIntegral = true;
       for (const auto& [k, a] : coefficient)
       {
         sparse.cols.push_back(k);
         sparse.vals.push_back(sign * a);
-        integral = integral && IsIntegral(a);
+        coefficientsIntegral = coefficientsIntegral && IsIntegral(sign * a);
       }
-      bool coefficientsIntegral = true;
-      for (double a : sparse.vals)
-        coefficientsIntegral = coefficientsIntegral && IsIntegral(a);
-      // An integer combination of integers is >= value iff it is >= ceil(value); and with g the gcd of the
-      // coefficients, iff (sum / g) >= ceil(ceil(value) / g): a stronger row for the LP, the same integers.
-      sparse.rhs = coefficientsIntegral ? std::ceil(value - 1e-9) : value;
+      // With integer coefficients the right-hand side rounds up; and with g the gcd of the coefficients,
+      // sum >= r iff (sum / g) >= ceil(r / g): a stronger row for the LP, the same integers.
+      sparse.rhs = coefficientsIntegral ? IntegerRightHandSide(value) : value;
       if (coefficientsIntegral)
         DivideByCommonFactor(sparse);
       red.rows.push_back(std::move(sparse));

@@ -49,5 +49,12 @@ public:
 
 ReducedProblem Presolve(const Model& model);
 
+// Rounding rows on integer variables, as presolve does and the problems derived from its result must:
+// a x >= value holds for an integer x iff x >= ceil(value / a) (a > 0) or x <= floor(value / a) (a < 0) —
+// the bound returned; an integer combination of integers is >= value iff it is >= ceil(value). The 1e-9
+// keeps a value that is an integer up to floating-point rounding from moving by one.
+double IntegerBound(double a, double value);
+double IntegerRightHandSide(double value);
+
 } // namespace qp
 } // namespace polycube
