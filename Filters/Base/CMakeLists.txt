@@ -36,6 +36,7 @@ add_library(PolycubeBase STATIC
   Solver/QPModel.cpp
   Solver/Presolve.cpp
   Solver/BasisFactor.cpp
+  Solver/ViolatedRows.cpp
   Solver/DualSimplex.cpp
   Solver/BranchAndBound.cpp
   Solver/BlockDescent.cpp

@@ -1,10 +1,11 @@
 // How the solver searches, beyond its exactness (TestIntegerQP.cxx): presolve's common-factor rounding,
-// the LP engine's saved state for strong branching, reliability against plain pseudo-cost branching, and the
+// the LP engine's saved state for strong branching, its incremental pricing set against a full scan, reliability against plain pseudo-cost branching, and the
 // block descent that improves a start.
 #include "Solver/BlockDescent.h"
 #include "Solver/DualSimplex.h"
 #include "Solver/IntegerQP.h"
 #include "Solver/Presolve.h"
+#include "Solver/ViolatedRows.h"
 
 #include <gtest/gtest.h>
 
@@ -84,6 +85,68 @@ TEST(Presolve, RowsAreDividedByTheirCoefficientsCommonFactor)
   EXPECT_NEAR(r.rootBound, 0.58, 1e-12);
   EXPECT_NEAR(r.objective, 0.58, 1e-12);
   EXPECT_EQ(r.nodes, 1);
+}
+
+// The pricing set chooses the row a scan of every candidate in order would (DualSimplex's rules before the
+// set: the first violated in Bland mode; the most violated, ties to the first; partially, the most violated
+// of the first segment from the cursor that has one), ties and wrapped segments included.
+TEST(ViolatedRows, ChoosesWhatAScanInCandidateOrderChooses)
+{
+  std::mt19937 rng(11);
+  for (int trial = 0; trial < 400; ++trial)
+  {
+    const size_t total = 1 + rng() % 300;
+    std::vector<double> scaled(total, 0.0); // 0: satisfied
+    ViolatedRows set;
+    set.Reset(total);
+    for (int change = 0; change < 3 * static_cast<int>(total); ++change)
+    {
+      const size_t k = rng() % total;
+      if (rng() % 3 == 0)
+      {
+        scaled[k] = 0.0;
+        set.Erase(k);
+      }
+      else
+      {
+        scaled[k] = 1.0 + static_cast<double>(rng() % 5); // few values: many ties
+        set.Set(k, scaled[k]);
+      }
+    }
+    size_t violated = 0;
+    for (double v : scaled)
+      violated += v > 0.0;
+    ASSERT_EQ(set.Empty(), violated == 0);
+    if (violated == 0)
+      continue;
+    size_t first = total, most = total;
+    for (size_t k = 0; k < total; ++k)
+      if (scaled[k] > 0.0)
+      {
+        first = std::min(first, k);
+        if (most == total || scaled[k] > scaled[most])
+          most = k;
+      }
+    EXPECT_EQ(set.First(), first);
+    EXPECT_EQ(set.Most(), most);
+    const size_t start = rng() % total, segment = 1 + rng() % total;
+    size_t expected = total, expectedNext = start, next = total;
+    for (size_t scanned = 0, at = start; scanned < total && expected == total;)
+    {
+      const size_t count = std::min(segment, total - scanned);
+      for (size_t i = 0; i < count; ++i)
+      {
+        const size_t k = (at + i) % total;
+        if (scaled[k] > 0.0 && (expected == total || scaled[k] > scaled[expected]))
+          expected = k;
+      }
+      scanned += count;
+      at = (at + count) % total;
+      expectedNext = at;
+    }
+    EXPECT_EQ(set.MostInFirstSegment(start, segment, next), expected);
+    EXPECT_EQ(next, expectedNext);
+  }
 }
 
 TEST(DualSimplex, RestoreStateReturnsToTheSavedBasisAndPoint)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 
 namespace polycube
@@ -16,6 +17,14 @@ constexpr double kPivotTolerance = 1e-9;
 constexpr double kDualTolerance = 1e-9;
 // From this many candidate rows on, the most violated row is looked for a segment at a time.
 constexpr size_t kPartialPricingRows = 40000;
+// When more than this share of the columns moved, the pricing evaluates every candidate again.
+constexpr double kFullPricingShare = 0.25;
+
+// Bit for bit (the incremental pricing must see every change a full scan would).
+bool SameBits(double a, double b)
+{
+  return std::memcmp(&a, &b, sizeof(double)) == 0;
+}
 
 double TermMinimum(const ConvexTerm& term)
 {
@@ -43,6 +52,32 @@ DualSimplex::DualSimplex(const RelaxedProblem& problem, std::unique_ptr<BasisFac
     }
     this->RowStart.push_back(static_cast<int>(this->RowCols.size()));
     this->RowNorm.push_back(std::sqrt(norm2));
+  }
+  // Which candidates each column's value enters (incremental pricing).
+  const size_t explicitRows = problem.rows.size(), nc = static_cast<size_t>(problem.numCoordinates);
+  std::vector<std::vector<size_t>> dependents(problem.numColumns);
+  for (size_t k = 0; k < explicitRows; ++k)
+    for (int i = this->RowStart[k]; i < this->RowStart[k + 1]; ++i)
+      dependents[this->RowCols[i]].push_back(k);
+  for (size_t j = 0; j < nc; ++j)
+  {
+    dependents[j].push_back(explicitRows + j);
+    dependents[j].push_back(explicitRows + nc + j);
+  }
+  for (size_t k = 0; k < problem.terms.size(); ++k)
+  {
+    const ConvexTerm& term = problem.terms[k];
+    for (const int column : { term.i, term.j, term.epigraph })
+      if (column >= 0)
+        dependents[column].push_back(explicitRows + 2 * nc + k);
+  }
+  this->DependentStart.push_back(0);
+  for (auto& list : dependents)
+  {
+    std::sort(list.begin(), list.end());
+    list.erase(std::unique(list.begin(), list.end()), list.end());
+    this->Dependents.insert(this->Dependents.end(), list.begin(), list.end());
+    this->DependentStart.push_back(static_cast<int>(this->Dependents.size()));
   }
 }
 
@@ -231,62 +266,108 @@ void DualSimplex::BoundOrSecantCandidate(size_t k, RowRef& ref, double& violatio
   norm = std::sqrt(1.0 + s * s * (term.j >= 0 ? 2.0 : 1.0));
 }
 
+void DualSimplex::Candidate(size_t k, RowRef& ref, double& violation, double& norm) const
+{
+  if (k < this->P.rows.size())
+  {
+    ref = { RowRef::Explicit, static_cast<int>(k), 0 };
+    violation = this->ExplicitViolation(k);
+    norm = this->RowNorm[k];
+  }
+  else
+    this->BoundOrSecantCandidate(k - this->P.rows.size(), ref, violation, norm);
+}
+
+void DualSimplex::EvaluateCandidate(size_t k)
+{
+  RowRef ref;
+  double violation, norm;
+  this->Candidate(k, ref, violation, norm);
+  if (violation <= kFeasibilityTolerance * (1.0 + norm))
+    this->Violated.Erase(k);
+  else
+    this->Violated.Set(k, violation / norm);
+}
+
+// Brings Violated to the current x and bounds: the candidates of the columns whose value changed since the
+// last update and the bounds that changed, or all of them when much moved.
+void DualSimplex::UpdateViolations()
+{
+  const size_t nc = static_cast<size_t>(this->P.numCoordinates), explicitRows = this->P.rows.size();
+  const size_t total = explicitRows + 2 * nc + this->P.terms.size();
+  const int n = this->P.numColumns;
+  std::vector<int> moved;
+  bool full = this->Violated.Total() != total || this->PricedPrimal.size() != this->Primal.size();
+  if (!full)
+  {
+    for (int j = 0; j < n; ++j)
+      if (!SameBits(this->Primal[j], this->PricedPrimal[j]))
+        moved.push_back(j);
+    full = static_cast<double>(moved.size()) > kFullPricingShare * n;
+  }
+  if (full)
+  {
+    this->Violated.Reset(total);
+    this->EvaluatedAt.assign(total, 0);
+    this->Update = 0;
+    for (size_t k = 0; k < total; ++k)
+      this->EvaluateCandidate(k);
+  }
+  else
+  {
+    if (++this->Update == 0) // wrapped around: no candidate may look evaluated already
+    {
+      std::fill(this->EvaluatedAt.begin(), this->EvaluatedAt.end(), 0);
+      this->Update = 1;
+    }
+    auto evaluate = [this](size_t k) {
+      if (this->EvaluatedAt[k] != this->Update)
+      {
+        this->EvaluatedAt[k] = this->Update;
+        this->EvaluateCandidate(k);
+      }
+    };
+    for (const int j : moved)
+      for (int d = this->DependentStart[j]; d < this->DependentStart[j + 1]; ++d)
+        evaluate(this->Dependents[d]);
+    for (size_t j = 0; j < nc; ++j)
+    {
+      if (!SameBits(this->Lower[j], this->PricedLower[j]))
+        evaluate(explicitRows + j);
+      if (!SameBits(this->Upper[j], this->PricedUpper[j]))
+        evaluate(explicitRows + nc + j);
+    }
+  }
+  this->PricedPrimal = this->Primal;
+  this->PricedLower = this->Lower;
+  this->PricedUpper = this->Upper;
+}
+
 // The most violated row (violation scaled by the row's norm); in Bland mode the first violated one in the
 // fixed order of RowRef, which guarantees termination under degeneracy. Large LPs price partially: from
 // where the last search stopped, a segment at a time, the most violated row of the first segments that
-// have one (a full scan costs as much as the rest of an iteration; optimality still takes a full scan).
-bool DualSimplex::FindViolatedRow(RowRef& best, double& bestViolation) const
+// have one (so the rows chosen move through the whole set). Optimality: no candidate violated.
+bool DualSimplex::FindViolatedRow(RowRef& best, double& bestViolation)
 {
+  this->UpdateViolations();
   bestViolation = 0.0;
-  bool found = false;
-  const size_t total = this->P.rows.size() + 2 * static_cast<size_t>(this->P.numCoordinates) + this->P.terms.size();
-  const bool partial = !this->Bland && total >= kPartialPricingRows;
-  const size_t segment = partial ? std::max<size_t>(kPartialPricingRows / 4, total / 16) : total;
-  size_t start = partial ? this->PricingCursor % total : 0;
-  const size_t explicitRows = this->P.rows.size();
-  // Candidates [lo, hi) in order; true when Bland's rule stops at the first violated one.
-  auto scan = [&](size_t lo, size_t hi) {
-    for (size_t k = lo; k < hi; ++k)
-    {
-      RowRef ref;
-      double violation, norm;
-      if (k < explicitRows) // the bulk, inline
-      {
-        ref = { RowRef::Explicit, static_cast<int>(k), 0 };
-        violation = this->ExplicitViolation(k);
-        norm = this->RowNorm[k];
-      }
-      else
-        this->BoundOrSecantCandidate(k - explicitRows, ref, violation, norm);
-      if (violation <= kFeasibilityTolerance * (1.0 + norm))
-        continue;
-      const double scaled = violation / norm;
-      if (!found || (!this->Bland && scaled > bestViolation))
-      {
-        best = ref;
-        bestViolation = scaled;
-        found = true;
-      }
-      if (this->Bland)
-        return true; // the first one in Bland mode
-    }
+  if (this->Violated.Empty())
     return false;
-  };
-  for (size_t scanned = 0; scanned < total;)
+  const size_t total = this->Violated.Total();
+  size_t k;
+  if (this->Bland)
+    k = this->Violated.First();
+  else if (total >= kPartialPricingRows)
   {
-    const size_t count = std::min(segment, total - scanned);
-    const size_t end = start + count;
-    if (scan(start, std::min(end, total)) || (end > total && scan(0, end - total)))
-      return true;
-    scanned += count;
-    start = (start + count) % total;
-    if (found && partial)
-    {
-      this->PricingCursor = start;
-      return true;
-    }
+    const size_t segment = std::max<size_t>(kPartialPricingRows / 4, total / 16);
+    k = this->Violated.MostInFirstSegment(this->PricingCursor % total, segment, this->PricingCursor);
   }
-  return found;
+  else
+    k = this->Violated.Most();
+  double violation, norm;
+  this->Candidate(k, best, violation, norm);
+  bestViolation = violation / norm;
+  return true;
 }
 
 LPStatus DualSimplex::Solve(long maxIterations, const std::function<bool()>& stop)

@@ -5,6 +5,7 @@
 
 #include "Solver/BasisFactor.h"
 #include "Solver/LPEngine.h"
+#include "Solver/ViolatedRows.h"
 
 namespace polycube
 {
@@ -33,9 +34,14 @@ private:
   void RowOf(const RowRef& ref, std::vector<int>& cols, std::vector<double>& vals, double& rhs) const;
   bool Refactor();          // false when the basis is singular
   void RefactorOrRestart(); // refactors; on a singular basis restarts from InitialBasis()
-  bool FindViolatedRow(RowRef& ref, double& violation) const;
+  bool FindViolatedRow(RowRef& ref, double& violation);
+  // Candidate k of the pricing (explicit rows, lower bounds, upper bounds, one secant per term): its row,
+  // how much x violates it and the row's norm.
+  void Candidate(size_t k, RowRef& ref, double& violation, double& norm) const;
   void BoundOrSecantCandidate(size_t k, RowRef& ref, double& violation, double& norm) const;
   double ExplicitViolation(size_t k) const; // rhs - row . x of explicit row k (> 0: violated)
+  void EvaluateCandidate(size_t k);         // into Violated
+  void UpdateViolations();                  // Violated for the current x and bounds
 
   const RelaxedProblem& P;
   std::vector<int> RowStart, RowCols; // the explicit rows, compressed: row k's terms are [RowStart[k], RowStart[k+1])
@@ -51,7 +57,16 @@ private:
   int Repairs = 0;
   long Restarts = 0; // restarts from the bound basis after a singular refactorization (RefactorOrRestart)
   std::vector<int> InfeasibleRows;
-  mutable size_t PricingCursor = 0; // partial pricing: where the next search starts
+  size_t PricingCursor = 0; // partial pricing: where the next search starts
+  // Incremental pricing: the violated candidates at PricedPrimal and the bounds Priced*, and per column the
+  // candidates whose violation depends on it (compressed: column j's are [DependentStart[j], ...[j+1])).
+  ViolatedRows Violated;
+  Eigen::VectorXd PricedPrimal;
+  std::vector<double> PricedLower, PricedUpper;
+  std::vector<int> DependentStart;
+  std::vector<size_t> Dependents;
+  std::vector<unsigned> EvaluatedAt; // per candidate: the update that last evaluated it
+  unsigned Update = 0;
   long Factorizations = 0;  // Refactor calls so far: a saved state's etas are valid while this stays
   struct State
   {
