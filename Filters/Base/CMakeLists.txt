@@ -35,6 +35,7 @@ add_library(PolycubeBase STATIC
   Candidates/PlaneGuards.cpp
   Solver/QPModel.cpp
   Solver/Presolve.cpp
+  Solver/SparseLU.cpp
   Solver/BasisFactor.cpp
   Solver/ViolatedRows.cpp
   Solver/DualSimplex.cpp

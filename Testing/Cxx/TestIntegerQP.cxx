@@ -5,6 +5,7 @@
 #include "Common/Error.h"
 #include "Solver/IntegerQP.h"
 #include "Solver/LPFormat.h"
+#include "Solver/SparseLU.h"
 
 #include <gtest/gtest.h>
 
@@ -612,6 +613,68 @@ TEST(BasisFactor, SparseAgreesWithTheDenseInverseThroughRowReplacements)
       rows[r].emplace_back(cols[k], vals[k]);
     if (sparse.WantsRefactor(pivot % 100 + 1) || pivot % 37 == 36)
       ASSERT_TRUE(sparse.Factor(n, rows));
+  }
+}
+
+// The basis LU solves exactly what a dense LU of the same matrix solves, on matrices shaped like simplex
+// bases (bound rows, difference rows, three-term rows, rows in any order so that pivoting is needed, repeated
+// entries summed), and reports singular ones (a repeated row, a dependent row, an empty column).
+TEST(SparseLU, SolvesBasisShapedMatricesAndRefusesSingularOnes)
+{
+  SplitMix64 rng{ 19 };
+  for (int trial = 0; trial < 60; ++trial)
+  {
+    const int n = 1 + trial % 40;
+    std::vector<std::vector<std::pair<int, double>>> rows(n);
+    std::vector<int> order(n);
+    for (int i = 0; i < n; ++i)
+      order[i] = i;
+    for (int i = n - 1; i > 0; --i)
+      std::swap(order[i], order[static_cast<int>(rng.Uniform() * (i + 1)) % (i + 1)]);
+    for (int r = 0; r < n; ++r)
+    {
+      // A triangular pattern through `order`, so the matrix is regular; rows placed in shuffled order.
+      const int c = order[r];
+      const int kind = static_cast<int>(rng.Uniform() * 3) % 3;
+      rows[r].emplace_back(c, kind == 0 ? 1.0 : 1.0 + 4.0 * rng.Uniform());
+      if (kind >= 1 && r > 0)
+        rows[r].emplace_back(order[static_cast<int>(rng.Uniform() * r) % r], -1.0);
+      if (kind == 2 && r > 1)
+      {
+        rows[r].emplace_back(order[static_cast<int>(rng.Uniform() * r) % r], 7.0 * rng.Uniform() - 3.0);
+        rows[r].emplace_back(c, 0.5); // a repeated entry: summed
+      }
+    }
+    Eigen::MatrixXd dense = Eigen::MatrixXd::Zero(n, n);
+    for (int r = 0; r < n; ++r)
+      for (const auto& [c, v] : rows[r])
+        dense(r, c) += v;
+    SparseLU lu;
+    ASSERT_TRUE(lu.Factor(n, rows)) << trial;
+    Eigen::VectorXd b(n);
+    for (int i = 0; i < n; ++i)
+      b[i] = i % 3 == 0 ? 0.0 : rng.Uniform() - 0.5; // zeros too: the solves skip them
+    Eigen::VectorXd x = b, y = b;
+    lu.Solve(x);
+    lu.SolveTransposed(y);
+    EXPECT_LT((dense * x - b).norm(), 1e-10 * (1.0 + b.norm())) << trial;
+    EXPECT_LT((dense.transpose() * y - b).norm(), 1e-10 * (1.0 + b.norm())) << trial;
+    if (n < 3)
+      continue;
+    auto singular = rows;
+    singular[1] = singular[0]; // a repeated row
+    EXPECT_FALSE(lu.Factor(n, singular)) << trial;
+    singular = rows;
+    singular[2] = rows[0]; // row 2 = row 0 + row 1: dependent
+    singular[2].insert(singular[2].end(), rows[1].begin(), rows[1].end());
+    EXPECT_FALSE(lu.Factor(n, singular)) << trial;
+    singular = rows;
+    const int emptied = order[0];
+    for (auto& row : singular)
+      for (auto& [c, v] : row)
+        if (c == emptied)
+          v = 0.0; // an empty column
+    EXPECT_FALSE(lu.Factor(n, singular)) << trial;
   }
 }
 

@@ -57,30 +57,18 @@ bool SparseBasisFactor::Factor(int n, const std::vector<std::vector<std::pair<in
   this->Etas.clear();
   this->EtaNonZeros = 0;
   this->FactorNonZeros = 0;
-  if (n == 0)
-    return true; // nothing to factor (SparseLU divides by the size)
-  std::vector<Eigen::Triplet<double>> entries;
-  for (int r = 0; r < n; ++r)
-    for (const auto& [c, v] : rows[r])
-      entries.emplace_back(r, c, v);
-  Eigen::SparseMatrix<double> B(n, n);
-  B.setFromTriplets(entries.begin(), entries.end());
-  B.makeCompressed();
-  this->LU.analyzePattern(B);
-  this->LU.factorize(B);
-  if (this->LU.info() != Eigen::Success)
+  if (!this->LU.Factor(n, rows))
     return false;
-  this->FactorNonZeros = static_cast<long>(this->LU.nnzL() + this->LU.nnzU());
-  // A rank-deficient basis can factorize with a tiny pivot: check that solves stay finite.
-  const Eigen::VectorXd probe = this->LU.solve(Eigen::VectorXd::Ones(n));
+  this->FactorNonZeros = this->LU.NonZeros();
+  // A nearly rank-deficient basis can factor with a small pivot: check that solves stay finite.
+  Eigen::VectorXd probe = Eigen::VectorXd::Ones(n);
+  this->LU.Solve(probe);
   return probe.allFinite();
 }
 
 Eigen::VectorXd SparseBasisFactor::Solve(const Eigen::VectorXd& h) const
 {
   // B_k^-1 = B_0^-1 F_1^-1 ... F_k^-1: the last eta first. F^-1 y changes y_r only.
-  if (this->N == 0)
-    return Eigen::VectorXd(0);
   Eigen::VectorXd y = h;
   for (auto e = this->Etas.rbegin(); e != this->Etas.rend(); ++e)
   {
@@ -89,7 +77,8 @@ Eigen::VectorXd SparseBasisFactor::Solve(const Eigen::VectorXd& h) const
       s -= e->value[k] * y[e->index[k]];
     y[e->row] = s / e->pivot;
   }
-  return this->LU.solve(y);
+  this->LU.Solve(y);
+  return y;
 }
 
 Eigen::VectorXd SparseBasisFactor::SolveTransposed(const std::vector<int>& cols, const std::vector<double>& vals) const
@@ -103,9 +92,8 @@ Eigen::VectorXd SparseBasisFactor::SolveTransposed(const std::vector<int>& cols,
 Eigen::VectorXd SparseBasisFactor::SolveTransposed(const Eigen::VectorXd& g) const
 {
   // B_k^-T = F_k^-T ... F_1^-T B_0^-T: the first eta first. F^-T y: v_r = y_r / w_r, v_j = y_j - w_j v_r.
-  if (this->N == 0)
-    return Eigen::VectorXd(0);
-  Eigen::VectorXd v = this->LU.transpose().solve(g);
+  Eigen::VectorXd v = g;
+  this->LU.SolveTransposed(v);
   for (const Eta& e : this->Etas)
   {
     const double vr = v[e.row] / e.pivot;

@@ -1,14 +1,14 @@
 // The basis matrix of the dual simplex (its n active rows, n = columns) as the simplex needs it: solves with
 // it and with its transpose, and the replacement of one row at a pivot. Two representations:
-//   SparseBasisFactor  a sparse LU of the basis (Eigen's SparseLU) with product-form row etas between
+//   SparseBasisFactor  a sparse LU of the basis (SparseLU.h) with product-form row etas between
 //                      refactorizations (memory proportional to the nonzeros): the solver's;
 //   DenseBasisInverse  the explicit inverse, rank-one updates (O(n^2) memory and per pivot): the solver's
 //                      first engine, kept to cross-check the sparse one.
 #pragma once
 
+#include "Solver/SparseLU.h"
+
 #include <Eigen/Core>
-#include <Eigen/SparseCore>
-#include <Eigen/SparseLU>
 
 #include <memory>
 #include <vector>
@@ -78,7 +78,7 @@ private:
     std::vector<double> value;
   };
   int N = 0;
-  mutable Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> LU; // its transposed solve is not const
+  SparseLU LU;
   long FactorNonZeros = 0;
   long EtaNonZeros = 0;
   std::vector<Eta> Etas;

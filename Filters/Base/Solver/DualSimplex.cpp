@@ -330,13 +330,22 @@ void DualSimplex::UpdateViolations()
     for (const int j : moved)
       for (int d = this->DependentStart[j]; d < this->DependentStart[j + 1]; ++d)
         evaluate(this->Dependents[d]);
+    for (const int j : moved)
+      this->PricedPrimal[j] = this->Primal[j];
     for (size_t j = 0; j < nc; ++j)
     {
       if (!SameBits(this->Lower[j], this->PricedLower[j]))
+      {
         evaluate(explicitRows + j);
+        this->PricedLower[j] = this->Lower[j];
+      }
       if (!SameBits(this->Upper[j], this->PricedUpper[j]))
+      {
         evaluate(explicitRows + nc + j);
+        this->PricedUpper[j] = this->Upper[j];
+      }
     }
+    return;
   }
   this->PricedPrimal = this->Primal;
   this->PricedLower = this->Lower;

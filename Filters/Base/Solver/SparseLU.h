@@ -1,0 +1,47 @@
+// A sparse LU factorization for the simplex basis, P A Q = L U (L unit lower, U upper triangular): the
+// columns ordered by COLAMD (Eigen's ordering), then left-looking elimination column by column (each column
+// a sparse triangular solve over the reach of its nonzeros) with threshold partial pivoting. The basis of
+// the alignment LPs is a few entries per row, and the vectors the simplex solves with are as sparse (a
+// pivot changes a few dozen coordinates out of thousands), so the solves skip every zero instead of
+// sweeping the factors as a supernodal LU does.
+#pragma once
+
+#include <Eigen/Core>
+
+#include <utility>
+#include <vector>
+
+namespace polycube
+{
+namespace qp
+{
+
+class SparseLU
+{
+public:
+  // A (n x n) from its rows: rows[r] holds (column, value) pairs. False when A is singular (numerically).
+  bool Factor(int n, const std::vector<std::vector<std::pair<int, double>>>& rows);
+  long NonZeros() const; // of L and U
+  void Solve(Eigen::VectorXd& x) const;           // x := A^-1 x
+  void SolveTransposed(Eigen::VectorXd& x) const; // x := A^-T x
+
+private:
+  // Compressed columns of a triangle's off-diagonal entries; its diagonal apart (empty: unit diagonal).
+  struct Triangle
+  {
+    std::vector<int> start, index;
+    std::vector<double> value, diagonal;
+  };
+  // x := T^-1 x for the lower (forward) or upper (backward) triangle T, skipping zeros.
+  static void SolveTriangle(const Triangle& t, bool lower, Eigen::VectorXd& x);
+  static Triangle Transposed(const Triangle& t, int n);
+
+  int N = 0;
+  std::vector<int> PivotOfRow;  // original row -> its pivot position
+  std::vector<int> ColumnAt;    // pivot position -> original column
+  Triangle L, U, LT, UT;        // LT, UT: the transposes, for the transposed solves
+  mutable Eigen::VectorXd Work; // in pivot order
+};
+
+} // namespace qp
+} // namespace polycube
