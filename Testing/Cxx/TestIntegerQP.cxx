@@ -598,6 +598,16 @@ TEST(BasisFactor, SparseAgreesWithTheDenseInverseThroughRowReplacements)
     ASSERT_LT((dense.Solve(h) - sparse.Solve(h)).norm(), 1e-9 * (1.0 + dense.Solve(h).norm())) << pivot;
     ASSERT_LT((dense.SolveTransposed(h) - sparse.SolveTransposed(h)).norm(), 1e-9 * (1.0 + dense.SolveTransposed(h).norm()));
     ASSERT_LT((dense.InverseColumn(pivot % n) - sparse.InverseColumn(pivot % n)).norm(), 1e-9 * (1.0 + dense.InverseColumn(pivot % n).norm()));
+    // The sparse-vector solves (what the simplex iterates with) through the same etas.
+    SparseVector unit;
+    unit.Resize(n);
+    unit.Add(pivot % n, 1.0);
+    SparseVector transposedUnit = unit;
+    sparse.Solve(unit);
+    sparse.SolveTransposed(transposedUnit);
+    ASSERT_LT((unit.values - dense.InverseColumn(pivot % n)).norm(), 1e-9 * (1.0 + unit.values.norm())) << pivot;
+    ASSERT_LT((transposedUnit.values - dense.SolveTransposed(Eigen::VectorXd::Unit(n, pivot % n))).norm(),
+      1e-9 * (1.0 + transposedUnit.values.norm())) << pivot;
     // Replace a row by a new sparse one with a safe pivot, as the simplex does.
     const int r = static_cast<int>(rng.Uniform() * n) % n;
     std::vector<int> cols{ r, static_cast<int>(rng.Uniform() * n) % n };
@@ -607,7 +617,17 @@ TEST(BasisFactor, SparseAgreesWithTheDenseInverseThroughRowReplacements)
     if (std::abs(w[r]) < 1e-3)
       continue;
     dense.ReplaceRow(r, w);
-    sparse.ReplaceRow(r, w);
+    if (pivot % 2 == 0)
+      sparse.ReplaceRow(r, w);
+    else
+    {
+      SparseVector ws;
+      ws.Resize(n);
+      for (int i = 0; i < n; ++i)
+        if (w[i] != 0.0)
+          ws.Add(i, w[i]);
+      sparse.ReplaceRow(r, ws);
+    }
     rows[r].clear();
     for (size_t k = 0; k < cols.size(); ++k)
       rows[r].emplace_back(cols[k], vals[k]);
@@ -659,6 +679,20 @@ TEST(SparseLU, SolvesBasisShapedMatricesAndRefusesSingularOnes)
     lu.SolveTransposed(y);
     EXPECT_LT((dense * x - b).norm(), 1e-10 * (1.0 + b.norm())) << trial;
     EXPECT_LT((dense.transpose() * y - b).norm(), 1e-10 * (1.0 + b.norm())) << trial;
+    // On sparse vectors (one or two nonzeros, as the simplex's are): the same solution, nonzeros listed.
+    for (const bool transposed : { false, true })
+    {
+      SparseVector v;
+      v.Resize(n);
+      v.Add(trial % n, 1.0);
+      v.Add((7 * trial + 3) % n, -0.5);
+      const Eigen::VectorXd rhs = v.values;
+      transposed ? lu.SolveTransposed(v) : lu.Solve(v);
+      const Eigen::VectorXd residual = (transposed ? Eigen::MatrixXd(dense.transpose()) : dense) * v.values - rhs;
+      EXPECT_LT(residual.norm(), 1e-10 * (1.0 + rhs.norm())) << trial << (transposed ? " transposed" : "");
+      for (int i = 0; i < n; ++i)
+        EXPECT_TRUE(v.values[i] == 0.0 || v.listed[i]) << trial << " index " << i << " nonzero but not listed";
+    }
     if (n < 3)
       continue;
     auto singular = rows;

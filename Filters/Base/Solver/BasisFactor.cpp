@@ -15,9 +15,10 @@ namespace
 {
 // Dense: refactor (O(n^3)) about every n pivots, so it costs no more than the O(n^2) updates in between.
 constexpr int kMinDenseRefactorInterval = 100;
-// Sparse: refactor when the etas hold more nonzeros than this many factorizations, or after this many pivots.
-constexpr double kEtaToFactorRatio = 4.0;
-constexpr int kMaxSparseRefactorInterval = 100;
+// Sparse: refactor when the etas hold more nonzeros than this many factorizations, or after this many pivots
+// (the solves skip zeros, so etas cost what they hold; measured on the skyline models, benchmarks/).
+constexpr double kEtaToFactorRatio = 0.5;
+constexpr int kMaxSparseRefactorInterval = 500;
 } // namespace
 
 bool DenseBasisInverse::Factor(int n, const std::vector<std::vector<std::pair<int, double>>>& rows)
@@ -44,6 +45,25 @@ void DenseBasisInverse::ReplaceRow(int r, const Eigen::VectorXd& w)
   Eigen::VectorXd z = w;
   z[r] -= 1.0;
   this->Inverse.noalias() -= (u / w[r]) * z.transpose();
+}
+
+// The dense inverse on sparse vectors: a dense product, the nonzeros listed.
+static void ListNonZeros(const Eigen::VectorXd& v, SparseVector& x)
+{
+  x.Clear();
+  for (int i = 0; i < v.size(); ++i)
+    if (v[i] != 0.0)
+      x.Add(i, v[i]);
+}
+
+void DenseBasisInverse::Solve(SparseVector& x) const
+{
+  ListNonZeros(this->Inverse * x.values, x);
+}
+
+void DenseBasisInverse::SolveTransposed(SparseVector& g) const
+{
+  ListNonZeros(this->Inverse.transpose() * g.values, g);
 }
 
 bool DenseBasisInverse::WantsRefactor(int pivotsSinceFactor) const
@@ -79,6 +99,33 @@ Eigen::VectorXd SparseBasisFactor::Solve(const Eigen::VectorXd& h) const
   }
   this->LU.Solve(y);
   return y;
+}
+
+void SparseBasisFactor::Solve(SparseVector& y) const
+{
+  for (auto e = this->Etas.rbegin(); e != this->Etas.rend(); ++e)
+  {
+    double s = y.values[e->row];
+    for (size_t k = 0; k < e->index.size(); ++k)
+      s -= e->value[k] * y.values[e->index[k]];
+    if (s != 0.0)
+      y.List(e->row);
+    y.values[e->row] = s / e->pivot;
+  }
+  this->LU.Solve(y);
+}
+
+void SparseBasisFactor::SolveTransposed(SparseVector& v) const
+{
+  this->LU.SolveTransposed(v);
+  for (const Eta& e : this->Etas)
+  {
+    const double vr = v.values[e.row] / e.pivot;
+    v.values[e.row] = vr;
+    if (vr != 0.0)
+      for (size_t k = 0; k < e.index.size(); ++k)
+        v.Add(e.index[k], -e.value[k] * vr);
+  }
 }
 
 Eigen::VectorXd SparseBasisFactor::SolveTransposed(const std::vector<int>& cols, const std::vector<double>& vals) const
@@ -123,6 +170,29 @@ void SparseBasisFactor::ReplaceRow(int r, const Eigen::VectorXd& w)
       e.index.push_back(j);
       e.value.push_back(w[j]);
     }
+  this->AddEta(std::move(e));
+}
+
+void SparseBasisFactor::ReplaceRow(int r, const SparseVector& w)
+{
+  Eta e;
+  e.row = r;
+  e.pivot = w.values[r];
+  std::vector<int> nonzeros;
+  for (const int j : w.pattern)
+    if (j != r && w.values[j] != 0.0)
+      nonzeros.push_back(j);
+  std::sort(nonzeros.begin(), nonzeros.end()); // the order the dense version has
+  for (const int j : nonzeros)
+  {
+    e.index.push_back(j);
+    e.value.push_back(w.values[j]);
+  }
+  this->AddEta(std::move(e));
+}
+
+void SparseBasisFactor::AddEta(Eta e)
+{
   this->EtaNonZeros += static_cast<long>(e.index.size()) + 1;
   this->Etas.push_back(std::move(e));
 }

@@ -33,6 +33,10 @@ public:
   virtual Eigen::VectorXd InverseColumn(int r) const = 0;
   // Row r of B replaced by g, where w = B^-T g (so w_r, the pivot, is not 0).
   virtual void ReplaceRow(int r, const Eigen::VectorXd& w) = 0;
+  // The same on sparse vectors (what the simplex iterates with: a pivot touches a few dozen of thousands).
+  virtual void Solve(SparseVector& x) const = 0;           // x := B^-1 x
+  virtual void SolveTransposed(SparseVector& g) const = 0; // g := B^-T g
+  virtual void ReplaceRow(int r, const SparseVector& w) = 0;
   // Whether the updates since the last Factor call for a refactorization now.
   virtual bool WantsRefactor(int pivotsSinceFactor) const = 0;
   // Undo the row replacements after the first `pivots` since the last Factor call; false when this
@@ -49,6 +53,9 @@ public:
   Eigen::VectorXd SolveTransposed(const Eigen::VectorXd& g) const override { return this->Inverse.transpose() * g; }
   Eigen::VectorXd InverseColumn(int r) const override { return this->Inverse.col(r); }
   void ReplaceRow(int r, const Eigen::VectorXd& w) override;
+  void Solve(SparseVector& x) const override;
+  void SolveTransposed(SparseVector& g) const override;
+  void ReplaceRow(int r, const SparseVector& w) override { this->ReplaceRow(r, w.values); }
   bool WantsRefactor(int pivotsSinceFactor) const override;
   bool KeepFirstPivots(int) override { return false; } // the updates overwrite the inverse
 
@@ -65,6 +72,9 @@ public:
   Eigen::VectorXd SolveTransposed(const Eigen::VectorXd& g) const override;
   Eigen::VectorXd InverseColumn(int r) const override;
   void ReplaceRow(int r, const Eigen::VectorXd& w) override;
+  void Solve(SparseVector& x) const override;
+  void SolveTransposed(SparseVector& g) const override;
+  void ReplaceRow(int r, const SparseVector& w) override;
   bool WantsRefactor(int pivotsSinceFactor) const override;
   bool KeepFirstPivots(int pivots) override; // drops the later etas
 
@@ -82,6 +92,7 @@ private:
   long FactorNonZeros = 0;
   long EtaNonZeros = 0;
   std::vector<Eta> Etas;
+  void AddEta(Eta e);
 };
 
 enum class BasisKind : int;

@@ -39,6 +39,8 @@ DualSimplex::DualSimplex(const RelaxedProblem& problem, std::unique_ptr<BasisFac
 {
   this->Lower.assign(problem.numCoordinates, 0.0);
   this->Upper.assign(problem.numCoordinates, 0.0);
+  this->RowVector.Resize(problem.numColumns);
+  this->Direction.Resize(problem.numColumns);
   // The explicit rows packed once (pricing scans them every iteration).
   this->RowStart.push_back(0);
   for (const SparseRow& row : problem.rows)
@@ -83,18 +85,31 @@ DualSimplex::DualSimplex(const RelaxedProblem& problem, std::unique_ptr<BasisFac
 
 void DualSimplex::SetBounds(const std::vector<double>& lower, const std::vector<double>& upper)
 {
+  // Bound values are right-hand sides: the basis (and its dual feasibility) stays and x moves by
+  // B^-1 (h' - h), where only the active bound rows of the changed bounds differ (a branching: one).
+  SparseVector& change = this->Direction;
+  change.Clear();
+  if (!this->BasisRows.empty())
+    for (int r = 0; r < this->P.numColumns; ++r)
+    {
+      const RowRef& ref = this->BasisRows[r];
+      if (ref.kind == RowRef::Lower && lower[ref.index] != this->Lower[ref.index])
+        change.Add(r, lower[ref.index] - this->Lower[ref.index]);
+      else if (ref.kind == RowRef::Upper && upper[ref.index] != this->Upper[ref.index])
+        change.Add(r, this->Upper[ref.index] - upper[ref.index]); // the row is -x >= -upper
+    }
   this->Lower = lower;
   this->Upper = upper;
-  if (!this->BasisRows.empty())
-  {
-    // Bound values are right-hand sides: x moves, the basis (and its dual feasibility) stays.
-    Eigen::VectorXd h(this->P.numColumns);
-    std::vector<int> cols;
-    std::vector<double> vals;
-    for (int r = 0; r < this->P.numColumns; ++r)
-      this->RowOf(this->BasisRows[r], cols, vals, h[r]);
-    this->Primal = this->Factor->Solve(h);
-  }
+  this->BoundsChanged = true;
+  if (change.pattern.empty())
+    return;
+  this->Factor->Solve(change);
+  for (const int j : change.pattern)
+    if (change.values[j] != 0.0)
+    {
+      this->Primal[j] += change.values[j];
+      this->Moved.push_back(j);
+    }
 }
 
 std::vector<RowRef> DualSimplex::InitialBasis() const
@@ -195,6 +210,7 @@ bool DualSimplex::Refactor()
   if (!this->Factor->Factor(n, rows))
     return false;
   this->Primal = this->Factor->Solve(h);
+  this->PrimalReset = true;
   Eigen::VectorXd c(n);
   for (int j = 0; j < n; ++j)
     c[j] = this->P.cost[j];
@@ -213,6 +229,8 @@ void DualSimplex::RestoreState()
   this->Lower = this->Saved.lower;
   this->Upper = this->Saved.upper;
   this->BasisRows = this->Saved.basis;
+  this->BoundsChanged = true;
+  this->PrimalReset = true;
   // The same factorization with the later etas dropped is the saved basis exactly.
   if (this->Saved.factorizations == this->Factorizations && this->Factor->KeepFirstPivots(this->Saved.sinceRefactor))
   {
@@ -296,15 +314,22 @@ void DualSimplex::UpdateViolations()
   const size_t nc = static_cast<size_t>(this->P.numCoordinates), explicitRows = this->P.rows.size();
   const size_t total = explicitRows + 2 * nc + this->P.terms.size();
   const int n = this->P.numColumns;
+  // The columns that moved: from the pivots, or by comparison after x was computed anew.
   std::vector<int> moved;
   bool full = this->Violated.Total() != total || this->PricedPrimal.size() != this->Primal.size();
-  if (!full)
+  if (!full && this->PrimalReset)
   {
     for (int j = 0; j < n; ++j)
       if (!SameBits(this->Primal[j], this->PricedPrimal[j]))
         moved.push_back(j);
     full = static_cast<double>(moved.size()) > kFullPricingShare * n;
   }
+  else
+    moved.swap(this->Moved);
+  this->Moved.clear();
+  this->PrimalReset = false;
+  const bool boundsChanged = this->BoundsChanged;
+  this->BoundsChanged = false;
   if (full)
   {
     this->Violated.Reset(total);
@@ -332,7 +357,7 @@ void DualSimplex::UpdateViolations()
         evaluate(this->Dependents[d]);
     for (const int j : moved)
       this->PricedPrimal[j] = this->Primal[j];
-    for (size_t j = 0; j < nc; ++j)
+    for (size_t j = 0; boundsChanged && j < nc; ++j)
     {
       if (!SameBits(this->Lower[j], this->PricedLower[j]))
       {
@@ -409,32 +434,41 @@ LPStatus DualSimplex::Solve(long maxIterations, const std::function<bool()>& sto
     }
     double h = 0.0;
     this->RowOf(entering, cols, vals, h);
-    // w: the entering row in the basis rows' coordinates (w = B^-T g).
-    const Eigen::VectorXd w = this->Factor->SolveTransposed(cols, vals);
+    // w: the entering row in the basis rows' coordinates (w = B^-T g), sparse.
+    SparseVector& w = this->RowVector;
+    w.Clear();
+    for (size_t k = 0; k < cols.size(); ++k)
+      w.Add(cols[k], vals[k]);
+    this->Factor->SolveTransposed(w);
     // Dual ratio test (Harris, two passes): keep lambda - theta w >= 0, allowing each lambda a tolerance of
     // kDualTolerance; among the rows that reach the bound first within it, take the largest pivot w_i —
-    // small pivots make the basis ill-conditioned.
+    // small pivots make the basis ill-conditioned (ties: the first row).
     double thetaMax = INFINITY;
-    for (int i = 0; i < n; ++i)
-      if (w[i] > kPivotTolerance)
-        thetaMax = std::min(thetaMax, (std::max(0.0, this->Dual[i]) + kDualTolerance) / w[i]);
+    for (const int i : w.pattern)
+      if (w.values[i] > kPivotTolerance)
+        thetaMax = std::min(thetaMax, (std::max(0.0, this->Dual[i]) + kDualTolerance) / w.values[i]);
     int leaving = -1;
-    for (int i = 0; i < n; ++i)
+    for (const int i : w.pattern)
     {
-      if (w[i] <= kPivotTolerance || std::max(0.0, this->Dual[i]) / w[i] > thetaMax)
+      const double wi = w.values[i];
+      if (wi <= kPivotTolerance || std::max(0.0, this->Dual[i]) / wi > thetaMax)
         continue;
-      if (leaving < 0 || (this->Bland ? this->BasisRows[i] < this->BasisRows[leaving] : w[i] > w[leaving]))
+      if (leaving < 0 ||
+        (this->Bland ? this->BasisRows[i] < this->BasisRows[leaving]
+                     : (wi > w.values[leaving] || (wi == w.values[leaving] && i < leaving))))
         leaving = i;
     }
-    const double theta = leaving >= 0 ? std::max(0.0, this->Dual[leaving]) / w[leaving] : 0.0;
+    const double theta = leaving >= 0 ? std::max(0.0, this->Dual[leaving]) / w.values[leaving] : 0.0;
     if (leaving < 0)
     {
       // g = sum w_i g_Bi with all w_i <= 0: the entering row contradicts the active rows (Farkas).
       this->InfeasibleRows.clear();
       if (entering.kind == RowRef::Explicit)
         this->InfeasibleRows.push_back(entering.index);
-      for (int i = 0; i < n; ++i)
-        if (w[i] < -kPivotTolerance && this->BasisRows[i].kind == RowRef::Explicit)
+      std::vector<int> active(w.pattern);
+      std::sort(active.begin(), active.end());
+      for (const int i : active)
+        if (w.values[i] < -kPivotTolerance && this->BasisRows[i].kind == RowRef::Explicit)
           this->InfeasibleRows.push_back(this->BasisRows[i].index);
       return LPStatus::Infeasible;
     }
@@ -447,10 +481,22 @@ LPStatus DualSimplex::Solve(long maxIterations, const std::function<bool()>& sto
       return s;
     }();
     this->Factor->ReplaceRow(leaving, w);
-    this->Dual -= theta * w;
+    for (const int i : w.pattern)
+      this->Dual[i] -= theta * w.values[i];
     this->Dual[leaving] = theta;
     this->BasisRows[leaving] = entering;
-    this->Primal += this->Factor->InverseColumn(leaving) * (h - lhs);
+    // x moves along B^-1 e_leaving (the new basis) until the entering row holds.
+    SparseVector& d = this->Direction;
+    d.Clear();
+    d.Add(leaving, 1.0);
+    this->Factor->Solve(d);
+    const double step = h - lhs;
+    for (const int j : d.pattern)
+      if (d.values[j] != 0.0)
+      {
+        this->Primal[j] += d.values[j] * step;
+        this->Moved.push_back(j);
+      }
     if (this->Factor->WantsRefactor(++this->SinceRefactor))
     {
       const long restarts = this->Restarts;

@@ -67,6 +67,10 @@ private:
   std::vector<size_t> Dependents;
   std::vector<unsigned> EvaluatedAt; // per candidate: the update that last evaluated it
   unsigned Update = 0;
+  std::vector<int> Moved;   // the columns the pivots since the last update moved
+  bool PrimalReset = true;  // x computed anew since the last update (compare it with PricedPrimal)
+  bool BoundsChanged = true;
+  SparseVector RowVector, Direction; // an iteration's w = B^-T g and B^-1 e_leaving
   long Factorizations = 0;  // Refactor calls so far: a saved state's etas are valid while this stays
   struct State
   {

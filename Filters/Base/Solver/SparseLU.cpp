@@ -17,12 +17,40 @@ namespace
 constexpr double kPivotThreshold = 0.1;
 // Smaller pivots (relative to the column's largest entry of A) mean a singular basis.
 constexpr double kSingularPivot = 1e-11;
+// A sparse solve sweeps the whole triangle instead of following the reach from this share of nonzeros on.
+constexpr double kSweepShare = 0.05;
 } // namespace
+
+void SparseVector::Resize(int n)
+{
+  this->values = Eigen::VectorXd::Zero(n);
+  this->pattern.clear();
+  this->listed.assign(n, 0);
+}
+
+void SparseVector::Add(int i, double value)
+{
+  this->List(i);
+  this->values[i] += value;
+}
+
+void SparseVector::Clear()
+{
+  for (const int i : this->pattern)
+  {
+    this->values[i] = 0.0;
+    this->listed[i] = 0;
+  }
+  this->pattern.clear();
+}
 
 bool SparseLU::Factor(int n, const std::vector<std::vector<std::pair<int, double>>>& rows)
 {
   this->N = n;
   this->Work = Eigen::VectorXd::Zero(n);
+  this->WorkVector.Resize(n);
+  this->Mark.assign(n, 0);
+  this->Visit = 0;
   // A by columns (duplicates summed), and each row's count (the sparsity the pivot choice prefers).
   std::vector<Eigen::Triplet<double>> entries;
   std::vector<int> rowCount(n, 0);
@@ -152,6 +180,12 @@ bool SparseLU::Factor(int n, const std::vector<std::vector<std::pair<int, double
   }
   for (int& i : l.index)
     i = this->PivotOfRow[i];
+  this->RowAt.assign(n, 0);
+  this->PivotPositionOfColumn.assign(n, 0);
+  for (int i = 0; i < n; ++i)
+    this->RowAt[this->PivotOfRow[i]] = i;
+  for (int k = 0; k < n; ++k)
+    this->PivotPositionOfColumn[this->ColumnAt[k]] = k;
   this->LT = Transposed(l, n);
   this->UT = Transposed(u, n);
   this->UT.diagonal = u.diagonal;
@@ -223,6 +257,108 @@ void SparseLU::SolveTransposed(Eigen::VectorXd& x) const
   SolveTriangle(this->LT, false, y);
   for (int i = 0; i < this->N; ++i)
     x[i] = y[this->PivotOfRow[i]];
+}
+
+void SparseLU::SolveTriangle(const Triangle& t, bool lower) const
+{
+  SparseVector& x = this->WorkVector;
+  const int n = this->N;
+  const bool unit = t.diagonal.empty();
+  if (static_cast<double>(x.pattern.size()) > kSweepShare * n)
+  {
+    SolveTriangle(t, lower, x.values);
+    for (int j = 0; j < n; ++j)
+      if (x.values[j] != 0.0)
+        x.List(j);
+    return;
+  }
+  // Depth first from each nonzero (j -> the rows of column j), each node appended after its successors:
+  // Reach reversed is a topological order.
+  if (++this->Visit == 0)
+  {
+    std::fill(this->Mark.begin(), this->Mark.end(), 0);
+    this->Visit = 1;
+  }
+  this->Reach.clear();
+  for (const int seed : x.pattern)
+  {
+    if (this->Mark[seed] == this->Visit)
+      continue;
+    this->Mark[seed] = this->Visit;
+    this->Stack.assign(1, seed);
+    this->Next.assign(1, t.start[seed]);
+    while (!this->Stack.empty())
+    {
+      const int j = this->Stack.back();
+      int& p = this->Next.back();
+      while (p < t.start[j + 1] && this->Mark[t.index[p]] == this->Visit)
+        ++p;
+      if (p < t.start[j + 1])
+      {
+        const int child = t.index[p++];
+        this->Mark[child] = this->Visit;
+        this->Stack.push_back(child);
+        this->Next.push_back(t.start[child]);
+      }
+      else
+      {
+        this->Reach.push_back(j);
+        this->Stack.pop_back();
+        this->Next.pop_back();
+      }
+    }
+  }
+  for (auto it = this->Reach.rbegin(); it != this->Reach.rend(); ++it)
+  {
+    const int j = *it;
+    x.List(j);
+    if (x.values[j] == 0.0)
+      continue;
+    if (!unit)
+      x.values[j] /= t.diagonal[j];
+    const double xj = x.values[j];
+    for (int p = t.start[j]; p < t.start[j + 1]; ++p)
+      x.values[t.index[p]] -= t.value[p] * xj;
+  }
+}
+
+void SparseLU::SolveSparse(SparseVector& x, bool transposed) const
+{
+  SparseVector& y = this->WorkVector;
+  for (const int i : x.pattern)
+  {
+    const int at = transposed ? this->PivotPositionOfColumn[i] : this->PivotOfRow[i];
+    y.values[at] = x.values[i];
+    y.List(at);
+  }
+  x.Clear();
+  if (transposed)
+  {
+    this->SolveTriangle(this->UT, true);
+    this->SolveTriangle(this->LT, false);
+  }
+  else
+  {
+    this->SolveTriangle(this->L, true);
+    this->SolveTriangle(this->U, false);
+  }
+  for (const int k : y.pattern)
+  {
+    const int i = transposed ? this->RowAt[k] : this->ColumnAt[k];
+    if (y.values[k] != 0.0)
+      x.Add(i, y.values[k]);
+  }
+  y.Clear();
+}
+
+void SparseLU::Solve(SparseVector& x) const
+{
+  this->SolveSparse(x, false);
+}
+
+void SparseLU::SolveTransposed(SparseVector& x) const
+{
+  this->SolveSparse(x, true);
 }
 
 } // namespace qp

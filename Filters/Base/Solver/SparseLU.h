@@ -16,6 +16,27 @@ namespace polycube
 namespace qp
 {
 
+// A vector of length n that is mostly zero: its values (zero outside `pattern`) and the indices that may be
+// nonzero, each once. Clear() costs the pattern, not n.
+struct SparseVector
+{
+  Eigen::VectorXd values;
+  std::vector<int> pattern;
+  std::vector<char> listed; // per index: in pattern
+
+  void Resize(int n);
+  void Add(int i, double value); // values[i] += value
+  void List(int i)               // i may become nonzero
+  {
+    if (!this->listed[i])
+    {
+      this->listed[i] = 1;
+      this->pattern.push_back(i);
+    }
+  }
+  void Clear();
+};
+
 class SparseLU
 {
 public:
@@ -24,6 +45,8 @@ public:
   long NonZeros() const; // of L and U
   void Solve(Eigen::VectorXd& x) const;           // x := A^-1 x
   void SolveTransposed(Eigen::VectorXd& x) const; // x := A^-T x
+  void Solve(SparseVector& x) const;               // the same on sparse vectors: costs what they touch
+  void SolveTransposed(SparseVector& x) const;
 
 private:
   // Compressed columns of a triangle's off-diagonal entries; its diagonal apart (empty: unit diagonal).
@@ -35,12 +58,21 @@ private:
   // x := T^-1 x for the lower (forward) or upper (backward) triangle T, skipping zeros.
   static void SolveTriangle(const Triangle& t, bool lower, Eigen::VectorXd& x);
   static Triangle Transposed(const Triangle& t, int n);
+  // The same on Work (in pivot order, pattern WorkVector.pattern): over the reach of the pattern in T's
+  // graph in topological order when it is small, else a sweep.
+  void SolveTriangle(const Triangle& t, bool lower) const;
+  // The sparse solves' frame: x permuted into Work, the two triangles, back out.
+  void SolveSparse(SparseVector& x, bool transposed) const;
 
   int N = 0;
   std::vector<int> PivotOfRow;  // original row -> its pivot position
   std::vector<int> ColumnAt;    // pivot position -> original column
+  std::vector<int> RowAt, PivotPositionOfColumn; // the inverse maps
   Triangle L, U, LT, UT;        // LT, UT: the transposes, for the transposed solves
   mutable Eigen::VectorXd Work; // in pivot order
+  mutable SparseVector WorkVector; // in pivot order, zero between solves
+  mutable std::vector<int> Mark, Stack, Next, Reach;
+  mutable int Visit = 0;
 };
 
 } // namespace qp
