@@ -597,37 +597,30 @@ TEST(BasisFactor, SparseAgreesWithTheDenseInverseThroughRowReplacements)
       h[i] = rng.Uniform() - 0.5;
     ASSERT_LT((dense.Solve(h) - sparse.Solve(h)).norm(), 1e-9 * (1.0 + dense.Solve(h).norm())) << pivot;
     ASSERT_LT((dense.SolveTransposed(h) - sparse.SolveTransposed(h)).norm(), 1e-9 * (1.0 + dense.SolveTransposed(h).norm()));
-    ASSERT_LT((dense.InverseColumn(pivot % n) - sparse.InverseColumn(pivot % n)).norm(), 1e-9 * (1.0 + dense.InverseColumn(pivot % n).norm()));
-    // The sparse-vector solves (what the simplex iterates with) through the same etas.
-    SparseVector unit;
-    unit.Resize(n);
-    unit.Add(pivot % n, 1.0);
-    SparseVector transposedUnit = unit;
+    // The sparse-vector solves (what the simplex iterates with) through the same etas: B^-1 e_r, B^-T e_r.
+    const Eigen::VectorXd e = Eigen::VectorXd::Unit(n, pivot % n);
+    SparseVector unit = Listed(e), transposedUnit = Listed(e);
     sparse.Solve(unit);
     sparse.SolveTransposed(transposedUnit);
-    ASSERT_LT((unit.values - dense.InverseColumn(pivot % n)).norm(), 1e-9 * (1.0 + unit.values.norm())) << pivot;
-    ASSERT_LT((transposedUnit.values - dense.SolveTransposed(Eigen::VectorXd::Unit(n, pivot % n))).norm(),
-      1e-9 * (1.0 + transposedUnit.values.norm())) << pivot;
-    // Replace a row by a new sparse one with a safe pivot, as the simplex does.
+    ASSERT_LT((unit.values - dense.Solve(e)).norm(), 1e-9 * (1.0 + unit.values.norm())) << pivot;
+    ASSERT_LT((transposedUnit.values - dense.SolveTransposed(e)).norm(), 1e-9 * (1.0 + transposedUnit.values.norm()))
+      << pivot;
+    // Replace a row by a new sparse one with a safe pivot, as the simplex does: w = B^-T g.
     const int r = static_cast<int>(rng.Uniform() * n) % n;
     std::vector<int> cols{ r, static_cast<int>(rng.Uniform() * n) % n };
     std::vector<double> vals{ 3.0, rng.Uniform() - 0.5 };
-    const Eigen::VectorXd w = dense.SolveTransposed(cols, vals);
-    ASSERT_LT((w - sparse.SolveTransposed(cols, vals)).norm(), 1e-9 * (1.0 + w.norm()));
-    if (std::abs(w[r]) < 1e-3)
+    SparseVector w, wDense;
+    w.Resize(n);
+    for (size_t k = 0; k < cols.size(); ++k)
+      w.Add(cols[k], vals[k]);
+    wDense = w;
+    sparse.SolveTransposed(w);
+    dense.SolveTransposed(wDense);
+    ASSERT_LT((w.values - wDense.values).norm(), 1e-9 * (1.0 + w.values.norm()));
+    if (std::abs(w.values[r]) < 1e-3)
       continue;
-    dense.ReplaceRow(r, w);
-    if (pivot % 2 == 0)
-      sparse.ReplaceRow(r, w);
-    else
-    {
-      SparseVector ws;
-      ws.Resize(n);
-      for (int i = 0; i < n; ++i)
-        if (w[i] != 0.0)
-          ws.Add(i, w[i]);
-      sparse.ReplaceRow(r, ws);
-    }
+    dense.ReplaceRow(r, wDense);
+    sparse.ReplaceRow(r, w);
     rows[r].clear();
     for (size_t k = 0; k < cols.size(); ++k)
       rows[r].emplace_back(cols[k], vals[k]);
@@ -674,11 +667,11 @@ TEST(SparseLU, SolvesBasisShapedMatricesAndRefusesSingularOnes)
     Eigen::VectorXd b(n);
     for (int i = 0; i < n; ++i)
       b[i] = i % 3 == 0 ? 0.0 : rng.Uniform() - 0.5; // zeros too: the solves skip them
-    Eigen::VectorXd x = b, y = b;
+    SparseVector x = Listed(b), y = Listed(b); // dense: the solves sweep the triangles
     lu.Solve(x);
     lu.SolveTransposed(y);
-    EXPECT_LT((dense * x - b).norm(), 1e-10 * (1.0 + b.norm())) << trial;
-    EXPECT_LT((dense.transpose() * y - b).norm(), 1e-10 * (1.0 + b.norm())) << trial;
+    EXPECT_LT((dense * x.values - b).norm(), 1e-10 * (1.0 + b.norm())) << trial;
+    EXPECT_LT((dense.transpose() * y.values - b).norm(), 1e-10 * (1.0 + b.norm())) << trial;
     // On sparse vectors (one or two nonzeros, as the simplex's are): the same solution, nonzeros listed.
     for (const bool transposed : { false, true })
     {

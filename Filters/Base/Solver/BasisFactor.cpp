@@ -31,39 +31,23 @@ bool DenseBasisInverse::Factor(int n, const std::vector<std::vector<std::pair<in
   return this->Inverse.allFinite();
 }
 
-Eigen::VectorXd DenseBasisInverse::SolveTransposed(const std::vector<int>& cols, const std::vector<double>& vals) const
-{
-  Eigen::VectorXd w = Eigen::VectorXd::Zero(this->Inverse.rows());
-  for (size_t k = 0; k < cols.size(); ++k)
-    w += vals[k] * this->Inverse.row(cols[k]).transpose();
-  return w;
-}
-
-void DenseBasisInverse::ReplaceRow(int r, const Eigen::VectorXd& w)
+void DenseBasisInverse::ReplaceRow(int r, const SparseVector& w)
 {
   Eigen::VectorXd u = this->Inverse.col(r);
-  Eigen::VectorXd z = w;
+  Eigen::VectorXd z = w.values;
   z[r] -= 1.0;
-  this->Inverse.noalias() -= (u / w[r]) * z.transpose();
+  this->Inverse.noalias() -= (u / w.values[r]) * z.transpose();
 }
 
 // The dense inverse on sparse vectors: a dense product, the nonzeros listed.
-static void ListNonZeros(const Eigen::VectorXd& v, SparseVector& x)
-{
-  x.Clear();
-  for (int i = 0; i < v.size(); ++i)
-    if (v[i] != 0.0)
-      x.Add(i, v[i]);
-}
-
 void DenseBasisInverse::Solve(SparseVector& x) const
 {
-  ListNonZeros(this->Inverse * x.values, x);
+  x = Listed(this->Inverse * x.values);
 }
 
 void DenseBasisInverse::SolveTransposed(SparseVector& g) const
 {
-  ListNonZeros(this->Inverse.transpose() * g.values, g);
+  g = Listed(this->Inverse.transpose() * g.values);
 }
 
 bool DenseBasisInverse::WantsRefactor(int pivotsSinceFactor) const
@@ -81,28 +65,14 @@ bool SparseBasisFactor::Factor(int n, const std::vector<std::vector<std::pair<in
     return false;
   this->FactorNonZeros = this->LU.NonZeros();
   // A nearly rank-deficient basis can factor with a small pivot: check that solves stay finite.
-  Eigen::VectorXd probe = Eigen::VectorXd::Ones(n);
+  SparseVector probe = Listed(Eigen::VectorXd::Ones(n));
   this->LU.Solve(probe);
-  return probe.allFinite();
-}
-
-Eigen::VectorXd SparseBasisFactor::Solve(const Eigen::VectorXd& h) const
-{
-  // B_k^-1 = B_0^-1 F_1^-1 ... F_k^-1: the last eta first. F^-1 y changes y_r only.
-  Eigen::VectorXd y = h;
-  for (auto e = this->Etas.rbegin(); e != this->Etas.rend(); ++e)
-  {
-    double s = y[e->row];
-    for (size_t k = 0; k < e->index.size(); ++k)
-      s -= e->value[k] * y[e->index[k]];
-    y[e->row] = s / e->pivot;
-  }
-  this->LU.Solve(y);
-  return y;
+  return probe.values.allFinite();
 }
 
 void SparseBasisFactor::Solve(SparseVector& y) const
 {
+  // B_k^-1 = B_0^-1 F_1^-1 ... F_k^-1: the last eta first. F^-1 y changes y_r only.
   for (auto e = this->Etas.rbegin(); e != this->Etas.rend(); ++e)
   {
     double s = y.values[e->row];
@@ -117,6 +87,7 @@ void SparseBasisFactor::Solve(SparseVector& y) const
 
 void SparseBasisFactor::SolveTransposed(SparseVector& v) const
 {
+  // B_k^-T = F_k^-T ... F_1^-T B_0^-T: the first eta first. F^-T y: v_r = y_r / w_r, v_j = y_j - w_j v_r.
   this->LU.SolveTransposed(v);
   for (const Eta& e : this->Etas)
   {
@@ -128,49 +99,19 @@ void SparseBasisFactor::SolveTransposed(SparseVector& v) const
   }
 }
 
-Eigen::VectorXd SparseBasisFactor::SolveTransposed(const std::vector<int>& cols, const std::vector<double>& vals) const
+// Dense vectors through the sparse solves (every index listed: the LU sweeps its triangles).
+Eigen::VectorXd SparseBasisFactor::Solve(const Eigen::VectorXd& h) const
 {
-  Eigen::VectorXd g = Eigen::VectorXd::Zero(this->N);
-  for (size_t k = 0; k < cols.size(); ++k)
-    g[cols[k]] += vals[k];
-  return this->SolveTransposed(g);
+  SparseVector y = Listed(h);
+  this->Solve(y);
+  return y.values;
 }
 
 Eigen::VectorXd SparseBasisFactor::SolveTransposed(const Eigen::VectorXd& g) const
 {
-  // B_k^-T = F_k^-T ... F_1^-T B_0^-T: the first eta first. F^-T y: v_r = y_r / w_r, v_j = y_j - w_j v_r.
-  Eigen::VectorXd v = g;
-  this->LU.SolveTransposed(v);
-  for (const Eta& e : this->Etas)
-  {
-    const double vr = v[e.row] / e.pivot;
-    v[e.row] = vr;
-    if (vr != 0.0)
-      for (size_t k = 0; k < e.index.size(); ++k)
-        v[e.index[k]] -= e.value[k] * vr;
-  }
-  return v;
-}
-
-Eigen::VectorXd SparseBasisFactor::InverseColumn(int r) const
-{
-  Eigen::VectorXd unit = Eigen::VectorXd::Zero(this->N);
-  unit[r] = 1.0;
-  return this->Solve(unit);
-}
-
-void SparseBasisFactor::ReplaceRow(int r, const Eigen::VectorXd& w)
-{
-  Eta e;
-  e.row = r;
-  e.pivot = w[r];
-  for (int j = 0; j < this->N; ++j)
-    if (j != r && w[j] != 0.0)
-    {
-      e.index.push_back(j);
-      e.value.push_back(w[j]);
-    }
-  this->AddEta(std::move(e));
+  SparseVector v = Listed(g);
+  this->SolveTransposed(v);
+  return v.values;
 }
 
 void SparseBasisFactor::ReplaceRow(int r, const SparseVector& w)
@@ -182,17 +123,12 @@ void SparseBasisFactor::ReplaceRow(int r, const SparseVector& w)
   for (const int j : w.pattern)
     if (j != r && w.values[j] != 0.0)
       nonzeros.push_back(j);
-  std::sort(nonzeros.begin(), nonzeros.end()); // the order the dense version has
+  std::sort(nonzeros.begin(), nonzeros.end()); // in index order: the same eta whatever the pattern's order
   for (const int j : nonzeros)
   {
     e.index.push_back(j);
     e.value.push_back(w.values[j]);
   }
-  this->AddEta(std::move(e));
-}
-
-void SparseBasisFactor::AddEta(Eta e)
-{
   this->EtaNonZeros += static_cast<long>(e.index.size()) + 1;
   this->Etas.push_back(std::move(e));
 }

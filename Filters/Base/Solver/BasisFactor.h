@@ -24,18 +24,13 @@ public:
   virtual ~BasisFactor() = default;
   // B from its rows (rows[r]: (column, value) pairs). False when B is singular (numerically).
   virtual bool Factor(int n, const std::vector<std::vector<std::pair<int, double>>>& rows) = 0;
-  // x = B^-1 h.
+  // Dense vectors (a refactorization's point and duals): x = B^-1 h, w = B^-T g.
   virtual Eigen::VectorXd Solve(const Eigen::VectorXd& h) const = 0;
-  // w = B^-T g, g given sparse, or dense.
-  virtual Eigen::VectorXd SolveTransposed(const std::vector<int>& cols, const std::vector<double>& vals) const = 0;
   virtual Eigen::VectorXd SolveTransposed(const Eigen::VectorXd& g) const = 0;
-  // B^-1 e_r: the direction x moves in when row r's right-hand side grows.
-  virtual Eigen::VectorXd InverseColumn(int r) const = 0;
-  // Row r of B replaced by g, where w = B^-T g (so w_r, the pivot, is not 0).
-  virtual void ReplaceRow(int r, const Eigen::VectorXd& w) = 0;
-  // The same on sparse vectors (what the simplex iterates with: a pivot touches a few dozen of thousands).
+  // Sparse vectors, what the simplex iterates with (a pivot touches a few dozen entries of thousands).
   virtual void Solve(SparseVector& x) const = 0;           // x := B^-1 x
   virtual void SolveTransposed(SparseVector& g) const = 0; // g := B^-T g
+  // Row r of B replaced by g, where w = B^-T g (so w_r, the pivot, is not 0).
   virtual void ReplaceRow(int r, const SparseVector& w) = 0;
   // Whether the updates since the last Factor call for a refactorization now.
   virtual bool WantsRefactor(int pivotsSinceFactor) const = 0;
@@ -49,13 +44,10 @@ class DenseBasisInverse : public BasisFactor
 public:
   bool Factor(int n, const std::vector<std::vector<std::pair<int, double>>>& rows) override;
   Eigen::VectorXd Solve(const Eigen::VectorXd& h) const override { return this->Inverse * h; }
-  Eigen::VectorXd SolveTransposed(const std::vector<int>& cols, const std::vector<double>& vals) const override;
   Eigen::VectorXd SolveTransposed(const Eigen::VectorXd& g) const override { return this->Inverse.transpose() * g; }
-  Eigen::VectorXd InverseColumn(int r) const override { return this->Inverse.col(r); }
-  void ReplaceRow(int r, const Eigen::VectorXd& w) override;
   void Solve(SparseVector& x) const override;
   void SolveTransposed(SparseVector& g) const override;
-  void ReplaceRow(int r, const SparseVector& w) override { this->ReplaceRow(r, w.values); }
+  void ReplaceRow(int r, const SparseVector& w) override;
   bool WantsRefactor(int pivotsSinceFactor) const override;
   bool KeepFirstPivots(int) override { return false; } // the updates overwrite the inverse
 
@@ -68,10 +60,7 @@ class SparseBasisFactor : public BasisFactor
 public:
   bool Factor(int n, const std::vector<std::vector<std::pair<int, double>>>& rows) override;
   Eigen::VectorXd Solve(const Eigen::VectorXd& h) const override;
-  Eigen::VectorXd SolveTransposed(const std::vector<int>& cols, const std::vector<double>& vals) const override;
   Eigen::VectorXd SolveTransposed(const Eigen::VectorXd& g) const override;
-  Eigen::VectorXd InverseColumn(int r) const override;
-  void ReplaceRow(int r, const Eigen::VectorXd& w) override;
   void Solve(SparseVector& x) const override;
   void SolveTransposed(SparseVector& g) const override;
   void ReplaceRow(int r, const SparseVector& w) override;
@@ -92,7 +81,6 @@ private:
   long FactorNonZeros = 0;
   long EtaNonZeros = 0;
   std::vector<Eta> Etas;
-  void AddEta(Eta e);
 };
 
 enum class BasisKind : int;

@@ -34,6 +34,16 @@ void SparseVector::Add(int i, double value)
   this->values[i] += value;
 }
 
+SparseVector Listed(const Eigen::VectorXd& v)
+{
+  SparseVector x;
+  x.Resize(static_cast<int>(v.size()));
+  for (int i = 0; i < v.size(); ++i)
+    if (v[i] != 0.0)
+      x.Add(i, v[i]);
+  return x;
+}
+
 void SparseVector::Clear()
 {
   for (const int i : this->pattern)
@@ -47,7 +57,6 @@ void SparseVector::Clear()
 bool SparseLU::Factor(int n, const std::vector<std::vector<std::pair<int, double>>>& rows)
 {
   this->N = n;
-  this->Work = Eigen::VectorXd::Zero(n);
   this->WorkVector.Resize(n);
   this->Mark.assign(n, 0);
   this->Visit = 0;
@@ -233,30 +242,6 @@ void SparseLU::SolveTriangle(const Triangle& t, bool lower, Eigen::VectorXd& x)
     for (int p = t.start[j]; p < t.start[j + 1]; ++p)
       x[t.index[p]] -= t.value[p] * xj;
   }
-}
-
-void SparseLU::Solve(Eigen::VectorXd& x) const
-{
-  // A = P^T L U Q^T: x = Q U^-1 L^-1 P x.
-  Eigen::VectorXd& y = this->Work;
-  for (int i = 0; i < this->N; ++i)
-    y[this->PivotOfRow[i]] = x[i];
-  SolveTriangle(this->L, true, y);
-  SolveTriangle(this->U, false, y);
-  for (int k = 0; k < this->N; ++k)
-    x[this->ColumnAt[k]] = y[k];
-}
-
-void SparseLU::SolveTransposed(Eigen::VectorXd& x) const
-{
-  // A^T = Q U^T L^T P: x = P^T L^-T U^-T Q^T x.
-  Eigen::VectorXd& y = this->Work;
-  for (int k = 0; k < this->N; ++k)
-    y[k] = x[this->ColumnAt[k]];
-  SolveTriangle(this->UT, true, y);
-  SolveTriangle(this->LT, false, y);
-  for (int i = 0; i < this->N; ++i)
-    x[i] = y[this->PivotOfRow[i]];
 }
 
 void SparseLU::SolveTriangle(const Triangle& t, bool lower) const

@@ -37,15 +37,17 @@ struct SparseVector
   void Clear();
 };
 
+// `v` as a sparse vector: its nonzeros listed.
+SparseVector Listed(const Eigen::VectorXd& v);
+
 class SparseLU
 {
 public:
   // A (n x n) from its rows: rows[r] holds (column, value) pairs. False when A is singular (numerically).
   bool Factor(int n, const std::vector<std::vector<std::pair<int, double>>>& rows);
   long NonZeros() const; // of L and U
-  void Solve(Eigen::VectorXd& x) const;           // x := A^-1 x
-  void SolveTransposed(Eigen::VectorXd& x) const; // x := A^-T x
-  void Solve(SparseVector& x) const;               // the same on sparse vectors: costs what they touch
+  // x := A^-1 x and x := A^-T x: the cost is what the solution touches (the whole factors for dense x).
+  void Solve(SparseVector& x) const;
   void SolveTransposed(SparseVector& x) const;
 
 private:
@@ -69,7 +71,6 @@ private:
   std::vector<int> ColumnAt;    // pivot position -> original column
   std::vector<int> RowAt, PivotPositionOfColumn; // the inverse maps
   Triangle L, U, LT, UT;        // LT, UT: the transposes, for the transposed solves
-  mutable Eigen::VectorXd Work; // in pivot order
   mutable SparseVector WorkVector; // in pivot order, zero between solves
   mutable std::vector<int> Mark, Stack, Next, Reach;
   mutable int Visit = 0;
