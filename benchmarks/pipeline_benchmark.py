@@ -13,7 +13,7 @@ number of corners (a power law fitted to the generated models). Not a test: it p
 (BENCHMARKS.md has a run and the machine).
 
     ./benchmarks/pipeline_benchmark.py [--time-limit 60] [--scip-time-limit 20] [--sizes 16,24,32,48,64,104]
-        [--no-scip] [--data-only]
+        [--no-scip] [--data-only | --generated-only]
 
 Needs a build (scripts/build.sh); runs in Debian's /usr/bin/python3 (ParaView's VTK), with the build's
 `polycubelayout` package (BUILD_DIR, default build/).
@@ -138,6 +138,7 @@ def main():
                         "about 10,000 corners)")
     parser.add_argument("--no-scip", action="store_true")
     parser.add_argument("--data-only", action="store_true")
+    parser.add_argument("--generated-only", action="store_true", help="only the generated skylines")
     parser.add_argument("--run-one", nargs=4, metavar=("PATH", "MODELS_DIR", "TIME_LIMIT", "GRID"), help=argparse.SUPPRESS)
     parser.add_argument("--scip-one", nargs=2, metavar=("LP", "SECONDS"), help=argparse.SUPPRESS)
     args = parser.parse_args()
@@ -149,7 +150,8 @@ def main():
     work = tempfile.mkdtemp(prefix="polycube-benchmark-")
     # (name, path, grid cells along the longest side): the Data models at the default 32; a k x k skyline at
     # max(32, k), so that its columns stay at least one cell wide.
-    models = [(os.path.basename(p)[:-4], p, 32) for p in sorted(glob.glob(os.path.join(ROOT, "Data", "*.obj")))]
+    models = [] if args.generated_only else [
+        (os.path.basename(p)[:-4], p, 32) for p in sorted(glob.glob(os.path.join(ROOT, "Data", "*.obj")))]
     if not args.data_only:
         sizes = [int(k) for k in args.sizes.split(",") if k]
         models += [(name, path, max(32, k)) for (name, path), k in zip(generated_models(sizes, work), sizes)]

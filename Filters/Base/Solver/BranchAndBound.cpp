@@ -49,11 +49,25 @@ namespace
 constexpr int kReliable = 1;
 constexpr size_t kStrongCandidates = 32;
 constexpr long kStrongIterations = 30;
+// Open nodes keep their parent's basis while these bases take at most this many bytes (then they start
+// from the engine's basis); bounded memory on trees of any size.
+constexpr double kOpenBasisBytes = 128.0 * (1 << 20);
 
+// A bound a branching set: the variable's bounds from then on.
+struct BoundChange
+{
+  int variable;
+  double lower, upper;
+};
+
+// Open nodes are many in large trees (thousands, each of a basis of LP-column size), so a node keeps only
+// what its branchings changed and shares its parent's basis with its sibling.
 struct Node
 {
-  std::vector<double> lower, upper;
-  std::vector<RowRef> basis;
+  std::vector<BoundChange> changes; // from the search's bounds, in branching order (a later one wins)
+  // The parent's basis to start from; none: the engine's current one (a basis of the dual simplex is dual
+  // feasible whatever the bounds, so any is a valid start, only farther).
+  std::shared_ptr<const std::vector<RowRef>> basis;
   double bound;
   long id;
   int depth;
@@ -191,9 +205,11 @@ public:
     const std::vector<bool>& artificialLower, const std::vector<bool>& artificialUpper,
     const std::vector<double>* seed)
   {
-    Node root{ lower, upper, {}, -kInfinity, 0, 0 };
+    Node root{ {}, nullptr, -kInfinity, 0, 0 };
+    this->SearchLower = this->CurrentLower = lower;
+    this->SearchUpper = this->CurrentUpper = upper;
     this->Engine->SetBounds(lower, upper);
-    root.basis = this->Engine->InitialBasis();
+    root.basis = std::make_shared<const std::vector<RowRef>>(this->Engine->InitialBasis());
     this->Current = root;
     this->HaveCurrent = true;
     this->Warm = false;
@@ -244,11 +260,20 @@ private:
   {
     this->Current = this->Open.top();
     this->Open.pop();
+    if (this->Current.basis)
+      --this->OpenWithBasis;
     this->Warm = false;
     if (this->Current.bound >= this->IncumbentValue - this->Tolerance())
     {
       this->Out.closedBound = std::min(this->Out.closedBound, this->Current.bound);
       return false;
+    }
+    this->CurrentLower = this->SearchLower;
+    this->CurrentUpper = this->SearchUpper;
+    for (const BoundChange& c : this->Current.changes)
+    {
+      this->CurrentLower[c.variable] = c.lower;
+      this->CurrentUpper[c.variable] = c.upper;
     }
     return true;
   }
@@ -261,20 +286,26 @@ private:
       this->Out.stop = Status::TimeLimit;
     else
       return false;
-    this->Open.push(this->Current);
+    this->PushOpen(this->Current);
     return true;
+  }
+
+  void PushOpen(const Node& node)
+  {
+    this->OpenWithBasis += node.basis ? 1 : 0;
+    this->Open.push(node);
   }
 
   void SolveNode()
   {
-    this->Engine->SetBounds(this->Current.lower, this->Current.upper);
-    if (!this->Warm)
-      this->Engine->SetBasis(this->Current.basis);
+    this->Engine->SetBounds(this->CurrentLower, this->CurrentUpper);
+    if (!this->Warm && this->Current.basis)
+      this->Engine->SetBasis(*this->Current.basis);
     const LPStatus status = this->Engine->Solve(this->IterationLimit, [this] { return this->TimeUp(); });
     if (status == LPStatus::Stopped) // the time limit, inside a (large) LP: this node stays open
     {
       --this->Nodes;
-      this->Open.push(this->Current);
+      this->PushOpen(this->Current);
       this->Out.stop = Status::TimeLimit;
       return;
     }
@@ -326,7 +357,7 @@ private:
 
   bool Feasible(const std::vector<double>& x) const
   {
-    return qp::ReducedFeasible(this->Red, x, this->Current.lower, this->Current.upper);
+    return qp::ReducedFeasible(this->Red, x, this->CurrentLower, this->CurrentUpper);
   }
 
   // The bound of the child of the current node with x_k <= floor(v) (up: >= ceil(v)) after at most
@@ -334,7 +365,7 @@ private:
   // when the LP is not finished. Infinity when the child is infeasible. The engine is left on the child.
   double StrongChildBound(int k, bool up, double v)
   {
-    std::vector<double> lower = this->Current.lower, upper = this->Current.upper;
+    std::vector<double> lower = this->CurrentLower, upper = this->CurrentUpper;
     (up ? lower[k] : upper[k]) = up ? std::ceil(v) : std::floor(v);
     this->Engine->SetBounds(lower, upper);
     const LPStatus status = this->Engine->Solve(kStrongIterations);
@@ -423,9 +454,13 @@ private:
   void Branch(int branch, double v, double value)
   {
     Node down = this->Current, up = this->Current;
-    down.upper[branch] = std::floor(v);
-    up.lower[branch] = std::ceil(v);
-    down.basis = up.basis = this->Engine->Basis();
+    down.changes.push_back({ branch, this->CurrentLower[branch], std::floor(v) });
+    up.changes.push_back({ branch, std::ceil(v), this->CurrentUpper[branch] });
+    const double basisBytes = static_cast<double>(this->Engine->Basis().size() * sizeof(RowRef));
+    if ((this->OpenWithBasis + 1) * basisBytes <= kOpenBasisBytes)
+      down.basis = up.basis = std::make_shared<const std::vector<RowRef>>(this->Engine->Basis());
+    else
+      down.basis = up.basis = nullptr;
     down.bound = up.bound = value;
     // A child tried by strong branching at this node starts with the bound the trial proved.
     if (this->StrongBound[0][branch].first == this->Nodes)
@@ -441,8 +476,9 @@ private:
     down.branchDistance = v - std::floor(v);
     up.branchDistance = std::ceil(v) - v;
     const bool diveUp = (v - std::floor(v)) >= 0.5;
-    this->Open.push(diveUp ? down : up);
+    this->PushOpen(diveUp ? down : up);
     this->Current = diveUp ? up : down;
+    (diveUp ? this->CurrentLower : this->CurrentUpper)[branch] = diveUp ? std::ceil(v) : std::floor(v);
     this->HaveCurrent = true;
     this->Warm = true;
   }
@@ -457,6 +493,9 @@ private:
   std::vector<std::pair<long, double>> StrongBound[2];
   std::priority_queue<Node, std::vector<Node>, NodeOrder> Open;
   Node Current;
+  std::vector<double> SearchLower, SearchUpper;   // the search's bounds (the artificial box included)
+  std::vector<double> CurrentLower, CurrentUpper; // the current node's: the search's with its changes
+  long OpenWithBasis = 0; // open nodes that keep a basis
   bool HaveCurrent = false;
   bool Warm = false; // the engine's basis is already the current node's
   long NextId = 1;

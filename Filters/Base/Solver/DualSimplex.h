@@ -1,6 +1,7 @@
-// The dual simplex LP engine: the n x n basis matrix of the active rows kept by a BasisFactor (an explicit
-// inverse with rank-one updates for small models, a sparse LU with product-form updates for large ones);
-// Harris ratio test; Bland's rule under degeneracy.
+// The dual simplex LP engine: the n x n basis matrix of the active rows kept by a BasisFactor (a sparse LU
+// with product-form updates; an explicit inverse with rank-one updates for cross-checks); Harris ratio
+// test; Bland's rule under degeneracy. Hypersparse: each iteration's vectors are sparse (a pivot moves a few
+// dozen of thousands of coordinates), and the pricing re-evaluates only the rows of the moved columns.
 #pragma once
 
 #include "Solver/BasisFactor.h"
