@@ -131,13 +131,15 @@ TEST(IntegerQP, MatchesBruteForceOnRandomModels)
     const Model m = RandomModel(rng, n, box);
     const BruteForce expected = Enumerate(m, -box, box);
     (expected.feasible ? feasible : infeasible) += 1;
-    // The solver's basis and branching, the first basis, and plain pseudo-cost branching.
-    for (const auto& [kind, branching] : { std::pair{ BasisKind::Sparse, Branching::Reliability },
-           std::pair{ BasisKind::Dense, Branching::Reliability }, std::pair{ BasisKind::Sparse, Branching::PseudoCost } })
+    // The solver's basis and branching, the first basis, plain pseudo-cost branching, and open nodes that
+    // keep no basis (as past the memory for bases: each starts from the engine's current basis).
+    for (int configuration = 0; configuration < 4; ++configuration)
     {
       Options options;
-      options.basis = kind;
-      options.branching = branching;
+      options.basis = configuration == 1 ? BasisKind::Dense : BasisKind::Sparse;
+      options.branching = configuration == 2 ? Branching::PseudoCost : Branching::Reliability;
+      if (configuration == 3)
+        options.openBasisMegabytes = 0.0;
       const Result r = Solve(m, options);
       if (!expected.feasible)
       {

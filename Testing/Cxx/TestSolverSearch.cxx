@@ -184,7 +184,7 @@ TEST(DualSimplex, RestoreStateReturnsToTheSavedBasisAndPoint)
   }
 }
 
-TEST(IntegerQP, ReliabilityAndPseudoCostBranchingProveTheSameOptimum)
+TEST(IntegerQP, ReliabilityPseudoCostAndNodesWithoutBasesProveTheSameOptimum)
 {
   long reliabilityNodes = 0, pseudoCostNodes = 0;
   for (unsigned seed = 1; seed <= 6; ++seed)
@@ -199,6 +199,12 @@ TEST(IntegerQP, ReliabilityAndPseudoCostBranchingProveTheSameOptimum)
     EXPECT_NEAR(a.objective, b.objective, 1e-9 * (1.0 + std::abs(a.objective))) << "seed " << seed;
     EXPECT_EQ(b.strongBranchings, 0);
     EXPECT_EQ(m.FirstViolation(a.x), "");
+    // Open nodes without their parents' bases (past the memory for them) prove the same optimum.
+    Options noBases;
+    noBases.openBasisMegabytes = 0.0;
+    const Result c = Solve(m, noBases);
+    ASSERT_EQ(c.status, Status::Optimal) << "seed " << seed;
+    EXPECT_NEAR(c.objective, a.objective, 1e-9 * (1.0 + std::abs(a.objective))) << "seed " << seed;
     reliabilityNodes += a.nodes;
     pseudoCostNodes += b.nodes;
     if (a.nodes > 1)

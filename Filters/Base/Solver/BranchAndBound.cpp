@@ -49,9 +49,6 @@ namespace
 constexpr int kReliable = 1;
 constexpr size_t kStrongCandidates = 32;
 constexpr long kStrongIterations = 30;
-// Open nodes keep their parent's basis while these bases take at most this many bytes (then they start
-// from the engine's basis); bounded memory on trees of any size.
-constexpr double kOpenBasisBytes = 128.0 * (1 << 20);
 
 // A bound a branching set: the variable's bounds from then on.
 struct BoundChange
@@ -457,7 +454,7 @@ private:
     down.changes.push_back({ branch, this->CurrentLower[branch], std::floor(v) });
     up.changes.push_back({ branch, std::ceil(v), this->CurrentUpper[branch] });
     const double basisBytes = static_cast<double>(this->Engine->Basis().size() * sizeof(RowRef));
-    if ((this->OpenWithBasis + 1) * basisBytes <= kOpenBasisBytes)
+    if ((this->OpenWithBasis + 1) * basisBytes <= this->Limits.openBasisMegabytes * (1 << 20))
       down.basis = up.basis = std::make_shared<const std::vector<RowRef>>(this->Engine->Basis());
     else
       down.basis = up.basis = nullptr;

@@ -60,6 +60,10 @@ struct Options
   double relativeGap = 1e-9;      // proof tolerance: (objective - bound) / max(1, |objective|)
   BasisKind basis = BasisKind::Sparse; // the LP's basis representation (LPEngine.h)
   Branching branching = Branching::Reliability;
+  // Open nodes keep their parent's LP basis while these bases take at most this much memory; beyond it a
+  // node starts from the engine's current basis (valid for any node, only farther): bounded memory on trees
+  // of any size.
+  double openBasisMegabytes = 128.0;
 };
 
 struct Result
