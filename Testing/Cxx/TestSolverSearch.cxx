@@ -89,7 +89,8 @@ TEST(Presolve, RowsAreDividedByTheirCoefficientsCommonFactor)
 
 // The pricing set chooses the row a scan of every candidate in order would (DualSimplex's rules before the
 // set: the first violated in Bland mode; the most violated, ties to the first; partially, the most violated
-// of the first segment from the cursor that has one), ties and wrapped segments included.
+// of the first segment from the cursor that has one), ties and wrapped segments included, whatever the
+// size of its blocks.
 TEST(ViolatedRows, ChoosesWhatAScanInCandidateOrderChooses)
 {
   std::mt19937 rng(11);
@@ -98,7 +99,7 @@ TEST(ViolatedRows, ChoosesWhatAScanInCandidateOrderChooses)
     const size_t total = 1 + rng() % 300;
     std::vector<double> scaled(total, 0.0); // 0: satisfied
     ViolatedRows set;
-    set.Reset(total);
+    set.Reset(total, trial % 4 == 0 ? ViolatedRows::kDefaultBlockSize : 1 + rng() % 40);
     for (int change = 0; change < 3 * static_cast<int>(total); ++change)
     {
       const size_t k = rng() % total;

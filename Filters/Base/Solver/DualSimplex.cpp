@@ -410,6 +410,7 @@ LPStatus DualSimplex::Solve(long maxIterations, const std::function<bool()>& sto
   std::vector<int> cols;
   std::vector<double> vals;
   double lastObjective = -INFINITY;
+  double objective = this->Objective();
   long stalled = 0;
   this->Bland = false;
   this->Repairs = 0;
@@ -428,6 +429,7 @@ LPStatus DualSimplex::Solve(long maxIterations, const std::function<bool()>& sto
         throw std::runtime_error("the LP basis is numerically singular; please report this model");
       const long restarts = this->Restarts;
       this->RefactorOrRestart();
+      objective = this->Objective();
       if (this->Restarts != restarts)
         lastObjective = -INFINITY;
       continue;
@@ -491,21 +493,26 @@ LPStatus DualSimplex::Solve(long maxIterations, const std::function<bool()>& sto
     d.Add(leaving, 1.0);
     this->Factor->Solve(d);
     const double step = h - lhs;
+    double gain = 0.0;
     for (const int j : d.pattern)
       if (d.values[j] != 0.0)
       {
         this->Primal[j] += d.values[j] * step;
+        gain += this->P.cost[j] * d.values[j] * step;
         this->Moved.push_back(j);
       }
+    // The objective follows the pivots (a sum over the columns that moved, not over all columns) and is
+    // summed anew whenever x is.
+    objective += gain;
     if (this->Factor->WantsRefactor(++this->SinceRefactor))
     {
       const long restarts = this->Restarts;
       this->RefactorOrRestart();
+      objective = this->Objective();
       if (this->Restarts != restarts)
         lastObjective = -INFINITY; // the objective starts low again
     }
     // Degeneracy guard: without progress for a while, switch to Bland's rule (finite termination).
-    const double objective = this->Objective();
     if (objective > lastObjective + 1e-12 * (1.0 + std::abs(objective)))
     {
       lastObjective = objective;

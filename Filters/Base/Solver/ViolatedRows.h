@@ -17,11 +17,13 @@ namespace qp
 class ViolatedRows
 {
 public:
-  void Reset(size_t total); // none violated
+  // None violated. The candidates are kept in blocks of `blockSize` consecutive indices, so that partial
+  // pricing looks only at the blocks of the segments it searches, not at every violated candidate.
+  void Reset(size_t total, size_t blockSize = kDefaultBlockSize);
   size_t Total() const { return this->Position.size(); }
   void Set(size_t k, double scaledViolation); // k violated by this much
   void Erase(size_t k);                       // k satisfied
-  bool Empty() const { return this->Members.empty(); }
+  bool Empty() const { return this->Count == 0; }
 
   // Bland's rule: the first violated candidate.
   size_t First() const;
@@ -32,10 +34,19 @@ public:
   // segment after it begins. Not empty.
   size_t MostInFirstSegment(size_t start, size_t segment, size_t& nextStart) const;
 
+  static constexpr size_t kDefaultBlockSize = 512;
+
 private:
-  std::vector<size_t> Members;  // the violated candidates, in no particular order
-  std::vector<long> Position;   // per candidate: its index in Members, -1 when satisfied
-  std::vector<double> Scaled;   // per candidate: its scaled violation while a member
+  // The violated candidates among [from, to) (to <= Total()): the best of them by the scaled violation,
+  // ties to the first in the order `place`; `best` stays when none beats it (Total() when none yet).
+  template <class Place>
+  void BestIn(size_t from, size_t to, const Place& place, size_t& best) const;
+
+  size_t BlockSize = kDefaultBlockSize;
+  size_t Count = 0;
+  std::vector<std::vector<size_t>> Blocks; // per block: its violated candidates, in no particular order
+  std::vector<long> Position;   // per candidate: its index in its block's list, -1 when satisfied
+  std::vector<double> Scaled;   // per candidate: its scaled violation while violated
 };
 
 } // namespace qp
