@@ -1,10 +1,12 @@
 // How the solver searches, beyond its exactness (TestIntegerQP.cxx): presolve's common-factor rounding,
-// the LP engine's saved state for strong branching, its incremental pricing set against a full scan, reliability against plain pseudo-cost branching, and the
-// block descent that improves a start.
+// the LP engine's saved state for strong branching, its incremental pricing set against a full scan,
+// reliability against plain pseudo-cost branching, and the primal heuristics that improve a start (block
+// descent, the root's neighbourhood search, the sub-problems both solve).
 #include "Solver/BlockDescent.h"
 #include "Solver/DualSimplex.h"
 #include "Solver/IntegerQP.h"
 #include "Solver/Presolve.h"
+#include "Solver/ReducedSearch.h"
 #include "Solver/ViolatedRows.h"
 
 #include <gtest/gtest.h>
@@ -292,4 +294,81 @@ TEST(BlockDescent, ImprovesAFeasibleStartWhichStaysFeasibleAndTheOptimumIsUnchan
     EXPECT_LE(withStart.objective, m.Objective(start));
   }
   EXPECT_EQ(improved, 6); // the start is far from optimal every time
+}
+
+// The heuristics' sub-problems: with the other variables fixed, the restricted problem's objective is the
+// whole one's less a constant, and its rows and bounds hold exactly where the whole problem's do.
+TEST(Restrict, IsTheProblemWithTheOtherVariablesFixed)
+{
+  std::mt19937 rng(5);
+  for (unsigned seed = 21; seed <= 24; ++seed)
+  {
+    std::vector<long long> start;
+    const Model m = AxesModel(12, seed, start);
+    const ReducedProblem red = Presolve(m);
+    std::vector<double> x(red.n);
+    for (size_t i = 0; i < start.size(); ++i)
+      x[red.classOf[i]] = static_cast<double>(start[i]) - red.offsetOf[i] - red.centre[red.classOf[i]];
+    std::vector<int> free(red.n, -1);
+    int n = 0;
+    for (int k = 0; k < red.n; ++k)
+      if (rng() % 2 == 0)
+        free[k] = n++;
+    ASSERT_GT(n, 0);
+    const ReducedProblem part = Restrict(red, free, n, x);
+    ASSERT_EQ(part.n, n);
+    double offset = 0.0;
+    int feasible = 0, infeasible = 0;
+    for (int trial = 0; trial < 200; ++trial)
+    {
+      std::vector<double> whole = x, y(n);
+      for (int k = 0; k < red.n; ++k)
+        if (free[k] >= 0)
+          y[free[k]] = whole[k] = x[k] + static_cast<double>(static_cast<int>(rng() % 7) - 3);
+      const double difference = ReducedObjective(red, whole) - ReducedObjective(part, y);
+      if (trial == 0)
+        offset = difference;
+      EXPECT_NEAR(difference, offset, 1e-7 * (1.0 + std::abs(offset)));
+      const bool holds = ReducedFeasible(red, whole, red.lower, red.upper);
+      EXPECT_EQ(ReducedFeasible(part, y, part.lower, part.upper), holds) << "seed " << seed << " trial " << trial;
+      (holds ? feasible : infeasible)++;
+    }
+    EXPECT_GT(feasible + infeasible, 0);
+  }
+}
+
+// The root's neighbourhood search only ever gives a better incumbent: from a start near the optimum, with
+// and without it, the search proves the same optimum.
+TEST(IntegerQP, TheRootNeighbourhoodSearchNeverChangesTheOptimum)
+{
+  int searched = 0; // models where it ran (its nodes are counted in the solve's)
+  for (unsigned seed = 31; seed <= 38; ++seed)
+  {
+    std::vector<long long> start;
+    const Model m = AxesModel(16, seed, start);
+    const ReducedProblem red = Presolve(m);
+    std::vector<double> x(red.n);
+    for (size_t i = 0; i < start.size(); ++i)
+      x[red.classOf[i]] = static_cast<double>(start[i]) - red.offsetOf[i] - red.centre[red.classOf[i]];
+    // A start near the optimum, not at it: the optimum with one variable held one unit away.
+    const SearchOutcome optimum = SolveReduced(red, Options(), Clock::now(), &x, false);
+    ASSERT_EQ(optimum.stop, Status::Optimal);
+    ReducedProblem held = red;
+    const int k = static_cast<int>(seed % red.n);
+    held.lower[k] = held.upper[k] = optimum.incumbent[k] + 1.0;
+    const SearchOutcome near = SolveReduced(held, Options(), Clock::now(), nullptr, false);
+    if (near.stop != Status::Optimal || !near.haveIncumbent)
+      continue; // the optimum cannot move there
+    x = near.incumbent;
+    const SearchOutcome with = SolveReduced(red, Options(), Clock::now(), &x, true);
+    const SearchOutcome without = SolveReduced(red, Options(), Clock::now(), &x, false);
+    ASSERT_EQ(with.stop, Status::Optimal);
+    ASSERT_EQ(without.stop, Status::Optimal);
+    ASSERT_TRUE(with.haveIncumbent && without.haveIncumbent);
+    EXPECT_TRUE(ReducedFeasible(red, with.incumbent, red.lower, red.upper));
+    const double a = ReducedObjective(red, with.incumbent), b = ReducedObjective(red, without.incumbent);
+    EXPECT_NEAR(a, b, 1e-9 * (1.0 + std::abs(b))) << "seed " << seed;
+    searched += with.nodes != without.nodes;
+  }
+  EXPECT_GT(searched, 0);
 }

@@ -14,9 +14,13 @@ namespace qp
 namespace
 {
 
-// The problem over the variables of `inBlock` (free[k] >= 0: their new index), every other variable fixed at
-// x: rows with one free variable become its bounds, rows without any are dropped (x satisfies them), pair
-// terms with one free variable become its own quadratic terms. The constant is left out.
+double Elapsed(Clock::time_point start)
+{
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+} // namespace
+
 ReducedProblem Restrict(const ReducedProblem& red, const std::vector<int>& free, int n, const std::vector<double>& x)
 {
   ReducedProblem sub;
@@ -85,13 +89,6 @@ ReducedProblem Restrict(const ReducedProblem& red, const std::vector<int>& free,
   }
   return sub;
 }
-
-double Elapsed(Clock::time_point start)
-{
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
-} // namespace
 
 bool IsDifferenceRow(const SparseRow& row)
 {
@@ -165,7 +162,7 @@ BlockDescentStats ImproveByBlocks(
       std::vector<double> seed(members.size());
       for (size_t m = 0; m < members.size(); ++m)
         seed[m] = x[members[m]];
-      const SearchOutcome out = SolveReduced(part, sub, start, &seed);
+      const SearchOutcome out = SolveReduced(part, sub, start, &seed, /*rootHeuristic=*/false);
       ++stats.solves;
       stats.nodes += out.nodes;
       stats.lpIterations += out.lpIterations;

@@ -1,5 +1,6 @@
 // Branch-and-bound on a presolved problem (BranchAndBound.cpp), for the solver's entry point (qp::Solve) and
-// its primal heuristic (BlockDescent.h), which solves sub-problems of the same form.
+// its primal heuristics (BlockDescent.h; the root's neighbourhood search), which solve sub-problems of the
+// same form.
 #pragma once
 
 #include "Solver/IntegerQP.h"
@@ -35,9 +36,16 @@ struct SearchOutcome
 
 // Searches `red` within an artificial box for its unbounded variables, widened while the incumbent touches
 // it. `seed` (reduced, centred), when given and feasible, is the first incumbent. The time limit of
-// `options` counts from `start`.
-SearchOutcome SolveReduced(
-  const ReducedProblem& red, const Options& options, Clock::time_point start, const std::vector<double>* seed);
+// `options` counts from `start`. `rootHeuristic`: the root's neighbourhood search (BranchAndBound.cpp;
+// off for the sub-problems of the heuristics themselves).
+SearchOutcome SolveReduced(const ReducedProblem& red, const Options& options, Clock::time_point start,
+  const std::vector<double>* seed, bool rootHeuristic = true);
+
+// The problem over the variables with free[k] >= 0 (free[k]: their index in it, n of them), every other
+// variable fixed at x: rows with one free variable become its bounds, rows without any are dropped (x
+// satisfies them), pair terms with one free variable become its own quadratic terms. The constant is left
+// out. The sub-problems of the primal heuristics (BlockDescent.h, the root's neighbourhood search).
+ReducedProblem Restrict(const ReducedProblem& red, const std::vector<int>& free, int n, const std::vector<double>& x);
 
 // The relaxation branch-and-bound solves: one epigraph column per convex term of `red`.
 RelaxedProblem BuildRelaxation(const ReducedProblem& red);
