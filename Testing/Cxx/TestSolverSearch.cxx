@@ -59,6 +59,15 @@ Model AxesModel(int n, unsigned seed, std::vector<long long>& start)
   return m;
 }
 
+// A model point in the reduced, centred variables of `red`.
+std::vector<double> ReducedPoint(const ReducedProblem& red, const std::vector<long long>& point)
+{
+  std::vector<double> x(red.n);
+  for (size_t i = 0; i < point.size(); ++i)
+    x[red.classOf[i]] = static_cast<double>(point[i]) - red.offsetOf[i] - red.centre[red.classOf[i]];
+  return x;
+}
+
 } // namespace
 
 TEST(Presolve, RowsAreDividedByTheirCoefficientsCommonFactor)
@@ -271,9 +280,7 @@ TEST(BlockDescent, ImprovesAFeasibleStartWhichStaysFeasibleAndTheOptimumIsUnchan
     const Model m = AxesModel(20, seed, start);
     ASSERT_EQ(m.FirstViolation(start), "");
     const ReducedProblem red = Presolve(m);
-    std::vector<double> x(red.n);
-    for (size_t i = 0; i < start.size(); ++i)
-      x[red.classOf[i]] = static_cast<double>(start[i]) - red.offsetOf[i] - red.centre[red.classOf[i]];
+    std::vector<double> x = ReducedPoint(red, start);
     const double before = ReducedObjective(red, x);
     const BlockDescentStats stats = ImproveByBlocks(red, Options(), Clock::now(), x);
     EXPECT_GT(stats.solves, 0);
@@ -306,9 +313,7 @@ TEST(Restrict, IsTheProblemWithTheOtherVariablesFixed)
     std::vector<long long> start;
     const Model m = AxesModel(12, seed, start);
     const ReducedProblem red = Presolve(m);
-    std::vector<double> x(red.n);
-    for (size_t i = 0; i < start.size(); ++i)
-      x[red.classOf[i]] = static_cast<double>(start[i]) - red.offsetOf[i] - red.centre[red.classOf[i]];
+    std::vector<double> x = ReducedPoint(red, start);
     std::vector<int> free(red.n, -1);
     int n = 0;
     for (int k = 0; k < red.n; ++k)
@@ -347,9 +352,7 @@ TEST(IntegerQP, TheRootNeighbourhoodSearchNeverChangesTheOptimum)
     std::vector<long long> start;
     const Model m = AxesModel(16, seed, start);
     const ReducedProblem red = Presolve(m);
-    std::vector<double> x(red.n);
-    for (size_t i = 0; i < start.size(); ++i)
-      x[red.classOf[i]] = static_cast<double>(start[i]) - red.offsetOf[i] - red.centre[red.classOf[i]];
+    std::vector<double> x = ReducedPoint(red, start);
     // A start near the optimum, not at it: the optimum with one variable held one unit away.
     const SearchOutcome optimum = SolveReduced(red, Options(), Clock::now(), &x, false);
     ASSERT_EQ(optimum.stop, Status::Optimal);
@@ -371,4 +374,42 @@ TEST(IntegerQP, TheRootNeighbourhoodSearchNeverChangesTheOptimum)
     searched += with.nodes != without.nodes;
   }
   EXPECT_GT(searched, 0);
+}
+
+// Branch-and-bound solves a node from whatever basis the engine holds when the node kept none (bounded
+// memory): from any basis, bounds that contain an integer point of the model give a feasible LP whose
+// value is at most that point's objective. (A contradiction computed through many basis updates once
+// closed such a node on a 9,472-corner model, and the engine now believes one only on a fresh
+// factorization; models this small do not drift that far, so this checks the property, not that case:
+// BENCHMARKS.md, 2026-12-17, has how it was found and checked.)
+TEST(DualSimplex, BoundsAroundAnIntegerPointAreNeverInfeasibleFromAnyBasis)
+{
+  std::mt19937 rng(3);
+  for (unsigned seed = 41; seed <= 43; ++seed)
+  {
+    std::vector<long long> start;
+    const Model m = AxesModel(20, seed, start);
+    const ReducedProblem red = Presolve(m);
+    std::vector<double> x = ReducedPoint(red, start);
+    const double value = ReducedObjective(red, x);
+    const RelaxedProblem p = BuildRelaxation(red);
+    for (BasisKind kind : { BasisKind::Sparse, BasisKind::Dense })
+    {
+      DualSimplex lp(p, MakeBasisFactor(kind));
+      std::vector<double> lower(red.n), upper(red.n);
+      for (int trial = 0; trial < 150; ++trial)
+      {
+        for (int k = 0; k < red.n; ++k)
+        {
+          lower[k] = std::max(red.lower[k], x[k] - static_cast<double>(rng() % 4));
+          upper[k] = std::min(red.upper[k], x[k] + static_cast<double>(rng() % 4));
+        }
+        lp.SetBounds(lower, upper);
+        if (trial == 0)
+          lp.SetBasis(lp.InitialBasis());
+        ASSERT_EQ(lp.Solve(1000000), LPStatus::Optimal) << "seed " << seed << " trial " << trial;
+        EXPECT_LE(lp.Objective() + red.constant, value + 1e-7 * (1.0 + std::abs(value)));
+      }
+    }
+  }
 }

@@ -386,8 +386,9 @@ private:
       if (free[k] >= 0)
         candidate[k] = out.incumbent[free[k]];
     const double value = this->ReducedObjective(candidate);
-    // Kept only when better and feasible in the whole problem (the rows were rewritten in floating point).
-    if (value < this->IncumbentValue && this->Feasible(candidate))
+    // Kept only when better and feasible in the whole problem, within the search's bounds (the rows were
+    // rewritten in floating point).
+    if (value < this->IncumbentValue && qp::ReducedFeasible(this->Red, candidate, this->SearchLower, this->SearchUpper))
     {
       this->IncumbentValue = value;
       this->Out.incumbent = std::move(candidate);
@@ -424,7 +425,7 @@ private:
     std::vector<double> lower = this->CurrentLower, upper = this->CurrentUpper;
     (up ? lower[k] : upper[k]) = up ? std::ceil(v) : std::floor(v);
     this->Engine->SetBounds(lower, upper);
-    const LPStatus status = this->Engine->Solve(kStrongIterations);
+    const LPStatus status = this->Engine->Solve(kStrongIterations, {}, /*trial=*/true);
     return status == LPStatus::Infeasible ? kInfinity : this->Engine->Objective() + this->Red.constant;
   }
 
@@ -454,7 +455,9 @@ private:
       for (const bool up : { false, true })
       {
         const double bound = this->StrongChildBound(k, up, x[k]);
-        this->StrongBound[up][k] = { this->Nodes, bound };
+        // A trial's infeasibility is not confirmed (LPEngine::Solve): it steers the pseudo-costs, never
+        // closes the child.
+        this->StrongBound[up][k] = { this->Nodes, std::isfinite(bound) ? bound : -kInfinity };
         const double distance = up ? std::ceil(x[k]) - x[k] : x[k] - std::floor(x[k]);
         // An infeasible child counts as a large gain (its branch closes at once).
         this->Pseudo.Update(k, up, distance, std::isfinite(bound) ? bound - value : 1e6 * (1.0 + std::abs(value)));

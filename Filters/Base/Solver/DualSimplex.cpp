@@ -404,7 +404,7 @@ bool DualSimplex::FindViolatedRow(RowRef& best, double& bestViolation)
   return true;
 }
 
-LPStatus DualSimplex::Solve(long maxIterations, const std::function<bool()>& stop)
+LPStatus DualSimplex::Solve(long maxIterations, const std::function<bool()>& stop, bool trial)
 {
   const int n = this->P.numColumns;
   std::vector<int> cols;
@@ -412,6 +412,15 @@ LPStatus DualSimplex::Solve(long maxIterations, const std::function<bool()>& sto
   double lastObjective = -INFINITY;
   double objective = this->Objective();
   long stalled = 0;
+  // A refactorization computes x anew (and after a restart from the bound basis the objective starts low
+  // again).
+  auto refactor = [&] {
+    const long restarts = this->Restarts;
+    this->RefactorOrRestart();
+    objective = this->Objective();
+    if (this->Restarts != restarts)
+      lastObjective = -INFINITY;
+  };
   this->Bland = false;
   this->Repairs = 0;
   for (long iteration = 0; iteration < maxIterations; ++iteration)
@@ -427,11 +436,7 @@ LPStatus DualSimplex::Solve(long maxIterations, const std::function<bool()>& sto
       // An active row cannot be violated: the updated inverse has drifted. Refactor; give up if it persists.
       if (++this->Repairs > 3)
         throw std::runtime_error("the LP basis is numerically singular; please report this model");
-      const long restarts = this->Restarts;
-      this->RefactorOrRestart();
-      objective = this->Objective();
-      if (this->Restarts != restarts)
-        lastObjective = -INFINITY;
+      refactor();
       continue;
     }
     double h = 0.0;
@@ -461,6 +466,15 @@ LPStatus DualSimplex::Solve(long maxIterations, const std::function<bool()>& sto
         leaving = i;
     }
     const double theta = leaving >= 0 ? std::max(0.0, this->Dual[leaving]) / w.values[leaving] : 0.0;
+    if (leaving < 0 && this->SinceRefactor > 0 && !trial)
+    {
+      // A contradiction is only believed on a fresh factorization: w computed through many row updates can
+      // lose the positive entries that would have made a pivot (seen on a 9,472-corner model: a node
+      // declared infeasible that a known integer point satisfies, although w combined the active rows into
+      // the entering one to 1e-9). Refactor and try the iteration again.
+      refactor();
+      continue;
+    }
     if (leaving < 0)
     {
       // g = sum w_i g_Bi with all w_i <= 0: the entering row contradicts the active rows (Farkas).
@@ -505,13 +519,7 @@ LPStatus DualSimplex::Solve(long maxIterations, const std::function<bool()>& sto
     // summed anew whenever x is.
     objective += gain;
     if (this->Factor->WantsRefactor(++this->SinceRefactor))
-    {
-      const long restarts = this->Restarts;
-      this->RefactorOrRestart();
-      objective = this->Objective();
-      if (this->Restarts != restarts)
-        lastObjective = -INFINITY; // the objective starts low again
-    }
+      refactor();
     // Degeneracy guard: without progress for a while, switch to Bland's rule (finite termination).
     if (objective > lastObjective + 1e-12 * (1.0 + std::abs(objective)))
     {

@@ -25,7 +25,7 @@ public:
   const std::vector<RowRef>& Basis() const override { return this->BasisRows; }
   void SaveState() override;
   void RestoreState() override;
-  LPStatus Solve(long maxIterations, const std::function<bool()>& stop = {}) override;
+  LPStatus Solve(long maxIterations, const std::function<bool()>& stop = {}, bool trial = false) override;
   const Eigen::VectorXd& X() const override { return this->Primal; }
   double Objective() const override;
   long Iterations() const override { return this->TotalIterations; }

@@ -98,7 +98,9 @@ public:
   virtual void RestoreState() = 0;
 
   // `stop`, when given, is asked every few iterations (a time limit reached inside one LP solve).
-  virtual LPStatus Solve(long maxIterations, const std::function<bool()>& stop = {}) = 0;
+  // Infeasible is reported only when a fresh factorization of the basis confirms it; with `trial`, as it is
+  // found (faster: for trial solves whose infeasibility decides nothing, e.g. strong branching's).
+  virtual LPStatus Solve(long maxIterations, const std::function<bool()>& stop = {}, bool trial = false) = 0;
 
   virtual const Eigen::VectorXd& X() const = 0;
   virtual double Objective() const = 0; // c^T x
