@@ -378,11 +378,12 @@ TEST(IntegerQP, TheRootNeighbourhoodSearchNeverChangesTheOptimum)
 
 // Branch-and-bound solves a node from whatever basis the engine holds when the node kept none (bounded
 // memory): from any basis, bounds that contain an integer point of the model give a feasible LP whose
-// value is at most that point's objective. (A contradiction computed through many basis updates once
-// closed such a node on a 9,472-corner model, and the engine now believes one only on a fresh
-// factorization; models this small do not drift that far, so this checks the property, not that case:
+// value is at most that point's objective, and bounds that contradict a row give an infeasible one. (A
+// contradiction computed through many basis updates once closed a feasible node on a 9,472-corner model;
+// the engine now believes one only when its multipliers prove it over the bounds, or on a fresh
+// factorization. Models this small do not drift that far, so this checks the property, not that case:
 // BENCHMARKS.md, 2026-12-17, has how it was found and checked.)
-TEST(DualSimplex, BoundsAroundAnIntegerPointAreNeverInfeasibleFromAnyBasis)
+TEST(DualSimplex, FromAnyBasisOnlyBoundsThatContradictARowAreInfeasible)
 {
   std::mt19937 rng(3);
   for (unsigned seed = 41; seed <= 43; ++seed)
@@ -404,9 +405,27 @@ TEST(DualSimplex, BoundsAroundAnIntegerPointAreNeverInfeasibleFromAnyBasis)
           lower[k] = std::max(red.lower[k], x[k] - static_cast<double>(rng() % 4));
           upper[k] = std::min(red.upper[k], x[k] + static_cast<double>(rng() % 4));
         }
+        // Every fifth trial contradicts a difference row x_i - x_j >= r (r >= 1): x_i <= x_j fixed.
+        const SparseRow* contradicted = nullptr;
+        if (trial % 5 == 4)
+          for (const SparseRow& row : red.rows)
+            if (IsDifferenceRow(row) && row.vals[0] == 1.0 && row.rhs >= 1.0 && (rng() % 4 == 0 || !contradicted))
+              contradicted = &row;
+        if (contradicted)
+        {
+          const int i = contradicted->cols[0], j = contradicted->cols[1];
+          lower[j] = upper[j] = x[j];
+          upper[i] = x[j];
+          lower[i] = std::min(lower[i], upper[i]);
+        }
         lp.SetBounds(lower, upper);
         if (trial == 0)
           lp.SetBasis(lp.InitialBasis());
+        if (contradicted)
+        {
+          EXPECT_EQ(lp.Solve(1000000), LPStatus::Infeasible) << "seed " << seed << " trial " << trial;
+          continue;
+        }
         ASSERT_EQ(lp.Solve(1000000), LPStatus::Optimal) << "seed " << seed << " trial " << trial;
         EXPECT_LE(lp.Objective() + red.constant, value + 1e-7 * (1.0 + std::abs(value)));
       }

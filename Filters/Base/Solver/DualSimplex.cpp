@@ -15,6 +15,9 @@ namespace
 constexpr double kFeasibilityTolerance = 1e-9;
 constexpr double kPivotTolerance = 1e-9;
 constexpr double kDualTolerance = 1e-9;
+// How far below the entering row's right-hand side a contradiction's bound must be to be believed without a
+// fresh factorization (DualSimplex::ProvesInfeasible; the sums are of a few dozen terms).
+constexpr double kCertificateMargin = 1e-7;
 // From this many candidate rows on, the most violated row is looked for a segment at a time.
 constexpr size_t kPartialPricingRows = 40000;
 // When more than this share of the columns moved, the pricing evaluates every candidate again.
@@ -41,6 +44,7 @@ DualSimplex::DualSimplex(const RelaxedProblem& problem, std::unique_ptr<BasisFac
   this->Upper.assign(problem.numCoordinates, 0.0);
   this->RowVector.Resize(problem.numColumns);
   this->Direction.Resize(problem.numColumns);
+  this->Residual.assign(problem.numColumns, 0.0);
   // The explicit rows packed once (pricing scans them every iteration).
   this->RowStart.push_back(0);
   for (const SparseRow& row : problem.rows)
@@ -404,6 +408,64 @@ bool DualSimplex::FindViolatedRow(RowRef& best, double& bestViolation)
   return true;
 }
 
+bool DualSimplex::ProvesInfeasible(
+  const std::vector<int>& cols, const std::vector<double>& vals, double h, const SparseVector& w)
+{
+  // For any x' in the bounds with every active row held (g_i x' >= h_i):
+  //   g x' = rho x' + sum_i w_i g_i x' <= max_box(rho x') + sum_i w_i h_i + sum_{w_i > 0} w_i max_box(g_i x' - h_i),
+  // rho = g - sum_i w_i g_i. When that is below h, no such x' satisfies the entering row: infeasible, whatever
+  // the accuracy of w. Epigraph columns have no upper bound: a term on one leaves the test inconclusive.
+  const int nc = this->P.numCoordinates;
+  auto boxMaximum = [&](int j, double a) { return a > 0 ? a * this->Upper[j] : a * this->Lower[j]; };
+  std::vector<int>& touched = this->CertificateColumns;
+  touched.assign(cols.begin(), cols.end());
+  for (size_t k = 0; k < cols.size(); ++k)
+    this->Residual[cols[k]] += vals[k];
+  long double combined = 0.0, slackTerms = 0.0;
+  std::vector<int> rowCols;
+  std::vector<double> rowVals;
+  bool conclusive = true;
+  for (const int i : w.pattern)
+  {
+    const double wi = w.values[i];
+    if (wi == 0.0)
+      continue;
+    double hi = 0.0;
+    this->RowOf(this->BasisRows[i], rowCols, rowVals, hi);
+    combined += static_cast<long double>(wi) * hi;
+    long double slack = -hi;
+    for (size_t k = 0; k < rowCols.size(); ++k)
+    {
+      this->Residual[rowCols[k]] -= wi * rowVals[k];
+      touched.push_back(rowCols[k]);
+      if (wi > 0)
+      {
+        if (rowCols[k] >= nc)
+          conclusive = false;
+        else
+          slack += boxMaximum(rowCols[k], rowVals[k]);
+      }
+    }
+    if (wi > 0)
+      slackTerms += wi * slack;
+  }
+  long double residualTerm = 0.0;
+  for (const int j : touched)
+  {
+    const double r = this->Residual[j];
+    if (r != 0.0)
+    {
+      if (j >= nc)
+        conclusive = false;
+      else
+        residualTerm += boxMaximum(j, r);
+      this->Residual[j] = 0.0;
+    }
+  }
+  const long double bound = residualTerm + combined + slackTerms;
+  return conclusive && bound < h - kCertificateMargin * (1.0 + std::abs(h));
+}
+
 LPStatus DualSimplex::Solve(long maxIterations, const std::function<bool()>& stop, bool trial)
 {
   const int n = this->P.numColumns;
@@ -466,12 +528,12 @@ LPStatus DualSimplex::Solve(long maxIterations, const std::function<bool()>& sto
         leaving = i;
     }
     const double theta = leaving >= 0 ? std::max(0.0, this->Dual[leaving]) / w.values[leaving] : 0.0;
-    if (leaving < 0 && this->SinceRefactor > 0 && !trial)
+    if (leaving < 0 && this->SinceRefactor > 0 && !trial && !this->ProvesInfeasible(cols, vals, h, w))
     {
-      // A contradiction is only believed on a fresh factorization: w computed through many row updates can
-      // lose the positive entries that would have made a pivot (seen on a 9,472-corner model: a node
-      // declared infeasible that a known integer point satisfies, although w combined the active rows into
-      // the entering one to 1e-9). Refactor and try the iteration again.
+      // A contradiction is only believed when w proves it (ProvesInfeasible) or on a fresh factorization: w
+      // computed through many row updates can lose the positive entries that would have made a pivot (seen
+      // on a 9,472-corner model: a node declared infeasible that a known integer point satisfies). Refactor
+      // and try the iteration again.
       refactor();
       continue;
     }

@@ -43,6 +43,9 @@ private:
   double ExplicitViolation(size_t k) const; // rhs - row . x of explicit row k (> 0: violated)
   void EvaluateCandidate(size_t k);         // into Violated
   void UpdateViolations();                  // Violated for the current x and bounds
+  // Whether w (the entering row g, right-hand side h, in the basis rows' coordinates) proves that no point
+  // in the bounds holds the active rows and g x >= h, however inaccurately w was computed.
+  bool ProvesInfeasible(const std::vector<int>& cols, const std::vector<double>& vals, double h, const SparseVector& w);
 
   const RelaxedProblem& P;
   std::vector<int> RowStart, RowCols; // the explicit rows, compressed: row k's terms are [RowStart[k], RowStart[k+1])
@@ -72,6 +75,8 @@ private:
   bool PrimalReset = true;  // x computed anew since the last update (compare it with PricedPrimal)
   bool BoundsChanged = true;
   SparseVector RowVector, Direction; // an iteration's w = B^-T g and B^-1 e_leaving
+  std::vector<double> Residual;           // ProvesInfeasible's scratch, zero between calls
+  std::vector<int> CertificateColumns;    // and the columns it touched
   long Factorizations = 0;  // Refactor calls so far: a saved state's etas are valid while this stays
   struct State
   {
