@@ -113,7 +113,7 @@ int main(int argc, char** argv)
     if (r.hasSolution)
       std::cout << "gap: " << r.gap << "\n";
     std::cout << "variables: " << m.variables.size() << "\nrows: " << m.rows.size() << "\n";
-    std::cout << "nodes: " << r.nodes << "\nblock solves: " << r.blockSolves << "\nstrong branchings: " << r.strongBranchings << "\nlp iterations: " << r.lpIterations << "\nlp columns: " << r.lpColumns << "\n";
+    std::cout << "nodes: " << r.nodes << "\nblock solves: " << r.blockSolves << "\nneighbourhood solves: " << r.neighbourhoodSolves << "\nstrong branchings: " << r.strongBranchings << "\nlp iterations: " << r.lpIterations << "\nlp columns: " << r.lpColumns << "\n";
     std::cout << "time: " << r.seconds << " s\n";
     if (r.hasSolution)
     {

@@ -707,6 +707,49 @@ TEST(SparseLU, SolvesBasisShapedMatricesAndRefusesSingularOnes)
   }
 }
 
+// The triangular parts of a basis are eliminated first, in an order that fills nothing; a row singleton
+// whose entry is too small for a stable pivot is not forced (another row pivots, the result stays exact).
+TEST(SparseLU, TriangularPartsFillNothingAndASmallSingletonIsNotForced)
+{
+  auto check = [](const std::vector<std::vector<std::pair<int, double>>>& rows, const char* what) {
+    const int n = static_cast<int>(rows.size());
+    Eigen::MatrixXd dense = Eigen::MatrixXd::Zero(n, n);
+    for (int r = 0; r < n; ++r)
+      for (const auto& [c, v] : rows[r])
+        dense(r, c) += v;
+    SparseLU lu;
+    EXPECT_TRUE(lu.Factor(n, rows)) << what;
+    Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(n, 1.0, 2.0);
+    SparseVector x = Listed(b), y = Listed(b);
+    lu.Solve(x);
+    lu.SolveTransposed(y);
+    EXPECT_LT((dense * x.values - b).norm(), 1e-12 * b.norm()) << what;
+    EXPECT_LT((dense.transpose() * y.values - b).norm(), 1e-12 * b.norm()) << what;
+    return lu.NonZeros();
+  };
+  // Shaped like the alignment LP's basis: epigraph columns t_k, each in one secant row t_k - s (x_i - x_j)
+  // (column singletons), bound rows x_i (row singletons), and difference rows among the x (the nucleus).
+  const int xs = 6, terms = 5;
+  std::vector<std::vector<std::pair<int, double>>> rows;
+  for (int k = 0; k < terms; ++k)
+    rows.push_back({ { xs + k, 1.0 }, { k % xs, -(k + 1.0) }, { (k + 2) % xs, k + 1.0 } });
+  rows.push_back({ { 0, 1.0 } });               // x0 at a bound
+  rows.push_back({ { 1, -1.0 } });              // x1 at a bound
+  rows.push_back({ { 2, 1.0 }, { 1, -1.0 } });  // with x1 fixed: a singleton then
+  rows.push_back({ { 3, 1.0 }, { 4, -1.0 } });  // the nucleus: x3, x4, x5 in a cycle of differences
+  rows.push_back({ { 4, 2.0 }, { 5, -1.0 } });
+  rows.push_back({ { 5, 1.0 }, { 3, -1.0 } });
+  long entries = 0;
+  for (const auto& row : rows)
+    entries += static_cast<long>(row.size());
+  // A fill-free factorization has exactly the entries of the matrix; the 3 x 3 nucleus may fill 1.
+  EXPECT_LE(check(rows, "basis-shaped"), entries + 1);
+  // The row singleton (0.001 x0) is the only candidate of the triangular parts; its pivot is too small
+  // beside the other rows' entries in x0 (1), so another row pivots there.
+  check({ { { 0, 0.001 } }, { { 0, 1.0 }, { 1, 1.0 }, { 2, 1.0 } }, { { 0, 1.0 }, { 1, 1.0 }, { 2, 2.0 } } },
+    "small singleton");
+}
+
 // Every small model of this file's brute-force sweep gives the same optimum on both bases.
 TEST(BasisFactor, DenseAndSparseSolveTheSameModels)
 {

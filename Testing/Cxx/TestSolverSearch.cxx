@@ -1,7 +1,7 @@
-// How the solver searches, beyond its exactness (TestIntegerQP.cxx): presolve's common-factor rounding,
-// the LP engine's saved state for strong branching, its incremental pricing set against a full scan,
-// reliability against plain pseudo-cost branching, and the primal heuristics that improve a start (block
-// descent, the root's neighbourhood search, the sub-problems both solve).
+// How the solver searches, beyond its exactness (TestIntegerQP.cxx): presolve's common-factor rounding and
+// parallel rows, the LP engine's saved state for strong branching, its incremental pricing set against a
+// full scan, reliability against plain pseudo-cost branching, and the primal heuristics that improve a
+// start (block descent, the tree's neighbourhood search, the sub-problems both solve).
 #include "Solver/BlockDescent.h"
 #include "Solver/DualSimplex.h"
 #include "Solver/IntegerQP.h"
@@ -68,6 +68,22 @@ std::vector<double> ReducedPoint(const ReducedProblem& red, const std::vector<lo
   return x;
 }
 
+// An AxesModel, its presolved problem and its start in the reduced, centred variables: unpacked by the
+// tests as auto [start, m, red, x] = AxesCase(n, seed).
+struct AxesCase
+{
+  std::vector<long long> start;
+  Model model;
+  ReducedProblem red;
+  std::vector<double> x;
+  AxesCase(int n, unsigned seed)
+    : model(AxesModel(n, seed, this->start))
+    , red(Presolve(this->model))
+    , x(ReducedPoint(this->red, this->start))
+  {
+  }
+};
+
 } // namespace
 
 TEST(Presolve, RowsAreDividedByTheirCoefficientsCommonFactor)
@@ -96,6 +112,39 @@ TEST(Presolve, RowsAreDividedByTheirCoefficientsCommonFactor)
   EXPECT_NEAR(r.rootBound, 0.58, 1e-12);
   EXPECT_NEAR(r.objective, 0.58, 1e-12);
   EXPECT_EQ(r.nodes, 1);
+}
+
+TEST(Presolve, OfParallelRowsOnlyTheTightestStays)
+{
+  // x - y >= 1, 2x - 2y >= 5 (x - y >= 3 once divided), x - y >= 2: one row, x - y >= 3, named after the
+  // row that makes it; x + y >= 1 and -x + y >= 0 have other coefficients and stay.
+  Model m;
+  const int x = m.AddVariable("x"), y = m.AddVariable("y");
+  m.AddTarget(x, 1.0, 0.2);
+  m.AddTarget(y, 1.0, 0.4);
+  m.AddRow("weak", { { x, 1 }, { y, -1 } }, Sense::GreaterEqual, 1);
+  m.AddRow("sum", { { x, 1 }, { y, 1 } }, Sense::GreaterEqual, 1);
+  m.AddRow("tight", { { x, 2 }, { y, -2 } }, Sense::GreaterEqual, 5);
+  m.AddRow("middle", { { x, 1 }, { y, -1 } }, Sense::GreaterEqual, 2);
+  m.AddRow("other", { { x, -1 }, { y, 1 } }, Sense::GreaterEqual, -8);
+  const ReducedProblem red = Presolve(m);
+  ASSERT_EQ(red.rows.size(), 3u);
+  EXPECT_EQ(red.rows[0].name, "tight"); // in the place of the first of its kind
+  EXPECT_EQ(red.rows[0].vals, (std::vector<double>{ 1, -1 }));
+  EXPECT_EQ(red.rows[0].rhs + red.centre[0] - red.centre[1], 3.0);
+  EXPECT_EQ(red.rows[1].name, "sum");
+  EXPECT_EQ(red.rows[2].name, "other");
+  const Result r = Solve(m);
+  ASSERT_EQ(r.status, Status::Optimal);
+  EXPECT_EQ(m.FirstViolation(r.x), "");
+  EXPECT_EQ(r.x[x] - r.x[y], 3);
+  // A contradiction names the row that makes it, not one it makes redundant.
+  m.AddRow("cap", { { x, -1 }, { y, 1 } }, Sense::GreaterEqual, -2); // x - y <= 2
+  const Result contradiction = Solve(m);
+  ASSERT_EQ(contradiction.status, Status::Infeasible);
+  EXPECT_NE(contradiction.message.find("tight"), std::string::npos) << contradiction.message;
+  EXPECT_EQ(contradiction.message.find("weak"), std::string::npos) << contradiction.message;
+  EXPECT_EQ(contradiction.message.find("middle"), std::string::npos) << contradiction.message;
 }
 
 // The pricing set chooses the row a scan of every candidate in order would (DualSimplex's rules before the
@@ -276,13 +325,10 @@ TEST(BlockDescent, ImprovesAFeasibleStartWhichStaysFeasibleAndTheOptimumIsUnchan
   int improved = 0;
   for (unsigned seed = 11; seed <= 16; ++seed)
   {
-    std::vector<long long> start;
-    const Model m = AxesModel(20, seed, start);
+    auto [start, m, red, x] = AxesCase(20, seed);
     ASSERT_EQ(m.FirstViolation(start), "");
-    const ReducedProblem red = Presolve(m);
-    std::vector<double> x = ReducedPoint(red, start);
     const double before = ReducedObjective(red, x);
-    const BlockDescentStats stats = ImproveByBlocks(red, Options(), Clock::now(), x);
+    const SearchCounts stats = ImproveByBlocks(red, Options(), Clock::now(), x);
     EXPECT_GT(stats.solves, 0);
     EXPECT_TRUE(ReducedFeasible(red, x, red.lower, red.upper)) << "seed " << seed;
     const double after = ReducedObjective(red, x);
@@ -310,10 +356,7 @@ TEST(Restrict, IsTheProblemWithTheOtherVariablesFixed)
   std::mt19937 rng(5);
   for (unsigned seed = 21; seed <= 24; ++seed)
   {
-    std::vector<long long> start;
-    const Model m = AxesModel(12, seed, start);
-    const ReducedProblem red = Presolve(m);
-    std::vector<double> x = ReducedPoint(red, start);
+    auto [start, m, red, x] = AxesCase(12, seed);
     std::vector<int> free(red.n, -1);
     int n = 0;
     for (int k = 0; k < red.n; ++k)
@@ -344,15 +387,12 @@ TEST(Restrict, IsTheProblemWithTheOtherVariablesFixed)
 
 // The root's neighbourhood search only ever gives a better incumbent: from a start near the optimum, with
 // and without it, the search proves the same optimum.
-TEST(IntegerQP, TheRootNeighbourhoodSearchNeverChangesTheOptimum)
+TEST(IntegerQP, TheNeighbourhoodSearchNeverChangesTheOptimum)
 {
-  int searched = 0; // models where it ran (its nodes are counted in the solve's)
+  int searched = 0, inTheTree = 0; // models where it ran (its nodes are counted in the solve's)
   for (unsigned seed = 31; seed <= 38; ++seed)
   {
-    std::vector<long long> start;
-    const Model m = AxesModel(16, seed, start);
-    const ReducedProblem red = Presolve(m);
-    std::vector<double> x = ReducedPoint(red, start);
+    auto [start, m, red, x] = AxesCase(16, seed);
     // A start near the optimum, not at it: the optimum with one variable held one unit away.
     const SearchOutcome optimum = SolveReduced(red, Options(), Clock::now(), &x, false);
     ASSERT_EQ(optimum.stop, Status::Optimal);
@@ -372,8 +412,19 @@ TEST(IntegerQP, TheRootNeighbourhoodSearchNeverChangesTheOptimum)
     const double a = ReducedObjective(red, with.incumbent), b = ReducedObjective(red, without.incumbent);
     EXPECT_NEAR(a, b, 1e-9 * (1.0 + std::abs(b))) << "seed " << seed;
     searched += with.nodes != without.nodes;
+    // In the tree too (every other node here; every 500 by default): the same optimum.
+    Options often;
+    often.neighbourhoodInterval = 2;
+    const SearchOutcome tree = SolveReduced(red, often, Clock::now(), &x, true);
+    ASSERT_EQ(tree.stop, Status::Optimal);
+    ASSERT_TRUE(tree.haveIncumbent);
+    EXPECT_TRUE(ReducedFeasible(red, tree.incumbent, red.lower, red.upper));
+    EXPECT_NEAR(ReducedObjective(red, tree.incumbent), b, 1e-9 * (1.0 + std::abs(b))) << "seed " << seed;
+    EXPECT_GE(tree.neighbourhoodSolves, with.neighbourhoodSolves);
+    inTheTree += tree.neighbourhoodSolves > with.neighbourhoodSolves;
   }
   EXPECT_GT(searched, 0);
+  EXPECT_GT(inTheTree, 0);
 }
 
 // Branch-and-bound solves a node from whatever basis the engine holds when the node kept none (bounded
@@ -388,10 +439,7 @@ TEST(DualSimplex, FromAnyBasisOnlyBoundsThatContradictARowAreInfeasible)
   std::mt19937 rng(3);
   for (unsigned seed = 41; seed <= 43; ++seed)
   {
-    std::vector<long long> start;
-    const Model m = AxesModel(20, seed, start);
-    const ReducedProblem red = Presolve(m);
-    std::vector<double> x = ReducedPoint(red, start);
+    auto [start, m, red, x] = AxesCase(20, seed);
     const double value = ReducedObjective(red, x);
     const RelaxedProblem p = BuildRelaxation(red);
     for (BasisKind kind : { BasisKind::Sparse, BasisKind::Dense })

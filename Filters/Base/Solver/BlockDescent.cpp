@@ -90,6 +90,34 @@ ReducedProblem Restrict(const ReducedProblem& red, const std::vector<int>& free,
   return sub;
 }
 
+bool ImproveOnFreeSet(const ReducedProblem& red, const std::vector<int>& free, int n, const Options& options,
+  Clock::time_point start, const std::vector<double>& lower, const std::vector<double>& upper,
+  std::vector<double>& x, double& value, SearchCounts& counts)
+{
+  const ReducedProblem part = Restrict(red, free, n, x);
+  std::vector<double> seed(n);
+  for (int k = 0; k < red.n; ++k)
+    if (free[k] >= 0)
+      seed[free[k]] = x[k];
+  const SearchOutcome out = SolveReduced(part, options, start, &seed, /*heuristics=*/false);
+  ++counts.solves;
+  counts.nodes += out.nodes;
+  counts.lpIterations += out.lpIterations;
+  counts.strongBranchings += out.strongBranchings;
+  if (!out.haveIncumbent || out.touchedBox)
+    return false;
+  std::vector<double> candidate = x;
+  for (int k = 0; k < red.n; ++k)
+    if (free[k] >= 0)
+      candidate[k] = out.incumbent[free[k]];
+  const double candidateValue = ReducedObjective(red, candidate);
+  if (!(candidateValue < value) || !ReducedFeasible(red, candidate, lower, upper))
+    return false;
+  x = std::move(candidate);
+  value = candidateValue;
+  return true;
+}
+
 bool IsDifferenceRow(const SparseRow& row)
 {
   return row.cols.size() == 2 && row.vals[0] == -row.vals[1];
@@ -138,10 +166,10 @@ std::vector<std::vector<int>> FreeSets(const ReducedProblem& red)
   return sets;
 }
 
-BlockDescentStats ImproveByBlocks(
+SearchCounts ImproveByBlocks(
   const ReducedProblem& red, const Options& options, Clock::time_point start, std::vector<double>& x)
 {
-  BlockDescentStats stats;
+  SearchCounts counts;
   const std::vector<std::vector<int>> sets = FreeSets(red);
   const double deadline = options.timeLimitSeconds > 0 ? kBlockDescentTimeShare * options.timeLimitSeconds : 0.0;
   Options sub = options;
@@ -154,36 +182,16 @@ BlockDescentStats ImproveByBlocks(
     for (const std::vector<int>& members : sets)
     {
       if (deadline > 0 && Elapsed(start) >= deadline)
-        return stats;
+        return counts;
       std::vector<int> free(red.n, -1);
       for (size_t m = 0; m < members.size(); ++m)
         free[members[m]] = static_cast<int>(m);
-      const ReducedProblem part = Restrict(red, free, static_cast<int>(members.size()), x);
-      std::vector<double> seed(members.size());
-      for (size_t m = 0; m < members.size(); ++m)
-        seed[m] = x[members[m]];
-      const SearchOutcome out = SolveReduced(part, sub, start, &seed, /*rootHeuristic=*/false);
-      ++stats.solves;
-      stats.nodes += out.nodes;
-      stats.lpIterations += out.lpIterations;
-      stats.strongBranchings += out.strongBranchings;
-      if (!out.haveIncumbent || out.touchedBox)
-        continue;
-      std::vector<double> candidate = x;
-      for (size_t m = 0; m < members.size(); ++m)
-        candidate[members[m]] = out.incumbent[m];
-      const double candidateValue = ReducedObjective(red, candidate);
-      // Kept only when better and feasible in the whole problem (the rows were rewritten in floating point).
-      if (candidateValue < value && ReducedFeasible(red, candidate, red.lower, red.upper))
-      {
-        x = std::move(candidate);
-        value = candidateValue;
-      }
+      ImproveOnFreeSet(red, free, static_cast<int>(members.size()), sub, start, red.lower, red.upper, x, value, counts);
     }
     if (!(value < before - 1e-9 * std::max(1.0, std::abs(before))))
       break;
   }
-  return stats;
+  return counts;
 }
 
 } // namespace qp

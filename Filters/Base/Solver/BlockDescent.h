@@ -18,11 +18,6 @@ namespace polycube
 namespace qp
 {
 
-struct BlockDescentStats
-{
-  long solves = 0, nodes = 0, lpIterations = 0, strongBranchings = 0;
-};
-
 // a x_i - a x_j >= r: a row of the network part; every other row is a coupling row.
 bool IsDifferenceRow(const SparseRow& row);
 
@@ -33,7 +28,7 @@ std::vector<std::vector<int>> FreeSets(const ReducedProblem& red);
 // Improves the feasible point `x` (reduced, centred) in place: at most kBlockDescentPasses passes over the
 // free sets, each solve at most kBlockDescentNodes nodes, and with a time limit at most
 // kBlockDescentTimeShare of it (counted from `start`).
-BlockDescentStats ImproveByBlocks(
+SearchCounts ImproveByBlocks(
   const ReducedProblem& red, const Options& options, Clock::time_point start, std::vector<double>& x);
 
 constexpr int kBlockDescentPasses = 4;

@@ -1,9 +1,9 @@
 // Branch-and-bound on the piecewise-linear relaxation of the presolved model (see IntegerQP.h): best-bound
 // node order with a dive into the nearer child, reliability branching (pseudo-costs, learnt by strong
 // branching while they are unknown), rounding for incumbents (the first one may be a given start), a
-// neighbourhood search at the root (the variables where the root LP and the incumbent differ, solved with
-// the others fixed), and an artificial box for variables without finite bounds that is widened while the
-// optimum touches it.
+// neighbourhood search at the root and every few hundred nodes (the variables where the node's LP point
+// and the incumbent differ, solved with the others fixed), and an artificial box for variables without
+// finite bounds that is widened while the optimum touches it.
 #include "Solver/IntegerQP.h"
 
 #include "Common/Error.h"
@@ -52,13 +52,15 @@ constexpr int kReliable = 1;
 constexpr size_t kStrongCandidates = 32;
 constexpr long kStrongIterations = 30;
 
-// The root's neighbourhood search (BranchAndBound::SearchNeighbourhood, the "relaxation induced
-// neighbourhood" of MIP solvers): the variables where the root LP's point and the incumbent differ are
-// solved with the others fixed at the incumbent, in at most this many nodes, when they are at most half of
-// the variables. On the 9,472-corner skyline's step 1: 195 of 4,468 variables, 68 nodes, the incumbent from
-// 2,468.0 to 2,452.1 (the optimum 2,451.1).
+// The neighbourhood search (BranchAndBound::SearchNeighbourhood, the "relaxation induced neighbourhood" of
+// MIP solvers): the variables where a node's LP point and the incumbent differ are solved with the others
+// fixed at the incumbent, in at most kNeighbourhoodNodes nodes, when they are at most half of the
+// variables. At the root, then every Options::neighbourhoodInterval nodes while the searches have taken at
+// most kNeighbourhoodTreeShare of the tree's nodes. On the 9,472-corner skyline's step 1, the root's: 195
+// of 4,468 variables, 68 nodes, the incumbent from 2,468.0 to 2,452.1 (the optimum 2,451.1).
 constexpr long kNeighbourhoodNodes = 2000;
 constexpr double kNeighbourhoodShare = 0.5;
+constexpr double kNeighbourhoodTreeShare = 0.2;
 
 // A bound a branching set: the variable's bounds from then on.
 struct BoundChange
@@ -195,10 +197,10 @@ class BranchAndBound
 {
 public:
   BranchAndBound(const ReducedProblem& red, const RelaxedProblem& lp, const Options& options, Clock::time_point start,
-    bool rootHeuristic)
+    bool heuristics)
     : Red(red)
     , Limits(options)
-    , RootHeuristic(rootHeuristic)
+    , Heuristics(heuristics)
     , Start(start)
     , Engine(MakeLPEngine(lp, options.basis))
     , Pseudo(red.n)
@@ -255,7 +257,7 @@ public:
   long Nodes = 0;
   long StrongBranchings = 0;
   long LPIterations() const { return this->Engine->Iterations(); }
-  SearchOutcome Heuristic; // the neighbourhood search's counts (nodes, LP iterations, strong branchings)
+  SearchCounts Heuristic; // the neighbourhood searches' counts
 
 private:
   double Elapsed() const { return std::chrono::duration<double>(Clock::now() - this->Start).count(); }
@@ -333,20 +335,13 @@ private:
     if (this->Current.branchVariable >= 0)
       this->Pseudo.Update(this->Current.branchVariable, this->Current.branchUp, this->Current.branchDistance,
         value - this->Current.bound);
+    const Eigen::VectorXd x = this->Engine->X(); // strong branching moves the engine; this is the node's point
+    if (value < this->IncumbentValue - this->Tolerance() && this->NeighbourhoodDue())
+      this->SearchNeighbourhood(x);
     if (value >= this->IncumbentValue - this->Tolerance())
     {
       this->Out.closedBound = std::min(this->Out.closedBound, value);
       return;
-    }
-    const Eigen::VectorXd x = this->Engine->X(); // strong branching moves the engine; this is the node's point
-    if (this->Nodes == 1 && this->RootHeuristic && this->Out.haveIncumbent)
-    {
-      this->SearchNeighbourhood(x);
-      if (value >= this->IncumbentValue - this->Tolerance())
-      {
-        this->Out.closedBound = std::min(this->Out.closedBound, value);
-        return;
-      }
     }
     const int branch = this->ChooseBranchAndRound(x, value);
     if (branch < 0)
@@ -357,8 +352,18 @@ private:
     this->Branch(branch, x[branch], value);
   }
 
+  // Whether the current node runs the neighbourhood search (Options::neighbourhoodInterval).
+  bool NeighbourhoodDue() const
+  {
+    if (!this->Heuristics || !this->Out.haveIncumbent)
+      return false;
+    const long interval = this->Limits.neighbourhoodInterval;
+    return this->Nodes == 1 ||
+      (interval > 0 && this->Nodes % interval == 0 && this->Heuristic.nodes <= kNeighbourhoodTreeShare * this->Nodes);
+  }
+
   // The incumbent improved where it differs from the LP point x: those variables solved with the others
-  // fixed at the incumbent (a heuristic: a better solution, never a bound).
+  // fixed at the incumbent (a heuristic: a better solution, never a bound), within the search's bounds.
   void SearchNeighbourhood(const Eigen::VectorXd& x)
   {
     std::vector<int> free(this->Red.n, -1);
@@ -368,31 +373,10 @@ private:
         free[k] = n++;
     if (n == 0 || n > kNeighbourhoodShare * this->Red.n)
       return;
-    const ReducedProblem part = Restrict(this->Red, free, n, this->Out.incumbent);
-    std::vector<double> seed(n);
-    for (int k = 0; k < this->Red.n; ++k)
-      if (free[k] >= 0)
-        seed[free[k]] = this->Out.incumbent[k];
     Options sub = this->Limits;
     sub.maxNodes = std::min(this->Limits.maxNodes, kNeighbourhoodNodes);
-    const SearchOutcome out = SolveReduced(part, sub, this->Start, &seed, /*rootHeuristic=*/false);
-    this->Heuristic.nodes += out.nodes;
-    this->Heuristic.lpIterations += out.lpIterations;
-    this->Heuristic.strongBranchings += out.strongBranchings;
-    if (!out.haveIncumbent || out.touchedBox)
-      return;
-    std::vector<double> candidate = this->Out.incumbent;
-    for (int k = 0; k < this->Red.n; ++k)
-      if (free[k] >= 0)
-        candidate[k] = out.incumbent[free[k]];
-    const double value = this->ReducedObjective(candidate);
-    // Kept only when better and feasible in the whole problem, within the search's bounds (the rows were
-    // rewritten in floating point).
-    if (value < this->IncumbentValue && qp::ReducedFeasible(this->Red, candidate, this->SearchLower, this->SearchUpper))
-    {
-      this->IncumbentValue = value;
-      this->Out.incumbent = std::move(candidate);
-    }
+    ImproveOnFreeSet(this->Red, free, n, sub, this->Start, this->SearchLower, this->SearchUpper, this->Out.incumbent,
+      this->IncumbentValue, this->Heuristic);
   }
 
   void ExplainRootInfeasibility()
@@ -544,7 +528,7 @@ private:
 
   const ReducedProblem& Red;
   const Options& Limits;
-  bool RootHeuristic;
+  bool Heuristics; // the neighbourhood search (off in the heuristics' own sub-searches)
   Clock::time_point Start;
   std::unique_ptr<LPEngine> Engine;
   PseudoCosts Pseudo;
@@ -627,7 +611,7 @@ void SetSolution(const Model& model, const ReducedProblem& red, const std::vecto
 } // namespace
 
 SearchOutcome SolveReduced(const ReducedProblem& red, const Options& options, Clock::time_point start,
-  const std::vector<double>* seed, bool rootHeuristic)
+  const std::vector<double>* seed, bool heuristics)
 {
   // Artificial box for unbounded variables. Unit-step chains through every variable reach at most ~n beyond
   // the targets; a solution that touches the box makes it 16 times wider and solves again. A tight box keeps
@@ -639,7 +623,7 @@ SearchOutcome SolveReduced(const ReducedProblem& red, const Options& options, Cl
     throw InputError(Message("the model is too large for a dense LP basis: its relaxation has ", lp.numColumns,
       " columns after presolve (at most ", kMaxDenseLPColumns, " dense; the inverse would take ",
       static_cast<long>(8.0 * lp.numColumns * lp.numColumns / (1 << 20)), " MB): use the automatic (sparse) basis"));
-  long nodes = 0, lpIterations = 0, strongBranchings = 0;
+  long nodes = 0, lpIterations = 0, strongBranchings = 0, neighbourhoodSolves = 0;
   while (true)
   {
     std::vector<double> lower(red.n), upper(red.n);
@@ -651,11 +635,12 @@ SearchOutcome SolveReduced(const ReducedProblem& red, const Options& options, Cl
       lower[k] = artificialLower[k] ? std::floor(targetLow - margin) : red.lower[k];
       upper[k] = artificialUpper[k] ? std::ceil(targetHigh + margin) : red.upper[k];
     }
-    BranchAndBound search(red, lp, options, start, rootHeuristic);
+    BranchAndBound search(red, lp, options, start, heuristics);
     SearchOutcome out = search.Search(lower, upper, artificialLower, artificialUpper, seed);
     nodes += search.Nodes + search.Heuristic.nodes;
     strongBranchings += search.StrongBranchings + search.Heuristic.strongBranchings;
     lpIterations += search.LPIterations() + search.Heuristic.lpIterations;
+    neighbourhoodSolves += search.Heuristic.solves;
     if (out.touchedBox && margin < 1e12)
     {
       margin *= 16.0;
@@ -664,6 +649,7 @@ SearchOutcome SolveReduced(const ReducedProblem& red, const Options& options, Cl
     out.nodes = nodes;
     out.lpIterations = lpIterations;
     out.strongBranchings = strongBranchings;
+    out.neighbourhoodSolves = neighbourhoodSolves;
     out.lpColumns = lp.numColumns;
     return out;
   }
@@ -692,7 +678,7 @@ Result Solve(const Model& model, const Options& options, const std::vector<long 
   const bool haveSeed = startingPoint && ReduceSolution(model, red, *startingPoint, seed);
   if (haveSeed)
   {
-    const BlockDescentStats improved = ImproveByBlocks(red, options, start, seed);
+    const SearchCounts improved = ImproveByBlocks(red, options, start, seed);
     result.nodes += improved.nodes;
     result.lpIterations += improved.lpIterations;
     result.strongBranchings += improved.strongBranchings;
@@ -704,6 +690,7 @@ Result Solve(const Model& model, const Options& options, const std::vector<long 
   result.nodes += out.nodes;
   result.strongBranchings += out.strongBranchings;
   result.lpIterations += out.lpIterations;
+  result.neighbourhoodSolves = out.neighbourhoodSolves;
   result.lpColumns = out.lpColumns;
   result.seconds = elapsed();
   if (out.touchedBox)

@@ -199,13 +199,17 @@ void DualSimplex::RefactorOrRestart()
 bool DualSimplex::Refactor()
 {
   const int n = this->P.numColumns;
-  std::vector<std::vector<std::pair<int, double>>> rows(n);
+  // The buffers are members: a large tree refactors at most nodes, and n row allocations each time cost
+  // more than the rows.
+  std::vector<std::vector<std::pair<int, double>>>& rows = this->FactorRows;
+  rows.resize(n);
   Eigen::VectorXd h(n);
-  std::vector<int> cols;
-  std::vector<double> vals;
+  std::vector<int>& cols = this->FactorRowCols;
+  std::vector<double>& vals = this->FactorRowVals;
   for (int r = 0; r < n; ++r)
   {
     this->RowOf(this->BasisRows[r], cols, vals, h[r]);
+    rows[r].clear();
     for (size_t k = 0; k < cols.size(); ++k)
       rows[r].emplace_back(cols[k], vals[k]);
   }
@@ -422,8 +426,8 @@ bool DualSimplex::ProvesInfeasible(
   for (size_t k = 0; k < cols.size(); ++k)
     this->Residual[cols[k]] += vals[k];
   long double combined = 0.0, slackTerms = 0.0;
-  std::vector<int> rowCols;
-  std::vector<double> rowVals;
+  std::vector<int>& rowCols = this->CertificateRowCols;
+  std::vector<double>& rowVals = this->CertificateRowVals;
   bool conclusive = true;
   for (const int i : w.pattern)
   {

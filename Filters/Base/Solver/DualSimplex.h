@@ -75,8 +75,13 @@ private:
   bool PrimalReset = true;  // x computed anew since the last update (compare it with PricedPrimal)
   bool BoundsChanged = true;
   SparseVector RowVector, Direction; // an iteration's w = B^-T g and B^-1 e_leaving
+  std::vector<std::vector<std::pair<int, double>>> FactorRows; // Refactor's scratch
+  std::vector<int> FactorRowCols;
+  std::vector<double> FactorRowVals;
   std::vector<double> Residual;           // ProvesInfeasible's scratch, zero between calls
   std::vector<int> CertificateColumns;    // and the columns it touched
+  std::vector<int> CertificateRowCols;    // and one active row at a time
+  std::vector<double> CertificateRowVals;
   long Factorizations = 0;  // Refactor calls so far: a saved state's etas are valid while this stays
   struct State
   {

@@ -45,6 +45,11 @@ constexpr int kMaxDenseLPColumns = 12000;
 // Branch-and-bound nodes per solve unless told otherwise (the solver's command line and the alignment).
 constexpr long kDefaultNodeLimit = 1000000;
 
+// Nodes between the tree's neighbourhood searches (BranchAndBound.cpp), after the root's: on the 9,472-corner
+// skyline's first step 1, the incumbent 2,434.69 -> 2,434.26 within 60 s (the optimum 2,434.2159), the tree
+// 5,011 nodes in all (BENCHMARKS.md).
+constexpr long kDefaultNeighbourhoodInterval = 500;
+
 // How branch-and-bound picks the variable it branches on (BranchAndBound.cpp): by pseudo-costs, the average
 // bound gain per unit of rounding each variable has shown so far.
 enum class Branching : int
@@ -64,6 +69,9 @@ struct Options
   // node starts from the engine's current basis (valid for any node, only farther): bounded memory on trees
   // of any size.
   double openBasisMegabytes = 128.0;
+  // A neighbourhood search every this many nodes (a primal heuristic: better incumbents, never a bound);
+  // 0: at the root only.
+  long neighbourhoodInterval = kDefaultNeighbourhoodInterval;
 };
 
 struct Result
@@ -79,6 +87,7 @@ struct Result
   long lpIterations = 0;     // of the nodes' and the strong branching's LPs
   long strongBranchings = 0; // candidates tried on both sides (Branching::Reliability)
   long blockSolves = 0;      // sub-problems the start was improved by (BlockDescent.h)
+  long neighbourhoodSolves = 0; // the tree's neighbourhood searches (BranchAndBound.cpp)
   int lpColumns = 0;        // columns of the LP relaxation after presolve
   double seconds = 0.0;
   std::string message;      // for Infeasible/Unbounded: the reason; for limits: what stopped it

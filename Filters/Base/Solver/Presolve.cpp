@@ -90,6 +90,39 @@ double IntegerRightHandSide(double value)
   return std::ceil(value - 1e-9);
 }
 
+namespace
+{
+
+// Rows with the same columns and coefficients differ only in their right-hand sides: the largest is the
+// only one that counts (and its row the one a contradiction names). The others go: the alignment model has
+// many (on the 9,472-corner skyline's step 1, 48,436 rows of 23,493 patterns), and every row costs the LP
+// engine's pricing whenever one of its columns moves. Kept rows stay in their first one's place.
+void KeepTightestParallelRows(ReducedProblem& red)
+{
+  std::map<std::pair<std::vector<int>, std::vector<double>>, size_t> first; // pattern -> its kept row
+  std::vector<SparseRow> rows;
+  std::vector<bool> rowIntegral;
+  for (size_t r = 0; r < red.rows.size(); ++r)
+  {
+    SparseRow& row = red.rows[r];
+    const auto [it, added] = first.try_emplace({ row.cols, row.vals }, rows.size());
+    if (added)
+    {
+      rows.push_back(std::move(row));
+      rowIntegral.push_back(red.rowIntegral[r]);
+    }
+    else if (row.rhs > rows[it->second].rhs)
+    {
+      rows[it->second] = std::move(row);
+      rowIntegral[it->second] = red.rowIntegral[r];
+    }
+  }
+  red.rows = std::move(rows);
+  red.rowIntegral = std::move(rowIntegral);
+}
+
+} // namespace
+
 ReducedProblem Presolve(const Model& model)
 {
   const int nOriginal = static_cast<int>(model.variables.size());
@@ -314,6 +347,7 @@ ReducedProblem Presolve(const Model& model)
       red.rowIntegral.push_back(coefficientsIntegral);
     }
   }
+  KeepTightestParallelRows(red);
   for (int k = 0; k < red.n; ++k)
   {
     if (red.lower[k] > red.upper[k])

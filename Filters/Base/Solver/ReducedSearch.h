@@ -1,5 +1,5 @@
 // Branch-and-bound on a presolved problem (BranchAndBound.cpp), for the solver's entry point (qp::Solve) and
-// its primal heuristics (BlockDescent.h; the root's neighbourhood search), which solve sub-problems of the
+// its primal heuristics (BlockDescent.h; the tree's neighbourhood search), which solve sub-problems of the
 // same form.
 #pragma once
 
@@ -30,22 +30,38 @@ struct SearchOutcome
   std::string infeasibleWhy;       // the root LP's contradiction, when it had one
   std::vector<int> conflictRows;   // its model rows
   bool seeded = false;             // the search started from the given solution
-  long nodes = 0, lpIterations = 0, strongBranchings = 0; // over all boxes
+  long nodes = 0, lpIterations = 0, strongBranchings = 0; // over all boxes, the heuristics' included
+  long neighbourhoodSolves = 0;
   int lpColumns = 0;
 };
 
 // Searches `red` within an artificial box for its unbounded variables, widened while the incumbent touches
 // it. `seed` (reduced, centred), when given and feasible, is the first incumbent. The time limit of
-// `options` counts from `start`. `rootHeuristic`: the root's neighbourhood search (BranchAndBound.cpp;
-// off for the sub-problems of the heuristics themselves).
+// `options` counts from `start`. `heuristics`: the tree's neighbourhood search (BranchAndBound.cpp; off
+// for the sub-problems of the heuristics themselves).
 SearchOutcome SolveReduced(const ReducedProblem& red, const Options& options, Clock::time_point start,
-  const std::vector<double>* seed, bool rootHeuristic = true);
+  const std::vector<double>* seed, bool heuristics = true);
 
 // The problem over the variables with free[k] >= 0 (free[k]: their index in it, n of them), every other
 // variable fixed at x: rows with one free variable become its bounds, rows without any are dropped (x
 // satisfies them), pair terms with one free variable become its own quadratic terms. The constant is left
-// out. The sub-problems of the primal heuristics (BlockDescent.h, the root's neighbourhood search).
+// out. The sub-problems of the primal heuristics (BlockDescent.h, the tree's neighbourhood search).
 ReducedProblem Restrict(const ReducedProblem& red, const std::vector<int>& free, int n, const std::vector<double>& x);
+
+// What the sub-searches of a primal heuristic cost.
+struct SearchCounts
+{
+  long solves = 0, nodes = 0, lpIterations = 0, strongBranchings = 0;
+};
+
+// The primal heuristics' step (the block descent, the neighbourhood search): the variables with free[k] >= 0
+// (n of them) solved with the others fixed at x (Restrict), from x as the seed, within the nodes and time of
+// `options`. x takes that solution when its objective is below `value` and it satisfies red's rows within
+// [lower, upper] (the rows were rewritten in floating point); `value` then is its objective. Returns whether
+// x changed.
+bool ImproveOnFreeSet(const ReducedProblem& red, const std::vector<int>& free, int n, const Options& options,
+  Clock::time_point start, const std::vector<double>& lower, const std::vector<double>& upper,
+  std::vector<double>& x, double& value, SearchCounts& counts);
 
 // The relaxation branch-and-bound solves: one epigraph column per convex term of `red`.
 RelaxedProblem BuildRelaxation(const ReducedProblem& red);
