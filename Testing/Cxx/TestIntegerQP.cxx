@@ -707,9 +707,9 @@ TEST(SparseLU, SolvesBasisShapedMatricesAndRefusesSingularOnes)
   }
 }
 
-// The triangular parts of a basis are eliminated first, in an order that fills nothing; a row singleton
-// whose entry is too small for a stable pivot is not forced (another row pivots, the result stays exact).
-TEST(SparseLU, TriangularPartsFillNothingAndASmallSingletonIsNotForced)
+// A basis shaped like the alignment LP's (mostly triangular) factors with little fill; a row whose only
+// entry is too small beside its column's other entries does not pivot there (the solves stay exact).
+TEST(SparseLU, BasisShapedFactorsFillLittleAndSmallPivotsAreAvoided)
 {
   auto check = [](const std::vector<std::vector<std::pair<int, double>>>& rows, const char* what) {
     const int n = static_cast<int>(rows.size());
@@ -744,8 +744,8 @@ TEST(SparseLU, TriangularPartsFillNothingAndASmallSingletonIsNotForced)
     entries += static_cast<long>(row.size());
   // A fill-free factorization has exactly the entries of the matrix; the 3 x 3 nucleus may fill 1.
   EXPECT_LE(check(rows, "basis-shaped"), entries + 1);
-  // The row singleton (0.001 x0) is the only candidate of the triangular parts; its pivot is too small
-  // beside the other rows' entries in x0 (1), so another row pivots there.
+  // The row 0.001 x0 is the sparsest candidate for x0, but its pivot is too small beside the other rows'
+  // entries there (1), so another row pivots.
   check({ { { 0, 0.001 } }, { { 0, 1.0 }, { 1, 1.0 }, { 2, 1.0 } }, { { 0, 1.0 }, { 1, 1.0 }, { 2, 2.0 } } },
     "small singleton");
 }

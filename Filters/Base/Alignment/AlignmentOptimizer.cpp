@@ -209,7 +209,8 @@ public:
   }
 
   // With a model prefix: the step's model as <prefix><name>.lp, and its start (when it has one) as
-  // <prefix><name>.start, so `polycube-solve MODEL.lp --start MODEL.start` repeats the filter's solve.
+  // <prefix><name>.start, so `polycube-solve MODEL.lp --start MODEL.start` repeats the filter's solve (the
+  // same optimum; the tree can differ: the file has the targets expanded, README).
   void Save(const AlignmentModel& m, const std::string& name) const
   {
     if (this->Options.modelPrefix.empty())

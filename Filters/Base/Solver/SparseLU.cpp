@@ -19,133 +19,6 @@ constexpr double kPivotThreshold = 0.1;
 constexpr double kSingularPivot = 1e-11;
 // A sparse solve sweeps the whole triangle instead of following the reach from this share of nonzeros on.
 constexpr double kSweepShare = 0.05;
-
-// The column order of the elimination and, per position, the row expected to pivot there (-1: none).
-struct ColumnOrder
-{
-  std::vector<int> column, preferredRow;
-};
-
-// The triangular parts first, COLAMD for the rest. A simplex basis is mostly triangular: the alignment LP's
-// epigraph columns have one active row each (its secant, or its minimum), the bound rows one entry. So:
-// columns with one nonzero among the rows left (each with that row as its pivot), until none; then rows with
-// one nonzero among the columns left (each the pivot of that column), until none. Eliminating these in
-// that order fills nothing, and a column of the one part has no entry in a row of the other or of the
-// rest; COLAMD orders only the rest (the nucleus). On the 9,472-corner skyline's step 1 that is a few
-// thousand of 14,604 columns.
-ColumnOrder TriangularPartsThenCOLAMD(const Eigen::SparseMatrix<double, Eigen::ColMajor, int>& A)
-{
-  const int n = static_cast<int>(A.cols());
-  // The rows' nonzeros, from the columns.
-  std::vector<int> rowStart(n + 1, 0), rowColumns;
-  for (int c = 0; c < n; ++c)
-    for (Eigen::SparseMatrix<double>::InnerIterator it(A, c); it; ++it)
-      if (it.value() != 0.0)
-        ++rowStart[it.row() + 1];
-  for (int r = 0; r < n; ++r)
-    rowStart[r + 1] += rowStart[r];
-  rowColumns.resize(rowStart[n]);
-  {
-    std::vector<int> fill(rowStart.begin(), rowStart.end() - 1);
-    for (int c = 0; c < n; ++c)
-      for (Eigen::SparseMatrix<double>::InnerIterator it(A, c); it; ++it)
-        if (it.value() != 0.0)
-          rowColumns[fill[it.row()]++] = c;
-  }
-  ColumnOrder order;
-  std::vector<char> rowDone(n, 0), columnDone(n, 0);
-  auto take = [&](int c, int r) {
-    order.column.push_back(c);
-    order.preferredRow.push_back(r);
-    columnDone[c] = 1;
-    rowDone[r] = 1;
-  };
-  // Column singletons: a row taken lowers the counts of its other columns.
-  std::vector<int> count(n, 0), queue;
-  for (int c = 0; c < n; ++c)
-  {
-    for (Eigen::SparseMatrix<double>::InnerIterator it(A, c); it; ++it)
-      count[c] += it.value() != 0.0;
-    if (count[c] == 1)
-      queue.push_back(c);
-  }
-  for (size_t q = 0; q < queue.size(); ++q)
-  {
-    const int c = queue[q];
-    if (columnDone[c] || count[c] != 1)
-      continue;
-    int r = -1;
-    for (Eigen::SparseMatrix<double>::InnerIterator it(A, c); it && r < 0; ++it)
-      if (it.value() != 0.0 && !rowDone[it.row()])
-        r = static_cast<int>(it.row());
-    if (r < 0)
-      continue;
-    take(c, r);
-    for (int p = rowStart[r]; p < rowStart[r + 1]; ++p)
-      if (!columnDone[rowColumns[p]] && --count[rowColumns[p]] == 1)
-        queue.push_back(rowColumns[p]);
-  }
-  // Row singletons among the columns left: a column taken lowers the counts of its other rows.
-  queue.clear();
-  count.assign(n, 0);
-  for (int r = 0; r < n; ++r)
-  {
-    if (rowDone[r])
-      continue;
-    for (int p = rowStart[r]; p < rowStart[r + 1]; ++p)
-      count[r] += !columnDone[rowColumns[p]];
-    if (count[r] == 1)
-      queue.push_back(r);
-  }
-  for (size_t q = 0; q < queue.size(); ++q)
-  {
-    const int r = queue[q];
-    if (rowDone[r] || count[r] != 1)
-      continue;
-    int c = -1;
-    for (int p = rowStart[r]; p < rowStart[r + 1] && c < 0; ++p)
-      if (!columnDone[rowColumns[p]])
-        c = rowColumns[p];
-    if (c < 0)
-      continue;
-    take(c, r);
-    for (Eigen::SparseMatrix<double>::InnerIterator it(A, c); it; ++it)
-      if (it.value() != 0.0 && !rowDone[it.row()] && --count[it.row()] == 1)
-        queue.push_back(static_cast<int>(it.row()));
-  }
-  // The nucleus: the rows and columns left, renumbered, ordered by COLAMD.
-  std::vector<int> localRow(n, -1), nucleusColumns;
-  int rowsLeft = 0;
-  for (int r = 0; r < n; ++r)
-    if (!rowDone[r])
-      localRow[r] = rowsLeft++;
-  for (int c = 0; c < n; ++c)
-    if (!columnDone[c])
-      nucleusColumns.push_back(c);
-  if (nucleusColumns.empty())
-    return order;
-  const int m = static_cast<int>(nucleusColumns.size());
-  std::vector<Eigen::Triplet<double>> entries;
-  for (int k = 0; k < m; ++k)
-    for (Eigen::SparseMatrix<double>::InnerIterator it(A, nucleusColumns[k]); it; ++it)
-      if (it.value() != 0.0 && localRow[it.row()] >= 0)
-        entries.emplace_back(localRow[it.row()], k, it.value());
-  Eigen::SparseMatrix<double, Eigen::ColMajor, int> nucleus(rowsLeft, m); // square: each part took a row and a column
-  nucleus.setFromTriplets(entries.begin(), entries.end());
-  nucleus.makeCompressed();
-  Eigen::COLAMDOrdering<int> colamd;
-  Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> permutation;
-  colamd(nucleus, permutation);
-  std::vector<int> at(m);
-  for (int k = 0; k < m; ++k)
-    at[permutation.indices()[k]] = nucleusColumns[k]; // local column k goes to position indices[k]
-  for (int k = 0; k < m; ++k)
-  {
-    order.column.push_back(at[k]);
-    order.preferredRow.push_back(-1);
-  }
-  return order;
-}
 } // namespace
 
 void SparseVector::Resize(int n)
@@ -199,8 +72,14 @@ bool SparseLU::Factor(int n, const std::vector<std::vector<std::pair<int, double
   Eigen::SparseMatrix<double, Eigen::ColMajor, int> A(n, n);
   A.setFromTriplets(entries.begin(), entries.end());
   A.makeCompressed();
-  ColumnOrder order = TriangularPartsThenCOLAMD(A);
-  this->ColumnAt = std::move(order.column);
+  this->ColumnAt.assign(n, 0);
+  {
+    Eigen::COLAMDOrdering<int> ordering;
+    Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> permutation;
+    ordering(A, permutation);
+    for (int c = 0; c < n; ++c)
+      this->ColumnAt[permutation.indices()[c]] = c; // column c goes to position indices[c]
+  }
 
   // Left-looking elimination (Gilbert-Peierls): column k of A Q is solved with the k columns of L so far
   // over the reach of its nonzeros; the rows already pivoted give U's column, the others L's, one of them
@@ -270,25 +149,21 @@ bool SparseLU::Factor(int n, const std::vector<std::vector<std::pair<int, double
       for (int p = l.start[j]; p < l.start[j + 1]; ++p)
         x[l.index[p]] -= l.value[p] * x[i];
     }
-    // The pivot: the triangular part's row when it is within kPivotThreshold of the largest of the rows not
-    // pivoted yet, else the sparsest of those within it.
+    // The pivot: among the rows not pivoted yet, the sparsest of those within kPivotThreshold of the
+    // largest.
     double largest = 0.0;
     for (const int i : reach)
       if (this->PivotOfRow[i] < 0)
         largest = std::max(largest, std::abs(x[i]));
     if (!(largest > kSingularPivot * std::max(1.0, largestOfA)))
       return false;
-    const int preferred = order.preferredRow[k];
     int pivot = -1;
-    if (preferred >= 0 && this->PivotOfRow[preferred] < 0 && std::abs(x[preferred]) >= kPivotThreshold * largest)
-      pivot = preferred;
-    else
-      for (const int i : reach)
-        if (this->PivotOfRow[i] < 0 && std::abs(x[i]) >= kPivotThreshold * largest &&
-          (pivot < 0 || rowCount[i] < rowCount[pivot] ||
-            (rowCount[i] == rowCount[pivot] &&
-              (std::abs(x[i]) > std::abs(x[pivot]) || (std::abs(x[i]) == std::abs(x[pivot]) && i < pivot)))))
-          pivot = i;
+    for (const int i : reach)
+      if (this->PivotOfRow[i] < 0 && std::abs(x[i]) >= kPivotThreshold * largest &&
+        (pivot < 0 || rowCount[i] < rowCount[pivot] ||
+          (rowCount[i] == rowCount[pivot] && (std::abs(x[i]) > std::abs(x[pivot]) ||
+            (std::abs(x[i]) == std::abs(x[pivot]) && i < pivot)))))
+        pivot = i;
     const double pivotValue = x[pivot];
     for (const int i : reach)
     {

@@ -1,6 +1,5 @@
 // A sparse LU factorization for the simplex basis, P A Q = L U (L unit lower, U upper triangular): the
-// triangular parts of the basis first (column singletons, then row singletons; most of a simplex basis),
-// the rest ordered by COLAMD (Eigen's ordering), then left-looking elimination column by column (each column
+// columns ordered by COLAMD (Eigen's ordering), then left-looking elimination column by column (each column
 // a sparse triangular solve over the reach of its nonzeros) with threshold partial pivoting. The basis of
 // the alignment LPs is a few entries per row, and the vectors the simplex solves with are as sparse (a
 // pivot changes a few dozen coordinates out of thousands), so the solves skip every zero instead of
