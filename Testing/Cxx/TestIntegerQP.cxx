@@ -543,6 +543,17 @@ Model AlternatingChain(int n)
   }
   return m;
 }
+
+// The matrix given by its rows ((column, value) pairs, repeated entries summed), as SparseLU::Factor reads it.
+Eigen::MatrixXd DenseOfRows(const std::vector<std::vector<std::pair<int, double>>>& rows)
+{
+  const int n = static_cast<int>(rows.size());
+  Eigen::MatrixXd dense = Eigen::MatrixXd::Zero(n, n);
+  for (int r = 0; r < n; ++r)
+    for (const auto& [c, v] : rows[r])
+      dense(r, c) += v;
+  return dense;
+}
 } // namespace
 
 TEST(IntegerQP, ADenseBasisTooLargeIsRefusedWithAReasonAndTheSparseOneSolves)
@@ -660,10 +671,7 @@ TEST(SparseLU, SolvesBasisShapedMatricesAndRefusesSingularOnes)
         rows[r].emplace_back(c, 0.5); // a repeated entry: summed
       }
     }
-    Eigen::MatrixXd dense = Eigen::MatrixXd::Zero(n, n);
-    for (int r = 0; r < n; ++r)
-      for (const auto& [c, v] : rows[r])
-        dense(r, c) += v;
+    const Eigen::MatrixXd dense = DenseOfRows(rows);
     SparseLU lu;
     ASSERT_TRUE(lu.Factor(n, rows)) << trial;
     Eigen::VectorXd b(n);
@@ -713,10 +721,7 @@ TEST(SparseLU, BasisShapedFactorsFillLittleAndSmallPivotsAreAvoided)
 {
   auto check = [](const std::vector<std::vector<std::pair<int, double>>>& rows, const char* what) {
     const int n = static_cast<int>(rows.size());
-    Eigen::MatrixXd dense = Eigen::MatrixXd::Zero(n, n);
-    for (int r = 0; r < n; ++r)
-      for (const auto& [c, v] : rows[r])
-        dense(r, c) += v;
+    const Eigen::MatrixXd dense = DenseOfRows(rows);
     SparseLU lu;
     EXPECT_TRUE(lu.Factor(n, rows)) << what;
     Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(n, 1.0, 2.0);
