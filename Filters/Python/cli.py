@@ -81,7 +81,7 @@ def parse_arguments(argv):
                    help="skip the hex mesh (hexmesh.vtu, hexmesh.mesh) and the hex block counts")
     p.add_argument("--save-models", metavar="DIR",
                    help="write each step's model as an LP file into DIR, with the solver's start (STEP.start, for "
-                   "polycube-solve --start)")
+                   "polycube-solve --start); a step solved again keeps its earlier models as STEP.solve1.lp, ...")
     p.add_argument("-q", "--quiet", action="store_true", help="print only errors")
     args = p.parse_args(argv)
     if not args.input:

@@ -11,8 +11,17 @@ ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)
 CLI = os.path.join(ROOT, "polycube-layout")
 
 
+SOLVE = os.path.join(os.environ.get("BUILD_DIR", os.path.join(ROOT, "build")), "bin", "polycube-solve")
+
+
 def run(*args):
     return subprocess.run([CLI] + list(args), capture_output=True, text=True, timeout=600)
+
+
+def solve_saved(model):
+    """polycube-solve on a model saved by --save-models (MODEL.lp) with its start (MODEL.start)."""
+    return subprocess.run([SOLVE, model + ".lp", "--start", model + ".start", "--quiet"], capture_output=True,
+                          text=True, timeout=60)
 
 
 class CommandLineTest(unittest.TestCase):
@@ -20,6 +29,39 @@ class CommandLineTest(unittest.TestCase):
         r = run("--help")
         self.assertEqual(r.returncode, 0)
         self.assertIn("--grid-resolution", r.stdout)
+
+    def test_a_step_solved_twice_keeps_both_models(self):
+        # handle_polycube's step 1 is solved again after guarding corners its first solution collapsed.
+        with tempfile.TemporaryDirectory() as tmp:
+            out, models = os.path.join(tmp, "result"), os.path.join(tmp, "models")
+            os.makedirs(models)
+            stale = os.path.join(models, "step2.solve1.lp")  # an earlier run's, into the same folder
+            with open(stale, "w") as f:
+                f.write("Minimize\n obj: x\nEnd\n")
+            r = run(data("handle_polycube.obj"), "-o", out, "--method", "thesis", "--save-models", models,
+                    "--no-pictures", "--no-hex", "-q")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            with open(os.path.join(out, "report.json")) as f:
+                solves = {s["step"]: s["solves"] for s in json.load(f)["steps"]}
+            self.assertEqual(solves[1], 2)
+            self.assertEqual(solves[2], 1)
+            self.assertFalse(os.path.exists(stale))
+            names = sorted(os.listdir(models))
+            self.assertIn("step1.solve1.lp", names)
+            self.assertIn("step1.solve1.start", names)
+            self.assertNotIn("step1.solve2.lp", names)
+            self.assertFalse(any(n.startswith("final_start") or (".solve" in n and not n.startswith("step1."))
+                                 for n in names), names)
+            with open(os.path.join(models, "step1.solve1.lp")) as f:
+                first = f.read()
+            with open(os.path.join(models, "step1.lp")) as f:
+                last = f.read()
+            self.assertNotIn("guard_", first)  # the first solve, before any guard
+            self.assertIn("guard_", last)
+            r = solve_saved(os.path.join(models, "step1.solve1"))
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertIn("status: optimal (proven)", r.stdout)
+            self.assertIn("start: used", r.stdout)
 
     def test_runs_and_writes_report(self):
         with tempfile.TemporaryDirectory() as tmp:
@@ -50,22 +92,20 @@ class CommandLineTest(unittest.TestCase):
                     self.assertIn(key, step)
             self.assertEqual(report["corners"], 16)
             # Each saved model with its start: polycube-solve repeats the filter's solve.
-            solve = os.path.join(os.environ.get("BUILD_DIR", os.path.join(ROOT, "build")), "bin", "polycube-solve")
             step1 = os.path.join(models, "step1")
-            r = subprocess.run([solve, step1 + ".lp", "--start", step1 + ".start", "--quiet"], capture_output=True,
-                               text=True, timeout=60)
+            r = solve_saved(step1)
             self.assertEqual(r.returncode, 0, r.stderr)
             self.assertIn("start: used", r.stdout)
             objective = float(r.stdout.split("objective: ")[1].split()[0])
             self.assertAlmostEqual(objective, report["steps"][0]["objective"], places=9)
             # Either branching rule proves the same optimum; a rule that does not exist is a usage error.
-            r = subprocess.run([solve, step1 + ".lp", "--branching", "pseudocost", "--quiet"], capture_output=True,
+            r = subprocess.run([SOLVE, step1 + ".lp", "--branching", "pseudocost", "--quiet"], capture_output=True,
                                text=True, timeout=60)
             self.assertEqual(r.returncode, 0, r.stderr)
             self.assertIn("status: optimal (proven)", r.stdout)
             self.assertIn("strong branchings: 0\n", r.stdout)
             self.assertAlmostEqual(float(r.stdout.split("objective: ")[1].split()[0]), objective, places=9)
-            r = subprocess.run([solve, step1 + ".lp", "--branching", "best"], capture_output=True, text=True, timeout=60)
+            r = subprocess.run([SOLVE, step1 + ".lp", "--branching", "best"], capture_output=True, text=True, timeout=60)
             self.assertEqual(r.returncode, 2)
             self.assertIn("--branching reliability|pseudocost", r.stderr)
             self.assertEqual(report["input_patches"], 24)

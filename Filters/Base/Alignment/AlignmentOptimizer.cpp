@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <functional>
 #include <cmath>
+#include <map>
 #include <set>
 
 namespace polycube
@@ -30,6 +31,21 @@ double ShapeDistance(const Polycube& pc, const std::vector<Vec3>& target)
 
 namespace
 {
+
+// The file (without extension) of a step's k-th model when it was solved more than once.
+std::string EarlierSolve(const std::string& file, int k)
+{
+  return file + ".solve" + std::to_string(k);
+}
+
+// Removes <file>.solve1.lp, .start, <file>.solve2.lp, ... while there are such files.
+void RemoveEarlierSolves(const std::string& file)
+{
+  std::error_code ignored;
+  for (int k = 1; std::filesystem::exists(EarlierSolve(file, k) + ".lp", ignored); ++k)
+    for (const char* extension : { ".lp", ".start" })
+      std::filesystem::remove(EarlierSolve(file, k) + extension, ignored);
+}
 
 // Solves; when the solver fails internally, the model is saved as an LP file and the error names it, so it
 // can be attached to a bug report.
@@ -210,12 +226,26 @@ public:
 
   // With a model prefix: the step's model as <prefix><name>.lp, and its start (when it has one) as
   // <prefix><name>.start, so `polycube-solve MODEL.lp --start MODEL.start` repeats the filter's solve (the
-  // same optimum; the tree can differ: the file has the targets expanded, README).
-  void Save(const AlignmentModel& m, const std::string& name) const
+  // same optimum; the tree can differ: the file has the targets expanded, README). A step solved again
+  // (after guarding collapsed corners, or without conflicting attempts) keeps its earlier models as
+  // <name>.solve1.lp, <name>.solve2.lp, ...; <name>.lp is always the last.
+  void Save(const AlignmentModel& m, const std::string& name)
   {
     if (this->Options.modelPrefix.empty())
       return;
     const std::string file = this->Options.modelPrefix + name;
+    int& saved = this->SavedSolves[name];
+    if (saved == 0)
+      RemoveEarlierSolves(file); // of an earlier run into the same folder
+    else
+      for (const char* extension : { ".lp", ".start" })
+      {
+        std::error_code ignored;
+        const std::string earlier = EarlierSolve(file, saved) + extension;
+        std::filesystem::remove(earlier, ignored);
+        std::filesystem::rename(file + extension, earlier, ignored);
+      }
+    ++saved;
     qp::WriteLPFile(m.model, file + ".lp", "PolycubeLayout step " + name);
     std::error_code ignored;
     if (const std::vector<long long>* start = m.Start())
@@ -266,6 +296,7 @@ public:
   std::set<KeptAlignment> KeptSet;
   std::vector<int> DroppedThisStep;
   std::vector<std::pair<int, int>> Guards; // lazily added anti-collapse pairs of the current step
+  std::map<std::string, int> SavedSolves;  // per model name: the models saved so far (Save)
   long StepNodes = 0;                       // the current step's solves so far
   double StepSeconds = 0;
   int StepSolves = 0;
@@ -530,15 +561,23 @@ private:
     if (this->Options.modelPrefix.empty())
       return;
     std::error_code ignored;
+    RemoveEarlierSolves(this->Options.modelPrefix + "final");
     for (size_t k = 0; k < candidates.size(); ++k)
+    {
+      const std::string file = this->Options.modelPrefix + FinalModelName(k);
+      const std::string kept = this->Options.modelPrefix + "final";
+      for (int j = 1; &candidates[k] == best && std::filesystem::exists(EarlierSolve(file, j) + ".lp", ignored); ++j)
+        for (const char* extension : { ".lp", ".start" })
+          std::filesystem::rename(EarlierSolve(file, j) + extension, EarlierSolve(kept, j) + extension, ignored);
+      RemoveEarlierSolves(file);
       for (const char* extension : { ".lp", ".start" })
       {
-        const std::string file = this->Options.modelPrefix + FinalModelName(k) + extension;
         if (&candidates[k] == best)
-          std::filesystem::rename(file, this->Options.modelPrefix + "final" + extension, ignored);
+          std::filesystem::rename(file + extension, kept + extension, ignored);
         else
-          std::filesystem::remove(file, ignored);
+          std::filesystem::remove(file + extension, ignored);
       }
+    }
   }
 
   // The attempts of this step that became aligned; they are kept from now on.

@@ -68,7 +68,8 @@ struct AlignmentOptions
   long nodeLimit = qp::kDefaultNodeLimit; // per solve
   double timeLimitSeconds = 0;  // per solve; 0: none
   std::string modelPrefix;      // when set: each model is written to <prefix>step1.lp, ..., final.lp, quantized.lp,
-                                // and its solver start to <prefix>step1.start, ... (polycube-solve --start)
+                                // and its solver start to <prefix>step1.start, ... (polycube-solve --start);
+                                // a step solved again keeps its earlier models as step1.solve1.lp, ...
 };
 
 // The accepted ranges (OptimizeAlignment checks them).
