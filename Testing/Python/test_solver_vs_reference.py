@@ -104,10 +104,12 @@ class SolverVersusReference(unittest.TestCase):
             self.skipTest("no alignment models given (POLYCUBE_MODEL_DIR)")
         for path in files:
             self.compare(path, seconds=10)
+            name = os.path.basename(path)[:-3]
+            if ".solve" in name:
+                continue  # a step's earlier solve (STEP.solve1.lp): the report has the last one's objective
             # The model the filter wrote has the objective the filter reported.
             with open(os.path.join(os.path.dirname(path), "report.json")) as f:
                 steps = {str(s["step"]): s for s in json.load(f)["steps"]}
-            name = os.path.basename(path)[:-3]
             key = {"final": "f", "quantized": "q"}.get(name, name.replace("step", ""))
             reported = steps[key]["objective"]
             self.assertAlmostEqual(float(ours(path)["objective"]), reported,
