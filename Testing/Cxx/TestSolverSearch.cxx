@@ -411,7 +411,7 @@ TEST(IntegerQP, TheNeighbourhoodSearchNeverChangesTheOptimum)
     EXPECT_TRUE(ReducedFeasible(red, with.incumbent, red.lower, red.upper));
     const double a = ReducedObjective(red, with.incumbent), b = ReducedObjective(red, without.incumbent);
     EXPECT_NEAR(a, b, 1e-9 * (1.0 + std::abs(b))) << "seed " << seed;
-    searched += with.nodes != without.nodes;
+    searched += with.counts.nodes != without.counts.nodes;
     // In the tree too (every other node here; every 500 by default): the same optimum.
     Options often;
     often.neighbourhoodInterval = 2;
@@ -420,8 +420,8 @@ TEST(IntegerQP, TheNeighbourhoodSearchNeverChangesTheOptimum)
     ASSERT_TRUE(tree.haveIncumbent);
     EXPECT_TRUE(ReducedFeasible(red, tree.incumbent, red.lower, red.upper));
     EXPECT_NEAR(ReducedObjective(red, tree.incumbent), b, 1e-9 * (1.0 + std::abs(b))) << "seed " << seed;
-    EXPECT_GE(tree.neighbourhoodSolves, with.neighbourhoodSolves);
-    inTheTree += tree.neighbourhoodSolves > with.neighbourhoodSolves;
+    EXPECT_GE(tree.counts.solves, with.counts.solves);
+    inTheTree += tree.counts.solves > with.counts.solves;
   }
   EXPECT_GT(searched, 0);
   EXPECT_GT(inTheTree, 0);

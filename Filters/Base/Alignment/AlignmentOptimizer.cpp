@@ -38,13 +38,39 @@ std::string EarlierSolve(const std::string& file, int k)
   return file + ".solve" + std::to_string(k);
 }
 
+// Moves a saved model, <from>.lp and <from>.start, to <to>.lp and <to>.start, replacing those (a missing file
+// leaves none behind), or removes it when `to` is empty.
+void MoveModelFiles(const std::string& from, const std::string& to)
+{
+  std::error_code ignored;
+  for (const char* extension : { ".lp", ".start" })
+  {
+    if (!to.empty())
+    {
+      std::filesystem::remove(to + extension, ignored);
+      std::filesystem::rename(from + extension, to + extension, ignored);
+    }
+    std::filesystem::remove(from + extension, ignored);
+  }
+}
+
 // Removes <file>.solve1.lp, .start, <file>.solve2.lp, ... while there are such files.
 void RemoveEarlierSolves(const std::string& file)
 {
   std::error_code ignored;
   for (int k = 1; std::filesystem::exists(EarlierSolve(file, k) + ".lp", ignored); ++k)
-    for (const char* extension : { ".lp", ".start" })
-      std::filesystem::remove(EarlierSolve(file, k) + extension, ignored);
+    MoveModelFiles(EarlierSolve(file, k), "");
+}
+
+// A step's saved model with its earlier solves moved to `to` (MoveModelFiles), or removed.
+void MoveModelWithEarlierSolves(const std::string& from, const std::string& to)
+{
+  std::error_code ignored;
+  if (!to.empty())
+    RemoveEarlierSolves(to); // more than `from` has
+  for (int k = 1; std::filesystem::exists(EarlierSolve(from, k) + ".lp", ignored); ++k)
+    MoveModelFiles(EarlierSolve(from, k), to.empty() ? "" : EarlierSolve(to, k));
+  MoveModelFiles(from, to);
 }
 
 // Solves; when the solver fails internally, the model is saved as an LP file and the error names it, so it
@@ -238,13 +264,7 @@ public:
     if (saved == 0)
       RemoveEarlierSolves(file); // of an earlier run into the same folder
     else
-      for (const char* extension : { ".lp", ".start" })
-      {
-        std::error_code ignored;
-        const std::string earlier = EarlierSolve(file, saved) + extension;
-        std::filesystem::remove(earlier, ignored);
-        std::filesystem::rename(file + extension, earlier, ignored);
-      }
+      MoveModelFiles(file, EarlierSolve(file, saved));
     ++saved;
     qp::WriteLPFile(m.model, file + ".lp", "PolycubeLayout step " + name);
     std::error_code ignored;
@@ -560,24 +580,10 @@ private:
   {
     if (this->Options.modelPrefix.empty())
       return;
-    std::error_code ignored;
     RemoveEarlierSolves(this->Options.modelPrefix + "final");
     for (size_t k = 0; k < candidates.size(); ++k)
-    {
-      const std::string file = this->Options.modelPrefix + FinalModelName(k);
-      const std::string kept = this->Options.modelPrefix + "final";
-      for (int j = 1; &candidates[k] == best && std::filesystem::exists(EarlierSolve(file, j) + ".lp", ignored); ++j)
-        for (const char* extension : { ".lp", ".start" })
-          std::filesystem::rename(EarlierSolve(file, j) + extension, EarlierSolve(kept, j) + extension, ignored);
-      RemoveEarlierSolves(file);
-      for (const char* extension : { ".lp", ".start" })
-      {
-        if (&candidates[k] == best)
-          std::filesystem::rename(file + extension, kept + extension, ignored);
-        else
-          std::filesystem::remove(file + extension, ignored);
-      }
-    }
+      MoveModelWithEarlierSolves(this->Options.modelPrefix + FinalModelName(k),
+        &candidates[k] == best ? this->Options.modelPrefix + "final" : std::string());
   }
 
   // The attempts of this step that became aligned; they are kept from now on.

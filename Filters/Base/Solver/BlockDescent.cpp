@@ -101,9 +101,7 @@ bool ImproveOnFreeSet(const ReducedProblem& red, const std::vector<int>& free, i
       seed[free[k]] = x[k];
   const SearchOutcome out = SolveReduced(part, options, start, &seed, /*heuristics=*/false);
   ++counts.solves;
-  counts.nodes += out.nodes;
-  counts.lpIterations += out.lpIterations;
-  counts.strongBranchings += out.strongBranchings;
+  counts.Add(out.counts);
   if (!out.haveIncumbent || out.touchedBox)
     return false;
   std::vector<double> candidate = x;

@@ -257,6 +257,13 @@ public:
   long Nodes = 0;
   long StrongBranchings = 0;
   long LPIterations() const { return this->Engine->Iterations(); }
+  // The tree's counts with its neighbourhood searches' (solves: those searches).
+  SearchCounts Counts() const
+  {
+    SearchCounts counts{ 0, this->Nodes, this->LPIterations(), this->StrongBranchings };
+    counts.Add(this->Heuristic);
+    return counts;
+  }
   SearchCounts Heuristic; // the neighbourhood searches' counts
 
 private:
@@ -623,7 +630,7 @@ SearchOutcome SolveReduced(const ReducedProblem& red, const Options& options, Cl
     throw InputError(Message("the model is too large for a dense LP basis: its relaxation has ", lp.numColumns,
       " columns after presolve (at most ", kMaxDenseLPColumns, " dense; the inverse would take ",
       static_cast<long>(8.0 * lp.numColumns * lp.numColumns / (1 << 20)), " MB): use the automatic (sparse) basis"));
-  long nodes = 0, lpIterations = 0, strongBranchings = 0, neighbourhoodSolves = 0;
+  SearchCounts counts;
   while (true)
   {
     std::vector<double> lower(red.n), upper(red.n);
@@ -637,19 +644,13 @@ SearchOutcome SolveReduced(const ReducedProblem& red, const Options& options, Cl
     }
     BranchAndBound search(red, lp, options, start, heuristics);
     SearchOutcome out = search.Search(lower, upper, artificialLower, artificialUpper, seed);
-    nodes += search.Nodes + search.Heuristic.nodes;
-    strongBranchings += search.StrongBranchings + search.Heuristic.strongBranchings;
-    lpIterations += search.LPIterations() + search.Heuristic.lpIterations;
-    neighbourhoodSolves += search.Heuristic.solves;
+    counts.Add(search.Counts());
     if (out.touchedBox && margin < 1e12)
     {
       margin *= 16.0;
       continue; // the artificial box limited the solution: widen it and solve again
     }
-    out.nodes = nodes;
-    out.lpIterations = lpIterations;
-    out.strongBranchings = strongBranchings;
-    out.neighbourhoodSolves = neighbourhoodSolves;
+    out.counts = counts;
     out.lpColumns = lp.numColumns;
     return out;
   }
@@ -676,21 +677,20 @@ Result Solve(const Model& model, const Options& options, const std::vector<long 
   }
   std::vector<double> seed;
   const bool haveSeed = startingPoint && ReduceSolution(model, red, *startingPoint, seed);
+  SearchCounts all; // the block descent's and the tree's
   if (haveSeed)
   {
-    const SearchCounts improved = ImproveByBlocks(red, options, start, seed);
-    result.nodes += improved.nodes;
-    result.lpIterations += improved.lpIterations;
-    result.strongBranchings += improved.strongBranchings;
-    result.blockSolves = improved.solves;
+    all = ImproveByBlocks(red, options, start, seed);
+    result.blockSolves = all.solves;
   }
   const SearchOutcome out = SolveReduced(red, options, start, haveSeed ? &seed : nullptr);
+  all.Add(out.counts);
   result.startUsed = out.seeded;
   result.rootBound = out.rootBound;
-  result.nodes += out.nodes;
-  result.strongBranchings += out.strongBranchings;
-  result.lpIterations += out.lpIterations;
-  result.neighbourhoodSolves = out.neighbourhoodSolves;
+  result.nodes = all.nodes;
+  result.strongBranchings = all.strongBranchings;
+  result.lpIterations = all.lpIterations;
+  result.neighbourhoodSolves = out.counts.solves;
   result.lpColumns = out.lpColumns;
   result.seconds = elapsed();
   if (out.touchedBox)

@@ -204,8 +204,8 @@ bool DualSimplex::Refactor()
   std::vector<std::vector<std::pair<int, double>>>& rows = this->FactorRows;
   rows.resize(n);
   Eigen::VectorXd h(n);
-  std::vector<int>& cols = this->FactorRowCols;
-  std::vector<double>& vals = this->FactorRowVals;
+  std::vector<int>& cols = this->ScratchRowCols;
+  std::vector<double>& vals = this->ScratchRowVals;
   for (int r = 0; r < n; ++r)
   {
     this->RowOf(this->BasisRows[r], cols, vals, h[r]);
@@ -473,8 +473,8 @@ bool DualSimplex::ProvesInfeasible(
 LPStatus DualSimplex::Solve(long maxIterations, const std::function<bool()>& stop, bool trial)
 {
   const int n = this->P.numColumns;
-  std::vector<int> cols;
-  std::vector<double> vals;
+  std::vector<int>& cols = this->ScratchRowCols;
+  std::vector<double>& vals = this->ScratchRowVals;
   double lastObjective = -INFINITY;
   double objective = this->Objective();
   long stalled = 0;

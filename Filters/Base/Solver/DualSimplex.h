@@ -76,11 +76,12 @@ private:
   bool BoundsChanged = true;
   SparseVector RowVector, Direction; // an iteration's w = B^-T g and B^-1 e_leaving
   std::vector<std::vector<std::pair<int, double>>> FactorRows; // Refactor's scratch
-  std::vector<int> FactorRowCols;
-  std::vector<double> FactorRowVals;
+  // One row at a time (RowOf): Solve's entering row, Refactor's basis rows (never both in use).
+  std::vector<int> ScratchRowCols;
+  std::vector<double> ScratchRowVals;
   std::vector<double> Residual;           // ProvesInfeasible's scratch, zero between calls
   std::vector<int> CertificateColumns;    // and the columns it touched
-  std::vector<int> CertificateRowCols;    // and one active row at a time
+  std::vector<int> CertificateRowCols;    // and one active row at a time (Solve's entering row is in use)
   std::vector<double> CertificateRowVals;
   long Factorizations = 0;  // Refactor calls so far: a saved state's etas are valid while this stays
   struct State

@@ -17,6 +17,19 @@ namespace qp
 
 using Clock = std::chrono::steady_clock;
 
+// What searches cost: sub-problem searches (a primal heuristic's), nodes, LP iterations, strong branchings.
+struct SearchCounts
+{
+  long solves = 0, nodes = 0, lpIterations = 0, strongBranchings = 0;
+  void Add(const SearchCounts& other)
+  {
+    solves += other.solves;
+    nodes += other.nodes;
+    lpIterations += other.lpIterations;
+    strongBranchings += other.strongBranchings;
+  }
+};
+
 // What one search of a reduced problem ended with.
 struct SearchOutcome
 {
@@ -30,8 +43,7 @@ struct SearchOutcome
   std::string infeasibleWhy;       // the root LP's contradiction, when it had one
   std::vector<int> conflictRows;   // its model rows
   bool seeded = false;             // the search started from the given solution
-  long nodes = 0, lpIterations = 0, strongBranchings = 0; // over all boxes, the heuristics' included
-  long neighbourhoodSolves = 0;
+  SearchCounts counts; // over all boxes, the heuristics' included (solves: the neighbourhood searches)
   int lpColumns = 0;
 };
 
@@ -47,12 +59,6 @@ SearchOutcome SolveReduced(const ReducedProblem& red, const Options& options, Cl
 // satisfies them), pair terms with one free variable become its own quadratic terms. The constant is left
 // out. The sub-problems of the primal heuristics (BlockDescent.h, the tree's neighbourhood search).
 ReducedProblem Restrict(const ReducedProblem& red, const std::vector<int>& free, int n, const std::vector<double>& x);
-
-// What the sub-searches of a primal heuristic cost.
-struct SearchCounts
-{
-  long solves = 0, nodes = 0, lpIterations = 0, strongBranchings = 0;
-};
 
 // The primal heuristics' step (the block descent, the neighbourhood search): the variables with free[k] >= 0
 // (n of them) solved with the others fixed at x (Restrict), from x as the seed, within the nodes and time of
