@@ -39,6 +39,7 @@ add_library(PolycubeBase STATIC
   Solver/BasisFactor.cpp
   Solver/ViolatedRows.cpp
   Solver/DualSimplex.cpp
+  Solver/GomoryCuts.cpp
   Solver/BranchAndBound.cpp
   Solver/BlockDescent.cpp
   Solver/LPWriter.cpp

@@ -1,10 +1,12 @@
 // polycube-solve: solves an integer QP model in CPLEX LP format with the project's exact solver.
 //
-//   polycube-solve MODEL.lp [--node-limit N] [--time-limit SECONDS] [--start SOLUTION] [--solution FILE] [--quiet]
+//   polycube-solve MODEL.lp [--node-limit N] [--time-limit SECONDS] [--start SOLUTION] [--cut-rounds N]
+//                  [--solution FILE] [--quiet]
 //   polycube-solve MODEL.lp --evaluate SOLUTION   (objective and first violated row of a solution, e.g. another
 //                                                   solver's; SOLUTION has "name = value" or "name value" lines)
 // --start: a known solution (the alignment filter saves each step's next to its model, STEP.start), the
-// first incumbent when it satisfies the model, as in the filter's own solve.
+// first incumbent when it satisfies the model, as in the filter's own solve. --cut-rounds: rounds of Gomory
+// cuts at the root (default 20; 0: none).
 //
 // Prints status, objective, bound, gap, nodes, LP iterations and time; the solution (name = value per line)
 // goes to FILE, or to standard output unless --quiet. Exit status 0 when the model was solved (whatever
@@ -28,7 +30,7 @@ namespace
 int Usage()
 {
   std::cerr << "usage: polycube-solve MODEL.lp [--node-limit N] [--time-limit SECONDS] [--start SOLUTION] "
-               "[--branching reliability|pseudocost] [--solution FILE] [--quiet]\n"
+               "[--branching reliability|pseudocost] [--cut-rounds N] [--solution FILE] [--quiet]\n"
                "       polycube-solve MODEL.lp --evaluate SOLUTION\n";
   return 2;
 }
@@ -49,12 +51,14 @@ int main(int argc, char** argv)
       return 0;
     }
     if ((arg == "--node-limit" || arg == "--time-limit" || arg == "--solution" || arg == "--evaluate" ||
-          arg == "--start" || arg == "--branching") && i + 1 >= argc)
+          arg == "--start" || arg == "--branching" || arg == "--cut-rounds") && i + 1 >= argc)
       return Usage();
     if (arg == "--node-limit")
       options.maxNodes = std::atol(argv[++i]);
     else if (arg == "--time-limit")
       options.timeLimitSeconds = std::atof(argv[++i]);
+    else if (arg == "--cut-rounds")
+      options.cutRounds = std::atoi(argv[++i]);
     else if (arg == "--branching")
     {
       const std::string how = argv[++i];
@@ -75,7 +79,7 @@ int main(int argc, char** argv)
     else
       model = arg;
   }
-  if (model.empty() || options.maxNodes < 1 || options.timeLimitSeconds < 0)
+  if (model.empty() || options.maxNodes < 1 || options.timeLimitSeconds < 0 || options.cutRounds < 0)
     return Usage();
   try
   {
@@ -109,7 +113,8 @@ int main(int argc, char** argv)
       std::cout << "message: " << r.message << "\n";
     if (r.hasSolution)
       std::cout << "objective: " << r.objective << "\n";
-    std::cout << "bound: " << r.bound << "\nroot bound: " << r.rootBound << "\n";
+    std::cout << "bound: " << r.bound << "\nroot bound: " << r.rootBound << "\nroot bound before cuts: "
+              << r.uncutRootBound << "\ncuts: " << r.cuts << "\n";
     if (r.hasSolution)
       std::cout << "gap: " << r.gap << "\n";
     std::cout << "variables: " << m.variables.size() << "\nrows: " << m.rows.size() << "\n";

@@ -149,7 +149,7 @@ TEST(IntegerQP, MatchesBruteForceOnRandomModels)
       ASSERT_EQ(r.status, Status::Optimal) << "trial " << trial << " " << r.message << "\n" << WriteLP(m);
       EXPECT_NEAR(r.objective, expected.best, 1e-9 * std::max(1.0, std::abs(expected.best)))
         << "trial " << trial << "\n" << WriteLP(m);
-      EXPECT_LE(r.gap, 1e-9);
+      EXPECT_LE(r.gap, 1e-9) << "trial " << trial << " configuration " << configuration << " bound " << r.bound << " objective " << r.objective;
       EXPECT_LE(r.bound, r.objective + 1e-12);
       EXPECT_EQ(m.FirstViolation(r.x), "");
     }

@@ -1,9 +1,11 @@
 // How the solver searches, beyond its exactness (TestIntegerQP.cxx): presolve's common-factor rounding and
 // parallel rows, the LP engine's saved state for strong branching, its incremental pricing set against a
 // full scan, reliability against plain pseudo-cost branching, and the primal heuristics that improve a
-// start (block descent, the tree's neighbourhood search, the sub-problems both solve).
+// start (block descent, the tree's neighbourhood search, the sub-problems both solve), and the root's
+// Gomory cuts.
 #include "Solver/BlockDescent.h"
 #include "Solver/DualSimplex.h"
+#include "Solver/GomoryCuts.h"
 #include "Solver/IntegerQP.h"
 #include "Solver/Presolve.h"
 #include "Solver/ReducedSearch.h"
@@ -12,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <iostream>
 #include <random>
 
@@ -479,4 +482,150 @@ TEST(DualSimplex, FromAnyBasisOnlyBoundsThatContradictARowAreInfeasible)
       }
     }
   }
+}
+
+namespace
+{
+
+// Three variables in [-3, 3] with fractional targets and coupling rows of small integer coefficients (the
+// half-space rows' shape), a pair term: the relaxation is fractional and the cuts have work.
+Model CouplingModel(std::mt19937& rng)
+{
+  std::uniform_real_distribution<double> target(-2.5, 2.5), weight(0.2, 2.0);
+  std::uniform_int_distribution<int> coefficient(-8, 8), rows(1, 3), rhs(-6, 6);
+  Model m;
+  for (int i = 0; i < 3; ++i)
+  {
+    m.AddVariable("x" + std::to_string(i), -3, 3);
+    m.AddTarget(i, weight(rng), target(rng));
+  }
+  m.AddPair(0, 1, weight(rng));
+  for (int r = rows(rng); r > 0; --r)
+  {
+    std::vector<std::pair<int, double>> terms;
+    for (int i = 0; i < 3; ++i)
+      if (const int c = coefficient(rng))
+        terms.push_back({ i, static_cast<double>(c) });
+    if (!terms.empty())
+      m.AddRow("c" + std::to_string(r), terms, rng() % 2 ? Sense::LessEqual : Sense::GreaterEqual, rhs(rng));
+  }
+  return m;
+}
+
+// Every integer point of red's box that holds its rows, as an LP point (each epigraph at its term's value).
+std::vector<std::vector<double>> IntegerPoints(const ReducedProblem& red, const RelaxedProblem& lp)
+{
+  std::vector<std::vector<double>> points;
+  std::vector<double> x(red.n);
+  std::function<void(int)> visit = [&](int k) {
+    if (k == red.n)
+    {
+      if (!ReducedFeasible(red, x, red.lower, red.upper))
+        return;
+      std::vector<double> point(lp.numColumns, 0.0);
+      std::copy(x.begin(), x.end(), point.begin());
+      for (const ConvexTerm& term : lp.terms)
+        point[term.epigraph] = term.Value(point[term.i] - (term.j >= 0 ? point[term.j] : 0.0) + term.offset);
+      points.push_back(point);
+      return;
+    }
+    for (double v = red.lower[k]; v <= red.upper[k]; ++v)
+    {
+      x[k] = v;
+      visit(k + 1);
+    }
+  };
+  visit(0);
+  return points;
+}
+
+double RowActivity(const SparseRow& row, const std::vector<double>& point)
+{
+  double lhs = 0.0;
+  for (size_t k = 0; k < row.cols.size(); ++k)
+    lhs += row.vals[k] * point[row.cols[k]];
+  return lhs;
+}
+
+} // namespace
+
+// A cut never removes an integer point of the box (which is what makes the tree's answer stay exact), over
+// rounds of cuts on cuts; it removes the LP point it was made from; the bound rises on many models and never
+// beyond the integer optimum.
+TEST(GomoryCuts, EveryCutHoldsAtEveryIntegerPointAndTheBoundStaysBelowTheOptimum)
+{
+  std::mt19937 rng(20261217);
+  int cutModels = 0, raised = 0;
+  for (int trial = 0; trial < 300; ++trial)
+  {
+    const Model m = CouplingModel(rng);
+    ReducedProblem red;
+    try
+    {
+      red = Presolve(m);
+    }
+    catch (const PresolveInfeasible&)
+    {
+      continue;
+    }
+    RelaxedProblem lp = BuildRelaxation(red);
+    const std::vector<std::vector<double>> points = IntegerPoints(red, lp);
+    if (points.empty())
+      continue;
+    double optimum = kInfinity;
+    for (const std::vector<double>& point : points)
+      optimum = std::min(optimum, ReducedObjective(red, std::vector<double>(point.begin(), point.begin() + red.n)));
+    // One round by hand: the cuts cut off the LP optimum they come from.
+    {
+      DualSimplex engine(lp);
+      engine.SetBounds(red.lower, red.upper);
+      engine.SetBasis(engine.InitialBasis());
+      ASSERT_EQ(engine.Solve(100000), LPStatus::Optimal) << "trial " << trial;
+      const std::vector<double> at(engine.X().data(), engine.X().data() + lp.numColumns);
+      for (const SparseRow& cut : GomoryCuts(lp, engine, red.lower, red.upper, kCutsPerRound))
+        EXPECT_LT(RowActivity(cut, at), cut.rhs) << "trial " << trial;
+    }
+    const size_t modelRows = lp.rows.size();
+    const RootCuts cuts = AddRootCuts(lp, red.lower, red.upper, 10, BasisKind::Sparse, 100000, {}, nullptr);
+    ASSERT_EQ(cuts.cuts, static_cast<int>(lp.rows.size() - modelRows));
+    cutModels += cuts.cuts > 0;
+    for (size_t r = modelRows; r < lp.rows.size(); ++r)
+      for (const std::vector<double>& point : points)
+        EXPECT_GE(RowActivity(lp.rows[r], point), lp.rows[r].rhs - 1e-9 * (1.0 + std::abs(lp.rows[r].rhs)))
+          << "trial " << trial << " " << lp.rows[r].name;
+    EXPECT_LE(cuts.boundBefore, cuts.boundAfter + 1e-9) << "trial " << trial;
+    EXPECT_LE(cuts.boundAfter + red.constant, optimum + 1e-9 * (1.0 + std::abs(optimum))) << "trial " << trial;
+    raised += cuts.boundAfter > cuts.boundBefore + 1e-6;
+  }
+  EXPECT_GT(cutModels, 50);
+  EXPECT_GT(raised, 50);
+}
+
+// The solver with its root cuts and without: the same optimum, and on the axes-shaped models the cuts raise
+// the root bound and the tree is no larger in all.
+TEST(IntegerQP, RootCutsNeverChangeTheOptimum)
+{
+  long withNodes = 0, withoutNodes = 0;
+  int raised = 0;
+  for (unsigned seed = 1; seed <= 12; ++seed)
+  {
+    std::vector<long long> start;
+    const Model m = AxesModel(14, seed, start);
+    Options without;
+    without.cutRounds = 0;
+    const Result a = Solve(m, Options(), &start), b = Solve(m, without, &start);
+    ASSERT_EQ(a.status, Status::Optimal);
+    ASSERT_EQ(b.status, Status::Optimal);
+    EXPECT_NEAR(a.objective, b.objective, 1e-9 * (1.0 + std::abs(b.objective))) << "seed " << seed;
+    EXPECT_EQ(m.FirstViolation(a.x), "");
+    EXPECT_EQ(b.cuts, 0);
+    EXPECT_EQ(b.uncutRootBound, b.rootBound);
+    EXPECT_NEAR(a.uncutRootBound, b.rootBound, 1e-9 * (1.0 + std::abs(b.rootBound)));
+    EXPECT_GE(a.rootBound, a.uncutRootBound - 1e-9);
+    raised += a.cuts > 0 && a.rootBound > a.uncutRootBound + 1e-6;
+    withNodes += a.nodes;
+    withoutNodes += b.nodes;
+  }
+  EXPECT_GT(raised, 6);
+  EXPECT_LE(withNodes, withoutNodes);
 }

@@ -9,6 +9,7 @@
 #include "Common/Error.h"
 #include "Solver/LPEngine.h"
 #include "Solver/Presolve.h"
+#include "Solver/GomoryCuts.h"
 #include "Solver/ReducedSearch.h"
 #include "Solver/BlockDescent.h"
 
@@ -211,16 +212,18 @@ public:
   }
 
   // Searches within the bounds (the artificial box included); `seed` (reduced, centred), when given and
-  // feasible, is the first incumbent.
+  // feasible, is the first incumbent. The root starts from `rootBasis` (the root's cuts' last; empty: the
+  // bound basis).
   SearchOutcome Search(const std::vector<double>& lower, const std::vector<double>& upper,
     const std::vector<bool>& artificialLower, const std::vector<bool>& artificialUpper,
-    const std::vector<double>* seed)
+    const std::vector<double>* seed, const std::vector<RowRef>& rootBasis)
   {
     Node root{ {}, nullptr, -kInfinity, 0, 0 };
     this->SearchLower = this->CurrentLower = lower;
     this->SearchUpper = this->CurrentUpper = upper;
     this->Engine->SetBounds(lower, upper);
-    root.basis = std::make_shared<const std::vector<RowRef>>(this->Engine->InitialBasis());
+    root.basis = std::make_shared<const std::vector<RowRef>>(
+      rootBasis.empty() ? this->Engine->InitialBasis() : rootBasis);
     this->Current = root;
     this->HaveCurrent = true;
     this->Warm = false;
@@ -391,6 +394,8 @@ private:
     std::string rows;
     for (int r : this->Engine->CertificateRows())
     {
+      if (r >= static_cast<int>(this->Red.rows.size()))
+        continue; // a cut (GomoryCuts.h): implied by the model's rows
       rows += (rows.empty() ? "" : ", ") + this->Red.rows[r].name;
       this->Out.conflictRows.push_back(this->Red.rows[r].origin);
     }
@@ -642,8 +647,17 @@ SearchOutcome SolveReduced(const ReducedProblem& red, const Options& options, Cl
       lower[k] = artificialLower[k] ? std::floor(targetLow - margin) : red.lower[k];
       upper[k] = artificialUpper[k] ? std::ceil(targetHigh + margin) : red.upper[k];
     }
-    BranchAndBound search(red, lp, options, start, heuristics);
-    SearchOutcome out = search.Search(lower, upper, artificialLower, artificialUpper, seed);
+    // The root's cuts (GomoryCuts.h), valid within this box; not in the heuristics' small sub-problems.
+    RelaxedProblem cut = lp;
+    RootCuts rootCuts;
+    if (heuristics && options.cutRounds > 0)
+      rootCuts = AddRootCuts(cut, lower, upper, options.cutRounds, options.basis, 200000 + 200L * cut.numColumns,
+        [&] { return options.timeLimitSeconds > 0 &&
+                std::chrono::duration<double>(Clock::now() - start).count() > options.timeLimitSeconds; },
+        seed);
+    counts.lpIterations += rootCuts.lpIterations;
+    BranchAndBound search(red, cut, options, start, heuristics);
+    SearchOutcome out = search.Search(lower, upper, artificialLower, artificialUpper, seed, rootCuts.basis);
     counts.Add(search.Counts());
     if (out.touchedBox && margin < 1e12)
     {
@@ -651,6 +665,8 @@ SearchOutcome SolveReduced(const ReducedProblem& red, const Options& options, Cl
       continue; // the artificial box limited the solution: widen it and solve again
     }
     out.counts = counts;
+    out.cuts = rootCuts.cuts;
+    out.uncutRootBound = rootCuts.rounds > 0 ? rootCuts.boundBefore + red.constant : out.rootBound;
     out.lpColumns = lp.numColumns;
     return out;
   }
@@ -687,6 +703,8 @@ Result Solve(const Model& model, const Options& options, const std::vector<long 
   all.Add(out.counts);
   result.startUsed = out.seeded;
   result.rootBound = out.rootBound;
+  result.uncutRootBound = out.uncutRootBound;
+  result.cuts = out.cuts;
   result.nodes = all.nodes;
   result.strongBranchings = all.strongBranchings;
   result.lpIterations = all.lpIterations;

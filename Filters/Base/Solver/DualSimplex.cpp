@@ -177,6 +177,11 @@ void DualSimplex::RowOf(const RowRef& ref, std::vector<int>& cols, std::vector<d
   }
 }
 
+Eigen::VectorXd DualSimplex::InverseRow(int column) const
+{
+  return this->Factor->SolveTransposed(Eigen::VectorXd::Unit(this->P.numColumns, column));
+}
+
 void DualSimplex::SetBasis(const std::vector<RowRef>& basis)
 {
   this->BasisRows = basis;

@@ -30,6 +30,11 @@ public:
   double Objective() const override;
   long Iterations() const override { return this->TotalIterations; }
   const std::vector<int>& CertificateRows() const override { return this->InfeasibleRows; }
+  Eigen::VectorXd InverseRow(int column) const override;
+  void ActiveRow(int position, std::vector<int>& cols, std::vector<double>& vals, double& rhs) const override
+  {
+    this->RowOf(this->BasisRows[position], cols, vals, rhs);
+  }
 
 private:
   void RowOf(const RowRef& ref, std::vector<int>& cols, std::vector<double>& vals, double& rhs) const;

@@ -9,7 +9,8 @@
 // (BranchAndBound.cpp: reliability branching) on the relaxation that replaces every convex term by its
 // piecewise-linear interpolation at the integers — whose matrix is totally unimodular when no row couples
 // variables other than by differences, so the root is usually already integral — solved by a warm-started
-// dual simplex with lazily generated secant rows (an LPEngine, LPEngine.h; DualSimplex.h). A given start is
+// dual simplex with lazily generated secant rows (an LPEngine, LPEngine.h; DualSimplex.h), with Gomory cuts
+// added at the root for the rows that couple more (GomoryCuts.h). A given start is
 // first improved by block descent (BlockDescent.h), a heuristic that only ever gives a better incumbent.
 //
 // The answer is exact: either proven optimal (objective and lower bound equal within `relativeGap`), or, at
@@ -50,6 +51,11 @@ constexpr long kDefaultNodeLimit = 1000000;
 // 5,011 nodes in all (BENCHMARKS.md).
 constexpr long kDefaultNeighbourhoodInterval = 500;
 
+// Rounds of Gomory cuts at the root (GomoryCuts.h), unless they stall first: on the 9,472-corner skyline's
+// two step-1 models, the root bound from 2,388.1 to 2,423.7 and from 2,398.3 to 2,441.5 (the optima 2,434.2
+// and 2,451.1), the trees 7,145 -> 364 and 3,369 -> 152 nodes (BENCHMARKS.md).
+constexpr int kDefaultCutRounds = 20;
+
 // How branch-and-bound picks the variable it branches on (BranchAndBound.cpp): by pseudo-costs, the average
 // bound gain per unit of rounding each variable has shown so far.
 enum class Branching : int
@@ -72,6 +78,8 @@ struct Options
   // A neighbourhood search every this many nodes (a primal heuristic: better incumbents, never a bound);
   // 0: at the root only.
   long neighbourhoodInterval = kDefaultNeighbourhoodInterval;
+  // Rounds of Gomory cuts at the root (GomoryCuts.h); 0: none.
+  int cutRounds = kDefaultCutRounds;
 };
 
 struct Result
@@ -82,7 +90,9 @@ struct Result
   double objective = kInfinity;
   double bound = -kInfinity;
   double gap = kInfinity;   // relative; 0 when proven optimal
-  double rootBound = -kInfinity; // the root LP's bound (after its cuts): how much the tree had to close
+  double rootBound = -kInfinity; // the root LP's bound with its cuts: how much the tree had to close
+  double uncutRootBound = -kInfinity; // the root LP's bound before its cuts (Options::cutRounds)
+  int cuts = 0;              // the root's Gomory cuts (GomoryCuts.h)
   long nodes = 0;
   long lpIterations = 0;     // of the nodes' and the strong branching's LPs
   long strongBranchings = 0; // candidates tried on both sides (Branching::Reliability)

@@ -107,6 +107,12 @@ public:
   virtual long Iterations() const = 0;
   // After Infeasible: the explicit rows (indices into the problem's rows) of the Farkas certificate.
   virtual const std::vector<int>& CertificateRows() const = 0;
+
+  // The basis's tableau, for cuts: at the basis's point x, every point holding the rows has
+  // x = X() + B^-1 s, where s_r >= 0 is the slack of basis row r (ActiveRow). InverseRow(j): row j of B^-1
+  // (per basis position).
+  virtual Eigen::VectorXd InverseRow(int column) const = 0;
+  virtual void ActiveRow(int position, std::vector<int>& cols, std::vector<double>& vals, double& rhs) const = 0;
 };
 
 // How the engine keeps its basis (BasisFactor.h). Sparse is faster at every size measured (benchmarks/

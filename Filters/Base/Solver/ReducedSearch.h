@@ -38,7 +38,9 @@ struct SearchOutcome
   std::vector<double> incumbent;   // reduced, centred variables
   double closedBound = kInfinity;  // min LP bound of the nodes pruned by bound
   double openBound = kInfinity;    // min bound of the nodes left open by a limit
-  double rootBound = -kInfinity;   // the root LP's value
+  double rootBound = -kInfinity;   // the root LP's value (with the root's cuts)
+  double uncutRootBound = -kInfinity; // and before them
+  int cuts = 0;                    // the root's cuts (GomoryCuts.h), in the last box
   bool touchedBox = false;         // the incumbent sits on the artificial box (after the widest box: unbounded)
   std::string infeasibleWhy;       // the root LP's contradiction, when it had one
   std::vector<int> conflictRows;   // its model rows
