@@ -55,6 +55,8 @@ std::vector<SparseRow> GomoryCuts(const RelaxedProblem& problem, const LPEngine&
   }
   auto distance = [&](int j) { return std::abs(x[j] - std::floor(x[j]) - 0.5); };
   std::stable_sort(fractional.begin(), fractional.end(), [&](int a, int b) { return distance(a) < distance(b); });
+  if (fractional.empty() || maxCuts <= 0)
+    return {}; // an integral point (common at the root of later steps): no rows to read
 
   // Per basis position: the active row, and whether its slack is integral at integer points.
   std::vector<std::vector<int>> rowCols(n);
