@@ -5,6 +5,7 @@
 #include "Common/Error.h"
 #include "Polycube/GridMapping.h"
 #include "Polycube/PolycubeExtraction.h"
+#include "Polycube/VoxelPolycube.h"
 #include "Alignment/PolycubeValidation.h"
 #include "Candidates/CandidatePairs.h"
 #include "Candidates/DummyEdges.h"
@@ -98,6 +99,39 @@ TEST(Alignment, AFaceWithAHoleStaysOnItsFace)
     const ValidationResult v = ValidatePolycube(out, pc);
     EXPECT_EQ(v.valid, rows) << (rows ? "with" : "without") << " face-plane rows: " << v.failedCheck;
   }
+}
+
+// TetGen tetrahedralizes a result as given (PolycubeValidation.cpp): a result that passes through itself
+// must be stopped before, by the exact test of the re-extraction. A C of voxels whose top arm (further back
+// in y than the bottom one, overlapping it in y) ends in a hook; lowered, the hook's tip crosses the bottom
+// arm, and every corner, edge and face stays (no face turns over or crosses itself).
+TEST(Alignment, AResultThatPassesThroughItselfIsRejectedBeforeTetGen)
+{
+  VoxelGrid grid;
+  for (int axis = 0; axis < 3; ++axis)
+    for (int i = 0; i <= (axis == 0 ? 8 : axis == 1 ? 4 : 6); ++i)
+      grid.lines[axis].push_back(i);
+  grid.filled.assign(static_cast<size_t>(8 * 4 * 6), 0);
+  auto fill = [&](int x0, int x1, int y0, int y1, int z0, int z1) {
+    for (int i = x0; i < x1; ++i)
+      for (int j = y0; j < y1; ++j)
+        for (int k = z0; k < z1; ++k)
+          grid.filled[grid.Index(i, j, k)] = 1;
+  };
+  fill(0, 8, 0, 3, 0, 2); // bottom arm
+  fill(0, 2, 0, 4, 0, 6); // spine
+  fill(0, 8, 2, 4, 4, 6); // top arm
+  fill(6, 8, 2, 4, 3, 4); // the hook's tip, one cell above the bottom arm
+  const Polycube hook = ExtractPolycube(VoxelBoundary(grid, true), ExtractionOptions()).polycube;
+  ASSERT_TRUE(ValidatePolycube(hook, hook).valid) << ValidatePolycube(hook, hook).failedCheck;
+  Polycube lowered = hook;
+  for (auto& c : lowered.corners)
+    if (c.position[2] == 3.0)
+      c.position[2] = 1.0; // the tip now reaches into the bottom arm
+  const ValidationResult v = ValidatePolycube(lowered, hook);
+  EXPECT_FALSE(v.valid) << "the lowered hook was accepted";
+  EXPECT_EQ(v.failedCheck.find("TetGen"), std::string::npos) << v.failedCheck;
+  EXPECT_NE(v.failedCheck.find("intersects itself"), std::string::npos) << v.failedCheck;
 }
 
 TEST(Alignment, InfeasibleStepIsResolvedByDroppingAttempts)

@@ -15,48 +15,40 @@ namespace polycube
 namespace
 {
 
-// Returns "" or what TetGen found wrong.
+// The surface as TetGen's piecewise linear complex: one facet per triangle.
+void FillTetGenInput(const SurfaceMesh& s, tetgenio& in)
+{
+  in.firstnumber = 0;
+  in.numberofpoints = static_cast<int>(s.points.size());
+  in.pointlist = new REAL[3 * s.points.size()];
+  for (size_t i = 0; i < s.points.size(); ++i)
+    for (int k = 0; k < 3; ++k)
+      in.pointlist[3 * i + k] = s.points[i][k];
+  in.numberoffacets = static_cast<int>(s.polygons.size());
+  in.facetlist = new tetgenio::facet[s.polygons.size()];
+  for (size_t f = 0; f < s.polygons.size(); ++f)
+  {
+    tetgenio::facet& facet = in.facetlist[f];
+    tetgenio::init(&facet);
+    facet.numberofpolygons = 1;
+    facet.polygonlist = new tetgenio::polygon[1];
+    tetgenio::init(&facet.polygonlist[0]);
+    facet.polygonlist[0].numberofvertices = 3;
+    facet.polygonlist[0].vertexlist = new int[3];
+    for (int k = 0; k < 3; ++k)
+      facet.polygonlist[0].vertexlist[k] = s.polygons[f][k];
+  }
+}
+
+// Returns "" or what TetGen found wrong. The surface has passed the exact self-intersection test
+// (FindSelfIntersection, in ExtractPolycube) by then, so TetGen's own detection ("d", most of its time) is
+// not run again: it tetrahedralizes the complex as given and the tetrahedra must fill the enclosed volume.
 std::string CheckWithTetGen(const SurfaceMesh& s, ValidationResult& r)
 {
-  auto fill = [&](tetgenio& in) {
-    in.firstnumber = 0;
-    in.numberofpoints = static_cast<int>(s.points.size());
-    in.pointlist = new REAL[3 * s.points.size()];
-    for (size_t i = 0; i < s.points.size(); ++i)
-      for (int k = 0; k < 3; ++k)
-        in.pointlist[3 * i + k] = s.points[i][k];
-    in.numberoffacets = static_cast<int>(s.polygons.size());
-    in.facetlist = new tetgenio::facet[s.polygons.size()];
-    for (size_t f = 0; f < s.polygons.size(); ++f)
-    {
-      tetgenio::facet& facet = in.facetlist[f];
-      tetgenio::init(&facet);
-      facet.numberofpolygons = 1;
-      facet.polygonlist = new tetgenio::polygon[1];
-      tetgenio::init(&facet.polygonlist[0]);
-      facet.polygonlist[0].numberofvertices = 3;
-      facet.polygonlist[0].vertexlist = new int[3];
-      for (int k = 0; k < 3; ++k)
-        facet.polygonlist[0].vertexlist[k] = s.polygons[f][k];
-    }
-  };
   try
   {
     tetgenio in, out;
-    fill(in);
-    char detect[] = "dQ"; // detect self-intersections of the surface's facets
-    tetrahedralize(detect, &in, &out);
-    if (out.numberoftrifaces > 0)
-      return Message("TetGen: the surface intersects itself (", out.numberoftrifaces, " intersecting triangles)");
-  }
-  catch (int code)
-  {
-    return Message("TetGen's self-intersection check failed (error ", code, ")");
-  }
-  try
-  {
-    tetgenio in, out;
-    fill(in);
+    FillTetGenInput(s, in);
     char mesh[] = "pYQ"; // tetrahedralize the piecewise linear complex, keep the surface as given
     tetrahedralize(mesh, &in, &out);
     r.tetrahedra = out.numberoftetrahedra;

@@ -1,7 +1,7 @@
 // Is an optimised polycube still valid? Its surface is rebuilt from the structure (each face triangulated,
 // PolycubeSurface), which must be closed and manifold; re-extracted, it must have the reference's corners,
-// edges, faces and genus; and TetGen must tetrahedralize its interior (self-intersection detection on) with a
-// tetrahedra volume equal to the surface's enclosed volume.
+// edges, faces and genus (which includes the exact self-intersection test); and TetGen must tetrahedralize
+// its interior with a tetrahedra volume equal to the surface's enclosed volume.
 #pragma once
 
 #include "Polycube/Polycube.h"
