@@ -63,6 +63,12 @@ constexpr long kNeighbourhoodNodes = 2000;
 constexpr double kNeighbourhoodShare = 0.5;
 constexpr double kNeighbourhoodTreeShare = 0.2;
 
+// Dual simplex iterations per LP solve at most: a safety net against cycling.
+long LPIterationLimit(int columns)
+{
+  return 200000 + 200L * columns;
+}
+
 // A bound a branching set: the variable's bounds from then on.
 struct BoundChange
 {
@@ -205,7 +211,7 @@ public:
     , Start(start)
     , Engine(MakeLPEngine(lp, options.basis))
     , Pseudo(red.n)
-    , IterationLimit(200000 + 200L * lp.numColumns)
+    , IterationLimit(LPIterationLimit(lp.numColumns))
   {
     for (auto& b : this->StrongBound)
       b.assign(red.n, { -1L, -kInfinity });
@@ -648,15 +654,19 @@ SearchOutcome SolveReduced(const ReducedProblem& red, const Options& options, Cl
       upper[k] = artificialUpper[k] ? std::ceil(targetHigh + margin) : red.upper[k];
     }
     // The root's cuts (GomoryCuts.h), valid within this box; not in the heuristics' small sub-problems.
-    RelaxedProblem cut = lp;
+    const bool withCuts = heuristics && options.cutRounds > 0;
+    RelaxedProblem cut; // lp and the cuts (copied only when there are rounds to run)
     RootCuts rootCuts;
-    if (heuristics && options.cutRounds > 0)
-      rootCuts = AddRootCuts(cut, lower, upper, options.cutRounds, options.basis, 200000 + 200L * cut.numColumns,
+    if (withCuts)
+    {
+      cut = lp;
+      rootCuts = AddRootCuts(cut, lower, upper, options.cutRounds, options.basis, LPIterationLimit(cut.numColumns),
         [&] { return options.timeLimitSeconds > 0 &&
                 std::chrono::duration<double>(Clock::now() - start).count() > options.timeLimitSeconds; },
         seed);
+    }
     counts.lpIterations += rootCuts.lpIterations;
-    BranchAndBound search(red, cut, options, start, heuristics);
+    BranchAndBound search(red, withCuts ? cut : lp, options, start, heuristics);
     SearchOutcome out = search.Search(lower, upper, artificialLower, artificialUpper, seed, rootCuts.basis);
     counts.Add(search.Counts());
     if (out.touchedBox && margin < 1e12)
