@@ -52,8 +52,8 @@ constexpr long kDefaultNodeLimit = 1000000;
 constexpr long kDefaultNeighbourhoodInterval = 500;
 
 // Rounds of Gomory cuts at the root (GomoryCuts.h), unless they stall first: on the 9,472-corner skyline's
-// two step-1 models, the root bound from 2,388.1 to 2,423.7 and from 2,398.3 to 2,441.5 (the optima 2,434.2
-// and 2,451.1), the trees 7,145 -> 364 and 3,369 -> 152 nodes (BENCHMARKS.md).
+// two step-1 models, the root bound from 2,388.1 to 2,424.1 and from 2,398.3 to 2,443.0 (the optima 2,434.2
+// and 2,451.1), the trees 7,145 -> 221 and 3,369 -> 212 nodes (BENCHMARKS.md, "Root cuts").
 constexpr int kDefaultCutRounds = 20;
 
 // How branch-and-bound picks the variable it branches on (BranchAndBound.cpp): by pseudo-costs, the average
