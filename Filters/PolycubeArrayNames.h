@@ -125,12 +125,16 @@ constexpr const char* NumberOfBlocks = "NumberOfBlocks";       // int (field): t
 constexpr const char* NumberOfHexahedra = "NumberOfHexahedra"; // int (field)
 constexpr const char* NumberOfSingularEdges = "NumberOfSingularEdges"; // int (field): hex-mesh edges
 constexpr const char* NumberOfSheets = "NumberOfSheets";       // int (field): separating sheets
+constexpr const char* HexLatticeCells = "HexLatticeCells";     // double (field): cells of the hex lattice
+constexpr const char* HexLatticeSkipped = "HexLatticeSkipped"; // int (field): 1 when SkipLargeLattices skipped it
 
 // ---- VoxelPolycube field data ----
 constexpr const char* VoxelGridSize = "VoxelGridSize";         // int[3]
 constexpr const char* SolidVoxels = "SolidVoxels";             // int
 constexpr const char* RepairVoxels = "RepairVoxels";           // int: voxels added to make it manifold
 constexpr const char* JitterPlanes = "JitterPlanes";           // int: planes given an independent offset
+constexpr const char* MeshGenus = "MeshGenus";                 // int: the input mesh's genus (-1: not one closed piece)
+constexpr const char* VoxelPolycubeGenus = "VoxelPolycubeGenus"; // int: the voxel polycube's (a warning when they differ)
 
 // ---- BoxUnionSource field data ----
 constexpr const char* RandomSeed = "RandomSeed";               // int: the seed that made the union (and Genus)

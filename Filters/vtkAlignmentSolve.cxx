@@ -1,7 +1,6 @@
 #include "vtkAlignmentSolve.h"
 
-#include "Alignment/AlignmentOptimizer.h"
-#include "Alignment/PlaneMerge.h"
+#include "Alignment/AlignmentRequest.h"
 #include "Common/Error.h"
 #include "PolycubeArrayNames.h"
 #include "PolycubeFilterRanges.h"
@@ -26,6 +25,12 @@
 #include <functional>
 
 vtkStandardNewMacro(vtkAlignmentSolve);
+
+// The wrapper's enumerations are the library's, value for value.
+static_assert(vtkAlignmentSolve::Thesis == static_cast<int>(polycube::AlignmentMethod::Thesis), "vtkAlignmentSolve::Thesis is the library's value");
+static_assert(vtkAlignmentSolve::PlaneMerge == static_cast<int>(polycube::AlignmentMethod::PlaneMerge), "vtkAlignmentSolve::PlaneMerge is the library's value");
+static_assert(vtkAlignmentSolve::World == static_cast<int>(polycube::DistanceUnit::World), "vtkAlignmentSolve::World is the library's value");
+static_assert(vtkAlignmentSolve::PercentOfDiagonal == static_cast<int>(polycube::DistanceUnit::PercentOfDiagonal), "vtkAlignmentSolve::PercentOfDiagonal is the library's value");
 
 vtkAlignmentSolve::vtkAlignmentSolve()
 {
@@ -154,23 +159,16 @@ polycube::AlignmentOptions OptionsOf(vtkAlignmentSolve* f)
   return options;
 }
 
-// The plane-merging search on the structure (grid units), within the distance the filter asks.
-polycube::AlignmentResult MergeWithin(vtkAlignmentSolve* f, const PolycubeStructure& structure,
-  const polycube::Polycube& input, double maxDistanceWorld, const std::function<void(double, const std::string&)>& progress)
-{
-  polycube::PlaneMergeOptions options;
-  options.maxDistance = maxDistanceWorld / structure.grid.spacing;
-  options.timeLimitSeconds = f->GetSolverTimeLimit();
-  options.useTetGen = f->GetValidateWithTetGen();
-  return polycube::MergePlanes(input, structure.pairs.empty() ? nullptr : &structure.pairs,
-    structure.guards.empty() ? nullptr : &structure.guards, options, progress);
-}
-
 int FieldInt(vtkPolyData* data, const char* name, int otherwise)
 {
   vtkDataArray* a = data->GetFieldData()->GetArray(name);
   return a && a->GetNumberOfTuples() > 0 ? static_cast<int>(a->GetComponent(0, 0)) : otherwise;
 }
+} // namespace
+
+int vtkAlignmentSolve::CandidateModeForMethod(int method)
+{
+  return static_cast<int>(polycube::CandidateModeFor(static_cast<polycube::AlignmentMethod>(method)));
 }
 
 void vtkAlignmentSolve::Execute(vtkInformationVector** inputVector, vtkInformationVector* outputVector)
@@ -185,36 +183,20 @@ void vtkAlignmentSolve::Execute(vtkInformationVector** inputVector, vtkInformati
   namespace A = PolycubeArrays;
   PolycubeStructure structure;
   structure.Read(input);
-  // The optimisation measures against the input polycube: the structure's input positions.
-  polycube::Polycube& pc = structure.cube;
-  for (size_t i = 0; i < pc.corners.size(); ++i)
-    pc.corners[i].position = structure.inputGrid[i];
-  for (auto& f : pc.faces)
-    f.coordinate = pc.corners[f.loops[0][0]].position[polycube::LabelAxis(f.label)];
-  // Every property is checked, whichever method uses it: an absurd value is an error, not ignored.
-  const polycube::AlignmentOptions thesisOptions = OptionsOf(this);
-  polycube::CheckAlignmentOptions(thesisOptions);
-  polycube::CheckParameter("MaxDistance", this->MaxDistance, polycube::DistanceRange::value);
-  const double diagonal = polycube::PolycubeDiagonal(pc) * structure.grid.spacing; // world units
-  const double maxDistance = this->MaxDistanceUnit == PercentOfDiagonal ? this->MaxDistance / 100.0 * diagonal
-                                                                       : this->MaxDistance;
+  polycube::AlignmentRequest request;
+  request.method = static_cast<polycube::AlignmentMethod>(this->Method);
+  request.maxDistance = { this->MaxDistance, static_cast<polycube::DistanceUnit>(this->MaxDistanceUnit) };
+  request.options = OptionsOf(this);
+  request.pairs = structure.pairs;
+  request.pairsMode = static_cast<polycube::CandidateMode>(
+    FieldInt(input, A::CandidateMode, static_cast<int>(polycube::CandidateMode::Voronoi)));
+  request.dummies = structure.dummies;
+  request.guards = structure.guards;
   const auto progress = [this](double fraction, const std::string& message) { this->ReportProgress(fraction, message); };
-
-  polycube::AlignmentResult result;
-  std::vector<std::string> notes;
-  if (this->Method == PlaneMerge)
-    result = MergeWithin(this, structure, pc, maxDistance, progress);
-  else
-  {
-    // The thesis's step 1 takes the upstream pairs only when they are its own (Voronoi) candidates.
-    const bool voronoi = FieldInt(input, A::CandidateMode, 0) == static_cast<int>(polycube::CandidateMode::Voronoi);
-    if (!voronoi && !structure.pairs.empty())
-      notes.push_back("the input's candidates are not Voronoi pairs: the Thesis method computed its own");
-    const bool usePairs = voronoi && !structure.pairs.empty();
-    result = polycube::OptimizeAlignment(pc, usePairs ? &structure.pairs : nullptr,
-      structure.dummies.empty() ? nullptr : &structure.dummies, thesisOptions, progress);
-  }
-  result.warnings.insert(result.warnings.begin(), notes.begin(), notes.end());
+  const polycube::AlignmentRun run =
+    polycube::Align(structure.cube, structure.inputGrid, structure.grid.spacing, request, progress);
+  const polycube::AlignmentResult& result = run.result;
+  const double diagonal = run.diagonal, maxDistance = run.maxDistance;
 
   PolycubeStructure optimized;
   optimized.grid = structure.grid;
@@ -255,7 +237,7 @@ void vtkAlignmentSolve::Execute(vtkInformationVector** inputVector, vtkInformati
   const double hausdorff = result.distance.estimate * structure.grid.spacing;
   PolycubeVTK::AddFieldDouble(fd, A::HausdorffDistance, hausdorff);
   PolycubeVTK::AddFieldDouble(fd, A::HausdorffDistancePercent, diagonal > 0 ? 100.0 * hausdorff / diagonal : 0.0);
-  PolycubeVTK::AddFieldDouble(fd, A::MaxDistance, this->Method == PlaneMerge ? maxDistance : -1.0);
+  PolycubeVTK::AddFieldDouble(fd, A::MaxDistance, maxDistance);
   surface->GetFieldData()->PassData(fd);
   for (const auto& w : result.warnings)
     vtkWarningMacro(<< w);

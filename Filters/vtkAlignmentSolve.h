@@ -62,6 +62,12 @@ public:
     PercentOfDiagonal = 1
   };
 
+  /// The VoronoiAdjacency CandidateMode each Method takes its candidates from (Thesis: Voronoi; PlaneMerge:
+  /// PlaneOrder): the one rule the ParaView chain, the macro and the Python pipeline all use.
+  static int CandidateModeForMethod(int method);
+  /// CandidateModeForMethod of this filter's Method (an information property in ParaView).
+  int GetMethodCandidateMode() { return CandidateModeForMethod(this->Method); }
+
   ///@{
   /// PlaneMerge (1, default): the coarsest layout within MaxDistance; Thesis (0): algorithm 5.1.
   vtkSetMacro(Method, int);

@@ -2,7 +2,7 @@
 
 #include "Common/Error.h"
 #include "Layout/HexBaseComplex.h"
-#include "Layout/HexMesh.h"
+#include "Layout/HexLattice.h"
 #include "PolycubeArrayNames.h"
 #include "PolycubeStructure.h"
 #include "PolycubeVTKConversion.h"
@@ -28,6 +28,11 @@
 
 vtkStandardNewMacro(vtkHexGrid);
 
+// The wrapper's enumerations are the library's, value for value.
+static_assert(vtkHexGrid::UnitGrid == static_cast<int>(polycube::GridMode::UnitGrid), "vtkHexGrid::UnitGrid is the library's value");
+static_assert(vtkHexGrid::CornerPlanes == static_cast<int>(polycube::GridMode::CornerPlanes), "vtkHexGrid::CornerPlanes is the library's value");
+static_assert(vtkHexGrid::Graded == static_cast<int>(polycube::GridMode::Graded), "vtkHexGrid::Graded is the library's value");
+
 vtkHexGrid::vtkHexGrid()
   : GridMode(static_cast<int>(polycube::kDefaultGridMode))
 {
@@ -39,6 +44,7 @@ void vtkHexGrid::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "GridMode: " << ChoiceName(this->GridMode, polycube::kGridModeNames) << "\n";
   os << indent << "OutputHexahedra: " << this->OutputHexahedra << "\n";
+  os << indent << "SkipLargeLattices: " << this->SkipLargeLattices << "\n";
 }
 
 std::string vtkHexGrid::FailurePrefix(bool) const
@@ -106,7 +112,7 @@ vtkNew<vtkPoints> WorldPoints(const std::vector<polycube::Vec3>& gridPoints, con
   return points;
 }
 
-void WriteHexahedra(const polycube::HexMesh& mesh, const polycube::HexBaseComplex& complex,
+void WriteHexahedra(const polycube::HexLattice& mesh, const polycube::HexBaseComplex& complex,
   const polycube::GridMapping& grid, vtkUnstructuredGrid* output)
 {
   const polycube::HexahedralMesh hexes = polycube::Hexahedra(mesh, &complex.blockOfCell);
@@ -125,7 +131,7 @@ void WriteHexahedra(const polycube::HexMesh& mesh, const polycube::HexBaseComple
   output->GetCellData()->SetActiveScalars(A::BlockColor);
 }
 
-void WriteBlocks(const polycube::HexMesh& mesh, const polycube::HexBaseComplex& complex,
+void WriteBlocks(const polycube::HexLattice& mesh, const polycube::HexBaseComplex& complex,
   const polycube::GridMapping& grid, vtkUnstructuredGrid* output)
 {
   std::vector<polycube::Vec3> corners;
@@ -159,7 +165,7 @@ void WriteBlocks(const polycube::HexMesh& mesh, const polycube::HexBaseComplex& 
   output->GetCellData()->SetActiveScalars(A::BlockColor);
 }
 
-void WriteSingularEdges(const polycube::HexMesh& mesh, const polycube::HexBaseComplex& complex,
+void WriteSingularEdges(const polycube::HexLattice& mesh, const polycube::HexBaseComplex& complex,
   const polycube::GridMapping& grid, vtkPolyData* output)
 {
   vtkNew<vtkPoints> points;
@@ -201,7 +207,21 @@ void vtkHexGrid::Execute(vtkInformationVector** inputVector, vtkInformationVecto
   // Without the hexahedra the blocks are counted on the corner planes, the cheapest lattice (same blocks).
   const polycube::GridMode mode =
     this->OutputHexahedra ? static_cast<polycube::GridMode>(this->GridMode) : polycube::GridMode::CornerPlanes;
-  const polycube::HexMesh mesh = polycube::BuildHexMesh(structure.cube, mode);
+  const double cells = polycube::HexLatticeCells(structure.cube, mode);
+  vtkFieldData* fd = hexahedra->GetFieldData();
+  fd->PassData(input->GetFieldData());
+  PolycubeVTK::AddFieldDouble(fd, A::HexLatticeCells, cells);
+  const bool skip = this->SkipLargeLattices && cells > static_cast<double>(polycube::kMaxHexLatticeCells);
+  PolycubeVTK::AddFieldInts(fd, A::HexLatticeSkipped, { skip ? 1 : 0 });
+  if (skip)
+  {
+    vtkWarningMacro(<< "the hex lattice would have " << cells << " cells, more than "
+                    << polycube::kMaxHexLatticeCells << ": skipped (SkipLargeLattices), its blocks not counted");
+    singular->GetFieldData()->PassData(fd);
+    blocks->GetFieldData()->PassData(fd);
+    return;
+  }
+  const polycube::HexLattice mesh = polycube::BuildHexLattice(structure.cube, mode);
   this->ReportProgress(0.3, "hex cells classified");
   const polycube::HexBaseComplex complex = polycube::ComputeHexBaseComplex(mesh, true);
   this->ReportProgress(0.6, "blocks counted");
@@ -212,8 +232,6 @@ void vtkHexGrid::Execute(vtkInformationVector** inputVector, vtkInformationVecto
     WriteHexahedra(mesh, complex, structure.grid, hexahedra);
     this->ReportProgress(0.9, "hexahedra built");
   }
-  vtkFieldData* fd = hexahedra->GetFieldData();
-  fd->PassData(input->GetFieldData());
   PolycubeVTK::AddFieldInts(fd, A::NumberOfBlocks, { Checked(complex.numberOfBlocks, "blocks") });
   PolycubeVTK::AddFieldInts(fd, A::NumberOfHexahedra,
     { this->OutputHexahedra ? Checked(complex.numberOfHexahedra, "hexahedra") : 0 });

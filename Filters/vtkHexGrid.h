@@ -13,7 +13,7 @@
  *
  * Output port 0: vtkUnstructuredGrid of VTK_HEXAHEDRON cells in world coordinates; cell data BlockId,
  * BlockColor (active scalars); field data NumberOfBlocks, NumberOfHexahedra, NumberOfSingularEdges,
- * NumberOfSheets (with OutputHexahedra off: no cells, the counts only).
+ * NumberOfSheets, HexLatticeCells, HexLatticeSkipped (with OutputHexahedra off: no cells, the counts only).
  * Output port 1: the singular edges as lines (straight runs of one valence), cell data Valence (1 convex,
  * 3 concave).
  * Output port 2: the blocks as a coarse hex mesh, one VTK_HEXAHEDRON per block (its cuboid), cell data
@@ -52,6 +52,15 @@ public:
   ///@}
 
   ///@{
+  /// On: a lattice of more cells than the filter handles (polycube::kMaxHexLatticeCells, about 2.7e8) is
+  /// skipped with a warning instead of an error: empty outputs, field data HexLatticeSkipped 1 (a jittered
+  /// input's corner planes can make such a lattice; its blocks are then not counted). Default off.
+  vtkSetMacro(SkipLargeLattices, bool);
+  vtkGetMacro(SkipLargeLattices, bool);
+  vtkBooleanMacro(SkipLargeLattices, bool);
+  ///@}
+
+  ///@{
   /// Build the hexahedra (port 0). Off: only the counts, the singular edges and the blocks. Default on.
   vtkSetMacro(OutputHexahedra, bool);
   vtkGetMacro(OutputHexahedra, bool);
@@ -68,6 +77,7 @@ protected:
 
   int GridMode;
   bool OutputHexahedra = true;
+  bool SkipLargeLattices = false;
 
 private:
   vtkHexGrid(const vtkHexGrid&) = delete;

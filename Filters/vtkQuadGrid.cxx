@@ -26,6 +26,11 @@
 
 vtkStandardNewMacro(vtkQuadGrid);
 
+// The wrapper's enumerations are the library's, value for value.
+static_assert(vtkQuadGrid::UnitGrid == static_cast<int>(polycube::GridMode::UnitGrid), "vtkQuadGrid::UnitGrid is the library's value");
+static_assert(vtkQuadGrid::CornerPlanes == static_cast<int>(polycube::GridMode::CornerPlanes), "vtkQuadGrid::CornerPlanes is the library's value");
+static_assert(vtkQuadGrid::Graded == static_cast<int>(polycube::GridMode::Graded), "vtkQuadGrid::Graded is the library's value");
+
 vtkQuadGrid::vtkQuadGrid()
   : GridMode(static_cast<int>(polycube::kDefaultGridMode))
 {

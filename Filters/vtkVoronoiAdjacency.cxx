@@ -18,6 +18,10 @@
 
 vtkStandardNewMacro(vtkVoronoiAdjacency);
 
+// The wrapper's enumerations are the library's, value for value.
+static_assert(vtkVoronoiAdjacency::Voronoi == static_cast<int>(polycube::CandidateMode::Voronoi), "vtkVoronoiAdjacency::Voronoi is the library's value");
+static_assert(vtkVoronoiAdjacency::PlaneOrder == static_cast<int>(polycube::CandidateMode::PlaneOrder), "vtkVoronoiAdjacency::PlaneOrder is the library's value");
+
 vtkVoronoiAdjacency::vtkVoronoiAdjacency()
   : CandidateMode(static_cast<int>(polycube::kDefaultCandidateMode))
   , BoxPadding(polycube::kDefaultBoxPadding)
@@ -54,7 +58,7 @@ void vtkVoronoiAdjacency::Execute(vtkInformationVector** inputVector, vtkInforma
   PolycubeStructure structure;
   structure.Read(input);
   this->UpdateProgress(0.1);
-  const polycube::VoronoiResult v = polycube::ComputeCandidatePairs(structure.cube, this->BoxPadding);
+  const polycube::VoronoiResult v = polycube::ComputeVoronoiPairs(structure.cube, this->BoxPadding);
   this->UpdateProgress(0.8);
   structure.pairs = this->CandidateMode == PlaneOrder ? polycube::ComputePlaneOrderPairs(structure.cube) : v.pairs;
   structure.Write(output);

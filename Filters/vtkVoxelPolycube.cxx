@@ -15,6 +15,10 @@
 
 vtkStandardNewMacro(vtkVoxelPolycube);
 
+// The wrapper's enumerations are the library's, value for value.
+static_assert(vtkVoxelPolycube::Uniform == static_cast<int>(polycube::VoxelLattice::Uniform), "vtkVoxelPolycube::Uniform is the library's value");
+static_assert(vtkVoxelPolycube::Quantiles == static_cast<int>(polycube::VoxelLattice::Quantiles), "vtkVoxelPolycube::Quantiles is the library's value");
+
 vtkVoxelPolycube::vtkVoxelPolycube()
 {
   const polycube::VoxelOptions defaults;
@@ -64,7 +68,15 @@ void vtkVoxelPolycube::Execute(vtkInformationVector** inputVector, vtkInformatio
   const polycube::SurfaceMesh polycube = polycube::MakeVoxelPolycube(mesh, options, &report);
   PolycubeVTK::FromSurfaceMesh(polycube, output);
   namespace A = PolycubeArrays;
-  vtkNew<vtkIntArray> size, solid, repair, planes;
+  vtkNew<vtkIntArray> size, solid, repair, planes, meshGenus, polycubeGenus;
+  meshGenus->SetName(A::MeshGenus);
+  meshGenus->InsertNextValue(report.meshGenus);
+  polycubeGenus->SetName(A::VoxelPolycubeGenus);
+  polycubeGenus->InsertNextValue(report.polycubeGenus);
+  if (report.meshGenus != report.polycubeGenus)
+    vtkWarningMacro(<< "the voxel polycube has genus " << report.polycubeGenus << ", the mesh genus "
+                    << report.meshGenus << ": at this Resolution (" << this->Resolution
+                    << ") the lattice closes a hole or opens a thin wall; a larger Resolution keeps the shape's topology");
   size->SetName(A::VoxelGridSize);
   size->SetNumberOfComponents(3);
   size->InsertNextTypedTuple(report.gridSize);
@@ -74,6 +86,6 @@ void vtkVoxelPolycube::Execute(vtkInformationVector** inputVector, vtkInformatio
   repair->InsertNextValue(static_cast<int>(report.repairVoxels));
   planes->SetName(A::JitterPlanes);
   planes->InsertNextValue(report.jitterPlanes);
-  for (auto* a : { size.Get(), solid.Get(), repair.Get(), planes.Get() })
+  for (auto* a : { size.Get(), solid.Get(), repair.Get(), planes.Get(), meshGenus.Get(), polycubeGenus.Get() })
     output->GetFieldData()->AddArray(a);
 }

@@ -2,13 +2,15 @@
   <ProxyGroup name="filters">
     <SourceProxy name="AlignmentSolve" class="vtkAlignmentSolve" label="Alignment Solve">
       <Documentation
-        long_help="Aligns the polycube's corners with the thesis's iterative integer QP, keeping the polycube valid."
-        short_help="Polycube corner alignment (integer QP).">
-        Repeats optimisation steps (E_shape weighted by Alpha against the input polycube, E_align weighted by
-        Beta, all constraints of the thesis's chapter 4) until no new alignment, then the final step (Alpha 1,
-        Beta 0). Every result is validated (TetGen). Output 0: the optimised structure; 1: its surface; 2: the
-        quantization-only structure; 3: the results table (one row per step; open it in a spreadsheet view).
-        Progress shows per step.
+        long_help="Aligns the polycube's planes for a coarser layout, keeping it valid: plane merging within a distance (default), or the thesis's integer QP steps."
+        short_help="Polycube plane alignment (plane merging or the thesis's integer QP).">
+        Method PlaneMerge (default): the coarsest layout found within MaxDistance of the input (symmetric
+        Hausdorff distance), by merging neighbouring face planes where no plane guard keeps them apart.
+        Method Thesis: the thesis's algorithm 5.1, optimisation steps on the grid (E_shape weighted by Alpha
+        against the input polycube, E_align weighted by Beta, the constraints of chapter 4) until no new
+        alignment, then the final step (Alpha 1, Beta 0). Every result is validated (re-extraction, TetGen).
+        Output 0: the optimised structure; 1: its surface; 2: the quantization-only structure (Thesis); 3: the
+        results table (one row per trial or step; open it in a spreadsheet view). Progress shows per stage.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -28,6 +30,11 @@
         <Documentation>PlaneMerge: the coarsest layout found within MaxDistance of the input (neighbouring planes merged
           where no plane guard keeps them apart; use VoronoiAdjacency's PlaneOrder candidates). Thesis: the thesis's
           algorithm 5.1, the integer QP steps on the grid (use VoronoiAdjacency's Voronoi candidates).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="MethodCandidateMode" command="GetMethodCandidateMode" information_only="1">
+        <SimpleIntInformationHelper/>
+        <Documentation>The VoronoiAdjacency CandidateMode the Method takes its candidates from (0 Voronoi for
+          Thesis, 1 PlaneOrder for PlaneMerge): the chain and the macro set VoronoiAdjacency from it.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="MaxDistance" command="SetMaxDistance" number_of_elements="1" default_values="2">
         <DoubleRangeDomain name="range" min="0"/>

@@ -1,4 +1,4 @@
-"""The PolycubeLayout chain, wired once:
+r"""The PolycubeLayout chain, wired once:
 
     PolycubeExtract -> VoronoiAdjacency -> DummyEdges -> AlignmentSolve -> QuadGrid
                                                                       \-> HexGrid
@@ -10,7 +10,9 @@ embeds this module (`import polycube_chain` once the plugin is loaded); the Pyth
 file as `polycubelayout.chain`.
 
 Parameters are given as an object with attributes named like polycubelayout.pipeline.Parameters (or a
-dict); a missing or None value keeps the filter's own default.
+dict); a missing or None value keeps the filter's own default. VoronoiAdjacency's CandidateMode, unless
+given, is the one AlignmentSolve's Method takes (vtkAlignmentSolve::CandidateModeForMethod, the library's
+rule: Voronoi pairs for the thesis, neighbouring planes for plane merging).
 """
 
 # (stage, VTK class, ((property, parameter), ...)): the parameters each filter takes from the user.
@@ -69,6 +71,8 @@ def connect_algorithms(source_port, classes, parameters=None):
         upstream = make(stage, class_name, upstream).GetOutputPort(0)
     for stage, class_name, _, parent in BRANCHES:
         make(stage, class_name, algorithms[parent].GetOutputPort(0))
+    if _value(parameters, "candidate_mode") is None:
+        algorithms["VoronoiAdjacency"].SetCandidateMode(algorithms["AlignmentSolve"].GetMethodCandidateMode())
     return algorithms
 
 
@@ -90,6 +94,11 @@ def connect_proxies(source, simple=None, parameters=None, registration_names=Fal
             options["registrationName"] = stage
         upstream = getattr(simple, stage)(**options)
         proxies.append(upstream)
+    if _value(parameters, "candidate_mode") is None:
+        voronoi, solve = (proxies[STAGE_NAMES.index(s)] for s in ("VoronoiAdjacency", "AlignmentSolve"))
+        solve.UpdateVTKObjects()
+        solve.UpdatePropertyInformation()
+        voronoi.CandidateMode = solve.GetProperty("MethodCandidateMode")[0]
     return proxies
 
 

@@ -44,7 +44,7 @@ def run_one(path, models_dir, time_limit, grid_resolution):
     rss_imported = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
     # The thesis's method: this benchmark measures its integer QP steps (plane merging has none); no hex mesh.
     thesis = pipeline.METHODS["thesis"]
-    params = pipeline.Parameters(method=thesis, candidate_mode=pipeline.CANDIDATES[thesis], time_limit=time_limit,
+    params = pipeline.Parameters(method=thesis, time_limit=time_limit,
                                  grid_resolution=grid_resolution, hex=False)
     try:
         result = pipeline.run(path, params, log=lambda *a: None, models_dir=models_dir)
@@ -53,12 +53,12 @@ def run_one(path, models_dir, time_limit, grid_resolution):
                                        "peak_rss_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0}),
               flush=True)
         return
-    report = result["report"]
+    report = result.report
     # The output QuadGrid again, timing its two halves by its progress events (0.5: quad mesh built,
     # 0.9: layout computed).
     marks = {}
     grid = vtkQuadGrid()
-    grid.SetInputData(result["optimized_structure"])
+    grid.SetInputData(result.optimized_structure)
     grid.AddObserver("ProgressEvent", lambda caller, event: marks.setdefault(round(caller.GetProgress(), 2),
                                                                           time.perf_counter()))
     start = time.perf_counter()

@@ -10,7 +10,7 @@ set -euo pipefail
 
 packages=(
   # build tools
-  cmake ninja-build g++ gcc pkg-config libgtest-dev
+  cmake ninja-build g++ gcc pkg-config libgtest-dev ccache
   # ParaView 5.11 SDK (its own VTK 9.2) and its Python
   paraview paraview-dev python3-paraview python3-numpy
   # what ParaView's/VTK's CMake config find_package()s

@@ -6,8 +6,9 @@ set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build_dir="${SANITIZE_BUILD_DIR:-$here/build-sanitize}"
 bash "$here/scripts/install-deps.sh"
+. "$here/scripts/compiler-cache.sh"
 if [ ! -f "$build_dir/build.ninja" ]; then
-  cmake -G Ninja -S "$here" -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPOLYCUBE_CORE_ONLY=ON -DPOLYCUBE_SANITIZE=ON
+  cmake -G Ninja -S "$here" -B "$build_dir" "${polycube_cache_args[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPOLYCUBE_CORE_ONLY=ON -DPOLYCUBE_SANITIZE=ON
 fi
 cmake --build "$build_dir" --parallel "$(nproc)"
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1"

@@ -12,9 +12,10 @@
 // goes to FILE, or to standard output unless --quiet. Exit status 0 when the model was solved (whatever
 // its status), 1 when it could not be read or is outside the solver's class, 2 on a usage error.
 #include "Common/Error.h"
-#include "Solver/IntegerQP.h"
-#include "Solver/LPFormat.h"
+#include "Solver/Search/IntegerQP.h"
+#include "Solver/Format/LPFormat.h"
 
+#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -34,7 +35,24 @@ int Usage()
                "       polycube-solve MODEL.lp --evaluate SOLUTION\n";
   return 2;
 }
+
+// A number argument of `option`: the whole text a number within [low, high] (an integer when `integer`),
+// else a usage error saying so, never a silent 0.
+bool ParseNumber(const char* option, const char* text, double low, double high, bool integer, double& value)
+{
+  char* end = nullptr;
+  errno = 0;
+  value = std::strtod(text, &end);
+  const bool number = end != text && *end == '\0' && errno == 0 && std::isfinite(value);
+  if (!number || value < low || value > high || (integer && value != std::floor(value)))
+  {
+    std::cerr << "polycube-solve: " << option << " takes " << (integer ? "an integer" : "a number") << " in ["
+              << low << ", " << high << "]; got '" << text << "'\n";
+    return false;
+  }
+  return true;
 }
+} // namespace
 
 int main(int argc, char** argv)
 {
@@ -53,12 +71,25 @@ int main(int argc, char** argv)
     if ((arg == "--node-limit" || arg == "--time-limit" || arg == "--solution" || arg == "--evaluate" ||
           arg == "--start" || arg == "--branching" || arg == "--cut-rounds") && i + 1 >= argc)
       return Usage();
+    double number = 0.0;
     if (arg == "--node-limit")
-      options.maxNodes = std::atol(argv[++i]);
+    {
+      if (!ParseNumber("--node-limit", argv[++i], 1, 1e15, true, number))
+        return 2;
+      options.maxNodes = static_cast<long>(number);
+    }
     else if (arg == "--time-limit")
-      options.timeLimitSeconds = std::atof(argv[++i]);
+    {
+      if (!ParseNumber("--time-limit", argv[++i], 0, 1e9, false, number))
+        return 2;
+      options.timeLimitSeconds = number;
+    }
     else if (arg == "--cut-rounds")
-      options.cutRounds = std::atoi(argv[++i]);
+    {
+      if (!ParseNumber("--cut-rounds", argv[++i], 0, 1000, true, number))
+        return 2;
+      options.cutRounds = static_cast<int>(number);
+    }
     else if (arg == "--branching")
     {
       const std::string how = argv[++i];

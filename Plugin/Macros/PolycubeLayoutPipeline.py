@@ -27,10 +27,9 @@ def build_polycube_layout_pipeline(source=None, max_distance=None, max_distance_
     source = source or GetActiveSource()
     if source is None:
         raise RuntimeError("select a polycube surface first (the active source)")
+    # VoronoiAdjacency's candidates follow the method (the chain asks AlignmentSolve which it takes).
     parameters = {"max_distance": max_distance, "max_distance_unit": max_distance_unit, "method": method,
                   "alpha": alpha, "beta": beta}
-    if method is not None:  # the candidates each method takes from VoronoiAdjacency
-        parameters["candidate_mode"] = "Voronoi" if method == "Thesis" else "PlaneOrder"
     chain = polycube_chain.connect_proxies(source, simple, parameters, registration_names=True)
     extract, voronoi, dummies, solve, layout = chain
     hexes = polycube_chain.connect_branch_proxies(chain, simple, parameters, registration_names=True)["HexGrid"]

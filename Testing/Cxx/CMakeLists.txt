@@ -2,8 +2,8 @@
 find_package(GTest REQUIRED)
 
 set(POLYCUBE_DATA_DIR "${PROJECT_SOURCE_DIR}/Data" CACHE INTERNAL "")
-# The real meshes live beside the repository (shared/data/meshes); override with -DPOLYCUBE_MESH_DIR=...
-set(POLYCUBE_MESH_DIR "${PROJECT_SOURCE_DIR}/../shared/data/meshes" CACHE PATH "Folder of the CGAL demo meshes")
+# The real meshes the tests read (Testing/Data/Meshes/README.md); override with -DPOLYCUBE_MESH_DIR=...
+set(POLYCUBE_MESH_DIR "${PROJECT_SOURCE_DIR}/Testing/Data/Meshes" CACHE PATH "Folder of the CGAL demo meshes")
 
 add_executable(PolycubeBaseTests
   TestExtraction.cxx

@@ -204,7 +204,7 @@ class DataAlignment : public ::testing::TestWithParam<const char*>
 TEST_P(DataAlignment, ValidRealKeptAndNoFartherThanStepOne)
 {
   const Polycube pc = OnGrid(GetParam(), 0.0, 32);
-  const std::vector<CandidatePair> inputPairs = ComputeCandidatePairs(pc).pairs;
+  const std::vector<CandidatePair> inputPairs = ComputeVoronoiPairs(pc).pairs;
   const AlignmentResult r = OptimizeAlignment(pc, &inputPairs, nullptr, AlignmentOptions());
   ASSERT_TRUE(r.valid);
   EXPECT_TRUE(ValidatePolycube(r.polycube, pc).valid);
@@ -245,7 +245,7 @@ TEST_P(DataAlignment, ValidRealKeptAndNoFartherThanStepOne)
   std::vector<Vec3> target;
   for (const auto& c : pc.corners)
     target.push_back(c.position);
-  const std::vector<CandidatePair> pairs = ComputeCandidatePairs(r.polycube).pairs;
+  const std::vector<CandidatePair> pairs = ComputeVoronoiPairs(r.polycube).pairs;
   const std::vector<DummyVertex> dummies = ComputeDummies(r.polycube);
   in.current = &r.polycube;
   in.target = &target;

@@ -59,7 +59,7 @@ TEST(CandidatePairs, LPrismCountedByHand)
   // 26 adjacencies: per cap the 10 edges of the L profile's 2D Delaunay triangulation, plus 6 y-edges.
   // Cross pairs between the caps have zero-area Voronoi faces (co-spherical rectangles).
   const Polycube pc = Data("l_prism.obj", 2.5);
-  const VoronoiResult v = ComputeCandidatePairs(pc);
+  const VoronoiResult v = ComputeVoronoiPairs(pc);
   auto n = CountStates(v);
   EXPECT_EQ(v.pairs.size(), 26u);
   EXPECT_EQ(n[PairState::DroppedEdge], 18);
@@ -85,7 +85,7 @@ TEST(CandidatePairs, UPrismCountedByHand)
   // edges; FH (shares G) and EC (shares D) share an edge-neighbour; DG crosses the notch (external); BE and
   // FA are internal, level in y, 1 apart in x and z: they attract on x.
   const Polycube pc = Data("u_prism.obj", 1.0);
-  const VoronoiResult v = ComputeCandidatePairs(pc);
+  const VoronoiResult v = ComputeVoronoiPairs(pc);
   auto n = CountStates(v);
   EXPECT_EQ(v.pairs.size(), 34u);
   EXPECT_EQ(n[PairState::DroppedEdge], 24);
@@ -102,7 +102,7 @@ TEST(CandidatePairs, MisalignedTowerStepsAttractOnZ)
 {
   // Profile corners (2, 1) and (4, 1.2) of each cap: the two steps, 0.2 apart in z (1 grid cell at 0.2).
   const Polycube pc = Data("tower_misaligned.obj", 0.2);
-  const VoronoiResult v = ComputeCandidatePairs(pc);
+  const VoronoiResult v = ComputeVoronoiPairs(pc);
   for (double y : { 0.0, 15.0 })
     EXPECT_TRUE(HasPair(v, pc, { 10, y, 5 }, { 20, y, 6 }, PairState::Attract, 2)) << "cap y = " << y;
   for (const auto& p : v.pairs)
@@ -122,7 +122,7 @@ TEST(CandidatePairs, MisalignedTowerStepsAttractOnZ)
 TEST(CandidatePairs, OnePartnerPerCornerAndAxis)
 {
   const Polycube pc = Data("bunny_polycube.obj", 41.3 * 0.08);
-  const VoronoiResult v = ComputeCandidatePairs(pc);
+  const VoronoiResult v = ComputeVoronoiPairs(pc);
   std::set<std::pair<int, int>> used; // (corner, axis)
   int attract = 0;
   for (const auto& p : v.pairs)
@@ -139,7 +139,7 @@ TEST(CandidatePairs, OnePartnerPerCornerAndAxis)
 TEST(CandidatePairs, InvariantUnderPermutationAndTranslation)
 {
   const Polycube pc = Data("two_block_tower.obj", 1.0);
-  const VoronoiResult reference = ComputeCandidatePairs(pc);
+  const VoronoiResult reference = ComputeVoronoiPairs(pc);
   auto key = [](const Polycube& p, const VoronoiResult& v, Vec3 shift) {
     std::multiset<std::tuple<Vec3, Vec3, int, int>> s;
     for (const auto& q : v.pairs)
@@ -169,13 +169,13 @@ TEST(CandidatePairs, InvariantUnderPermutationAndTranslation)
       for (auto& loop : f.loops)
         for (int& c : loop)
           c = perm[c];
-    EXPECT_EQ(key(q, ComputeCandidatePairs(q), { 0, 0, 0 }), expected);
+    EXPECT_EQ(key(q, ComputeVoronoiPairs(q), { 0, 0, 0 }), expected);
   }
   Polycube moved = pc;
   const Vec3 shift{ 17, -5, 1024 };
   for (auto& c : moved.corners)
     c.position = c.position + shift;
-  EXPECT_EQ(key(moved, ComputeCandidatePairs(moved), shift), expected);
+  EXPECT_EQ(key(moved, ComputeVoronoiPairs(moved), shift), expected);
 }
 
 TEST(CornerLUT, TablesAgreeWithTheLocalTestForAllTypesAndPatterns)

@@ -3,7 +3,7 @@
 // block a cuboid, non-manifold and invalid input refused.
 #include "Common/Error.h"
 #include "Layout/HexBaseComplex.h"
-#include "Layout/HexMesh.h"
+#include "Layout/HexLattice.h"
 #include "Layout/QuadMesh.h"
 #include "Mesh/MeditFile.h"
 #include "Mesh/SurfaceIO.h"
@@ -49,7 +49,7 @@ std::vector<HexBlock> Sorted(std::vector<HexBlock> blocks)
 }
 
 // The boundary faces of the hex mesh, as sorted point-coordinate keys (each face: its four points sorted).
-std::set<std::array<Vec3, 4>> HexBoundary(const HexMesh& m)
+std::set<std::array<Vec3, 4>> HexBoundary(const HexLattice& m)
 {
   std::set<std::array<Vec3, 4>> faces;
   const auto& n = m.lattice.size;
@@ -94,7 +94,7 @@ std::set<std::array<Vec3, 4>> QuadFaces(const QuadMesh& q)
   return faces;
 }
 
-double HexVolume(const HexMesh& m)
+double HexVolume(const HexLattice& m)
 {
   double volume = 0;
   const auto& n = m.lattice.size;
@@ -108,7 +108,7 @@ double HexVolume(const HexMesh& m)
 }
 
 // Every block is a cuboid of cells and the blocks partition the hexahedra.
-void ExpectCuboidPartition(const HexMesh& m, const HexBaseComplex& c)
+void ExpectCuboidPartition(const HexLattice& m, const HexBaseComplex& c)
 {
   int64_t cells = 0;
   for (const auto& b : c.blocks)
@@ -148,7 +148,7 @@ TEST_P(HandCountedBlocks, OnEveryLatticeAndRefinement)
     const Polycube pc = polycube::testing::DataPolycubeOnGrid(c.file, c.spacing * refine);
     for (GridMode mode : { GridMode::UnitGrid, GridMode::CornerPlanes, GridMode::Graded })
     {
-      const HexMesh mesh = BuildHexMesh(pc, mode);
+      const HexLattice mesh = BuildHexLattice(pc, mode);
       const HexBaseComplex complex = ComputeHexBaseComplex(mesh, true);
       EXPECT_EQ(complex.numberOfBlocks, c.blocks) << "mode " << static_cast<int>(mode);
       ExpectCuboidPartition(mesh, complex);
@@ -163,10 +163,10 @@ INSTANTIATE_TEST_SUITE_P(Data, HandCountedBlocks, ::testing::ValuesIn(kBlockCase
     return name.substr(0, name.find('.'));
   });
 
-TEST(HexMesh, CubeRefinedIsEightHexahedraWithTwelveSingularEdgeRuns)
+TEST(HexLattice, CubeRefinedIsEightHexahedraWithTwelveSingularEdgeRuns)
 {
   const Polycube pc = polycube::testing::DataPolycubeOnGrid("cube.obj", 0.5);
-  const HexMesh mesh = BuildHexMesh(pc, GridMode::UnitGrid);
+  const HexLattice mesh = BuildHexLattice(pc, GridMode::UnitGrid);
   EXPECT_EQ(mesh.numberOfHexahedra, 8);
   const HexBaseComplex c = ComputeHexBaseComplex(mesh, false);
   EXPECT_EQ(c.numberOfSingularEdges, 24); // 12 cube edges of 2 hex-mesh edges each, valence 1
@@ -180,7 +180,7 @@ TEST(HexMesh, CubeRefinedIsEightHexahedraWithTwelveSingularEdgeRuns)
   EXPECT_TRUE(c.blockOfCell.empty());
   // The L-prism's one concave edge: valence 3, and two sheets.
   const HexBaseComplex l = ComputeHexBaseComplex(
-    BuildHexMesh(polycube::testing::DataPolycubeOnGrid("l_prism.obj", 2.5), GridMode::UnitGrid), false);
+    BuildHexLattice(polycube::testing::DataPolycubeOnGrid("l_prism.obj", 2.5), GridMode::UnitGrid), false);
   EXPECT_EQ(std::count_if(l.singularRuns.begin(), l.singularRuns.end(), [](const SingularRun& r) { return r.valence == 3; }), 1);
   EXPECT_EQ(l.numberOfSheets, 2);
 }
@@ -188,36 +188,36 @@ TEST(HexMesh, CubeRefinedIsEightHexahedraWithTwelveSingularEdgeRuns)
 // Every Data polycube: the hex mesh fills it (volume, and its boundary is the quad mesh of the same
 // lattice, face for face), the blocks are cuboids partitioning it, and every lattice gives the same blocks
 // (the corner planes, the graded grid, and the unit grid of the rank-renumbered polycube, also refined).
-TEST(HexMesh, FillsEveryDataPolycubeAndEveryLatticeAgrees)
+TEST(HexLattice, FillsEveryDataPolycubeAndEveryLatticeAgrees)
 {
   const int files = polycube::testing::ForEachDataFile([&](const std::string& name, const std::string& path) {
     const Polycube pc = polycube::testing::DataPolycubeOnGrid(name, 0.0, 32);
-    const HexMesh graded = BuildHexMesh(pc, GridMode::Graded);
+    const HexLattice graded = BuildHexLattice(pc, GridMode::Graded);
     EXPECT_NEAR(HexVolume(graded), SignedVolume(PolycubeSurface(pc)), 1e-9 * HexVolume(graded));
     EXPECT_EQ(HexBoundary(graded), QuadFaces(BuildQuadMesh(pc, GridMode::Graded)));
     const HexBaseComplex g = ComputeHexBaseComplex(graded, true);
     ExpectCuboidPartition(graded, g);
-    const HexBaseComplex planes = ComputeHexBaseComplex(BuildHexMesh(pc, GridMode::CornerPlanes), false);
+    const HexBaseComplex planes = ComputeHexBaseComplex(BuildHexLattice(pc, GridMode::CornerPlanes), false);
     EXPECT_EQ(planes.numberOfBlocks, g.numberOfBlocks);
     EXPECT_EQ(planes.numberOfSheets, g.numberOfSheets);
     Polycube ranked = RankedPolycube(pc, RankPlanes(pc));
-    EXPECT_EQ(ComputeHexBaseComplex(BuildHexMesh(ranked, GridMode::UnitGrid), false).numberOfBlocks, g.numberOfBlocks);
+    EXPECT_EQ(ComputeHexBaseComplex(BuildHexLattice(ranked, GridMode::UnitGrid), false).numberOfBlocks, g.numberOfBlocks);
     for (auto& corner : ranked.corners)
       for (double& v : corner.position)
         v *= 3;
     for (auto& f : ranked.faces)
       f.coordinate *= 3;
-    EXPECT_EQ(ComputeHexBaseComplex(BuildHexMesh(ranked, GridMode::UnitGrid), false).numberOfBlocks, g.numberOfBlocks);
+    EXPECT_EQ(ComputeHexBaseComplex(BuildHexLattice(ranked, GridMode::UnitGrid), false).numberOfBlocks, g.numberOfBlocks);
     EXPECT_GE(g.numberOfBlocks, 1);
   });
   EXPECT_GE(files, 20);
 }
 
-TEST(HexMesh, RefusesHexahedraMeetingOnlyAlongAnEdge)
+TEST(HexLattice, RefusesHexahedraMeetingOnlyAlongAnEdge)
 {
   // Two cells sharing only an edge (the extraction refuses such a surface; the base complex refuses such
   // cells too, from whatever they come).
-  HexMesh m;
+  HexLattice m;
   m.lattice.size = { 2, 2, 1 };
   m.lattice.lines[0] = m.lattice.lines[1] = { 0, 1, 2 };
   m.lattice.lines[2] = { 0, 1 };
@@ -234,7 +234,7 @@ TEST(HexMesh, RefusesHexahedraMeetingOnlyAlongAnEdge)
   }
 }
 
-TEST(HexMesh, RefusesALatticeTooLargeAndAFloatPolycubeOnTheUnitGrid)
+TEST(HexLattice, RefusesALatticeTooLargeAndAFloatPolycubeOnTheUnitGrid)
 {
   Polycube pc = polycube::testing::DataPolycubeOnGrid("cube.obj", 1.0);
   for (auto& c : pc.corners)
@@ -244,7 +244,7 @@ TEST(HexMesh, RefusesALatticeTooLargeAndAFloatPolycubeOnTheUnitGrid)
     f.coordinate *= 1000;
   try
   {
-    BuildHexMesh(pc, GridMode::UnitGrid);
+    BuildHexLattice(pc, GridMode::UnitGrid);
     ADD_FAILURE() << "a 1000^3 lattice was accepted";
   }
   catch (const InputError& e)
@@ -253,15 +253,15 @@ TEST(HexMesh, RefusesALatticeTooLargeAndAFloatPolycubeOnTheUnitGrid)
   }
   EXPECT_EQ(polycube::HexBlocks(pc), 1);
   const Polycube jittered = polycube::testing::DataPolycubeOnGrid("bunny_polycube.obj", 0.0, 32);
-  EXPECT_THROW(BuildHexMesh(jittered, GridMode::UnitGrid), InputError);
+  EXPECT_THROW(BuildHexLattice(jittered, GridMode::UnitGrid), InputError);
 }
 
 // The hexahedra in VTK/MEDIT order (right-handed: 1-0 along +x, 3-0 along +y, 4-0 along +z), written as
 // MEDIT and read back bit for bit with their block references.
-TEST(HexMesh, HexahedraAreRightHandedAndTheMeditFileReadsBack)
+TEST(HexLattice, HexahedraAreRightHandedAndTheMeditFileReadsBack)
 {
   const Polycube pc = polycube::testing::DataPolycubeOnGrid("two_block_tower.obj", 0.0, 8);
-  const HexMesh mesh = BuildHexMesh(pc, GridMode::Graded);
+  const HexLattice mesh = BuildHexLattice(pc, GridMode::Graded);
   const HexBaseComplex complex = ComputeHexBaseComplex(mesh, true);
   const HexahedralMesh hexes = Hexahedra(mesh, &complex.blockOfCell);
   ASSERT_EQ(static_cast<int64_t>(hexes.hexahedra.size()), mesh.numberOfHexahedra);

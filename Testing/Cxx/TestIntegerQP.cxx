@@ -1,11 +1,11 @@
 // The exact integer QP solver: brute-force enumeration on random small models, the edge cases, the LP
 // format round trip, limits and determinism.
-#include "Solver/DualSimplex.h"
+#include "Solver/Engine/DualSimplex.h"
 #include "Common/Random.h"
 #include "Common/Error.h"
-#include "Solver/IntegerQP.h"
-#include "Solver/LPFormat.h"
-#include "Solver/SparseLU.h"
+#include "Solver/Search/IntegerQP.h"
+#include "Solver/Format/LPFormat.h"
+#include "Solver/Engine/SparseLU.h"
 
 #include <gtest/gtest.h>
 

@@ -159,7 +159,7 @@ TEST(PlaneMerge, FindsTheAlignmentVoronoiAdjacencyMisses)
   ASSERT_EQ(aTop.size(), 4u);
   ASSERT_EQ(bTop.size(), 4u);
   // The thesis's candidates: no Voronoi pair joins the two notches' floors.
-  for (const CandidatePair& p : ComputeCandidatePairs(pc).pairs)
+  for (const CandidatePair& p : ComputeVoronoiPairs(pc).pairs)
     for (int a : aTop)
       for (int b : bTop)
         EXPECT_FALSE((p.a == a && p.b == b) || (p.a == b && p.b == a)) << "corners " << a << " and " << b;

@@ -3,13 +3,13 @@
 // full scan, reliability against plain pseudo-cost branching, and the primal heuristics that improve a
 // start (block descent, the tree's neighbourhood search, the sub-problems both solve), and the root's
 // Gomory cuts.
-#include "Solver/BlockDescent.h"
-#include "Solver/DualSimplex.h"
-#include "Solver/GomoryCuts.h"
-#include "Solver/IntegerQP.h"
-#include "Solver/Presolve.h"
-#include "Solver/ReducedSearch.h"
-#include "Solver/ViolatedRows.h"
+#include "Solver/Search/BlockDescent.h"
+#include "Solver/Engine/DualSimplex.h"
+#include "Solver/Search/GomoryCuts.h"
+#include "Solver/Search/IntegerQP.h"
+#include "Solver/Search/Presolve.h"
+#include "Solver/Search/ReducedSearch.h"
+#include "Solver/Engine/ViolatedRows.h"
 
 #include <gtest/gtest.h>
 

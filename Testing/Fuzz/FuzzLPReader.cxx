@@ -3,8 +3,8 @@
 // text is identical); the solver then runs on small models with a tight node limit.
 // polycube::InputError is the documented answer to bad input; anything else is a finding.
 #include "Common/Error.h"
-#include "Solver/IntegerQP.h"
-#include "Solver/LPFormat.h"
+#include "Solver/Search/IntegerQP.h"
+#include "Solver/Format/LPFormat.h"
 
 #include <cstddef>
 #include <cstdint>

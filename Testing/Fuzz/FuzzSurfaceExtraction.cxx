@@ -84,7 +84,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
     const polycube::GridMapping grid =
       polycube::MakeGridMapping(polycube::ComputeBounds(r.surface.points), 0.0, resolution);
     const polycube::Polycube pc = polycube::PolycubeInGridCoordinates(r.polycube, grid);
-    polycube::ComputeCandidatePairs(pc);
+    polycube::ComputeVoronoiPairs(pc);
     polycube::ComputeDummies(pc);
     // Oracle: the layout counted from the faces equals the patches of the corner-plane quad mesh.
     const int64_t patches = polycube::LayoutPatches(pc);
@@ -93,7 +93,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
     // And the hex blocks: every block a cuboid (a std::logic_error otherwise, which the fuzzer reports), the
     // same count on the graded grid as on the corner planes.
     if (polycube::HexBlocks(pc) !=
-      polycube::ComputeHexBaseComplex(polycube::BuildHexMesh(pc, polycube::GridMode::Graded), false).numberOfBlocks)
+      polycube::ComputeHexBaseComplex(polycube::BuildHexLattice(pc, polycube::GridMode::Graded), false).numberOfBlocks)
       __builtin_trap();
   }
   catch (const polycube::InputError&)

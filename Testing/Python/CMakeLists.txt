@@ -85,3 +85,6 @@ set_property(TEST python3.gui_smoke APPEND PROPERTY ENVIRONMENT "POLYCUBE_PARAVI
 find_program(POLYCUBE_PVSERVER NAMES pvserver REQUIRED)
 polycube_python_test(pvserver test_pvserver.py INTERPRETERS "${POLYCUBE_PVPYTHON}" LABELS "pvserver")
 set_property(TEST pvpython.pvserver APPEND PROPERTY ENVIRONMENT "POLYCUBE_PVSERVER=${POLYCUBE_PVSERVER}")
+
+# The layering of the core, file and folder sizes, commit subjects (the tree itself, no build needed).
+polycube_python_test(repository test_repository.py INTERPRETERS "${POLYCUBE_SYSTEM_PYTHON}" LABELS "house")

@@ -24,11 +24,31 @@ def solve_saved(model):
                           text=True, timeout=60)
 
 
+def write_torus(path, major=1.5, minor=1.0, n=24, m=12):
+    """A closed torus of triangles (genus 1) as OBJ; its hole (radius major - minor) is narrow."""
+    import math
+    with open(path, "w") as f:
+        for i in range(n):
+            for j in range(m):
+                u, v = 2 * math.pi * i / n, 2 * math.pi * j / m
+                f.write("v %.9g %.9g %.9g\n" % ((major + minor * math.cos(v)) * math.cos(u),
+                                                 (major + minor * math.cos(v)) * math.sin(u), minor * math.sin(v)))
+        for i in range(n):
+            for j in range(m):
+                a, b = i * m + j + 1, ((i + 1) % n) * m + j + 1
+                c, d = ((i + 1) % n) * m + (j + 1) % m + 1, i * m + (j + 1) % m + 1
+                f.write("f %d %d %d\nf %d %d %d\n" % (a, b, c, a, c, d))
+
+
 class CommandLineTest(unittest.TestCase):
     def test_help(self):
         r = run("--help")
         self.assertEqual(r.returncode, 0)
         self.assertIn("--grid-resolution", r.stdout)
+        self.assertIn("plane merging", r.stdout.split("positional")[0])  # the default method comes first
+        self.assertIn("(thesis) weight of E_shape", " ".join(r.stdout.split()))
+        for name in ("hexmesh.mesh", "hexmesh.vtu", "after_hex.png", "report.md"):
+            self.assertIn(name, r.stdout)
 
     def test_a_step_solved_twice_keeps_both_models(self):
         # handle_polycube's step 1 is solved again after guarding corners its first solution collapsed.
@@ -108,6 +128,14 @@ class CommandLineTest(unittest.TestCase):
             r = subprocess.run([SOLVE, step1 + ".lp", "--branching", "best"], capture_output=True, text=True, timeout=60)
             self.assertEqual(r.returncode, 2)
             self.assertIn("--branching reliability|pseudocost", r.stderr)
+            # A number that is not one, or out of range, is a usage error, never a silent 0.
+            for option, value, message in (("--node-limit", "abc", "an integer in [1,"), ("--node-limit", "0", "got '0'"),
+                                           ("--time-limit", "-1", "a number in [0,"), ("--time-limit", "1s", "got '1s'"),
+                                           ("--cut-rounds", "2.5", "an integer in [0, 1000]")):
+                r = subprocess.run([SOLVE, step1 + ".lp", option, value], capture_output=True, text=True, timeout=60)
+                self.assertEqual(r.returncode, 2, (option, value))
+                self.assertIn("polycube-solve: %s takes %s" % (option, message) if "in [" in message else message,
+                              r.stderr, (option, value))
             self.assertEqual(report["input_patches"], 24)
             self.assertEqual(report["output_patches"], 18)
             self.assertEqual(report["total_alignments"], 2)
@@ -196,7 +224,7 @@ class CommandLineTest(unittest.TestCase):
     def test_a_huge_input_layout_is_counted_not_meshed(self):
         # Above INPUT_QUAD_MESH_PATCH_LIMIT input patches the input's quad mesh is not built (a jittered
         # 10,000-corner input has 22 M quads); here the limit is lowered to see it on a small model.
-        from polycubelayout import pipeline
+        from polycubelayout import outputs, pipeline
         limit = pipeline.INPUT_QUAD_MESH_PATCH_LIMIT
         pipeline.INPUT_QUAD_MESH_PATCH_LIMIT = 10
         try:
@@ -204,11 +232,11 @@ class CommandLineTest(unittest.TestCase):
             result = pipeline.run(data("tower_misaligned.obj"), pipeline.Parameters(hex=False), log=logged.append)
         finally:
             pipeline.INPUT_QUAD_MESH_PATCH_LIMIT = limit
-        self.assertEqual(result["report"]["input_patches"], 24)  # still counted
-        self.assertEqual(result["input_quadmesh"].GetNumberOfCells(), 0)
+        self.assertEqual(result.report["input_patches"], 24)  # still counted
+        self.assertEqual(result.input_quadmesh.GetNumberOfCells(), 0)
         self.assertTrue(any("its quad mesh is not built above 10 patches" in line for line in logged), logged)
         with tempfile.TemporaryDirectory() as tmp:
-            pipeline.write_outputs(result, tmp, pictures=False)
+            outputs.write_outputs(result, tmp, pictures=False)
             self.assertNotIn("input_quadmesh.vtp", os.listdir(tmp))
             self.assertIn("input_separatrices.vtp", os.listdir(tmp))
 
@@ -236,6 +264,29 @@ class CommandLineTest(unittest.TestCase):
             self.assertIn("voxelize: 8 voxels along the longest side, plane jitter 0.2 (seed 3)", r.stdout)
             with open(os.path.join(out, "report.json")) as f:
                 self.assertGreater(json.load(f)["patches"], 6)
+            # The report is about the user's mesh: voxelized, with N, and the distances from the mesh.
+            r = run(mesh, "--voxelize", "8", "-o", out, "--no-pictures", "--no-hex")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertIn("voxelized: the voxel polycube is", r.stdout)
+            with open(os.path.join(out, "report.json")) as f:
+                report = json.load(f)
+            voxel = report["voxelized"]
+            self.assertEqual((voxel["resolution"], voxel["mesh_genus"], voxel["polycube_genus"]), (8, 0, 0))
+            self.assertGreater(voxel["distance_percent"], 1.0)  # a staircase of 8 voxels is far from the fandisk
+            self.assertGreaterEqual(report["distance_from_mesh_percent"], 0.5 * voxel["distance_percent"])
+            with open(os.path.join(out, "report.md")) as f:
+                text = f.read()
+            self.assertIn("voxelized (`--voxelize 8`", text)
+            self.assertIn("The output is", text)
+            # A lattice too coarse for the shape's hole: the genus changes, and the run says so.
+            torus = os.path.join(tmp, "torus.obj")
+            write_torus(torus)
+            r = run(torus, "--voxelize", "4", "--count-only", "-o", os.path.join(tmp, "torus"))
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertIn("the voxel polycube has genus 0, the mesh genus 1", r.stdout)
+            with open(os.path.join(tmp, "torus", "report.json")) as f:
+                voxel = json.load(f)["voxelized"]
+            self.assertEqual((voxel["mesh_genus"], voxel["polycube_genus"]), (1, 0))
             r = run(mesh, "--voxelize", "8", "--plane-jitter", "0.6", "-o", os.path.join(tmp, "bad"))
             self.assertEqual(r.returncode, 1)
             self.assertIn("PlaneJitter (voxels) must be in [0, 0.5)", r.stderr)
@@ -257,10 +308,39 @@ class CommandLineTest(unittest.TestCase):
             r = run(data("cube.obj"), "--grid-resolution", "0", "-o", out)
             self.assertEqual(r.returncode, 1)
             self.assertIn("GridResolution must be in", r.stderr)
-            r = run(data("cube.obj"), "--alpha", "-1", "-o", out)
+            r = run(data("cube.obj"), "--method", "thesis", "--alpha", "-1", "-o", out)
             self.assertEqual(r.returncode, 1)
             self.assertIn("Alpha must be in", r.stderr)
             self.assertFalse(os.path.exists(out))
+            r = run(tmp, "-o", out)  # a folder as the input
+            self.assertEqual(r.returncode, 1)
+            self.assertIn("is a folder, not a surface file", r.stderr)
+            self.assertFalse(os.path.exists(out))
+
+    def test_usage_mistakes_are_found_before_any_work(self):
+        # Each mistake of the command: its message and exit status 2, nothing written, no traceback, and no
+        # stage run (the input is the bunny: a run would print "input:" and take seconds).
+        with tempfile.TemporaryDirectory() as tmp:
+            a_file = os.path.join(tmp, "a_file")
+            with open(a_file, "w") as f:
+                f.write("not a folder\n")
+            cases = [
+                (["-o", a_file], "is a file; the output is a folder"),
+                (["-o", "/proc/polycube-layout-out"], "cannot write there"),
+                (["-o", os.path.join(a_file, "below")], "cannot write there"),
+                (["--alpha", "5"], "--alpha is the thesis method's (--method thesis)"),
+                (["--beta", "2", "--max-iterations", "3"], "--beta, --max-iterations are the thesis method's"),
+                (["--keep-optimized"], "--keep-optimized is the thesis method's"),
+                (["--save-models", os.path.join(tmp, "models")], "--save-models is the thesis method's"),
+                (["--method", "thesis", "--save-models", a_file], "--save-models %s: is a file" % a_file),
+            ]
+            for args, message in cases:
+                r = run(data("bunny_polycube.obj"), *(args if "-o" in args else args + ["-o", os.path.join(tmp, "o")]))
+                self.assertEqual(r.returncode, 2, (args, r.stderr))
+                self.assertIn(message, r.stderr, args)
+                self.assertNotIn("Traceback", r.stderr, args)
+                self.assertNotIn("input:", r.stdout, args)
+            self.assertEqual(sorted(os.listdir(tmp)), ["a_file"])
 
 
 if __name__ == "__main__":

@@ -21,9 +21,8 @@ TABLE = os.path.join(os.path.dirname(BASELINE_DIR), "counts.json")
 
 
 def thesis_row(path):
-    thesis = pipeline.Parameters(method=pipeline.METHODS["thesis"],
-                                 candidate_mode=pipeline.CANDIDATES[pipeline.METHODS["thesis"]])
-    r = pipeline.run(path, thesis, log=lambda *a: None)["report"]
+    thesis = pipeline.Parameters(method=pipeline.METHODS["thesis"])
+    r = pipeline.run(path, thesis, log=lambda *a: None).report
     final = [s for s in r["steps"] if s["step"] == "f"]
     return {
         "corners": r["corners"], "edges": r["edges"], "faces": r["faces"], "genus": r["genus"],
@@ -42,7 +41,7 @@ def hex_columns(report):
 
 
 def planes_row(path):
-    r = pipeline.run(path, pipeline.Parameters(), log=lambda *a: None)["report"]
+    r = pipeline.run(path, pipeline.Parameters(), log=lambda *a: None).report
     return {
         "corners": r["corners"], "genus": r["genus"], "input_patches": r["input_patches"],
         "output_patches": r["output_patches"], "planes_merged": r["total_alignments"],

@@ -5,7 +5,7 @@ import os
 import unittest
 
 from polycube_testing import OUTPUT_DIR, assert_matches_baseline, data
-from polycubelayout import pipeline
+from polycubelayout import outputs, pipeline
 
 
 
@@ -13,7 +13,7 @@ class BunnyBeforeAfter(unittest.TestCase):
     def test_pictures_match_baselines(self):
         result = pipeline.run(data("bunny_polycube.obj"), pipeline.Parameters(), log=lambda *a: None)
         folder = os.path.join(OUTPUT_DIR, "bunny_run")
-        pipeline.write_outputs(result, folder, pictures=True, log=lambda *a: None)
+        outputs.write_outputs(result, folder, pictures=True, log=lambda *a: None)
         for name in ("before", "after", "after_hex"):
             produced = os.path.join(folder, name + ".png")
             assert_matches_baseline(self, produced, "bunny_%s.png" % name)

@@ -5,7 +5,7 @@ import os
 import unittest
 
 from polycube_testing import OUTPUT_DIR, assert_matches_baseline, data
-from polycubelayout import pipeline
+from polycubelayout import outputs, pipeline
 
 
 
@@ -14,7 +14,7 @@ class ModelLayoutPicture(unittest.TestCase):
         result = pipeline.run(data(os.path.join("maps", "fandisk_polycube.obj")), pipeline.Parameters(),
                               log=lambda *a: None, original=data(os.path.join("maps", "fandisk_model.obj")))
         folder = os.path.join(OUTPUT_DIR, "fandisk_on_model")
-        pipeline.write_outputs(result, folder, pictures=True, log=lambda *a: None)
+        outputs.write_outputs(result, folder, pictures=True, log=lambda *a: None)
         produced = os.path.join(folder, "after_original.png")
         assert_matches_baseline(self, produced, "fandisk_on_model.png")
 

@@ -44,7 +44,7 @@ class LayoutTransferTest(unittest.TestCase):
     def setUpClass(cls):
         def parameters(method):
             value = pipeline.METHODS[method]
-            return pipeline.Parameters(method=value, candidate_mode=pipeline.CANDIDATES[value])
+            return pipeline.Parameters(method=value)
         cls.results = {(name, method): pipeline.run(pair(name)[0], parameters(method), log=lambda *a: None,
                                                     original=pair(name)[1]) for name in PAIRS for method in METHODS}
 
@@ -53,7 +53,7 @@ class LayoutTransferTest(unittest.TestCase):
         from vtkmodules.vtkCommonDataModel import vtkCellLocator, vtkGenericCell
         for name, method in self.results:
             with self.subTest(name=name, method=method):
-                mapped = self.results[name, method]["quadmesh_on_original"]
+                mapped = self.results[name, method].quadmesh_on_original
                 model = read(pair(name)[1])
                 locator = vtkCellLocator()
                 locator.SetDataSet(model)
@@ -81,7 +81,7 @@ class LayoutTransferTest(unittest.TestCase):
         for name, method in self.results:
             with self.subTest(name=name, method=method):
                 result = self.results[name, method]
-                mapped, quads, report = result["quadmesh_on_original"], result["quadmesh"], result["report"]
+                mapped, quads, report = result.quadmesh_on_original, result.quadmesh, result.report
                 for key in (names.NumberOfPatches, names.NumberOfSingularVertices):
                     self.assertEqual(field(mapped, key), field(quads, key))
                 self.assertEqual(report["original_patches"], report["output_patches"])
@@ -100,8 +100,8 @@ class LayoutTransferTest(unittest.TestCase):
     def test_separatrices_follow_mesh_edges(self):
         for name, method in self.results:
             with self.subTest(name=name, method=method):
-                mapped = self.results[name, method]["quadmesh_on_original"]
-                lines = self.results[name, method]["separatrices_on_original"]
+                mapped = self.results[name, method].quadmesh_on_original
+                lines = self.results[name, method].separatrices_on_original
                 edges = set()
                 for q in range(mapped.GetNumberOfCells()):
                     ids = mapped.GetCell(q).GetPointIds()

@@ -69,8 +69,29 @@ class PythonAgreesWithTheFilters(unittest.TestCase):
             instance = getattr(PolycubeLayoutFilters, class_name)()
             for prop, parameter in props:
                 filter_default = getattr(instance, "Get" + prop)()
+                if parameter == "candidate_mode":  # None: the method's own, which is the filter's default
+                    self.assertIsNone(defaults.candidate_mode)
+                    self.assertIsNone(cli.parameters_of(args).candidate_mode)
+                    self.assertEqual(PolycubeLayoutFilters.vtkAlignmentSolve.CandidateModeForMethod(defaults.method),
+                                     filter_default)
+                    continue
                 self.assertEqual(getattr(defaults, parameter), filter_default, (stage, prop))
                 self.assertEqual(getattr(cli.parameters_of(args), parameter), filter_default, (stage, prop))
+
+    def test_the_candidates_follow_the_method(self):
+        # One rule (the library's CandidateModeForMethod), applied by the chain unless a mode is given.
+        solve, voronoi = PolycubeLayoutFilters.vtkAlignmentSolve, PolycubeLayoutFilters.vtkVoronoiAdjacency
+        self.assertEqual(solve.CandidateModeForMethod(solve.Thesis), voronoi.Voronoi)
+        self.assertEqual(solve.CandidateModeForMethod(solve.PlaneMerge), voronoi.PlaneOrder)
+        source = PolycubeLayoutFilters.vtkBoxUnionSource()
+        for method, mode in ((solve.Thesis, voronoi.Voronoi), (solve.PlaneMerge, voronoi.PlaneOrder)):
+            stages = chain.connect_algorithms(source.GetOutputPort(), PolycubeLayoutFilters,
+                                              pipeline.Parameters(method=method))
+            self.assertEqual(stages["VoronoiAdjacency"].GetCandidateMode(), mode)
+            self.assertEqual(stages["AlignmentSolve"].GetMethodCandidateMode(), mode)
+        stages = chain.connect_algorithms(source.GetOutputPort(), PolycubeLayoutFilters,
+                                          pipeline.Parameters(method=solve.Thesis, candidate_mode=voronoi.PlaneOrder))
+        self.assertEqual(stages["VoronoiAdjacency"].GetCandidateMode(), voronoi.PlaneOrder)  # given: kept
 
     def test_out_of_range_is_an_error_not_a_clamp(self):
         from polycube_testing import ErrorCatcher, data

@@ -163,6 +163,20 @@ class PluginTest(unittest.TestCase):
         self.assertEqual(servermanager.Fetch(extract, idx=0).GetNumberOfPoints(), 0)
         self.assertEqual(servermanager.Fetch(extract, idx=1).GetNumberOfPoints(), 0)
 
+    def test_the_chain_takes_the_candidates_of_the_method(self):
+        # The chain asks AlignmentSolve (its MethodCandidateMode information property, the library's rule)
+        # which candidates VoronoiAdjacency makes: the macro and the GUI's chain agree with the command line.
+        import polycube_chain
+        reader = simple.OpenDataFile(data("l_prism.obj"))
+        for method, mode in (("Thesis", "Voronoi"), ("PlaneMerge", "PlaneOrder")):
+            chain = polycube_chain.connect_proxies(reader, simple, {"method": method})
+            self.assertEqual(chain[1].CandidateMode, mode, method)
+            chain[-1].UpdatePipeline()
+            pairs = servermanager.Fetch(chain[1], idx=0)
+            self.assertEqual(pairs.GetFieldData().GetArray("CandidateMode").GetValue(0), 0 if mode == "Voronoi" else 1)
+            delete_proxies(chain)
+        simple.Delete(reader)
+
     def test_bad_input_corpus_never_crashes_and_gives_nothing(self):
         # Every file of Testing/Data/Bad through the whole chain of proxies: each stage after the failing one
         # gets empty input and produces empty output; the process (and a GUI's server) lives on.

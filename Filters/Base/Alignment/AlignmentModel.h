@@ -10,7 +10,7 @@
 
 #include "Candidates/CandidatePairs.h"
 #include "Candidates/DummyEdges.h"
-#include "Solver/IntegerQP.h"
+#include "Solver/Search/IntegerQP.h"
 #include "Polycube/Polycube.h"
 
 #include <array>

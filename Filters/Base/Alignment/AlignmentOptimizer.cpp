@@ -1,7 +1,7 @@
 #include "Alignment/AlignmentOptimizer.h"
 
 #include "Common/Error.h"
-#include "Solver/LPFormat.h"
+#include "Solver/Format/LPFormat.h"
 #include "Alignment/PolycubeValidation.h"
 #include "Layout/BaseComplex.h"
 #include "Polycube/PolycubeGeometry.h"
@@ -413,7 +413,7 @@ public:
       const std::string name = "step" + std::to_string(step);
       std::vector<CandidatePair> pairs = (step == 1 && firstPairs && !firstPairs->empty())
         ? *firstPairs
-        : ComputeCandidatePairs(this->Current).pairs;
+        : ComputeVoronoiPairs(this->Current).pairs;
       std::vector<DummyVertex> dummies = (step == 1 && firstDummies && !firstDummies->empty())
         ? *firstDummies
         : ComputeDummies(this->Current);
@@ -563,7 +563,7 @@ private:
 
   FinalCandidate FinalFrom(Optimizer& o, const Polycube& from, size_t index)
   {
-    const std::vector<CandidatePair> pairs = ComputeCandidatePairs(from).pairs;
+    const std::vector<CandidatePair> pairs = ComputeVoronoiPairs(from).pairs;
     const std::vector<DummyVertex> dummies = ComputeDummies(from);
     o.KeepLevelPairs(pairs);
     FinalCandidate c;

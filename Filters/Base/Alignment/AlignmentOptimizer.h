@@ -19,7 +19,7 @@
 #include "Common/ParameterRange.h"
 #include "Mesh/HausdorffDistance.h"
 #include "Candidates/DummyEdges.h"
-#include "Solver/IntegerQP.h"
+#include "Solver/Search/IntegerQP.h"
 #include "Polycube/Polycube.h"
 
 #include <cstdint>
@@ -29,31 +29,6 @@
 
 namespace polycube
 {
-
-// The alignment methods: the thesis's algorithm 5.1 (integer QP steps on a grid), or plane merging (the
-// coarsest layout within a distance, Alignment/PlaneMerge.h; the default).
-enum class AlignmentMethod : int
-{
-  Thesis = 0,
-  PlaneMerge = 1
-};
-constexpr AlignmentMethod kDefaultAlignmentMethod = AlignmentMethod::PlaneMerge;
-
-// How far plane merging may move the surface: in world units, or in % of the input's bounding-box diagonal.
-enum class DistanceUnit : int
-{
-  World = 0,
-  PercentOfDiagonal = 1
-};
-struct DistanceLimit
-{
-  double value = 2.0;
-  DistanceUnit unit = DistanceUnit::PercentOfDiagonal;
-};
-namespace DistanceRange
-{
-constexpr ParameterRange value{ 0.0, std::numeric_limits<double>::infinity() };
-}
 
 struct AlignmentOptions
 {

@@ -635,7 +635,7 @@ AlignmentResult MergePlanes(const Polycube& input, const std::vector<CandidatePa
   const std::vector<PlaneGuard>* guards, const PlaneMergeOptions& options,
   const std::function<void(double, const std::string&)>& progress)
 {
-  CheckParameter("MaxDistance", options.maxDistance, PlaneMergeRange::maxDistance);
+  CheckParameter("MaxDistance", options.maxDistance, DistanceRange::value);
   CheckParameter("time limit (seconds)", options.timeLimitSeconds, AlignmentRange::timeLimitSeconds);
   return PlaneMerger(input, candidates, guards, options, progress).Run();
 }

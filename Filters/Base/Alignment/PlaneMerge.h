@@ -28,9 +28,21 @@
 namespace polycube
 {
 
-namespace PlaneMergeRange
+// How far plane merging may move the surface: in world units, or in % of the input's bounding-box diagonal
+// (the filters' property; PlaneMergeOptions::maxDistance is in the polycube's own units). One range for both.
+enum class DistanceUnit : int
 {
-constexpr ParameterRange maxDistance{ 0.0, std::numeric_limits<double>::infinity() };
+  World = 0,
+  PercentOfDiagonal = 1
+};
+struct DistanceLimit
+{
+  double value = 2.0;
+  DistanceUnit unit = DistanceUnit::PercentOfDiagonal;
+};
+namespace DistanceRange
+{
+constexpr ParameterRange value{ 0.0, std::numeric_limits<double>::infinity() };
 }
 
 struct PlaneMergeOptions

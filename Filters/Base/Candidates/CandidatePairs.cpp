@@ -81,7 +81,7 @@ bool Clip(const Vec3& lo, const Vec3& hi, Vec3 p, Vec3 d, double t0, double t1, 
 
 } // namespace
 
-VoronoiResult ComputeCandidatePairs(const Polycube& pc, double boxPadding)
+VoronoiResult ComputeVoronoiPairs(const Polycube& pc, double boxPadding)
 {
   CheckParameter("BoxPadding", boxPadding, kBoxPaddingRange);
   VoronoiResult result;

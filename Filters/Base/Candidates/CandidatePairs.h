@@ -62,7 +62,7 @@ constexpr CandidateMode kDefaultCandidateMode = CandidateMode::PlaneOrder;
 
 // Corner positions are used as given (grid coordinates for the filters). Deterministic, and independent of
 // the order of the corners (up to renumbering) and of a translation.
-VoronoiResult ComputeCandidatePairs(const Polycube& pc, double boxPadding = kDefaultBoxPadding);
+VoronoiResult ComputeVoronoiPairs(const Polycube& pc, double boxPadding = kDefaultBoxPadding);
 
 // PlaneOrder candidates: per axis and per two neighbouring planes, one Attract pair on that axis (a on the
 // lower plane, b on the upper one: the upper plane's corner nearest to the lower plane's first corner),

@@ -14,7 +14,7 @@ namespace
 {
 
 // Per lattice cell: bit a set when the cell's face on its low side along axis a is on a sheet.
-std::vector<uint8_t> SheetFaces(const HexMesh& mesh, int64_t& sheets)
+std::vector<uint8_t> SheetFaces(const HexLattice& mesh, int64_t& sheets)
 {
   const auto& size = mesh.lattice.size;
   std::vector<uint8_t> sheet(mesh.solid.size(), 0);
@@ -92,7 +92,7 @@ std::vector<uint8_t> SheetFaces(const HexMesh& mesh, int64_t& sheets)
 }
 
 // Hex-mesh edges with valence 1 or 3, as straight runs; throws on two hexahedra meeting only along an edge.
-void SingularEdges(const HexMesh& mesh, HexBaseComplex& result)
+void SingularEdges(const HexLattice& mesh, HexBaseComplex& result)
 {
   const auto& size = mesh.lattice.size;
   for (int a = 0; a < 3; ++a)
@@ -156,7 +156,7 @@ void SingularEdges(const HexMesh& mesh, HexBaseComplex& result)
 
 } // namespace
 
-HexBaseComplex ComputeHexBaseComplex(const HexMesh& mesh, bool keepBlockOfCell)
+HexBaseComplex ComputeHexBaseComplex(const HexLattice& mesh, bool keepBlockOfCell)
 {
   HexBaseComplex result;
   result.numberOfHexahedra = mesh.numberOfHexahedra;
@@ -243,7 +243,7 @@ HexBaseComplex ComputeHexBaseComplex(const HexMesh& mesh, bool keepBlockOfCell)
 
 int64_t HexBlocks(const Polycube& polycube)
 {
-  return ComputeHexBaseComplex(BuildHexMesh(polycube, GridMode::CornerPlanes), false).numberOfBlocks;
+  return ComputeHexBaseComplex(BuildHexLattice(polycube, GridMode::CornerPlanes), false).numberOfBlocks;
 }
 
 } // namespace polycube

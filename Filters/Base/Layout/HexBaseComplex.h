@@ -13,7 +13,7 @@
 // sheet), so CornerPlanes, the coarsest, counts at the least cost.
 #pragma once
 
-#include "Layout/HexMesh.h"
+#include "Layout/HexLattice.h"
 
 #include <array>
 #include <cstdint>
@@ -51,7 +51,7 @@ struct HexBaseComplex
 
 // Throws InputError when two hexahedra meet only along an edge (a non-manifold polycube) and std::logic_error
 // when a block is not a cuboid (a bug).
-HexBaseComplex ComputeHexBaseComplex(const HexMesh& mesh, bool keepBlockOfCell);
+HexBaseComplex ComputeHexBaseComplex(const HexLattice& mesh, bool keepBlockOfCell);
 
 // The blocks of a polycube's hex mesh, on its corner planes (the cheapest lattice; the same count as any).
 int64_t HexBlocks(const Polycube& polycube);

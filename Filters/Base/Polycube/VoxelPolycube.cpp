@@ -411,6 +411,11 @@ int JitterFacePlanes(SurfaceMesh& surface, const std::function<double(int axis, 
   return groups;
 }
 
+int GenusOfEulerCharacteristic(int chi)
+{
+  return chi % 2 == 0 ? (2 - chi) / 2 : -1;
+}
+
 SurfaceMesh MakeVoxelPolycube(const SurfaceMesh& mesh, const VoxelOptions& options, VoxelReport* report)
 {
   CheckParameter("PlaneJitter (voxels)", options.planeJitter, VoxelRange::planeJitter,
@@ -422,6 +427,8 @@ SurfaceMesh MakeVoxelPolycube(const SurfaceMesh& mesh, const VoxelOptions& optio
                            : VoxelizeOnLines(mesh, QuantileLattice(mesh, options.resolution).data());
   RepairVoxels(grid, &rep);
   SurfaceMesh surface = VoxelBoundary(grid, options.triangulate);
+  rep.meshGenus = GenusOfEulerCharacteristic(EulerCharacteristic(CleanSurface(mesh, 0.0, nullptr)));
+  rep.polycubeGenus = GenusOfEulerCharacteristic(EulerCharacteristic(surface));
   if (options.planeJitter > 0.0)
   {
     const double cell = grid.lines[0][1] - grid.lines[0][0];

@@ -67,7 +67,15 @@ struct VoxelReport
   long filledCavityVoxels = 0;     // enclosed empty voxels made solid
   long repairVoxels = 0;           // voxels added to remove non-manifold edges and vertices
   int jitterPlanes = 0;            // independent planes that got an offset
+  // The genus of the mesh (its points merged, as one closed piece: (2 - Euler characteristic) / 2; -1 when
+  // that is not a whole number) and of the voxel polycube: they differ when the lattice is too coarse for a
+  // hole (closed) or a thin wall (opened).
+  int meshGenus = -1;
+  int polycubeGenus = -1;
 };
+
+// (2 - chi) / 2 of a closed surface of one piece, from its Euler characteristic chi; -1 when chi is odd.
+int GenusOfEulerCharacteristic(int chi);
 
 // Marks voxels whose centres are inside the closed mesh (parity of crossings along z): on a uniform lattice
 // of `resolution` cubes along the longest side, or on given increasing lines per axis.

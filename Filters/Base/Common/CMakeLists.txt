@@ -1,0 +1,2 @@
+polycube_add_base_library(Common
+  SOURCES Vec3.cpp GraphColoring.cpp ParameterRange.cpp)

@@ -1,0 +1,253 @@
+"""The report of a run (report.json's dict, report.md's text and the one-line summary), read from the
+filters' outputs. What it says is about the user's input: with --voxelize, the distances from the user's
+mesh as well as from the voxel polycube the method worked on."""
+import os
+
+from . import arraynames as names
+
+
+def field(data, name):
+    """The first value of a field array, or None."""
+    array = data.GetFieldData().GetArray(name)
+    return None if array is None else array.GetValue(0)
+
+
+def column(fd, name):
+    a = fd.GetAbstractArray(name)
+    return [a.GetValue(i) for i in range(a.GetNumberOfValues())] if a is not None else []
+
+
+def or_dash(value):
+    return "-" if value is None else str(value)
+
+
+def diagonal(structure):
+    """A dataset's bounding-box diagonal (world units)."""
+    b = structure.GetBounds()
+    return sum((b[2 * a + 1] - b[2 * a]) ** 2 for a in range(3)) ** 0.5
+
+
+def steps_table(fd):
+    """The results table (field data of AlignmentSolve's output) as a list of dicts."""
+    steps = []
+    for i, name in enumerate(column(fd, names.StepName)):
+        value = lambda array: column(fd, array)[i]  # noqa: E731
+        steps.append({
+            "step": int(name) if name.isdigit() else name,
+            "alpha": value(names.StepAlpha), "beta": value(names.StepBeta),
+            "alignments": value(names.StepAlignments), "attempts": value(names.StepAttempts),
+            "dropped_attempts": value(names.StepDroppedAttempts),
+            "objective": value(names.StepObjective), "bound": value(names.StepBound),
+            "status": value(names.StepStatus), "gap": value(names.StepGap),
+            "nodes": value(names.StepNodes), "time_s": value(names.StepSeconds), "solves": value(names.StepSolves),
+            "distance": value(names.StepDistance), "accepted": bool(value(names.StepAccepted)),
+            "patches": value(names.StepPatches), "hausdorff": value(names.StepHausdorff),
+            "validation": value(names.StepValidation),
+        })
+    return steps
+
+
+def run_report(input_path, params, structure, input_layout, pairs, stages, timings):
+    """report.json of a whole run, from the chain's filters once AlignmentSolve and QuadGrid ran."""
+    solved = stages["AlignmentSolve"].GetOutput(0)
+    fd = solved.GetFieldData()
+    input_patches = field(input_layout.GetOutput(0), names.NumberOfPatches)
+    output_patches = field(stages["QuadGrid"].GetOutput(0), names.NumberOfPatches)
+    quantized = fd.GetArray(names.QuantizedPatches)
+    allowed = field(solved, names.MaxDistance)
+    bounded = allowed is not None and allowed >= 0
+    size = diagonal(structure)
+    method = params.method_name
+    return {
+        "input": os.path.abspath(input_path),
+        "method": method,
+        "parameters": {"method": method,
+                       "max_distance": allowed if bounded else None,
+                       "max_distance_percent": 100.0 * allowed / size if bounded else None,
+                       "alpha": params.alpha, "beta": params.beta,
+                       "grid_spacing": field(structure, names.GridSpacing),
+                       "grid_resolution": params.grid_resolution if not params.grid_spacing else None,
+                       "max_iterations": params.max_iterations, "angle_tolerance": params.angle_tolerance,
+                       "time_limit": params.time_limit, "node_limit": params.node_limit,
+                       "keep_fewer_patches": params.keep_fewer_patches, "voxelize": params.voxelize or None},
+        "grid_origin": list(structure.GetFieldData().GetArray(names.GridOrigin).GetTuple3(0)),
+        "corners": structure.GetNumberOfPoints(),
+        "edges": structure.GetNumberOfLines(),
+        "faces": structure.GetFieldData().GetArray(names.FaceLabels).GetNumberOfTuples(),
+        "genus": field(structure, names.Genus),
+        "pairs": field(pairs, names.NumberOfPairs),
+        "attracting_pairs": list(pairs.GetFieldData().GetArray(names.AttractPairs).GetTuple3(0)),
+        "dummies": field(stages["DummyEdges"].GetOutput(), names.NumberOfDummies),
+        "steps": steps_table(fd),
+        "input_patches": input_patches,
+        "quantized_patches": int(quantized.GetValue(0)) if quantized else None,
+        "output_patches": output_patches,
+        "optimized_patches": int(field(solved, names.OptimizedPatches) or output_patches),
+        "output_source": "quantized" if field(solved, names.OutputIsQuantized) else "optimized",
+        "reduction_percent": round(100.0 * (input_patches - output_patches) / input_patches, 2)
+        if input_patches else 0.0,
+        "total_alignments": int(fd.GetArray(names.TotalAlignments).GetValue(0)),
+        "hausdorff": field(solved, names.HausdorffDistance),
+        "hausdorff_percent": field(solved, names.HausdorffDistancePercent),
+        "diagonal": size,
+        "total_time_s": sum(timings.values()),
+        "timings_s": timings,
+        "valid": bool(fd.GetArray(names.Valid).GetValue(0)),
+    }
+
+
+def count_report(input_path, params, structure, counted, timings):
+    """report.json of a count-only run: `counted` is QuadGrid's output without quads."""
+    return {
+        "input": os.path.abspath(input_path),
+        "parameters": {"angle_tolerance": params.angle_tolerance, "voxelize": params.voxelize or None},
+        "corners": structure.GetNumberOfPoints(),
+        "edges": structure.GetNumberOfLines(),
+        "faces": structure.GetFieldData().GetArray(names.FaceLabels).GetNumberOfTuples(),
+        "genus": field(structure, names.Genus),
+        "patches": field(counted, names.NumberOfPatches),
+        "singular_vertices": field(counted, names.NumberOfSingularVertices),
+        "separatrices": field(counted, names.NumberOfSeparatrices),
+        "total_time_s": sum(timings.values()),
+        "timings_s": timings,
+    }
+
+
+def original_report(original, mapped):
+    """The keys of the layout on --original (LayoutTransfer's output)."""
+    return {"original": os.path.abspath(original),
+            "original_patches": field(mapped, names.NumberOfPatches),
+            "original_singular_vertices": field(mapped, names.NumberOfSingularVertices),
+            "original_unlocated_points": field(mapped, names.ModelUnlocatedPoints)}
+
+
+def _distance(report):
+    return "moved %.4g (%.2f%% of the diagonal)" % (report["hausdorff"], report["hausdorff_percent"])
+
+
+def _from_mesh(report):
+    if report.get("distance_from_mesh") is None:
+        return ""
+    return "; %.2f%% of the mesh's diagonal from the mesh" % report["distance_from_mesh_percent"]
+
+
+def summary(report):
+    """The run's result in one line (the command line prints it)."""
+    if report["method"] == "planes":
+        limit = report["parameters"]
+        return "layout: %d patches in the input, %d within %.4g (%.2f%% of the diagonal): %s, %d planes merged%s" % (
+            report["input_patches"], report["output_patches"], limit["max_distance"], limit["max_distance_percent"],
+            _distance(report), report["total_alignments"], _from_mesh(report))
+    if report["output_source"] == "quantized":
+        return ("layout: %d patches in the input, %s by quantization alone, %d by the alignment steps (%d "
+                "alignments): the output is the quantized polycube (%.2f%% fewer; --keep-optimized keeps the "
+                "steps' result)%s" % (report["input_patches"], report["quantized_patches"],
+                                      report["optimized_patches"], report["total_alignments"],
+                                      report["reduction_percent"], _from_mesh(report)))
+    return "layout: %d patches in the input, %s by quantization alone, %d optimised (%.2f%% fewer), %d alignments; %s%s" % (
+        report["input_patches"], report["quantized_patches"], report["output_patches"],
+        report["reduction_percent"], report["total_alignments"], _distance(report), _from_mesh(report))
+
+
+def _input_lines(report):
+    """Where the input came from: the file, and with --voxelize what the voxel polycube is."""
+    lines = ["Input: `%s`" % report["input"]]
+    voxel = report.get("voxelized")
+    if voxel is not None:
+        lines += ["", "The input is an ordinary mesh, voxelized (`--voxelize %d`, plane jitter %g, seed %d): the "
+                  "voxel polycube is %.6g from the mesh (%.3f%% of the mesh's bounding-box diagonal); genus %d, the "
+                  "mesh's %d.%s" % (voxel["resolution"], voxel["plane_jitter"], voxel["seed"], voxel["distance"],
+                                    voxel["distance_percent"], voxel["polycube_genus"], voxel["mesh_genus"],
+                                    "" if voxel["polycube_genus"] == voxel["mesh_genus"] else
+                                    " **The voxels changed the shape's topology: use a larger N.**")]
+        if report.get("distance_from_mesh") is not None:
+            lines += ["", "The output is %.6g from the mesh (%.3f%% of its diagonal). The distances below are from "
+                      "the voxel polycube, the input of the optimisation." % (
+                          report["distance_from_mesh"], report["distance_from_mesh_percent"])]
+    return lines
+
+
+def report_markdown(report):
+    """The results table as Markdown: the thesis's (chapter 6), or the plane-merging search's."""
+    if report["method"] == "planes":
+        return _planes_markdown(report)
+    lines = ["# PolycubeLayout report", ""] + _input_lines(report) + ["",
+             "| step | E_shape (alpha) | E_align (beta) | # align. | objective | status | nodes | time (s) |",
+             "|---|---|---|---|---|---|---|---|"]
+    for s in report["steps"]:
+        if s["step"] == "q":
+            continue
+        lines.append("| %s | %g | %g | %s | %.6g | %s | %d | %.6f |" % (
+            s["step"], s["alpha"], s["beta"], "/" if s["step"] == "f" else s["alignments"], s["objective"],
+            s["status"], s["nodes"], s["time_s"]))
+    lines += ["", "| # orig. quad | # quantized quad | # opt. quad | tot. align. | % red. | tot. time (s) |",
+              "|---|---|---|---|---|---|",
+              "| %d | %s | %d | %d | %.2f | %.6f |" % (
+                  report["input_patches"], report["quantized_patches"], report["output_patches"],
+                  report["total_alignments"], report["reduction_percent"], report["total_time_s"]),
+              "", "Corners %d, edges %d, faces %d, genus %d; grid spacing %g (world units per cell); %d Voronoi "
+              "pairs (attracting x/y/z: %d/%d/%d), %d dummy edges. Result valid: %s." % (
+                  report["corners"], report["edges"], report["faces"], report["genus"],
+                  report["parameters"]["grid_spacing"], report["pairs"], *report["attracting_pairs"],
+                  report["dummies"], "yes" if report["valid"] else "no"),
+              "", "Distance of the output from the input polycube (symmetric Hausdorff): %.6g world units, %.3f%% of "
+              "its bounding-box diagonal (the Thesis method has no distance bound)." % (report["hausdorff"],
+                                                                                      report["hausdorff_percent"]),
+              ] + _hex_markdown(report) + _original_markdown(report) + [
+              "", "\"# quantized quad\" is the quantization-only reference (alpha = 1, beta = 0 from the start, same "
+              "grid and constraints): how much of the reduction rounding alone gives."]
+    if report.get("output_source") == "quantized":
+        lines += ["", "The alignment steps ended with %d patches, more than quantization alone: the output (and "
+                  "\"# opt. quad\") is the quantized polycube (`--keep-optimized` writes the steps' result)."
+                  % report["optimized_patches"]]
+    return "\n".join(lines) + "\n"
+
+
+def _planes_markdown(report):
+    limit = report["parameters"]
+    lines = ["# PolycubeLayout report", ""] + _input_lines(report) + ["",
+             "Method: plane merging, the coarsest layout found within %.6g world units (%.3f%% of the bounding-box "
+             "diagonal) of the input polycube." % (limit["max_distance"], limit["max_distance_percent"]), "",
+             "| trial | planes merged | patches | distance (world) | within | note |", "|---|---|---|---|---|---|"]
+    for s in report["steps"]:
+        lines.append("| %s | %d | %d | %s | %s | %s |" % (
+            "output" if s["step"] == "f" else s["step"], s["alignments"], s["patches"],
+            "%.6g" % s["hausdorff"] if s["hausdorff"] >= 0 else "-", "yes" if s["accepted"] else "no", s["validation"]))
+    lines += ["", "| # orig. quad | # opt. quad | % red. | planes merged | distance | % of diagonal | tot. time (s) |",
+              "|---|---|---|---|---|---|---|",
+              "| %d | %d | %.2f | %d | %.6g | %.3f | %.6f |" % (
+                  report["input_patches"], report["output_patches"], report["reduction_percent"],
+                  report["total_alignments"], report["hausdorff"], report["hausdorff_percent"], report["total_time_s"]),
+              "", "Corners %d, edges %d, faces %d, genus %d; %d candidate plane pairs, %d dummy edges and plane "
+              "guards. Result valid: %s." % (report["corners"], report["edges"], report["faces"], report["genus"],
+                                             report["pairs"], report["dummies"], "yes" if report["valid"] else "no")]
+    lines += _hex_markdown(report) + _original_markdown(report)
+    return "\n".join(lines) + "\n"
+
+
+def count_markdown(report):
+    """report.md of a count-only run."""
+    lines = ["# PolycubeLayout input layout", ""] + _input_lines(report) + [
+        "", "| corners | edges | faces | genus | patches | singular vertices | separatrices |",
+        "|---|---|---|---|---|---|---|",
+        "| %d | %d | %d | %d | %d | %d | %d |" % (report["corners"], report["edges"], report["faces"], report["genus"],
+                                              report["patches"], report["singular_vertices"], report["separatrices"])]
+    return "\n".join(lines) + "\n"
+
+
+def _original_markdown(report):
+    if report.get("original") is None:
+        return []
+    return ["", "On the original model `%s` (`quadmesh_on_original.obj`): %d patches, %d singular vertices, as on "
+            "the polycube." % (report["original"], report["original_patches"], report["original_singular_vertices"])]
+
+
+def _hex_markdown(report):
+    if report.get("hex_cells") is None:
+        return []
+    quantized = "" if report.get("quantized_hex_blocks") is None else \
+        ", %d in the quantized polycube" % report["quantized_hex_blocks"]
+    return ["", "Hex mesh of the output (`hexmesh.vtu`, `hexmesh.mesh`): %d hexahedra; base-complex blocks: %s in "
+            "the input%s, %d in the output." % (report["hex_cells"], or_dash(report["input_hex_blocks"]), quantized,
+                                                 report["output_hex_blocks"])]
+
