@@ -5,7 +5,7 @@ slabs down to 1% of a cell, a vertex at every lattice point of the boundary (ext
 and inside faces), and every face plane moved by a random offset. Then scaled and moved to arbitrary float
 coordinates and written with float precision, like the other Data polycubes. Regenerate after building:
 
-    PYTHONPATH=build/lib/python3.11/site-packages /usr/bin/python3 Data/make_boxes.py
+    PYTHONPATH=$(echo build/lib/python3*/site-packages) /usr/bin/python3 Data/make_boxes.py
 """
 import os
 import sys

@@ -7,7 +7,7 @@ face plane moved by an independent random offset (PlaneJitter voxels at most, fi
 misalignments real polycube maps have. The result is then scaled and moved to arbitrary float
 coordinates (the transform below) and written as an OBJ of float-precision triangles.
 
-Run after building:  PYTHONPATH=build/lib/python3.11/site-packages /usr/bin/python3 Data/make_from_meshes.py
+Run after building:  PYTHONPATH=$(echo build/lib/python3*/site-packages) /usr/bin/python3 Data/make_from_meshes.py
 """
 import os
 import sys

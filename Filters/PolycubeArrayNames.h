@@ -45,6 +45,9 @@ constexpr const char* Genus = "Genus";                         // int
 constexpr const char* FaceCoordinates = "FaceCoordinates";     // double per face: its plane (world units)
 constexpr const char* FaceLabels = "FaceLabels";               // int per face
 constexpr const char* MaxSnapDistance = "MaxSnapDistance";     // double: largest corner move onto its planes
+constexpr const char* SmallestPlaneGap = "SmallestPlaneGap";   // double: the closest two planes' distance, cells
+constexpr const char* GridResolutionUsed = "GridResolutionUsed"; // int: GridResolution after HoldPlanesApart (0:
+                                                               //   GridSpacing given)
 constexpr const char* Warnings = "Warnings";                   // string per warning of the filter
 constexpr const char* NumberOfPairs = "NumberOfPairs";         // int: Voronoi adjacencies kept (all states)
 constexpr const char* AttractPairs = "AttractPairs";           // int[3]: pairs attracting on x, y, z

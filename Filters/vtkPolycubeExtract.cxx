@@ -48,6 +48,7 @@ void vtkPolycubeExtract::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "PlanarityTolerance: " << this->PlanarityTolerance << "\n";
   os << indent << "GridSpacing: " << this->GridSpacing << "\n";
   os << indent << "GridResolution: " << this->GridResolution << "\n";
+  os << indent << "HoldPlanesApart: " << this->HoldPlanesApart << "\n";
 }
 
 std::string vtkPolycubeExtract::FailurePrefix(bool badInput) const
@@ -70,8 +71,22 @@ void vtkPolycubeExtract::Execute(vtkInformationVector** inputVector, vtkInformat
   options.planarityTolerance = this->PlanarityTolerance;
   polycube::ExtractionResult result = polycube::ExtractPolycube(mesh, options);
   this->UpdateProgress(0.8);
-  const polycube::GridMapping grid = polycube::MakeGridMapping(
-    polycube::ComputeBounds(result.surface.points), this->GridSpacing, this->GridResolution);
+  const polycube::Bounds bounds = polycube::ComputeBounds(result.surface.points);
+  const double gap = polycube::SmallestPlaneGap(result.polycube); // world units
+  int resolution = this->GridResolution;
+  if (this->HoldPlanesApart && this->GridSpacing == 0.0)
+  {
+    polycube::CheckParameter("GridResolution", resolution, polycube::GridRange::resolution);
+    const int holding = polycube::ResolutionHoldingPlanes(bounds, gap);
+    if (holding > resolution)
+    {
+      result.warnings.push_back(polycube::Message("GridResolution ", resolution, " puts the closest two planes ",
+        gap / (bounds.LongestSide() / resolution), " cells apart: raised to ", holding,
+        ", the smallest that keeps every two planes a cell apart (HoldPlanesApart)"));
+      resolution = holding;
+    }
+  }
+  const polycube::GridMapping grid = polycube::MakeGridMapping(bounds, this->GridSpacing, resolution);
   if (ignored > 0)
     result.warnings.push_back(polycube::Message(ignored, " vertex and line cells of the input were ignored"));
 
@@ -86,6 +101,9 @@ void vtkPolycubeExtract::Execute(vtkInformationVector** inputVector, vtkInformat
   snap->SetName(A::MaxSnapDistance);
   snap->InsertNextValue(result.maxSnapDistance);
   structure->GetFieldData()->AddArray(snap);
+  PolycubeVTK::AddFieldDouble(structure->GetFieldData(), A::SmallestPlaneGap, gap / grid.spacing);
+  PolycubeVTK::AddFieldInts(structure->GetFieldData(), A::GridResolutionUsed,
+    { this->GridSpacing == 0.0 ? resolution : 0 });
 
   PolycubeVTK::FromSurfaceMesh(result.surface, surface);
   const vtkIdType nCells = static_cast<vtkIdType>(result.surface.polygons.size());

@@ -77,6 +77,17 @@ public:
   static double GetGridResolutionMaxValue();
   ///@}
 
+  ///@{
+  /// On (with GridSpacing 0): GridResolution is raised, when needed, to the smallest resolution at which
+  /// every two distinct planes of the polycube are at least a grid cell apart (a warning says so), so that
+  /// the Thesis method's rounding keeps them apart. The structure's field data SmallestPlaneGap (grid cells)
+  /// and GridResolutionUsed tell the grid it got. Default off: the Thesis method's quantization merges
+  /// planes closer than a cell on purpose; on for a grid too coarse for the input (--hold-planes-apart).
+  vtkSetMacro(HoldPlanesApart, bool);
+  vtkGetMacro(HoldPlanesApart, bool);
+  vtkBooleanMacro(HoldPlanesApart, bool);
+  ///@}
+
 protected:
   vtkPolycubeExtract();
   ~vtkPolycubeExtract() override = default;
@@ -90,6 +101,7 @@ protected:
   double PlanarityTolerance;
   double GridSpacing;
   int GridResolution;
+  bool HoldPlanesApart = false;
 
 private:
   vtkPolycubeExtract(const vtkPolycubeExtract&) = delete;

@@ -46,6 +46,13 @@
         <IntRangeDomain name="range" min="1" max="1048576"/>
         <Documentation>Grid cells along the longest bounding-box side, when GridSpacing is 0.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="HoldPlanesApart" command="SetHoldPlanesApart" number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>With GridSpacing 0: raise GridResolution, when needed, to the smallest at which every two
+          distinct planes are at least a cell apart (a warning says so), so the Thesis method's rounding keeps
+          them apart.</Documentation>
+      </IntVectorProperty>
       <OutputPort name="Polycube Structure" index="0"/>
       <OutputPort name="Surface" index="1"/>
       <Hints>

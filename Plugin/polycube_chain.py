@@ -19,7 +19,7 @@ rule: Voronoi pairs for the thesis, neighbouring planes for plane merging).
 STAGES = (
     ("PolycubeExtract", "vtkPolycubeExtract", (
         ("AngleTolerance", "angle_tolerance"), ("GridSpacing", "grid_spacing"),
-        ("GridResolution", "grid_resolution"))),
+        ("GridResolution", "grid_resolution"), ("HoldPlanesApart", "hold_planes_apart"))),
     ("VoronoiAdjacency", "vtkVoronoiAdjacency", (("CandidateMode", "candidate_mode"),)),
     ("DummyEdges", "vtkDummyEdges", ()),
     ("AlignmentSolve", "vtkAlignmentSolve", (

@@ -10,7 +10,8 @@ build_dir="${BUILD_DIR:-$here/build}"
 # (ParaView's SDK, CGAL, TetGen, Eigen, GoogleTest, Xvfb, ...), so this works on a fresh machine.
 bash "$here/scripts/build.sh"
 cd "$build_dir"
-xvfb-run -a -s "-screen 0 1280x1024x24" ctest --output-on-failure --timeout 3600 "$@"
+# Tests run two at a time (the machine's cores): none shares an output folder with another.
+xvfb-run -a -s "-screen 0 1280x1024x24" ctest --output-on-failure --timeout 3600 --parallel "$(nproc)" "$@"
 # The whole suite (no ctest arguments) also runs the VTK-free core and its C++ tests again, under
 # AddressSanitizer + UndefinedBehaviorSanitizer (including the replay of the fuzz corpus and of every saved
 # fuzz crash). Fuzzing itself explores, so it is a separate command (scripts/fuzz.sh), not part of the

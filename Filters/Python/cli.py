@@ -27,7 +27,8 @@ OUTPUTS = ("optimized_polycube.obj and .vtp, quadmesh.obj (one group per patch) 
 # Options of the thesis method alone (--method thesis): given with plane merging they are a usage error,
 # as --max-distance is with the thesis method. (option, Parameters field or None)
 THESIS_ONLY = (("--alpha", "alpha"), ("--beta", "beta"), ("--max-iterations", "max_iterations"),
-               ("--node-limit", "node_limit"), ("--keep-optimized", None), ("--save-models", None))
+               ("--node-limit", "node_limit"), ("--keep-optimized", None), ("--save-models", None),
+               ("--hold-planes-apart", None))
 
 
 def parse_arguments(argv):
@@ -56,11 +57,15 @@ def parse_arguments(argv):
                            d.max_distance if d.max_distance_unit == pipeline.PERCENT else float("nan")) + "%%)")
     p.add_argument("--alpha", type=float, help="(thesis) weight of E_shape in the alignment steps (default %g)" % d.alpha)
     p.add_argument("--beta", type=float, help="(thesis) weight of E_align in the alignment steps (default %g)" % d.beta)
-    p.add_argument("--grid-spacing", type=float, default=d.grid_spacing,
+    p.add_argument("--grid-spacing", type=float,
                    help="world units per grid cell (the thesis's integer grid; the quad mesh's cells): 0 uses "
-                        "--grid-resolution (default %(default)g)")
-    p.add_argument("--grid-resolution", type=int, default=d.grid_resolution,
-                   help="grid cells along the longest side when --grid-spacing is 0 (default %(default)d)")
+                        "--grid-resolution (default %g)" % d.grid_spacing)
+    p.add_argument("--grid-resolution", type=int,
+                   help="grid cells along the longest side when --grid-spacing is 0 (default %d)" % d.grid_resolution)
+    p.add_argument("--hold-planes-apart", action="store_true",
+                   help="(thesis) with --grid-spacing 0: raise --grid-resolution, when needed, to the smallest at which "
+                        "every two planes of the input are a cell apart (said so), so rounding merges none of them; "
+                        "for a grid too coarse for the input")
     p.add_argument("--max-iterations", type=int,
                    help="(thesis) alignment steps at most (default %d)" % d.max_iterations)
     p.add_argument("--angle-tolerance", type=float, default=d.angle_tolerance,
@@ -148,7 +153,9 @@ def parameters_of(args):
     given = lambda value, default: default if value is None else value  # noqa: E731
     return pipeline.Parameters(method=pipeline.METHODS[args.method], max_distance=max_distance,
                                max_distance_unit=unit, alpha=given(args.alpha, d.alpha), beta=given(args.beta, d.beta),
-                               grid_spacing=args.grid_spacing, grid_resolution=args.grid_resolution,
+                               grid_spacing=given(args.grid_spacing, d.grid_spacing),
+                               grid_resolution=given(args.grid_resolution, d.grid_resolution),
+                               hold_planes_apart=args.hold_planes_apart,
                                max_iterations=given(args.max_iterations, d.max_iterations),
                                angle_tolerance=args.angle_tolerance, time_limit=args.time_limit,
                                node_limit=given(args.node_limit, d.node_limit),

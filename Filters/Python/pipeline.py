@@ -50,6 +50,8 @@ class Parameters:
     beta: float = _default("vtkAlignmentSolve", "Beta")
     grid_spacing: float = _default("vtkPolycubeExtract", "GridSpacing")
     grid_resolution: int = _default("vtkPolycubeExtract", "GridResolution")
+    # raise grid_resolution until every two planes are a cell apart (the command line's default for thesis)
+    hold_planes_apart: bool = _default("vtkPolycubeExtract", "HoldPlanesApart")
     max_iterations: int = _default("vtkAlignmentSolve", "MaxIterations")
     angle_tolerance: float = _default("vtkPolycubeExtract", "AngleTolerance")
     # seconds per solve, 0: none (reached: best solution, reported not proven)

@@ -101,6 +101,63 @@ class PolycubeExtractTest(unittest.TestCase):
         f.Update()
         self.assertEqual(f.GetOutput(0).GetFieldData().GetArray("GridSpacing").GetValue(0), 0.25)
 
+    def test_hold_planes_apart_raises_the_resolution_only_when_needed(self):
+        # tower_misaligned's side steps are 0.2 apart on a 6-unit column: 1.07 cells at 32, 0.27 at 8.
+        f = extract(data("tower_misaligned.obj"), GridResolution=8)
+        f.Update()
+        fd = f.GetOutput(0).GetFieldData()
+        self.assertAlmostEqual(fd.GetArray("SmallestPlaneGap").GetValue(0), 8 * 0.2 / 6, places=9)
+        self.assertEqual(fd.GetArray("GridResolutionUsed").GetValue(0), 8)  # off: the grid asked for
+        f.HoldPlanesApartOn()
+        f.Update()
+        fd = f.GetOutput(0).GetFieldData()
+        used = fd.GetArray("GridResolutionUsed").GetValue(0)
+        self.assertIn(used, (30, 31))  # 6 / 0.2 cells along the column; 1.2 - 1.0 is a hair under 0.2 in doubles
+        self.assertGreaterEqual(fd.GetArray("SmallestPlaneGap").GetValue(0), 1.0)
+        self.assertLess(fd.GetArray("SmallestPlaneGap").GetValue(0) * (used - 1) / used, 1.0)  # the smallest such
+        self.assertIn("raised to %d" % used, fd.GetAbstractArray("Warnings").GetValue(0))
+        f.SetGridResolution(64)  # already fine enough: kept, no warning
+        f.Update()
+        fd = f.GetOutput(0).GetFieldData()
+        self.assertEqual(fd.GetArray("GridResolutionUsed").GetValue(0), 64)
+        self.assertEqual(fd.GetAbstractArray("Warnings").GetNumberOfValues(), 0)
+
+    def test_crafted_structure_values_are_errors_naming_array_and_index(self):
+        # A structure read from a file can hold any value: each reader checks what it indexes with.
+        from polycubelayout import vtkDummyEdges, vtkHexGrid
+        from vtkmodules.vtkCommonDataModel import vtkPolyData as PolyData
+        source = extract(data("l_prism.obj"))
+        dummies = vtkDummyEdges()
+        dummies.SetInputConnection(source.GetOutputPort(0))
+        dummies.Update()
+        good = dummies.GetOutput()
+        elements = good.GetCellData().GetArray("ElementType")
+        dummy_cell = next(c for c in range(good.GetNumberOfCells()) if elements.GetValue(c) == 4)
+        edge_cell = next(c for c in range(good.GetNumberOfCells()) if elements.GetValue(c) == 1)
+        cases = [("DummyAxis", dummy_cell, 7, "'DummyAxis' at index %d holds 7, outside 0..2" % dummy_cell),
+                 ("DummyFace", dummy_cell, 10 ** 6, "'DummyFace' at index %d" % dummy_cell),
+                 ("EdgeAxis", edge_cell, -1, "'EdgeAxis' at index %d holds -1, outside 0..2" % edge_cell),
+                 ("EdgeFaces", edge_cell, 99, "'EdgeFaces' at index %d holds 99" % edge_cell),
+                 ("GuardFaces", next(c for c in range(good.GetNumberOfCells()) if elements.GetValue(c) == 5), -3,
+                  "'GuardFaces' at index")]
+        for array, index, value, message in cases:
+            crafted = PolyData()
+            crafted.DeepCopy(good)
+            crafted.GetCellData().GetArray(array).SetComponent(index, 0, value)
+            grid = vtkHexGrid()
+            grid.SetInputData(crafted)
+            errors = ErrorCatcher(grid)
+            grid.Update()
+            self.assertTrue(any(message in m for m in errors.messages), (array, errors.messages))
+        crafted = PolyData()
+        crafted.DeepCopy(good)
+        crafted.GetPointData().GetArray("GridCoordinates").SetNumberOfTuples(3)  # shorter than the points
+        grid = vtkHexGrid()
+        grid.SetInputData(crafted)
+        errors = ErrorCatcher(grid)
+        grid.Update()
+        self.assertTrue(any("'GridCoordinates' has 3 tuples" in m for m in errors.messages), errors.messages)
+
     def test_deterministic(self):
         a = extract(data("bunny_polycube.obj"))
         a.Update()

@@ -68,6 +68,23 @@ def read_medit(path):
 
 
 class HexGridTest(unittest.TestCase):
+    def test_a_lattice_too_large_is_an_error_or_skipped_when_asked(self):
+        # The cube on a 1000-cell grid: 1e9 lattice cells, past the filter's limit.
+        hexes, errors = hex_grid("cube.obj", GridResolution=1000)
+        self.assertTrue(any("lattice cells" in m for m in errors), errors)
+        hexes.SkipLargeLatticesOn()
+        warnings = ErrorCatcher(hexes)
+        hexes.Modified()
+        hexes.Update()
+        self.assertEqual(warnings.errors, [])
+        self.assertTrue(any("skipped (SkipLargeLattices)" in w for w in warnings.warnings), warnings.warnings)
+        out = hexes.GetOutputDataObject(0)
+        self.assertEqual((field(out, "HexLatticeSkipped"), field(out, "HexLatticeCells")), (1, 1e9))
+        self.assertEqual(out.GetNumberOfCells(), 0)
+        self.assertIsNone(out.GetFieldData().GetArray("NumberOfBlocks"))
+        hexes, errors = hex_grid("cube.obj", GridResolution=4)  # within the limit: counted as always
+        self.assertEqual((errors, field(hexes.GetOutputDataObject(0), "HexLatticeSkipped")), ([], 0))
+
     def test_hand_counted_blocks_in_every_mode(self):
         for name, blocks in HAND_COUNTED.items():
             for mode in (vtkHexGrid.Graded, vtkHexGrid.CornerPlanes):

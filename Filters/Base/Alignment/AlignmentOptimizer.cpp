@@ -175,7 +175,8 @@ public:
     if (!feasibleWith(none))
     {
       throw InputError(Message("step ", name, ": the polycube cannot be put on this grid even without alignments (",
-        s.result.message, "); use a finer grid (GridResolution or GridSpacing)"));
+        s.result.message, "); use a finer grid (GridResolution or GridSpacing; HoldPlanesApart, --hold-planes-apart, "
+        "gives the grid at which every two planes are a cell apart)"));
     }
     std::vector<char> enabled(pairs.size(), 1);
     // The solver names the rows of the contradiction (a cycle, or the LP's Farkas certificate): drop the

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 namespace polycube
@@ -37,6 +38,37 @@ GridMapping MakeGridMapping(const Bounds& bounds, double spacing, int resolution
     grid.spacing = longest / resolution;
   }
   return grid;
+}
+
+double SmallestPlaneGap(const Polycube& pc)
+{
+  double gap = std::numeric_limits<double>::infinity();
+  for (int a = 0; a < 3; ++a)
+  {
+    std::vector<double> planes;
+    for (const auto& c : pc.corners)
+      planes.push_back(c.position[a]);
+    std::sort(planes.begin(), planes.end());
+    planes.erase(std::unique(planes.begin(), planes.end()), planes.end());
+    for (size_t i = 1; i < planes.size(); ++i)
+      gap = std::min(gap, planes[i] - planes[i - 1]);
+  }
+  return gap;
+}
+
+int ResolutionHoldingPlanes(const Bounds& bounds, double gap)
+{
+  const double longest = bounds.LongestSide();
+  if (!std::isfinite(gap))
+    return 1;
+  // The cell is longest / r: r >= longest / gap, with a margin so that the division's rounding cannot
+  // leave the gap a hair under one cell.
+  const double cells = std::ceil(longest / gap * (1.0 + 1e-12));
+  if (!(cells <= kMaxGridResolution))
+    throw InputError(Message("two planes of the polycube are ", gap, " apart (", longest / gap,
+      " times less than its longest side): no grid of at most ", kMaxGridResolution,
+      " cells holds them apart; give GridResolution or GridSpacing explicitly"));
+  return std::max(1, static_cast<int>(cells));
 }
 
 Polycube PolycubeInGridCoordinates(const Polycube& world, const GridMapping& grid)

@@ -43,6 +43,15 @@ constexpr ParameterRange resolution{ 1, kMaxGridResolution };
 // bounds. The origin is the bounds' minimum corner. Throws InputError on negative, NaN or absurd values.
 GridMapping MakeGridMapping(const Bounds& bounds, double spacing, int resolution);
 
+// The smallest distance between two distinct corner coordinates along one axis (the polycube's closest two
+// planes), in the polycube's units; infinity when every axis has a single coordinate.
+double SmallestPlaneGap(const Polycube& polycube);
+
+// The smallest GridResolution whose cells are at most `gap` wide along the longest side of `bounds`: on
+// such a grid every two distinct planes are at least a cell apart, so rounding keeps them apart and in
+// order. Throws InputError, naming the gap, past kMaxGridResolution.
+int ResolutionHoldingPlanes(const Bounds& bounds, double gap);
+
 // The polycube (world coordinates, as extracted) in grid coordinates: corners and face planes.
 Polycube PolycubeInGridCoordinates(const Polycube& world, const GridMapping& grid);
 
