@@ -7,6 +7,7 @@
 #   < Polycube (the structure, its extraction, surface, plane order, geometry, grid mapping, generators)
 #   < Layout (lattices, quad and hex meshes, their base complexes, the layout on the model)
 #     and Candidates (Voronoi and plane-order pairs, corner LUTs, dummy edges, plane guards)
+#   Map (the polycube map of an ordinary mesh: chart labeling by graph cut, the charts' rules; Mesh)
 #   Solver/Model (the integer QP model; Common) < Solver/Engine (the LP engine: dual simplex, sparse LU,
 #     basis, pricing; Eigen only) < Solver/Search (presolve, branch and bound, cuts, block descent: the
 #     solver) and Solver/Format (LP files)
@@ -59,6 +60,7 @@ add_subdirectory(Mesh)
 add_subdirectory(Polycube)
 add_subdirectory(Layout)
 add_subdirectory(Candidates)
+add_subdirectory(Map)
 add_subdirectory(Solver/Model)
 add_subdirectory(Solver/Engine)
 add_subdirectory(Solver/Search)
@@ -66,4 +68,5 @@ add_subdirectory(Solver/Format)
 add_subdirectory(Alignment)
 
 add_library(PolycubeBase INTERFACE)
-target_link_libraries(PolycubeBase INTERFACE PolycubeBase::Alignment PolycubeBase::Layout PolycubeBase::SolverFormat)
+target_link_libraries(PolycubeBase INTERFACE PolycubeBase::Alignment PolycubeBase::Layout PolycubeBase::SolverFormat
+  PolycubeBase::Map)

@@ -17,7 +17,8 @@ add_executable(PolycubeBaseTests
   TestLayoutProperties.cxx
   TestPlaneMerge.cxx
   TestHexLayout.cxx
-  TestLayoutTransfer.cxx)
+  TestLayoutTransfer.cxx
+  TestChartLabeling.cxx)
 target_link_libraries(PolycubeBaseTests PRIVATE PolycubeBase GTest::gtest GTest::gtest_main)
 target_compile_definitions(PolycubeBaseTests PRIVATE
   POLYCUBE_DATA_DIR="${POLYCUBE_DATA_DIR}"

@@ -1,7 +1,7 @@
 // Gomory mixed-integer cuts from an optimal basis of the relaxation (LPEngine.h). Apart from the half-space
 // rows, which tie a corner's three axes together, the alignment model's relaxation is integral; those rows
-// make the root bound low (figures: BENCHMARKS.md, "Root cuts"). A cut from the tableau row of a fractional coordinate holds at every integer point
-// within the bounds the basis was solved with.
+// make the root bound low (figures: BENCHMARKS.md, "Root cuts"). A cut from the tableau row of a
+// fractional coordinate holds at every integer point within the bounds the basis was solved with.
 #pragma once
 
 #include "Solver/Search/IntegerQP.h"

@@ -47,7 +47,7 @@ constexpr int kMaxDenseLPColumns = 12000;
 constexpr long kDefaultNodeLimit = 1000000;
 
 // Nodes between the tree's neighbourhood searches (BranchAndBound.cpp), after the root's (why this many:
-// BENCHMARKS.md, "Neighbourhood search").
+// BENCHMARKS.md).
 constexpr long kDefaultNeighbourhoodInterval = 500;
 
 // Rounds of Gomory cuts at the root (GomoryCuts.h), unless they stall first (what they close: BENCHMARKS.md,

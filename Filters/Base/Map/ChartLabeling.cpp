@@ -1,0 +1,127 @@
+#include "Map/ChartLabeling.h"
+
+#include "Common/Error.h"
+
+#include <CGAL/boost/graph/alpha_expansion_graphcut.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+
+namespace polycube
+{
+
+namespace
+{
+// The cost of a forbidden label: more than any labeling's whole energy can gain by it.
+constexpr double kForbiddenCost = 1e12;
+
+Vec3 UnitNormal(const SurfaceMesh& mesh, int t, double& area)
+{
+  const Vec3 n = PolygonAreaNormal(mesh, t);
+  const double length = Norm(n);
+  area = 0.5 * length;
+  return length > 0 ? (1.0 / length) * n : Vec3{ 0, 0, 0 };
+}
+} // namespace
+
+Vec3 LabelDirection(int label)
+{
+  Vec3 d{ 0, 0, 0 };
+  d[LabelAxis(label)] = label % 2 == 0 ? 1.0 : -1.0;
+  return d;
+}
+
+LabelingCosts ComputeLabelingCosts(const SurfaceMesh& mesh, const EdgeAdjacency& adjacency,
+  const LabelingOptions& options)
+{
+  CheckParameter("Fidelity", options.fidelity, LabelingRange::fidelity);
+  CheckParameter("Compactness", options.compactness, LabelingRange::compactness);
+  const int n = static_cast<int>(mesh.polygons.size());
+  std::vector<Vec3> normal(n);
+  std::vector<double> area(n);
+  double totalArea = 0.0;
+  for (int t = 0; t < n; ++t)
+  {
+    if (mesh.polygons[t].size() != 3)
+      throw InputError(Message("cell ", t, " has ", mesh.polygons[t].size(), " points: the polycube map takes "
+        "triangles"));
+    normal[t] = UnitNormal(mesh, t, area[t]);
+    totalArea += area[t];
+  }
+  LabelingCosts costs;
+  costs.data.resize(n);
+  const double meanArea = n > 0 ? totalArea / n : 1.0;
+  for (int t = 0; t < n; ++t)
+    for (int l = 0; l < kChartLabels; ++l)
+      costs.data[t][l] = options.fidelity * (area[t] / meanArea) * (1.0 - Dot(normal[t], LabelDirection(l)));
+  double totalLength = 0.0;
+  std::vector<double> length;
+  for (int t = 0; t < n; ++t)
+    for (size_t k = 0; k < mesh.polygons[t].size(); ++k)
+    {
+      const int u = adjacency.neighborCell[t][k];
+      if (u <= t)
+        continue;
+      const Vec3& a = mesh.points[mesh.polygons[t][k]];
+      const Vec3& b = mesh.points[mesh.polygons[t][(k + 1) % mesh.polygons[t].size()]];
+      costs.edges.push_back({ t, u });
+      length.push_back(Norm(b - a));
+      totalLength += length.back();
+    }
+  const double meanLength = costs.edges.empty() ? 1.0 : totalLength / static_cast<double>(costs.edges.size());
+  costs.weight.resize(costs.edges.size());
+  for (size_t e = 0; e < costs.edges.size(); ++e)
+  {
+    const double cosine = std::clamp(Dot(normal[costs.edges[e].first], normal[costs.edges[e].second]), -1.0, 1.0);
+    const double theta = std::acos(cosine);
+    costs.weight[e] = options.compactness * (length[e] / meanLength) *
+      std::exp(-theta * theta / (2.0 * kDihedralSigma * kDihedralSigma));
+  }
+  return costs;
+}
+
+double LabelingEnergy(const LabelingCosts& costs, const std::vector<int>& labels)
+{
+  double energy = 0.0;
+  for (size_t t = 0; t < labels.size(); ++t)
+    energy += costs.data[t][labels[t]];
+  for (size_t e = 0; e < costs.edges.size(); ++e)
+    if (labels[costs.edges[e].first] != labels[costs.edges[e].second])
+      energy += costs.weight[e];
+  return energy;
+}
+
+ChartLabeling LabelCharts(const SurfaceMesh& mesh, const EdgeAdjacency& adjacency, const LabelingOptions& options,
+  const std::vector<std::array<bool, kChartLabels>>* forbidden)
+{
+  LabelingCosts costs = ComputeLabelingCosts(mesh, adjacency, options);
+  const size_t n = costs.data.size();
+  // CGAL's matrix is per label, then per triangle; the start is each triangle's cheapest allowed label.
+  std::vector<std::vector<double>> matrix(kChartLabels, std::vector<double>(n));
+  std::vector<std::size_t> labels(n);
+  for (size_t t = 0; t < n; ++t)
+  {
+    int best = -1;
+    for (int l = 0; l < kChartLabels; ++l)
+    {
+      const bool banned = forbidden && (*forbidden)[t][l];
+      matrix[l][t] = banned ? kForbiddenCost : costs.data[t][l];
+      if (!banned && (best < 0 || costs.data[t][l] < costs.data[t][best]))
+        best = l;
+    }
+    if (best < 0)
+      throw InputError(Message("triangle ", t, ": every chart label is forbidden"));
+    labels[t] = static_cast<std::size_t>(best);
+  }
+  if (n > 0)
+    CGAL::alpha_expansion_graphcut(costs.edges.empty() ? std::vector<std::pair<std::size_t, std::size_t>>() :
+      std::vector<std::pair<std::size_t, std::size_t>>(costs.edges.begin(), costs.edges.end()),
+      costs.weight, matrix, labels);
+  ChartLabeling result;
+  result.label.assign(labels.begin(), labels.end());
+  result.energy = LabelingEnergy(costs, result.label);
+  return result;
+}
+
+} // namespace polycube

@@ -1,0 +1,255 @@
+// The first step of the polycube map (issue 25): the graph-cut chart labeling and the charts' local rules,
+// on shapes whose charts are known (a subdivided box: its six faces; a sphere: six cap-like charts meeting at
+// eight corners) and on labelings made invalid by hand.
+#include "Map/ChartLabeling.h"
+#include "Map/ChartLayout.h"
+
+#include "Common/Error.h"
+#include "Mesh/SurfaceMesh.h"
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <map>
+#include <set>
+#include <utility>
+
+using namespace polycube;
+
+namespace
+{
+// The box [0, 1]^3 with each face cut into n x n squares, each split in two triangles; outward oriented.
+SurfaceMesh SubdividedBox(int n)
+{
+  SurfaceMesh m;
+  std::map<std::array<int, 3>, int> index;
+  auto point = [&](std::array<int, 3> g) {
+    auto it = index.find(g);
+    if (it != index.end())
+      return it->second;
+    m.points.push_back({ g[0] / double(n), g[1] / double(n), g[2] / double(n) });
+    return index[g] = static_cast<int>(m.points.size()) - 1;
+  };
+  for (int axis = 0; axis < 3; ++axis)
+    for (int side = 0; side < 2; ++side)
+    {
+      const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+      for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j)
+        {
+          std::array<int, 3> q[4];
+          const int du[4] = { 0, 1, 1, 0 }, dv[4] = { 0, 0, 1, 1 };
+          for (int k = 0; k < 4; ++k)
+          {
+            q[k][axis] = side * n;
+            q[k][u] = i + du[k];
+            q[k][v] = j + dv[k];
+          }
+          int ids[4];
+          for (int k = 0; k < 4; ++k)
+            ids[k] = point(q[k]);
+          // (u, v, axis) is right-handed: counter-clockwise in (u, v) faces +axis.
+          if (side == 1)
+          {
+            m.polygons.push_back({ ids[0], ids[1], ids[2] });
+            m.polygons.push_back({ ids[0], ids[2], ids[3] });
+          }
+          else
+          {
+            m.polygons.push_back({ ids[0], ids[2], ids[1] });
+            m.polygons.push_back({ ids[0], ids[3], ids[2] });
+          }
+        }
+    }
+  return m;
+}
+
+// An icosahedron subdivided `levels` times, on the unit sphere.
+SurfaceMesh Icosphere(int levels)
+{
+  const double t = (1.0 + std::sqrt(5.0)) / 2.0;
+  SurfaceMesh m;
+  m.points = { { -1, t, 0 }, { 1, t, 0 }, { -1, -t, 0 }, { 1, -t, 0 }, { 0, -1, t }, { 0, 1, t }, { 0, -1, -t },
+    { 0, 1, -t }, { t, 0, -1 }, { t, 0, 1 }, { -t, 0, -1 }, { -t, 0, 1 } };
+  m.polygons = { { 0, 11, 5 }, { 0, 5, 1 }, { 0, 1, 7 }, { 0, 7, 10 }, { 0, 10, 11 }, { 1, 5, 9 }, { 5, 11, 4 },
+    { 11, 10, 2 }, { 10, 7, 6 }, { 7, 1, 8 }, { 3, 9, 4 }, { 3, 4, 2 }, { 3, 2, 6 }, { 3, 6, 8 }, { 3, 8, 9 },
+    { 4, 9, 5 }, { 2, 4, 11 }, { 6, 2, 10 }, { 8, 6, 7 }, { 9, 8, 1 } };
+  for (int level = 0; level < levels; ++level)
+  {
+    std::map<std::pair<int, int>, int> middle;
+    auto mid = [&](int a, int b) {
+      const auto key = std::minmax(a, b);
+      auto it = middle.find(key);
+      if (it != middle.end())
+        return it->second;
+      m.points.push_back(0.5 * (m.points[a] + m.points[b]));
+      return middle[key] = static_cast<int>(m.points.size()) - 1;
+    };
+    std::vector<std::vector<int>> next;
+    for (const auto& f : m.polygons)
+    {
+      const int a = mid(f[0], f[1]), b = mid(f[1], f[2]), c = mid(f[2], f[0]);
+      next.push_back({ f[0], a, c });
+      next.push_back({ f[1], b, a });
+      next.push_back({ f[2], c, b });
+      next.push_back({ a, b, c });
+    }
+    m.polygons = std::move(next);
+  }
+  for (auto& p : m.points)
+    p = (1.0 / Norm(p)) * p;
+  return m;
+}
+
+int NearestLabel(const SurfaceMesh& m, int t)
+{
+  const Vec3 n = PolygonAreaNormal(m, t);
+  int best = 0;
+  for (int l = 1; l < kChartLabels; ++l)
+    if (Dot(n, LabelDirection(l)) > Dot(n, LabelDirection(best)))
+      best = l;
+  return best;
+}
+
+std::set<LabelingDefectKind> Kinds(const std::vector<LabelingDefect>& defects)
+{
+  std::set<LabelingDefectKind> kinds;
+  for (const auto& d : defects)
+    kinds.insert(d.kind);
+  return kinds;
+}
+} // namespace
+
+TEST(ChartLabeling, SubdividedBoxGetsItsSixFaces)
+{
+  const SurfaceMesh box = SubdividedBox(4);
+  const EdgeAdjacency adjacency = CheckClosedManifold(box);
+  const ChartLabeling labeling = LabelCharts(box, adjacency, LabelingOptions());
+  for (size_t t = 0; t < box.polygons.size(); ++t)
+    EXPECT_EQ(labeling.label[t], NearestLabel(box, static_cast<int>(t))) << t;
+  // No fidelity cost at all: the energy is the boundaries' alone, each edge across a right angle.
+  const LabelingCosts costs = ComputeLabelingCosts(box, adjacency, LabelingOptions());
+  EXPECT_NEAR(labeling.energy, LabelingEnergy(costs, labeling.label), 1e-12);
+  const Charts charts = ComputeCharts(box, adjacency, labeling.label);
+  EXPECT_EQ(charts.label.size(), 6u);
+  EXPECT_EQ(charts.corners.size(), 8u);
+  EXPECT_EQ(charts.segments.size(), 12u); // the box's edges
+  for (int c = 0; c < 6; ++c)
+    EXPECT_EQ(charts.segmentsOfChart[c], 4) << c;
+  EXPECT_TRUE(CheckCharts(box, charts).empty());
+}
+
+TEST(ChartLabeling, SphereIsSixChartsMeetingAtEightCorners)
+{
+  const SurfaceMesh sphere = Icosphere(3);
+  const EdgeAdjacency adjacency = CheckClosedManifold(sphere);
+  const ChartLabeling labeling = LabelCharts(sphere, adjacency, LabelingOptions());
+  const Charts charts = ComputeCharts(sphere, adjacency, labeling.label);
+  EXPECT_EQ(charts.label.size(), 6u);
+  EXPECT_EQ(std::set<int>(charts.label.begin(), charts.label.end()).size(), 6u);
+  EXPECT_EQ(charts.corners.size(), 8u);
+  const auto defects = CheckCharts(sphere, charts);
+  for (const auto& d : defects)
+    ADD_FAILURE() << d.what;
+}
+
+TEST(ChartLabeling, TheCutNeverCostsMoreThanTheNearestAxes)
+{
+  // Compactness pays for the boundaries: the cut's energy is at most that of the nearest-axis labels (its
+  // start), and with Compactness 0 the nearest-axis labels are the optimum itself.
+  const SurfaceMesh sphere = Icosphere(2);
+  const EdgeAdjacency adjacency = CheckClosedManifold(sphere);
+  std::vector<int> nearest(sphere.polygons.size());
+  for (size_t t = 0; t < nearest.size(); ++t)
+    nearest[t] = NearestLabel(sphere, static_cast<int>(t));
+  for (double compactness : { 0.0, 0.5, 2.0, 10.0 })
+  {
+    LabelingOptions options;
+    options.compactness = compactness;
+    const LabelingCosts costs = ComputeLabelingCosts(sphere, adjacency, options);
+    const ChartLabeling labeling = LabelCharts(sphere, adjacency, options);
+    EXPECT_NEAR(labeling.energy, LabelingEnergy(costs, labeling.label), 1e-9);
+    EXPECT_LE(labeling.energy, LabelingEnergy(costs, nearest) + 1e-9) << compactness;
+    if (compactness == 0.0)
+      EXPECT_EQ(labeling.label, nearest);
+  }
+  // The same input gives the same labels.
+  EXPECT_EQ(LabelCharts(sphere, adjacency, LabelingOptions()).label,
+    LabelCharts(sphere, adjacency, LabelingOptions()).label);
+}
+
+TEST(ChartLabeling, ForbiddenLabelsAreNeverChosen)
+{
+  const SurfaceMesh box = SubdividedBox(3);
+  const EdgeAdjacency adjacency = CheckClosedManifold(box);
+  std::vector<std::array<bool, kChartLabels>> forbidden(box.polygons.size(), { false, false, false, false, false, false });
+  for (size_t t = 0; t < box.polygons.size(); ++t)
+    forbidden[t][0] = true; // no +X anywhere: the +X face takes another label
+  const ChartLabeling labeling = LabelCharts(box, adjacency, LabelingOptions(), &forbidden);
+  for (int l : labeling.label)
+    EXPECT_NE(l, 0);
+  for (auto& f : forbidden)
+    f.fill(true);
+  EXPECT_THROW(LabelCharts(box, adjacency, LabelingOptions(), &forbidden), InputError);
+  LabelingOptions bad;
+  bad.fidelity = 0.0;
+  EXPECT_THROW(LabelCharts(box, adjacency, bad), InputError);
+  bad.fidelity = 1.0;
+  bad.compactness = -1.0;
+  EXPECT_THROW(LabelCharts(box, adjacency, bad), InputError);
+}
+
+TEST(ChartLayout, InvalidLabelingsNameTheirDefects)
+{
+  const SurfaceMesh box = SubdividedBox(4);
+  const EdgeAdjacency adjacency = CheckClosedManifold(box);
+  std::vector<int> labels(box.polygons.size());
+  for (size_t t = 0; t < labels.size(); ++t)
+    labels[t] = NearestLabel(box, static_cast<int>(t));
+  // An island of -X in the middle of the +X face: opposite neighbours, and a chart with one segment.
+  std::vector<int> island = labels;
+  int middle = -1;
+  for (size_t t = 0; t < box.polygons.size() && middle < 0; ++t)
+  {
+    Vec3 c{ 0, 0, 0 };
+    for (int p : box.polygons[t])
+      c = c + (1.0 / 3.0) * box.points[p];
+    if (labels[t] == 0 && std::abs(c[1] - 0.5) < 0.2 && std::abs(c[2] - 0.5) < 0.2)
+      middle = static_cast<int>(t);
+  }
+  ASSERT_GE(middle, 0);
+  island[middle] = 1;
+  auto defects = CheckCharts(box, ComputeCharts(box, adjacency, island));
+  EXPECT_EQ(Kinds(defects), (std::set<LabelingDefectKind>{ LabelingDefectKind::OppositeNeighbours,
+                              LabelingDefectKind::TooFewSegments }));
+  // The +Z face labelled +X: a corner of -X, -Y and +X (two charts of one axis), and -X beside +X.
+  std::vector<int> merged = labels;
+  for (int& l : merged)
+    if (l == 4)
+      l = 0;
+  defects = CheckCharts(box, ComputeCharts(box, adjacency, merged));
+  const auto kinds = Kinds(defects);
+  EXPECT_TRUE(kinds.count(LabelingDefectKind::BadCorner));
+  EXPECT_TRUE(kinds.count(LabelingDefectKind::OppositeNeighbours));
+  for (const auto& d : defects)
+    EXPECT_FALSE(d.what.empty());
+}
+
+TEST(ChartLayout, ATurningBoundaryIsFoundWhereItTurns)
+{
+  // One segment between a +X and a +Y chart: it becomes a Z edge, so its z must not go back.
+  SurfaceMesh points;
+  points.points = { { 1, 1, 0 }, { 1, 1, 1 }, { 1, 0.9, 0.5 }, { 1, 1, 2 } };
+  Charts charts;
+  charts.label = { 0, 2 };
+  charts.segmentsOfChart = { 4, 4 };
+  charts.segments.push_back({ 0, 1, { 0, 1, 2, 3 } });
+  auto defects = CheckCharts(points, charts);
+  ASSERT_EQ(defects.size(), 1u);
+  EXPECT_EQ(defects[0].kind, LabelingDefectKind::TurningBoundary);
+  EXPECT_EQ(defects[0].vertex, 1);
+  EXPECT_NE(defects[0].what.find("turns back along z at vertex 1"), std::string::npos) << defects[0].what;
+  charts.segments[0].vertices = { 0, 2, 1, 3 }; // z 0, 0.5, 1, 2: monotone
+  EXPECT_TRUE(CheckCharts(points, charts).empty());
+}
