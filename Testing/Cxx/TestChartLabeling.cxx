@@ -3,9 +3,11 @@
 // eight corners) and on labelings made invalid by hand.
 #include "Map/ChartLabeling.h"
 #include "Map/ChartLayout.h"
+#include "Map/PolycubeDeformation.h"
 
 #include "Common/Error.h"
 #include "Mesh/SurfaceMesh.h"
+#include "Polycube/PolycubeExtraction.h"
 
 #include <gtest/gtest.h>
 
@@ -252,4 +254,62 @@ TEST(ChartLayout, ATurningBoundaryIsFoundWhereItTurns)
   EXPECT_NE(defects[0].what.find("turns back along z at vertex 1"), std::string::npos) << defects[0].what;
   charts.segments[0].vertices = { 0, 2, 1, 3 }; // z 0, 0.5, 1, 2: monotone
   EXPECT_TRUE(CheckCharts(points, charts).empty());
+}
+
+TEST(PolycubeDeformation, ABoxIsItsOwnPolycube)
+{
+  const SurfaceMesh box = SubdividedBox(3);
+  const EdgeAdjacency adjacency = CheckClosedManifold(box);
+  const ChartLabeling labeling = LabelCharts(box, adjacency, LabelingOptions());
+  const PolycubeDeformation map = DeformToPolycube(box, labeling.label);
+  EXPECT_EQ(map.splitTriangles, 0);
+  EXPECT_EQ(map.flipped, 0);
+  ASSERT_EQ(map.polycube.points.size(), box.points.size());
+  for (size_t p = 0; p < box.points.size(); ++p)
+    for (int a = 0; a < 3; ++a)
+      EXPECT_NEAR(map.polycube.points[p][a], box.points[p][a], 1e-9);
+  EXPECT_EQ(map.polycube.polygons, box.polygons);
+}
+
+TEST(PolycubeDeformation, ASphereBecomesABoxThatExtracts)
+{
+  // The graph cut's six charts, then the planes: every triangle exactly on its plane (bit for bit), none
+  // flipped, and the result a polycube PolycubeExtract accepts: 6 faces, 8 corners, 12 edges, genus 0.
+  const SurfaceMesh sphere = Icosphere(3);
+  const EdgeAdjacency adjacency = CheckClosedManifold(sphere);
+  const ChartLabeling labeling = LabelCharts(sphere, adjacency, LabelingOptions());
+  const PolycubeDeformation map = DeformToPolycube(sphere, labeling.label);
+  EXPECT_EQ(map.flipped, 0);
+  EXPECT_EQ(map.model.polygons.size(), map.polycube.polygons.size());
+  for (size_t t = 0; t < map.polycube.polygons.size(); ++t)
+  {
+    const int axis = LabelAxis(map.label[t]);
+    const auto& tri = map.polycube.polygons[t];
+    EXPECT_EQ(map.polycube.points[tri[0]][axis], map.polycube.points[tri[1]][axis]) << t;
+    EXPECT_EQ(map.polycube.points[tri[0]][axis], map.polycube.points[tri[2]][axis]) << t;
+  }
+  const ExtractionResult extracted = ExtractPolycube(map.polycube, ExtractionOptions());
+  EXPECT_EQ(extracted.polycube.faces.size(), 6u);
+  EXPECT_EQ(extracted.polycube.corners.size(), 8u);
+  EXPECT_EQ(extracted.polycube.edges.size(), 12u);
+  EXPECT_EQ(extracted.polycube.genus, 0);
+  // The same points and triangles: vertex i of the polycube is vertex i of the model.
+  EXPECT_EQ(map.model.points.size(), map.polycube.points.size());
+}
+
+TEST(PolycubeDeformation, FlippedTrianglesAreCounted)
+{
+  // One triangle of the box's +X face turned over in the polycube: counted, and named.
+  const SurfaceMesh box = SubdividedBox(2);
+  std::vector<int> labels(box.polygons.size());
+  for (size_t t = 0; t < labels.size(); ++t)
+    labels[t] = NearestLabel(box, static_cast<int>(t));
+  EXPECT_TRUE(FlippedTriangles(box, labels).empty());
+  SurfaceMesh turned = box;
+  const int t = static_cast<int>(std::find(labels.begin(), labels.end(), 0) - labels.begin());
+  std::swap(turned.polygons[t][1], turned.polygons[t][2]);
+  EXPECT_EQ(FlippedTriangles(turned, labels), std::vector<int>{ t });
+  std::vector<int> bad = labels;
+  bad[0] = 6;
+  EXPECT_THROW(DeformToPolycube(box, bad), InputError);
 }

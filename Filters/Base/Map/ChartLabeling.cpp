@@ -2,6 +2,11 @@
 
 #include "Common/Error.h"
 
+// Boost's Boykov-Kolmogorov max flow leaves an edge descriptor unset on paths it never reads (GCC's
+// -Wmaybe-uninitialized, a false positive at our instantiation).
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <CGAL/boost/graph/alpha_expansion_graphcut.h>
 
 #include <algorithm>
