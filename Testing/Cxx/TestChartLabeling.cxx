@@ -3,10 +3,12 @@
 // eight corners) and on labelings made invalid by hand.
 #include "Map/ChartLabeling.h"
 #include "Map/ChartLayout.h"
+#include "Map/LabelingRepair.h"
 #include "Map/PolycubeDeformation.h"
 
 #include "Common/Error.h"
 #include "Mesh/SurfaceMesh.h"
+#include "Mesh/SurfaceIO.h"
 #include "Polycube/PolycubeExtraction.h"
 
 #include <gtest/gtest.h>
@@ -312,4 +314,71 @@ TEST(PolycubeDeformation, FlippedTrianglesAreCounted)
   std::vector<int> bad = labels;
   bad[0] = 6;
   EXPECT_THROW(DeformToPolycube(box, bad), InputError);
+}
+
+TEST(LabelingRepair, AnIslandIsGivenBackToItsFace)
+{
+  // The nearest-axis labels of a box with a -X island in its +X face: opposite neighbours and a chart of one
+  // segment; one repair (the island may not stay -X) gives the six faces back.
+  const SurfaceMesh box = SubdividedBox(4);
+  const EdgeAdjacency adjacency = CheckClosedManifold(box);
+  ChartLabeling start;
+  start.label.resize(box.polygons.size());
+  for (size_t t = 0; t < box.polygons.size(); ++t)
+    start.label[t] = NearestLabel(box, static_cast<int>(t));
+  const std::vector<int> faces = start.label;
+  const int island = static_cast<int>(std::find(faces.begin(), faces.end(), 0) - faces.begin()) + 5;
+  ASSERT_EQ(faces[island], 0);
+  start.label[island] = 1;
+  const RepairedLabeling repaired = RepairLabeling(box, adjacency, LabelingOptions(), start);
+  EXPECT_TRUE(repaired.remaining.empty());
+  ASSERT_EQ(repaired.repairs.size(), 1u);
+  EXPECT_EQ(repaired.repairs[0].label, 1);
+  EXPECT_EQ(repaired.repairs[0].triangles, 1);
+  EXPECT_FALSE(repaired.repairs[0].why.empty());
+  EXPECT_EQ(repaired.labeling.label, faces);
+  EXPECT_EQ(repaired.charts.label.size(), 6u);
+}
+
+TEST(LabelingRepair, ATetrahedronCannotBeRepairedAndSaysWhy)
+{
+  // Four triangles, four charts of three segments each: no labeling of it is a polycube's.
+  SurfaceMesh tetrahedron;
+  tetrahedron.points = { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } };
+  tetrahedron.polygons = { { 0, 2, 1 }, { 0, 1, 3 }, { 0, 3, 2 }, { 1, 2, 3 } };
+  const EdgeAdjacency adjacency = CheckClosedManifold(tetrahedron);
+  const ChartLabeling start = LabelCharts(tetrahedron, adjacency, LabelingOptions());
+  const RepairedLabeling repaired = RepairLabeling(tetrahedron, adjacency, LabelingOptions(), start);
+  ASSERT_FALSE(repaired.remaining.empty());
+  EXPECT_FALSE(repaired.repairs.empty());
+  EXPECT_NE(repaired.remaining[0].what.find("chart"), std::string::npos) << repaired.remaining[0].what;
+  EXPECT_THROW(DeformToPolycube(tetrahedron, repaired.labeling.label), InputError);
+}
+
+TEST(PolycubeMap, TheHandleMeshMapsToAValidPolycube)
+{
+  // A real mesh (CGAL's handle, 2,326 triangles, genus 0) through the whole surface map: the cut, its
+  // repairs, the deformation. Every triangle on its chart's plane, none flipped, and a polycube that
+  // PolycubeExtract accepts, of the mesh's genus, with the same points and triangles as the model.
+  const SurfaceMesh mesh = CleanSurface(ReadOFF(std::string(POLYCUBE_MESH_DIR) + "/handle.off"), 1e-9, nullptr);
+  const EdgeAdjacency adjacency = CheckClosedManifold(mesh);
+  const RepairedLabeling repaired =
+    RepairLabeling(mesh, adjacency, LabelingOptions(), LabelCharts(mesh, adjacency, LabelingOptions()));
+  ASSERT_TRUE(repaired.remaining.empty());
+  const PolycubeDeformation map = DeformToPolycube(mesh, repaired.labeling.label);
+  EXPECT_EQ(map.flipped, 0);
+  ASSERT_EQ(map.model.points.size(), map.polycube.points.size());
+  ASSERT_EQ(map.model.polygons, map.polycube.polygons);
+  for (size_t p = 0; p < mesh.points.size(); ++p)
+    EXPECT_EQ(map.model.points[p], mesh.points[p]); // the splits add points, never move one
+  for (size_t t = 0; t < map.polycube.polygons.size(); ++t)
+  {
+    const int axis = LabelAxis(map.label[t]);
+    const auto& tri = map.polycube.polygons[t];
+    ASSERT_EQ(map.polycube.points[tri[0]][axis], map.polycube.points[tri[1]][axis]) << t;
+    ASSERT_EQ(map.polycube.points[tri[0]][axis], map.polycube.points[tri[2]][axis]) << t;
+  }
+  const ExtractionResult extracted = ExtractPolycube(map.polycube, ExtractionOptions());
+  EXPECT_EQ(extracted.polycube.genus, 0);
+  EXPECT_EQ(extracted.polycube.faces.size(), repaired.charts.label.size());
 }

@@ -3,12 +3,15 @@
 #include "Common/Error.h"
 #include "Common/UnionFind.h"
 #include "Map/ChartLabeling.h"
+#include "Map/ChartLayout.h"
+#include "Map/Untangle.h"
 
-#include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
+#include <Eigen/SparseLU>
 
 #include <algorithm>
-#include <set>
+#include <cmath>
+#include <map>
 #include <utility>
 
 namespace polycube
@@ -45,6 +48,228 @@ bool Degenerate(const std::vector<int>& triangle, int label, const std::vector<i
       return true;
   return false;
 }
+// Rounds of degenerate-triangle splits at most (each round splits every degenerate triangle once).
+constexpr int kSplitRounds = 8;
+
+// Splits every degenerate triangle (Degenerate) at the midpoint of its longest edge inside its chart whose
+// triangle across has its far vertex off the line, if it has one; returns how many it split. A split edge
+// makes two triangles of each of its two triangles, orientations kept; the surface does not move.
+int SplitDegenerateTriangles(SurfaceMesh& mesh, std::vector<int>& labels, const std::vector<int> classOf[3])
+{
+  std::map<std::pair<int, int>, int> triangleOfEdge; // directed edge -> the triangle that runs it
+  for (size_t t = 0; t < mesh.polygons.size(); ++t)
+    for (int k = 0; k < 3; ++k)
+      triangleOfEdge[{ mesh.polygons[t][k], mesh.polygons[t][(k + 1) % 3] }] = static_cast<int>(t);
+  std::vector<char> touched(mesh.polygons.size(), 0);
+  int splits = 0;
+  const size_t count = mesh.polygons.size();
+  for (size_t t = 0; t < count; ++t)
+  {
+    if (touched[t] || !Degenerate(mesh.polygons[t], labels[t], classOf))
+      continue;
+    const std::vector<int> tri = mesh.polygons[t];
+    int best = -1, across = -1;
+    double longest = -1.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      const int a = tri[k], c = tri[(k + 1) % 3];
+      const auto it = triangleOfEdge.find({ c, a });
+      if (it == triangleOfEdge.end() || touched[it->second] || labels[it->second] != labels[t])
+        continue;
+      const auto& other = mesh.polygons[it->second];
+      const int far = other[0] != a && other[0] != c ? other[0] : (other[1] != a && other[1] != c ? other[1] : other[2]);
+      if (Degenerate({ a, c, far }, labels[t], classOf))
+        continue; // its far vertex is on the line too
+      const double length = Norm(mesh.points[c] - mesh.points[a]);
+      if (length > longest)
+      {
+        longest = length;
+        best = k;
+        across = it->second;
+      }
+    }
+    if (best < 0)
+      continue;
+    const int a = tri[best], c = tri[(best + 1) % 3], b = tri[(best + 2) % 3];
+    const auto& other = mesh.polygons[across];
+    const int w = other[0] != a && other[0] != c ? other[0] : (other[1] != a && other[1] != c ? other[1] : other[2]);
+    const int m = static_cast<int>(mesh.points.size());
+    mesh.points.push_back(0.5 * (mesh.points[a] + mesh.points[c]));
+    // t = (a, c, b) -> (a, m, b), (m, c, b); across = (c, a, w) -> (c, m, w), (m, a, w).
+    mesh.polygons[t] = { a, m, b };
+    mesh.polygons.push_back({ m, c, b });
+    mesh.polygons[across] = { c, m, w };
+    mesh.polygons.push_back({ m, a, w });
+    labels.push_back(labels[t]);
+    labels.push_back(labels[across]);
+    touched[t] = touched[across] = 1;
+    touched.push_back(1);
+    touched.push_back(1);
+    ++splits;
+  }
+  return splits;
+}
+
+// The direction each segment takes along its axis, walking its first chart's boundary (+1 or -1): the
+// polycube's, not the mesh's corner-to-corner difference (which a curved or turning boundary can get
+// wrong). Between faces of normals n_F (the chart) and n_G (across), the edge runs along n_F x n_G where
+// the solid is convex there and against it where concave; the mesh tells which, by the side the triangles
+// across fall on, summed over the segment's edges.
+std::vector<int> SegmentDirections(const SurfaceMesh& mesh, const Charts& charts)
+{
+  std::map<std::pair<int, int>, int> triangleOfEdge;
+  for (size_t t = 0; t < mesh.polygons.size(); ++t)
+    for (int k = 0; k < 3; ++k)
+      triangleOfEdge[{ mesh.polygons[t][k], mesh.polygons[t][(k + 1) % 3] }] = static_cast<int>(t);
+  auto farVertex = [&](int t, int a, int b) {
+    for (int p : mesh.polygons[t])
+      if (p != a && p != b)
+        return p;
+    return a;
+  };
+  std::vector<int> direction(charts.segments.size(), 1);
+  for (size_t k = 0; k < charts.segments.size(); ++k)
+  {
+    const ChartSegment& s = charts.segments[k];
+    const int axis = 3 - LabelAxis(charts.label[s.chart]) - LabelAxis(charts.label[s.other]);
+    if (axis < 0 || axis > 2)
+      continue; // opposite charts: a defect, reported before
+    const double along = Cross(LabelDirection(charts.label[s.chart]), LabelDirection(charts.label[s.other]))[axis];
+    double convexity = 0.0;
+    for (size_t i = 1; i < s.vertices.size(); ++i)
+    {
+      const int a = s.vertices[i - 1], b = s.vertices[i];
+      const auto mine = triangleOfEdge.find({ a, b }), theirs = triangleOfEdge.find({ b, a });
+      if (mine == triangleOfEdge.end() || theirs == triangleOfEdge.end())
+        continue;
+      const Vec3 normal = PolygonAreaNormal(mesh, mine->second);
+      convexity -= Dot(normal, mesh.points[farVertex(theirs->second, a, b)] - mesh.points[a]);
+    }
+    direction[k] = (convexity >= 0 ? 1 : -1) * (along > 0 ? 1 : -1);
+  }
+  return direction;
+}
+
+// The plane values of one axis: started at their vertices' mean, then pushed apart in topological order of
+// the segments' rows (each corner-to-corner segment along `axis` asks its end's plane to lie `gap` beyond
+// its start's, in the mesh's direction). A cycle of rows is an InputError naming a chart on it.
+std::vector<double> OrderedPlanes(const SurfaceMesh& mesh, const Charts& charts, const std::vector<int> classOf[3],
+  const std::vector<char> known[3], const std::vector<int>& direction, int axis, int n, double gap)
+{
+  std::vector<double> plane(n, 0.0), count(n, 0.0);
+  for (size_t p = 0; p < mesh.points.size(); ++p)
+    if (known[axis][p])
+    {
+      plane[classOf[axis][p]] += mesh.points[p][axis];
+      count[classOf[axis][p]] += 1.0;
+    }
+  for (int k = 0; k < n; ++k)
+    plane[k] = count[k] > 0 ? plane[k] / count[k] : 0.0;
+  std::vector<std::vector<int>> above(n); // above[i]: the planes that must lie gap beyond plane i
+  std::vector<int> chartOfRow;
+  std::vector<int> indegree(n, 0);
+  for (size_t k = 0; k < charts.segments.size(); ++k)
+  {
+    const ChartSegment& s = charts.segments[k];
+    if (3 - LabelAxis(charts.label[s.chart]) - LabelAxis(charts.label[s.other]) != axis)
+      continue;
+    const int a = s.vertices.front(), b = s.vertices.back();
+    if (!known[axis][a] || !known[axis][b])
+      throw InputError(Message("the boundary of charts ", s.chart, " and ", s.other, " does not end at corners"));
+    const int d = direction[k];
+    const int low = d >= 0 ? classOf[axis][a] : classOf[axis][b], high = d >= 0 ? classOf[axis][b] : classOf[axis][a];
+    if (low == high)
+      throw InputError(Message("the boundary of charts ", s.chart, " and ", s.other, " would have no length: its ",
+        "two ends are on one ", AxisName(axis), " plane"));
+    above[low].push_back(high);
+    ++indegree[high];
+    chartOfRow.push_back(s.chart);
+  }
+  std::vector<int> order;
+  for (int k = 0; k < n; ++k)
+    if (indegree[k] == 0)
+      order.push_back(k);
+  for (size_t i = 0; i < order.size(); ++i)
+    for (int next : above[order[i]])
+      if (--indegree[next] == 0)
+        order.push_back(next);
+  if (static_cast<int>(order.size()) != n)
+    throw InputError(Message("the charts ask their ", AxisName(axis), " planes to lie above each other in a cycle "
+      "(a global contradiction of the labeling; e.g. chart ", chartOfRow.empty() ? -1 : chartOfRow.front(), ")"));
+  for (int k : order)
+    for (int next : above[k])
+      plane[next] = std::max(plane[next], plane[k] + gap);
+  return plane;
+}
+
+// Floater's mean-value weights of the mesh: w_ij = (tan(a/2) + tan(b/2)) / |p_i - p_j|, a and b the angles at
+// i of the two triangles beside edge ij. Positive, so an embedding with a convex boundary does not fold.
+std::vector<std::map<int, double>> MeanValueWeights(const SurfaceMesh& mesh)
+{
+  std::vector<std::map<int, double>> weights(mesh.points.size());
+  for (const auto& tri : mesh.polygons)
+    for (int k = 0; k < 3; ++k)
+    {
+      const int i = tri[k], j = tri[(k + 1) % 3], l = tri[(k + 2) % 3];
+      const Vec3 eij = mesh.points[j] - mesh.points[i], eil = mesh.points[l] - mesh.points[i];
+      const double lij = Norm(eij), lil = Norm(eil);
+      if (!(lij > 0) || !(lil > 0))
+        continue;
+      const double angle = std::acos(std::clamp(Dot(eij, eil) / (lij * lil), -1.0, 1.0));
+      const double t = std::tan(0.5 * angle);
+      weights[i][j] += t / lij;
+      weights[i][l] += t / lil;
+    }
+  return weights;
+}
+
+// The coordinates not yet known (a chart's inner vertices off its own axis): sum_j w_ij (x_i - x_j) = 0.
+void EmbedInsides(const SurfaceMesh& mesh, std::vector<char> known[3], SurfaceMesh& polycube)
+{
+  const std::vector<std::map<int, double>> weights = MeanValueWeights(mesh);
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    std::vector<int> unknown(mesh.points.size(), -1);
+    int n = 0;
+    for (size_t p = 0; p < mesh.points.size(); ++p)
+      if (!known[axis][p])
+        unknown[p] = n++;
+    if (n == 0)
+      continue;
+    std::vector<Eigen::Triplet<double>> entries;
+    Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n);
+    for (size_t p = 0; p < mesh.points.size(); ++p)
+    {
+      const int row = unknown[p];
+      if (row < 0)
+        continue;
+      double sum = 0.0;
+      for (const auto& [q, w] : weights[p])
+      {
+        sum += w;
+        if (unknown[q] >= 0)
+          entries.push_back({ row, unknown[q], -w });
+        else
+          rhs[row] += w * polycube.points[q][axis];
+      }
+      entries.push_back({ row, row, sum });
+    }
+    Eigen::SparseMatrix<double> system(n, n);
+    system.setFromTriplets(entries.begin(), entries.end());
+    Eigen::SparseLU<Eigen::SparseMatrix<double>> solver;
+    solver.compute(system);
+    if (solver.info() != Eigen::Success)
+      throw InputError(Message("the embedding of the charts' insides along ", AxisName(axis), " could not be "
+        "factored (a chart without boundary?)"));
+    const Eigen::VectorXd x = solver.solve(rhs);
+    for (size_t p = 0; p < mesh.points.size(); ++p)
+      if (unknown[p] >= 0)
+      {
+        polycube.points[p][axis] = x[unknown[p]];
+        known[axis][p] = 1;
+      }
+  }
+}
 } // namespace
 
 std::vector<int> FlippedTriangles(const SurfaceMesh& polycube, const std::vector<int>& labels)
@@ -77,68 +302,77 @@ PolycubeDeformation DeformToPolycube(const SurfaceMesh& triangles, const std::ve
   PolycubeDeformation result;
   result.model = triangles;
   result.label = labels;
-  // Split the triangles that would collapse onto a line; a centroid belongs to its triangle's chart alone.
+  // Split the triangles that would collapse onto a line, at the midpoint of an edge inside their chart: the
+  // new vertex belongs to the chart alone and has a neighbour off the line (the far vertex of the triangle
+  // across). Rounds, since a split can leave a neighbour to split.
   std::vector<int> classOf[3];
   int classes[3] = { 0, 0, 0 };
-  for (int axis = 0; axis < 3; ++axis)
-    classOf[axis] = PlaneClasses(result.model, result.label, axis, classes[axis]);
-  const size_t originalTriangles = result.model.polygons.size();
-  for (size_t t = 0; t < originalTriangles; ++t)
+  for (int round = 0; round < kSplitRounds; ++round)
   {
-    const std::vector<int> tri = result.model.polygons[t];
-    if (!Degenerate(tri, result.label[t], classOf))
-      continue;
-    const int c = static_cast<int>(result.model.points.size());
-    result.model.points.push_back((1.0 / 3.0) *
-      (result.model.points[tri[0]] + result.model.points[tri[1]] + result.model.points[tri[2]]));
-    result.model.polygons[t] = { tri[0], tri[1], c };
-    result.model.polygons.push_back({ tri[1], tri[2], c });
-    result.model.polygons.push_back({ tri[2], tri[0], c });
-    result.label.push_back(result.label[t]);
-    result.label.push_back(result.label[t]);
-    ++result.splitTriangles;
+    for (int axis = 0; axis < 3; ++axis)
+      classOf[axis] = PlaneClasses(result.model, result.label, axis, classes[axis]);
+    if (SplitDegenerateTriangles(result.model, result.label, classOf) == 0)
+      break;
   }
-  // Per axis: one unknown per plane class, least squares on the edge vectors.
+  result.splitTriangles = static_cast<int>(result.model.points.size() - triangles.points.size());
   const SurfaceMesh& model = result.model;
-  std::set<std::pair<int, int>> edgeSet;
-  for (const auto& tri : model.polygons)
-    for (int k = 0; k < 3; ++k)
-      edgeSet.insert(std::minmax(tri[k], tri[(k + 1) % 3]));
-  result.polycube = model;
+  const EdgeAdjacency adjacency = CheckClosedManifold(model);
+  const Charts charts = ComputeCharts(model, adjacency, result.label);
+  for (const LabelingDefect& defect : CheckCharts(model, charts))
+    if (defect.kind != LabelingDefectKind::TurningBoundary)
+      throw InputError(Message("the labeling is not a polycube's: ", defect.what));
+  const double diagonal = ComputeBounds(model.points).Diagonal();
+  std::vector<char> known[3];
   for (int axis = 0; axis < 3; ++axis)
   {
     int n = 0;
-    const std::vector<int> cls = PlaneClasses(model, result.label, axis, n);
-    std::vector<Eigen::Triplet<double>> entries;
-    Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n);
-    for (const auto& [i, j] : edgeSet)
-    {
-      const int a = cls[i], b = cls[j];
-      if (a == b)
-        continue;
-      const double d = model.points[i][axis] - model.points[j][axis];
-      entries.push_back({ a, a, 1.0 });
-      entries.push_back({ b, b, 1.0 });
-      entries.push_back({ a, b, -1.0 });
-      entries.push_back({ b, a, -1.0 });
-      rhs[a] += d;
-      rhs[b] -= d;
-    }
-    for (size_t p = 0; p < model.points.size(); ++p)
-    {
-      entries.push_back({ cls[p], cls[p], kAnchorWeight });
-      rhs[cls[p]] += kAnchorWeight * model.points[p][axis];
-    }
-    Eigen::SparseMatrix<double> system(n, n);
-    system.setFromTriplets(entries.begin(), entries.end());
-    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(system);
-    if (solver.info() != Eigen::Success)
-      throw InputError(Message("the deformation's system along ", AxisName(axis), " could not be factored"));
-    const Eigen::VectorXd x = solver.solve(rhs);
-    for (size_t p = 0; p < model.points.size(); ++p)
-      result.polycube.points[p][axis] = x[cls[p]];
+    classOf[axis] = PlaneClasses(model, result.label, axis, n);
+    known[axis].assign(model.points.size(), 0);
+    for (size_t t = 0; t < model.polygons.size(); ++t)
+      if (LabelAxis(result.label[t]) == axis)
+        for (int p : model.polygons[t])
+          known[axis][p] = 1;
+    classes[axis] = n;
   }
-  result.flipped = static_cast<int>(FlippedTriangles(result.polycube, result.label).size());
+  result.polycube = model;
+  // 1. The planes, in order along each segment's axis.
+  const std::vector<int> direction = SegmentDirections(model, charts);
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    const std::vector<double> plane = OrderedPlanes(model, charts, classOf, known, direction, axis, classes[axis],
+      kMinimumPlaneGap * diagonal);
+    for (size_t p = 0; p < model.points.size(); ++p)
+      if (known[axis][p])
+        result.polycube.points[p][axis] = plane[classOf[axis][p]];
+  }
+  // 2. Each segment's inner vertices on its line, by arc length between its corners.
+  for (const ChartSegment& segment : charts.segments)
+  {
+    const int axis = 3 - LabelAxis(charts.label[segment.chart]) - LabelAxis(charts.label[segment.other]);
+    const auto& v = segment.vertices;
+    std::vector<double> length(v.size(), 0.0);
+    for (size_t i = 1; i < v.size(); ++i)
+      length[i] = length[i - 1] + Norm(model.points[v[i]] - model.points[v[i - 1]]);
+    const double from = result.polycube.points[v.front()][axis], to = result.polycube.points[v.back()][axis];
+    for (size_t i = 1; i + 1 < v.size(); ++i)
+    {
+      result.polycube.points[v[i]][axis] = from + (to - from) * (length[i] / length.back());
+      known[axis][v[i]] = 1;
+    }
+  }
+  // 3. The charts' insides: mean-value embedding with the boundary fixed, one system per axis.
+  EmbedInsides(model, known, result.polycube);
+  // 4. What the embedding folded near reflex corners and holes, unfolded vertex by vertex.
+  std::vector<int> chartAt(model.points.size(), -1);
+  std::vector<char> movable(model.points.size(), 1); // inside one chart
+  for (size_t t = 0; t < model.polygons.size(); ++t)
+    for (int p : model.polygons[t])
+    {
+      if (chartAt[p] >= 0 && chartAt[p] != charts.chartOf[t])
+        movable[p] = 0;
+      chartAt[p] = charts.chartOf[t];
+    }
+  result.flipped = static_cast<int>(UntangleCharts(result.polycube, result.label, movable).size());
   return result;
 }
 

@@ -1,12 +1,21 @@
-// The polycube a labeling asks for (issue 25, "deformation", first version): per axis, every triangle of a
-// chart of that axis (label +A or -A) puts its three vertices on one plane — one unknown per plane, the
-// vertices merged by union-find, so they share the value bit for bit — and every other vertex follows the
-// mesh's own edge vectors in least squares (Eigen's sparse Cholesky):
-//   min over x_A of  sum_edges (x_i - x_j - (p_i - p_j)_A)^2 + eps sum_i (x_i - p_i,A)^2,
-// eps = kAnchorWeight only fixing the translation. A triangle whose three vertices would all share a plane of
-// a second axis too (all on one chart boundary: a line in the polycube) is split at its centroid first, which
-// does not move the surface. What it does not do yet (the next step): keep planes that must stay apart apart
-// and untangle flipped triangles; `flipped` counts them, and the result is a polycube only when it is 0.
+// The polycube a labeling asks for (issue 25, "deformation"): the charts' planes, then their boundaries,
+// then their insides, each step keeping what the one before fixed.
+//  1. Planes: per axis, the vertices of a chart's triangles are one plane (union-find: one unknown, so they
+//     share the coordinate bit for bit), started at its vertices' mean. Each boundary segment of the charts
+//     (Map/ChartLayout.h) becomes a polycube edge along the third axis from one corner to the other; it
+//     runs the way the two charts' labels and the mesh's convexity there ask (n_F x n_G where convex, the
+//     other way where concave) and is at least kMinimumPlaneGap of the diagonal long: a difference row
+//     between two planes. The rows must have no cycle (a global contradiction, an error naming the
+//     charts); the planes are then pushed apart in topological order until every row holds.
+//  2. Boundaries: a segment's inner vertices lie on its line, spread by their arc length on the mesh between
+//     the two corners: monotone whatever the mesh's boundary did.
+//  3. Insides: each chart's inner vertices by Floater's mean-value embedding in the chart's plane, the
+//     boundary fixed (positive weights: no triangle flips where the chart's polygon is convex).
+// Triangles whose three vertices would share a plane of a second axis (all on one chart boundary: a line in
+// the polycube) are split first, at the midpoint of an edge inside their chart (the triangle across it too),
+// which does not move the surface. `flipped` counts the
+// triangles the embedding still turned over (charts with holes or non-convex polygons); the map is a
+// polycube only when it is 0.
 #pragma once
 
 #include "Mesh/SurfaceMesh.h"
@@ -16,20 +25,23 @@
 namespace polycube
 {
 
-constexpr double kAnchorWeight = 1e-6;
+// The shortest polycube edge, as a fraction of the mesh's bounding-box diagonal.
+constexpr double kMinimumPlaneGap = 1e-3;
 
 struct PolycubeDeformation
 {
   SurfaceMesh model;           // the input after the splits (the same surface), points in the input's order
-                               //   then the added centroids
+                               //   then the added midpoints
   std::vector<int> label;      // per triangle of `model`
   SurfaceMesh polycube;        // the same points and triangles, deformed
-  int splitTriangles = 0;      // triangles split at their centroid (each became three)
+  int splitTriangles = 0;      // edges split at their midpoint (points added; each made two triangles four)
   int flipped = 0;             // triangles of `polycube` not facing their label's direction (or degenerate)
 };
 
 // `triangles`: a closed triangle mesh; `labels`: one chart label (0..5) per triangle. Throws InputError on
-// sizes that disagree or a label out of range.
+// sizes that disagree, a label out of range, a labeling that breaks a local rule (CheckCharts: opposite
+// neighbours, fewer than four segments, a bad corner; turning boundaries are straightened) or planes that
+// would have to be above each other in a cycle, naming the first chart or corner at fault.
 PolycubeDeformation DeformToPolycube(const SurfaceMesh& triangles, const std::vector<int>& labels);
 
 // Triangles of `polycube` whose orientation in the plane of their label's axis disagrees with the label's

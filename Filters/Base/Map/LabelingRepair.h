@@ -1,0 +1,43 @@
+// Invalid labelings made valid automatically (issue 25, "repair"): while the charts break a local rule
+// (Map/ChartLayout.h), the chart at fault is told not to keep its label — its current label is forbidden on
+// its triangles — and the graph cut is solved again; each repair is recorded. The chart at fault: the chart
+// with too few segments; the smaller of two opposite neighbours; the smallest chart at a bad corner. Turning
+// boundaries are left to the deformation, which straightens them. Forbidding only ever grows, so the rounds
+// end: when a triangle has no label left, or after `maxRounds`, the defects that remain are returned (the
+// caller's error names the first).
+#pragma once
+
+#include "Map/ChartLabeling.h"
+#include "Map/ChartLayout.h"
+
+#include <string>
+#include <vector>
+
+namespace polycube
+{
+
+constexpr int kDefaultRepairRounds = 20;
+
+struct LabelingRepair
+{
+  int round = 0;        // 1, 2, ...
+  int chart = -1;       // in that round's charts
+  int label = -1;       // the label forbidden on its triangles
+  int triangles = 0;
+  std::string why;      // the defect it answers
+};
+
+struct RepairedLabeling
+{
+  ChartLabeling labeling;
+  Charts charts;
+  std::vector<LabelingRepair> repairs;
+  std::vector<LabelingDefect> remaining; // the local rules still broken (turning boundaries excepted); empty
+                                         // when the labeling is valid
+};
+
+// From `start` (usually LabelCharts' result for the same mesh and options).
+RepairedLabeling RepairLabeling(const SurfaceMesh& triangles, const EdgeAdjacency& adjacency,
+  const LabelingOptions& options, const ChartLabeling& start, int maxRounds = kDefaultRepairRounds);
+
+} // namespace polycube
