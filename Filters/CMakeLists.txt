@@ -13,6 +13,7 @@ set(classes
   vtkDummyEdges
   vtkAlignmentSolve
   vtkVoxelPolycube
+  vtkPolycubeMap
   vtkBoxUnionSource
   vtkPolycubeDistance)
 

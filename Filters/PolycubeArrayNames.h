@@ -131,6 +131,20 @@ constexpr const char* NumberOfSheets = "NumberOfSheets";       // int (field): s
 constexpr const char* HexLatticeCells = "HexLatticeCells";     // double (field): cells of the hex lattice
 constexpr const char* HexLatticeSkipped = "HexLatticeSkipped"; // int (field): 1 when SkipLargeLattices skipped it
 
+// ---- the polycube map of an ordinary mesh (vtkPolycubeMap, both outputs) ----
+constexpr const char* ChartLabel = "ChartLabel";               // int per triangle: 0..5 for +X, -X, +Y, -Y, +Z, -Z
+constexpr const char* ChartId = "ChartId";                     // int per triangle: its chart
+constexpr const char* NumberOfCharts = "NumberOfCharts";       // int (field)
+constexpr const char* NumberOfCorners = "NumberOfCorners";     // int (field): vertices where three charts meet
+constexpr const char* NumberOfRepairs = "NumberOfRepairs";     // int (field)
+constexpr const char* MapRepairs = "MapRepairs";               // string (field): one sentence per repair
+constexpr const char* FlippedTriangles = "FlippedTriangles";   // int (field): 0 in every result
+constexpr const char* SplitEdges = "SplitEdges";               // int (field): edges split (points added)
+constexpr const char* AreaDistortionMean = "AreaDistortionMean"; // double (field): area-weighted, >= 1
+constexpr const char* AreaDistortionMax = "AreaDistortionMax";   // double (field)
+constexpr const char* AngleDistortionMean = "AngleDistortionMean"; // double (field): s1 / s2, >= 1
+constexpr const char* AngleDistortionMax = "AngleDistortionMax";   // double (field)
+
 // ---- VoxelPolycube field data ----
 constexpr const char* VoxelGridSize = "VoxelGridSize";         // int[3]
 constexpr const char* SolidVoxels = "SolidVoxels";             // int

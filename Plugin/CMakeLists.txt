@@ -7,6 +7,7 @@ paraview_add_plugin(PolycubeLayout
   SERVER_MANAGER_XML
     PolycubeExtract.xml
     VoxelPolycube.xml
+    PolycubeMap.xml
     BoxUnionSource.xml
     PolycubeDistance.xml
     OFFReader.xml

@@ -1,0 +1,135 @@
+#include "Map/PolycubeMap.h"
+
+#include "Common/Error.h"
+#include "Map/ChartLayout.h"
+#include "Map/PolycubeDeformation.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace polycube
+{
+
+namespace
+{
+// A triangle's two edge vectors in an orthonormal frame of its own plane.
+std::array<double, 4> PlanarFrame(const SurfaceMesh& mesh, const std::vector<int>& tri)
+{
+  const Vec3 e1 = mesh.points[tri[1]] - mesh.points[tri[0]], e2 = mesh.points[tri[2]] - mesh.points[tri[0]];
+  const double l1 = Norm(e1);
+  if (!(l1 > 0))
+    return { 0, 0, 0, 0 };
+  const Vec3 x = (1.0 / l1) * e1;
+  const Vec3 n = Cross(e1, e2);
+  const double ln = Norm(n);
+  if (!(ln > 0))
+    return { l1, 0, Dot(e2, x), 0 };
+  const Vec3 y = Cross((1.0 / ln) * n, x);
+  return { l1, 0, Dot(e2, x), Dot(e2, y) }; // columns (e1, e2) as (x, y)
+}
+
+} // namespace
+
+MapDistortion MeasureDistortion(const SurfaceMesh& model, const SurfaceMesh& polycube)
+{
+  double modelArea = 0.0, polycubeArea = 0.0;
+  for (size_t t = 0; t < model.polygons.size(); ++t)
+  {
+    modelArea += 0.5 * Norm(PolygonAreaNormal(model, static_cast<int>(t)));
+    polycubeArea += 0.5 * Norm(PolygonAreaNormal(polycube, static_cast<int>(t)));
+  }
+  MapDistortion d;
+  if (!(modelArea > 0) || !(polycubeArea > 0))
+    return d;
+  const double g = polycubeArea / modelArea;
+  double areaSum = 0.0, angleSum = 0.0, weight = 0.0;
+  d.areaMax = d.angleMax = 1.0;
+  for (size_t t = 0; t < model.polygons.size(); ++t)
+  {
+    const auto p = PlanarFrame(model, model.polygons[t]), q = PlanarFrame(polycube, polycube.polygons[t]);
+    const double detP = p[0] * p[3] - p[2] * p[1];
+    const double a = 0.5 * std::abs(detP);
+    if (!(a > 0))
+      continue;
+    // J = Q P^-1 (2 x 2): its singular values from its Frobenius norm and determinant.
+    const double inv[4] = { p[3] / detP, -p[1] / detP, -p[2] / detP, p[0] / detP };
+    const double j00 = q[0] * inv[0] + q[2] * inv[1], j01 = q[0] * inv[2] + q[2] * inv[3];
+    const double j10 = q[1] * inv[0] + q[3] * inv[1], j11 = q[1] * inv[2] + q[3] * inv[3];
+    const double det = std::abs(j00 * j11 - j01 * j10), frob = j00 * j00 + j01 * j01 + j10 * j10 + j11 * j11;
+    const double root = std::sqrt(std::max(0.0, frob * frob - 4.0 * det * det));
+    const double s1 = std::sqrt(0.5 * (frob + root)), s2 = std::sqrt(std::max(0.0, 0.5 * (frob - root)));
+    const double r = det / g;
+    const double area = r > 0 ? std::max(r, 1.0 / r) : 1e300;
+    const double angle = s2 > 0 ? s1 / s2 : 1e300;
+    areaSum += a * area;
+    angleSum += a * angle;
+    weight += a;
+    d.areaMax = std::max(d.areaMax, area);
+    d.angleMax = std::max(d.angleMax, angle);
+  }
+  d.areaMean = weight > 0 ? areaSum / weight : 1.0;
+  d.angleMean = weight > 0 ? angleSum / weight : 1.0;
+  return d;
+}
+
+PolycubeMapResult MapToPolycube(const SurfaceMesh& input, const PolycubeMapOptions& options,
+  const std::function<void(double, const std::string&)>& progress)
+{
+  CheckParameter("RepairRounds", options.repairRounds, PolycubeMapRange::repairRounds);
+  auto report = [&](double fraction, const std::string& text) {
+    if (progress)
+      progress(fraction, text);
+  };
+  PolycubeMapResult result;
+  if (input.polygons.empty())
+    throw InputError("the mesh is empty: no triangles");
+  for (size_t t = 0; t < input.polygons.size(); ++t)
+    if (input.polygons[t].size() != 3)
+      throw InputError(Message("cell ", t, " has ", input.polygons[t].size(), " points: the polycube map takes "
+        "triangles (triangulate the mesh first)"));
+  CleanReport clean;
+  SurfaceMesh mesh = CleanSurface(input, 0.0, &clean); // exact duplicates only: the surface is the user's
+  if (clean.mergedPoints > 0 || clean.droppedDegenerateCells > 0 || clean.unusedPoints > 0)
+    result.repairs.push_back(Message("input: ", clean.mergedPoints, " duplicate points merged, ",
+      clean.droppedDegenerateCells, " degenerate triangles and ", clean.unusedPoints, " unused points dropped"));
+  CheckClosedManifold(mesh, &clean); // closed, manifold, one piece, consistently oriented
+  if (SignedVolume(mesh) < 0)
+  {
+    FlipOrientation(mesh);
+    result.repairs.push_back("input: the surface faced inwards and was reoriented");
+  }
+  const EdgeAdjacency oriented = CheckClosedManifold(mesh, &clean);
+  report(0.1, "polycube map: labelling the charts");
+  const ChartLabeling start = LabelCharts(mesh, oriented, options.labeling);
+  const RepairedLabeling repaired = RepairLabeling(mesh, oriented, options.labeling, start, options.repairRounds);
+  for (const LabelingRepair& r : repaired.repairs)
+    result.repairs.push_back(Message("round ", r.round, ": chart ", r.chart, " (", LabelName(r.label), ", ",
+      r.triangles, " triangles) may not keep its label: ", r.why));
+  if (!repaired.remaining.empty())
+    throw InputError(Message("the charts cannot be made a polycube's after ", repaired.repairs.size(),
+      " repairs: ", repaired.remaining.front().what));
+  report(0.5, Message("polycube map: ", repaired.charts.label.size(), " charts, ", repaired.repairs.size(),
+    " repairs; deforming"));
+  PolycubeDeformation deformed = DeformToPolycube(mesh, repaired.labeling.label);
+  if (deformed.flipped > 0)
+  {
+    const std::vector<int> flipped = FlippedTriangles(deformed.polycube, deformed.label);
+    throw InputError(Message("the deformation leaves ", flipped.size(), " of ", deformed.polycube.polygons.size(),
+      " triangles flipped (the first: triangle ", flipped.front(), ", label ", LabelName(deformed.label[flipped.front()]),
+      "): charts with holes or reflex corners are not untangled yet; --voxelize makes a polycube of this mesh"));
+  }
+  result.model = std::move(deformed.model);
+  result.polycube = std::move(deformed.polycube);
+  result.label = std::move(deformed.label);
+  result.splitEdges = deformed.splitTriangles;
+  const EdgeAdjacency adjacencyOfModel = CheckClosedManifold(result.model);
+  const Charts charts = ComputeCharts(result.model, adjacencyOfModel, result.label);
+  result.chart = charts.chartOf;
+  result.charts = static_cast<int>(charts.label.size());
+  result.corners = static_cast<int>(charts.corners.size());
+  result.distortion = MeasureDistortion(result.model, result.polycube);
+  report(0.9, Message("polycube map: ", result.charts, " charts, ", result.corners, " corners, 0 flipped"));
+  return result;
+}
+
+} // namespace polycube

@@ -1,0 +1,62 @@
+// The polycube map of an ordinary closed triangle mesh (issue 25), as one call: the mesh checked, labelled
+// by the graph cut (ChartLabeling.h), its labeling repaired (LabelingRepair.h), deformed (PolycubeDeformation.h
+// and Untangle.h), and its distortion measured. The polycube has the model's points and triangles (the model
+// being the input after the splits the map needed), so a layout on the polycube carries to the model as is.
+//
+// Distortion, per triangle, of the linear map J from its model triangle to its polycube triangle (in their
+// planes), with singular values s1 >= s2 and g = (polycube area) / (model area) over the whole surface:
+//   area distortion  d_A = max(r, 1 / r),  r = s1 s2 / g  (1: the triangle keeps its share of the area);
+//   angle distortion d_C = s1 / s2                          (1: conformal, angles kept).
+// Each is reported as its model-area-weighted mean and its maximum.
+#pragma once
+
+#include "Map/ChartLabeling.h"
+#include "Map/LabelingRepair.h"
+#include "Mesh/SurfaceMesh.h"
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace polycube
+{
+
+struct PolycubeMapOptions
+{
+  LabelingOptions labeling;
+  int repairRounds = kDefaultRepairRounds;
+};
+namespace PolycubeMapRange
+{
+constexpr ParameterRange repairRounds{ 0, 1000 };
+}
+
+struct MapDistortion
+{
+  double areaMean = 1.0, areaMax = 1.0, angleMean = 1.0, angleMax = 1.0;
+};
+
+struct PolycubeMapResult
+{
+  SurfaceMesh model;        // the input, outward oriented, after the splits (same surface)
+  SurfaceMesh polycube;     // the same points and triangles on the polycube
+  std::vector<int> label;   // per triangle: 0..5 (+X, -X, +Y, -Y, +Z, -Z)
+  std::vector<int> chart;   // per triangle: its chart
+  int charts = 0, corners = 0;
+  std::vector<std::string> repairs; // one sentence per repair (and per fix of the input: merged points,
+                                    // reoriented surface)
+  int splitEdges = 0;
+  int flipped = 0;          // always 0 in a result (a map with flips is an error)
+  MapDistortion distortion;
+};
+
+// Throws InputError, naming what and where, when the input is not one closed, manifold piece of triangles
+// (NaN coordinates, open edges, non-manifold points, polygons, several pieces), when the labeling cannot be
+// repaired (the first chart or corner at fault) or when the deformation leaves a triangle flipped.
+PolycubeMapResult MapToPolycube(const SurfaceMesh& triangles, const PolycubeMapOptions& options,
+  const std::function<void(double, const std::string&)>& progress = nullptr);
+
+// The distortion of a map between two meshes of the same triangles.
+MapDistortion MeasureDistortion(const SurfaceMesh& model, const SurfaceMesh& polycube);
+
+} // namespace polycube

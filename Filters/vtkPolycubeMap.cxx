@@ -1,0 +1,93 @@
+#include "vtkPolycubeMap.h"
+
+#include "Common/Error.h"
+#include "Map/PolycubeMap.h"
+#include "PolycubeArrayNames.h"
+#include "PolycubeFilterRanges.h"
+#include "PolycubeVTKConversion.h"
+
+#include <vtkCellData.h>
+#include <vtkFieldData.h>
+#include <vtkInformationVector.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
+#include <vtkObjectFactory.h>
+#include <vtkPolyData.h>
+#include <vtkStringArray.h>
+
+vtkStandardNewMacro(vtkPolycubeMap);
+
+vtkPolycubeMap::vtkPolycubeMap()
+{
+  this->SetNumberOfOutputPorts(2);
+  const polycube::PolycubeMapOptions defaults;
+  this->Fidelity = defaults.labeling.fidelity;
+  this->Compactness = defaults.labeling.compactness;
+  this->RepairRounds = defaults.repairRounds;
+}
+
+polycubeDefineRangeMacro(vtkPolycubeMap, Fidelity, polycube::LabelingRange::fidelity);
+polycubeDefineRangeMacro(vtkPolycubeMap, Compactness, polycube::LabelingRange::compactness);
+polycubeDefineRangeMacro(vtkPolycubeMap, RepairRounds, polycube::PolycubeMapRange::repairRounds);
+
+void vtkPolycubeMap::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Fidelity: " << this->Fidelity << "\n";
+  os << indent << "Compactness: " << this->Compactness << "\n";
+  os << indent << "RepairRounds: " << this->RepairRounds << "\n";
+}
+
+std::string vtkPolycubeMap::FailurePrefix(bool badInput) const
+{
+  return badInput ? "no polycube map" : "polycube map failed";
+}
+
+void vtkPolycubeMap::Execute(vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  namespace A = PolycubeArrays;
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* polycube = vtkPolyData::GetData(outputVector, 0);
+  vtkPolyData* model = vtkPolyData::GetData(outputVector, 1);
+  int ignored = 0;
+  const polycube::SurfaceMesh mesh = PolycubeVTK::ToSurfaceMesh(input, &ignored);
+  polycube::PolycubeMapOptions options;
+  options.labeling.fidelity = this->Fidelity;
+  options.labeling.compactness = this->Compactness;
+  options.repairRounds = this->RepairRounds;
+  const polycube::PolycubeMapResult map = polycube::MapToPolycube(mesh, options,
+    [this](double fraction, const std::string& text) { this->ReportProgress(fraction, text); });
+  PolycubeVTK::FromSurfaceMesh(map.polycube, polycube);
+  PolycubeVTK::FromSurfaceMesh(map.model, model);
+  for (vtkPolyData* out : { polycube, model })
+  {
+    vtkNew<vtkIntArray> label, chart;
+    label->SetName(A::ChartLabel);
+    chart->SetName(A::ChartId);
+    for (size_t t = 0; t < map.label.size(); ++t)
+    {
+      label->InsertNextValue(map.label[t]);
+      chart->InsertNextValue(map.chart[t]);
+    }
+    out->GetCellData()->AddArray(label);
+    out->GetCellData()->AddArray(chart);
+    out->GetCellData()->SetActiveScalars(A::ChartId);
+    vtkFieldData* fd = out->GetFieldData();
+    PolycubeVTK::AddFieldInts(fd, A::NumberOfCharts, { map.charts });
+    PolycubeVTK::AddFieldInts(fd, A::NumberOfCorners, { map.corners });
+    PolycubeVTK::AddFieldInts(fd, A::NumberOfRepairs, { static_cast<int>(map.repairs.size()) });
+    PolycubeVTK::AddFieldInts(fd, A::FlippedTriangles, { map.flipped });
+    PolycubeVTK::AddFieldInts(fd, A::SplitEdges, { map.splitEdges });
+    PolycubeVTK::AddFieldDouble(fd, A::AreaDistortionMean, map.distortion.areaMean);
+    PolycubeVTK::AddFieldDouble(fd, A::AreaDistortionMax, map.distortion.areaMax);
+    PolycubeVTK::AddFieldDouble(fd, A::AngleDistortionMean, map.distortion.angleMean);
+    PolycubeVTK::AddFieldDouble(fd, A::AngleDistortionMax, map.distortion.angleMax);
+    vtkNew<vtkStringArray> repairs;
+    repairs->SetName(A::MapRepairs);
+    for (const auto& r : map.repairs)
+      repairs->InsertNextValue(r);
+    fd->AddArray(repairs);
+  }
+  if (ignored > 0)
+    vtkWarningMacro(<< ignored << " vertex and line cells of the input were ignored");
+}

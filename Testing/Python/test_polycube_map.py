@@ -1,0 +1,114 @@
+"""vtkPolycubeMap from Python: an ordinary closed mesh becomes a polycube with its own points and triangles,
+the chain runs on it and LayoutTransfer carries the layout back onto the mesh; bad meshes are errors."""
+import os
+import unittest
+
+from polycube_testing import MESH_DIR, ErrorCatcher
+from polycubelayout import PolycubeLayoutFilters, chain, vtkLayoutTransfer, vtkPolycubeMap
+from polycubelayout import arraynames as names
+from polycubelayout.io import surface_reader
+from vtkmodules.vtkFiltersSources import vtkCubeSource, vtkSphereSource
+from vtkmodules.vtkFiltersCore import vtkAppendPolyData, vtkTriangleFilter
+
+
+def mapped(source_port, **properties):
+    f = vtkPolycubeMap()
+    for key, value in properties.items():
+        getattr(f, "Set" + key)(value)
+    f.SetInputConnection(source_port)
+    errors = ErrorCatcher(f)
+    f.Update()
+    return f, errors.errors
+
+
+def field(data, name):
+    return data.GetFieldData().GetAbstractArray(name).GetValue(0)
+
+
+class PolycubeMapTest(unittest.TestCase):
+    def check_map(self, f):
+        polycube, model = f.GetOutput(0), f.GetOutput(1)
+        self.assertEqual(polycube.GetNumberOfPoints(), model.GetNumberOfPoints())
+        self.assertEqual(polycube.GetNumberOfCells(), model.GetNumberOfCells())
+        labels = polycube.GetCellData().GetArray(names.ChartLabel)
+        for c in range(polycube.GetNumberOfCells()):
+            ids = polycube.GetCell(c).GetPointIds()
+            self.assertEqual([model.GetCell(c).GetPointId(k) for k in range(3)], [ids.GetId(k) for k in range(3)])
+            axis = labels.GetValue(c) // 2
+            values = {polycube.GetPoint(ids.GetId(k))[axis] for k in range(3)}
+            self.assertEqual(len(values), 1, c)  # one plane, bit for bit
+        for out in (polycube, model):
+            self.assertEqual(field(out, names.FlippedTriangles), 0)
+            self.assertGreaterEqual(field(out, names.AreaDistortionMean), 1.0)
+            self.assertGreaterEqual(field(out, names.AngleDistortionMax), field(out, names.AngleDistortionMean))
+
+    def test_a_sphere_maps_to_six_charts(self):
+        sphere = vtkSphereSource()
+        sphere.SetThetaResolution(32)
+        sphere.SetPhiResolution(32)
+        f, errors = mapped(sphere.GetOutputPort())
+        self.assertEqual(errors, [])
+        self.check_map(f)
+        polycube = f.GetOutput(0)
+        self.assertEqual((field(polycube, names.NumberOfCharts), field(polycube, names.NumberOfCorners)), (6, 8))
+        labels = polycube.GetCellData().GetArray(names.ChartLabel)
+        self.assertEqual({labels.GetValue(c) for c in range(polycube.GetNumberOfCells())}, set(range(6)))
+        extract = PolycubeLayoutFilters.vtkPolycubeExtract()
+        extract.SetInputConnection(f.GetOutputPort(0))
+        extract_errors = ErrorCatcher(extract)
+        extract.Update()
+        self.assertEqual(extract_errors.errors, [])
+        self.assertEqual(extract.GetOutput(0).GetFieldData().GetArray(names.FaceLabels).GetNumberOfTuples(), 6)
+
+    def test_the_chain_from_a_mesh_puts_the_layout_on_it(self):
+        # The handle mesh: map, then the default chain on the polycube, then the layout carried to the model.
+        reader = surface_reader(os.path.join(MESH_DIR, "handle.off"))
+        f, errors = mapped(reader.GetOutputPort())
+        self.assertEqual(errors, [])
+        self.check_map(f)
+        stages = chain.connect_algorithms(f.GetOutputPort(0), PolycubeLayoutFilters)
+        transfer = vtkLayoutTransfer()
+        transfer.SetInputConnection(stages["QuadGrid"].GetOutputPort(0))
+        transfer.SetModelConnection(f.GetOutputPort(1))
+        transfer.SetPolycubeSurfaceConnection(stages["PolycubeExtract"].GetOutputPort(1))
+        transfer_errors = ErrorCatcher(transfer)
+        transfer.Update()
+        self.assertEqual(transfer_errors.errors, [])
+        on_model = transfer.GetOutput(0)
+        self.assertEqual(field(on_model, names.NumberOfPatches),
+                         field(stages["QuadGrid"].GetOutput(0), names.NumberOfPatches))
+        self.assertEqual(field(on_model, names.ModelUnlocatedPoints), 0)
+
+    def test_meshes_it_cannot_map_are_errors_naming_why(self):
+        open_mesh = vtkSphereSource()
+        open_mesh.SetStartTheta(10)  # a wedge cut away: open
+        cube = vtkCubeSource()  # quads
+        two = vtkAppendPolyData()
+        first, second = vtkSphereSource(), vtkSphereSource()
+        second.SetCenter(3, 0, 0)
+        two.AddInputConnection(first.GetOutputPort())
+        two.AddInputConnection(second.GetOutputPort())
+        plain = vtkSphereSource()  # kept alive: a port does not hold its algorithm
+        triangulated_cube = vtkTriangleFilter()
+        triangulated_cube.SetInputConnection(cube.GetOutputPort())
+        cases = [(open_mesh.GetOutputPort(), {}, "open"),
+                 (cube.GetOutputPort(), {}, "triangulate"),
+                 (two.GetOutputPort(), {}, "more than one connected component"),
+                 (plain.GetOutputPort(), {"Fidelity": 0.0}, "Fidelity must be in"),
+                 (plain.GetOutputPort(), {"RepairRounds": -1}, "RepairRounds must be in")]
+        for port, properties, message in cases:
+            f, errors = mapped(port, **properties)
+            self.assertTrue(any(message in e for e in errors), (message, errors))
+            self.assertEqual(f.GetOutput(0).GetNumberOfPoints(), 0, message)  # nothing half-valid
+            self.assertEqual(f.GetOutput(1).GetNumberOfPoints(), 0, message)
+        # vtkCubeSource's faces do not share their points: the exact duplicates are merged, and said so.
+        f, errors = mapped(triangulated_cube.GetOutputPort())
+        self.assertEqual(errors, [])
+        self.check_map(f)
+        repairs = f.GetOutput(0).GetFieldData().GetAbstractArray(names.MapRepairs)
+        self.assertIn("16 duplicate points merged", repairs.GetValue(0))
+        self.assertEqual(f.GetOutput(0).GetNumberOfPoints(), 8)
+
+
+if __name__ == "__main__":
+    unittest.main(verbosity=2)
