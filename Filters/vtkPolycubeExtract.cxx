@@ -40,6 +40,11 @@ polycubeDefineRangeMacro(vtkPolycubeExtract, PlanarityTolerance, polycube::Extra
 polycubeDefineRangeMacro(vtkPolycubeExtract, GridSpacing, polycube::GridRange::spacing);
 polycubeDefineRangeMacro(vtkPolycubeExtract, GridResolution, polycube::GridRange::resolution);
 
+bool vtkPolycubeExtract::IsAxisAligned(vtkPolyData* surface, double angleToleranceDegrees)
+{
+  return surface && polycube::IsAxisAligned(PolycubeVTK::ToSurfaceMesh(surface, nullptr), angleToleranceDegrees);
+}
+
 void vtkPolycubeExtract::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);

@@ -23,6 +23,8 @@
 #include "PolycubeLayoutFiltersModule.h"
 #include "vtkPolycubeAlgorithm.h"
 
+class vtkPolyData;
+
 class POLYCUBELAYOUTFILTERS_EXPORT vtkPolycubeExtract : public vtkPolycubeAlgorithm
 {
 public:
@@ -38,6 +40,10 @@ public:
   static double GetAngleToleranceMinValue();
   static double GetAngleToleranceMaxValue();
   ///@}
+
+  /// Whether every cell normal of `surface` is within `angleToleranceDegrees` of an axis: a polycube as
+  /// it is, or (false) an ordinary mesh for vtkPolycubeMap. The command line decides with it.
+  static bool IsAxisAligned(vtkPolyData* surface, double angleToleranceDegrees);
 
   ///@{
   /// Points closer than this fraction of the bounding-box diagonal are merged. Range [0, 0.1]; default 1e-6.

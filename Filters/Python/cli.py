@@ -21,8 +21,9 @@ from . import outputs, pipeline
 OUTPUTS = ("optimized_polycube.obj and .vtp, quadmesh.obj (one group per patch) and .vtp, separatrices.vtp, "
            "hexmesh.vtu and hexmesh.mesh (MEDIT) with hex_blocks.vtu and hex_singular_edges.vtp, report.json, "
            "report.md, before.png, after.png, after_hex.png, the input's structure and layout (input_*.vtp), "
-           "the first step's pairs and dummies (first_step_*.vtp); with --original also quadmesh_on_original.obj "
-           "and .vtp, separatrices_on_original.vtp, after_original.png")
+           "the first step's pairs and dummies (first_step_*.vtp); for an ordinary mesh (mapped) or with --original "
+           "also quadmesh_on_original.obj and .vtp, separatrices_on_original.vtp, after_original.png, and for a "
+           "mapped mesh polycube.obj and original.obj")
 
 # Options of the thesis method alone (--method thesis): given with plane merging they are a usage error,
 # as --max-distance is with the thesis method. (option, Parameters field or None)
@@ -41,7 +42,8 @@ def parse_arguments(argv):
         epilog="With no INPUT, runs on the bundled Data/bunny_polycube.obj. Outputs: " + OUTPUTS + ". "
                "Options marked (thesis) apply to --method thesis only.")
     p.add_argument("input", nargs="?", default=os.environ.get("POLYCUBE_DEFAULT_INPUT"),
-                   help="polycube surface (OBJ, PLY, STL, VTP, VTK or OFF); any closed mesh with --voxelize")
+                   help="a polycube surface, or any closed triangle mesh, which is mapped to a polycube first and "
+                        "gets the layout on itself (OBJ, PLY, STL, VTP, VTK or OFF)")
     p.add_argument("-o", "--output", default="out", metavar="DIR",
                    help="output folder, made if missing (default: %(default)s)")
     p.add_argument("--method", choices=sorted(pipeline.METHODS), default=d.method_name,
@@ -81,6 +83,12 @@ def parse_arguments(argv):
     p.add_argument("--count-only", action="store_true",
                    help="only count the input's own layout (patches, singular vertices, corners), from its faces "
                         "and planes without building quads: any size; writes report.json and the separatrices")
+    p.add_argument("--fidelity", type=float, default=d.fidelity,
+                   help="an ordinary mesh's polycube map (vtkPolycubeMap): weight of each triangle's distance from "
+                        "its chart's axis (default %(default)g)")
+    p.add_argument("--compactness", type=float, default=d.compactness,
+                   help="the same map: weight of the chart boundaries, less along sharp features (default "
+                        "%(default)g)")
     p.add_argument("--voxelize", type=int, default=d.voxelize, metavar="N",
                    help="make a polycube of any closed mesh first: N voxels along its longest side "
                         "(vtkVoxelPolycube; the report gives the distances from the mesh; default: the input is a "
@@ -160,7 +168,8 @@ def parameters_of(args):
                                angle_tolerance=args.angle_tolerance, time_limit=args.time_limit,
                                node_limit=given(args.node_limit, d.node_limit),
                                keep_fewer_patches=not args.keep_optimized, voxelize=args.voxelize,
-                               plane_jitter=args.plane_jitter, seed=args.seed, hex=not args.no_hex)
+                               plane_jitter=args.plane_jitter, seed=args.seed, hex=not args.no_hex,
+                               fidelity=args.fidelity, compactness=args.compactness)
 
 
 def staging_folder(output):

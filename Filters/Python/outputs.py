@@ -38,6 +38,11 @@ def write_outputs(result, folder, pictures=True, log=print):
         io.write_medit(result.hexmesh, out("hexmesh.mesh"))
         io.write_vtu(result.hex_blocks, out("hex_blocks.vtu"))
         io.write_vtp(result.hex_singular_edges, out("hex_singular_edges.vtp"))
+    if result.map_polycube is not None:  # the polycube map of the user's mesh, same points and triangles
+        io.write_obj(result.map_polycube, out("polycube.obj"), group_array=None)
+        io.write_obj(result.map_model, out("original.obj"), group_array=None)
+        io.write_vtp(result.map_polycube, out("polycube.vtp"))
+        io.write_vtp(result.map_model, out("original.vtp"))
     if result.quadmesh_on_original is not None:
         io.write_vtp(result.quadmesh_on_original, out("quadmesh_on_original.vtp"))
         io.write_obj(result.quadmesh_on_original, out("quadmesh_on_original.obj"))

@@ -64,6 +64,11 @@ class Parameters:
     plane_jitter: float = _default("vtkVoxelPolycube", "PlaneJitter")  # with voxelize: voxels
     seed: int = _default("vtkVoxelPolycube", "RandomSeed")  # with voxelize: of the plane offsets
     hex: bool = True  # the output's hex mesh and the hex blocks before and after (vtkHexGrid)
+    # An input that is not a polycube (a cell normal off every axis) is mapped first (vtkPolycubeMap) and the
+    # layout carried back onto it; False: never (the input must be a polycube)
+    map: bool = True
+    fidelity: float = _default("vtkPolycubeMap", "Fidelity")
+    compactness: float = _default("vtkPolycubeMap", "Compactness")
 
     @property
     def method_name(self):
@@ -88,8 +93,10 @@ class RunResult:
     hexmesh: Any = None       # the output's hex mesh (HexGrid), its singular edges and blocks
     hex_singular_edges: Any = None
     hex_blocks: Any = None
-    quadmesh_on_original: Any = None  # the layout carried to --original (LayoutTransfer)
+    quadmesh_on_original: Any = None  # the layout carried to --original or the mapped mesh (LayoutTransfer)
     separatrices_on_original: Any = None
+    map_polycube: Any = None  # with a polycube map: its polycube (vtkPolycubeMap port 0) and model (port 1)
+    map_model: Any = None
     keep: tuple = ()          # the algorithms the data belong to, kept alive
 
 
@@ -163,12 +170,17 @@ class _Run:
         self.params, self.log = params, log
         self.timings, self.facts = {}, {}
         self.mesh = None  # the user's mesh when it was voxelized (its reader)
+        self.map = None   # the polycube map of the user's mesh (vtkPolycubeMap), when it was mapped
 
     def all(self, input_path, models_dir, original=None):
         if original is not None and self.params.voxelize:
             raise PipelineError("--original needs the polycube map's own polycube (same vertices as the model); a "
                                 "voxel polycube (--voxelize) has none")
         source = self.polycube_source(input_path)
+        if original is not None and self.map is not None:
+            raise PipelineError("--original gives the model of a polycube, but '%s' is not a polycube (a cell "
+                                "normal is off every axis): give the polycube as INPUT, or the mesh alone to "
+                                "have it mapped" % input_path)
         stages = chain.connect_algorithms(source.GetOutputPort(), F, self.params)
         structure = self.extract(stages["PolycubeExtract"])
         model = self.read_original(original, stages["PolycubeExtract"]) if original is not None else None
@@ -181,8 +193,13 @@ class _Run:
         if self.mesh is not None:
             report.update(self.from_mesh(input_path, source, stages["AlignmentSolve"]))
         self.log(reporting.summary(report))
+        if self.map is not None:
+            report["polycube_map"] = reporting.map_report(self.map, self.timings["map"])
         hexes = self.hex_layouts(stages, report) if self.params.hex else None
-        transfer = self.on_original(original, model, stages, report) if model is not None else None
+        if self.map is not None:  # the layout on the user's own mesh: the map's model
+            transfer = self.on_original(input_path, self.map, stages, report, model_port=1)
+        else:
+            transfer = self.on_original(original, model, stages, report) if model is not None else None
         report["total_time_s"] = sum(self.timings.values())
         extract, voronoi, dummies, solve, layout = (stages[s] for s in chain.STAGE_NAMES)
         return RunResult(
@@ -195,6 +212,7 @@ class _Run:
             hex_blocks=hexes and hexes.GetOutputDataObject(2),
             quadmesh_on_original=transfer and transfer.GetOutput(0),
             separatrices_on_original=transfer and transfer.GetOutput(1),
+            map_polycube=self.map and self.map.GetOutput(0), map_model=self.map and self.map.GetOutput(1),
             keep=(source, self.mesh, input_layout, stages, watcher, transfer))
 
     def count(self, input_path):
@@ -207,6 +225,8 @@ class _Run:
         layout.SetInputConnection(extract.GetOutputPort(0))
         self.timings["input_layout"] = update(layout, "QuadGrid (input)", self.log)
         report = reporting.count_report(input_path, self.params, structure, layout.GetOutput(0), self.timings)
+        if self.map is not None:
+            report["polycube_map"] = reporting.map_report(self.map, self.timings["map"])
         if self.mesh is not None:
             report.update(self.from_mesh(input_path, source, None))
         self.log("input layout: %d patches, %d singular vertices, %d corners" % (
@@ -215,9 +235,13 @@ class _Run:
                            keep=(source, self.mesh, extract, layout))
 
     def polycube_source(self, input_path):
-        """The input, or (voxelize > 0) the voxel polycube made of it."""
+        """The input; (voxelize > 0) the voxel polycube made of it; or, for an ordinary mesh (a cell normal off
+        every axis), its polycube map."""
         reader = self.read(input_path)
         if not self.params.voxelize:
+            if self.params.map and not F.vtkPolycubeExtract.IsAxisAligned(reader.GetOutput(),
+                                                                        self.params.angle_tolerance):
+                return self.polycube_map(reader)
             return reader
         self.mesh = reader
         voxel = F.vtkVoxelPolycube()
@@ -230,6 +254,32 @@ class _Run:
             self.params.voxelize, self.params.plane_jitter, self.params.seed, voxel.GetOutput().GetNumberOfCells(),
             self.timings["voxelize"]))
         return voxel
+
+    def polycube_map(self, reader):
+        """vtkPolycubeMap of the user's mesh: its port 0 is the chain's input, its port 1 the model the layout
+        is carried to."""
+        self.log("polycube map: %d cells, not a polycube: mapping it (Fidelity %g, Compactness %g)..." % (
+            reader.GetOutput().GetNumberOfCells(), self.params.fidelity, self.params.compactness))
+        mapping = F.vtkPolycubeMap()
+        mapping.SetInputConnection(reader.GetOutputPort())
+        mapping.SetFidelity(self.params.fidelity)
+        mapping.SetCompactness(self.params.compactness)
+        _watch_progress(mapping, self.log)
+        try:
+            self.timings["map"] = update(mapping, "PolycubeMap", self.log)
+        except PipelineError as e:
+            raise PipelineError("%s (--voxelize N makes a polycube of any closed mesh instead)" % e)
+        mapping._reader = reader  # keep the reader alive
+        self.map = mapping
+        facts = reporting.map_report(mapping, self.timings["map"])
+        self.log("polycube map: %d charts, %d corners, %d repairs, %d flipped; distortion area %.3f mean, %.3f max, "
+                 "angle %.3f mean, %.3f max (%.3f s)" % (
+                     facts["charts"], facts["corners"], len(facts["repairs"]), facts["flipped"],
+                     facts["area_distortion"]["mean"], facts["area_distortion"]["max"],
+                     facts["angle_distortion"]["mean"], facts["angle_distortion"]["max"], facts["time_s"]))
+        for repair in facts["repairs"]:
+            self.log("  repair: " + repair)
+        return mapping
 
     def read(self, input_path):
         if os.path.isdir(input_path):
@@ -282,8 +332,8 @@ class _Run:
         except PipelineError as e:
             if self.params.voxelize:
                 raise
-            raise PipelineError("%s (if the input is an ordinary closed mesh rather than a polycube, --voxelize N "
-                                "makes a polycube of it first: N voxels along its longest side)" % e)
+            raise PipelineError("%s (its cells are all axis-aligned, so it was read as a polycube; --voxelize N makes "
+                                "a polycube of any closed mesh: N voxels along its longest side)" % e)
         structure = extract.GetOutput(0)
         self.facts["corners"] = structure.GetNumberOfPoints()
         self.log("extract: %d corners, %d edges, %d faces, genus %d, grid spacing %g (%.3f s)" % (
@@ -390,13 +440,14 @@ class _Run:
                 "the polycube was made from?" % (data.GetNumberOfPoints(), model_cells, points, cells, original))
         return model
 
-    def on_original(self, original, model, stages, report):
-        """The output layout carried to the model (vtkLayoutTransfer); adds its counts to the report."""
+    def on_original(self, original, model, stages, report, model_port=0):
+        """The output layout carried to the model (vtkLayoutTransfer; the model is `model`'s output
+        `model_port`); adds its counts to the report."""
         transfer = F.vtkLayoutTransfer()
         transfer.SetInputConnection(stages["QuadGrid"].GetOutputPort(0))
-        transfer.SetModelConnection(model.GetOutputPort())
+        transfer.SetModelConnection(model.GetOutputPort(model_port))
         transfer.SetPolycubeSurfaceConnection(stages["PolycubeExtract"].GetOutputPort(1))
-        self.timings["original"] += update(transfer, "LayoutTransfer", self.log)
+        self.timings["original"] = self.timings.get("original", 0.0) + update(transfer, "LayoutTransfer", self.log)
         transfer._model = model  # keep the reader alive
         report.update(reporting.original_report(original, transfer.GetOutput(0)))
         self.log("on the original: %d patches, %d singular vertices (%.3f s)" % (

@@ -114,6 +114,26 @@ def count_report(input_path, params, structure, counted, timings):
     }
 
 
+def map_report(mapping, seconds):
+    """report.json's `polycube_map`: what vtkPolycubeMap made of the user's mesh."""
+    polycube = mapping.GetOutput(0)
+    repairs = polycube.GetFieldData().GetAbstractArray(names.MapRepairs)
+    return {
+        "charts": field(polycube, names.NumberOfCharts),
+        "corners": field(polycube, names.NumberOfCorners),
+        "repairs": [repairs.GetValue(i) for i in range(repairs.GetNumberOfValues())],
+        "flipped": field(polycube, names.FlippedTriangles),
+        "split_edges": field(polycube, names.SplitEdges),
+        "area_distortion": {"mean": field(polycube, names.AreaDistortionMean),
+                            "max": field(polycube, names.AreaDistortionMax)},
+        "angle_distortion": {"mean": field(polycube, names.AngleDistortionMean),
+                             "max": field(polycube, names.AngleDistortionMax)},
+        "triangles_in": mapping.GetInput().GetNumberOfCells(),
+        "triangles_out": polycube.GetNumberOfCells(),
+        "time_s": seconds,
+    }
+
+
 def original_report(original, mapped):
     """The keys of the layout on --original (LayoutTransfer's output)."""
     return {"original": os.path.abspath(original),
@@ -153,6 +173,15 @@ def summary(report):
 def _input_lines(report):
     """Where the input came from: the file, and with --voxelize what the voxel polycube is."""
     lines = ["Input: `%s`" % report["input"]]
+    mapped = report.get("polycube_map")
+    if mapped is not None:
+        lines += ["", "The input is an ordinary mesh, mapped to a polycube (`polycube.obj`; the mesh after the map's "
+                  "splits: `original.obj`): %d charts, %d corners, %d repairs, %d flipped triangles; distortion: "
+                  "area %.3f mean, %.3f max; angle %.3f mean, %.3f max. The layout below is computed on that "
+                  "polycube and carried onto the mesh (`quadmesh_on_original.obj`); its distances are the "
+                  "polycube's." % (mapped["charts"], mapped["corners"], len(mapped["repairs"]), mapped["flipped"],
+                                   mapped["area_distortion"]["mean"], mapped["area_distortion"]["max"],
+                                   mapped["angle_distortion"]["mean"], mapped["angle_distortion"]["max"])]
     voxel = report.get("voxelized")
     if voxel is not None:
         lines += ["", "The input is an ordinary mesh, voxelized (`--voxelize %d`, plane jitter %g, seed %d): the "

@@ -34,6 +34,11 @@ EXPECTED = {
 }
 
 
+# The command line maps a mesh whose cells are not all axis-aligned (vtkPolycubeMap) instead of extracting it:
+# there the map's own check speaks.
+COMMAND_LINE = dict(EXPECTED, **{"off_axis_10_degrees.obj": "the polycube map takes triangles"})
+
+
 class BadInputs(unittest.TestCase):
     def test_every_file_is_listed(self):
         files = sorted(f for f in os.listdir(BAD) if not f.endswith(".py") and not f.endswith(".md"))
@@ -53,7 +58,7 @@ class BadInputs(unittest.TestCase):
             self.assertEqual(extract.GetOutput(1).GetNumberOfPoints(), 0, name)
 
     def test_command_line_exit_status_and_nothing_written(self):
-        for name, text in EXPECTED.items():
+        for name, text in COMMAND_LINE.items():
             with tempfile.TemporaryDirectory() as tmp:
                 out = os.path.join(tmp, "out")
                 r = subprocess.run([CLI, os.path.join(BAD, name), "-o", out, "--no-pictures"],

@@ -240,6 +240,40 @@ class CommandLineTest(unittest.TestCase):
             self.assertNotIn("input_quadmesh.vtp", os.listdir(tmp))
             self.assertIn("input_separatrices.vtp", os.listdir(tmp))
 
+    def test_an_ordinary_mesh_is_mapped_and_gets_the_layout_on_itself(self):
+        # CGAL's handle mesh: the polycube map, the chain on its polycube, the layout carried onto the mesh.
+        with tempfile.TemporaryDirectory() as tmp:
+            out = os.path.join(tmp, "out")
+            r = run(os.path.join(MESH_DIR, "handle.off"), "-o", out, "--no-pictures", "--no-hex")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertIn("polycube map: 2326 cells, not a polycube: mapping it", r.stdout)
+            self.assertIn("0 flipped; distortion area", r.stdout)
+            with open(os.path.join(out, "report.json")) as f:
+                report = json.load(f)
+            mapped = report["polycube_map"]
+            for key in ("charts", "corners", "repairs", "flipped", "area_distortion", "angle_distortion",
+                        "triangles_in", "triangles_out", "time_s"):
+                self.assertIn(key, mapped)
+            self.assertEqual((mapped["flipped"], mapped["triangles_in"]), (0, 2326))
+            self.assertGreaterEqual(mapped["area_distortion"]["max"], mapped["area_distortion"]["mean"])
+            self.assertEqual(report["original_patches"], report["output_patches"])
+            self.assertEqual(report["original_unlocated_points"], 0)
+            self.assertEqual(report["faces"], mapped["charts"])
+            for name in ("polycube.obj", "original.obj", "quadmesh_on_original.obj", "quadmesh_on_original.vtp",
+                         "separatrices_on_original.vtp"):
+                self.assertGreater(os.path.getsize(os.path.join(out, name)), 0, name)
+            with open(os.path.join(out, "polycube.obj")) as f:
+                polycube_vertices = sum(1 for line in f if line.startswith("v "))
+            with open(os.path.join(out, "original.obj")) as f:
+                self.assertEqual(sum(1 for line in f if line.startswith("v ")), polycube_vertices)
+            with open(os.path.join(out, "report.md")) as f:
+                self.assertIn("mapped to a polycube", f.read())
+            # --original names the model of a polycube: with a mesh as INPUT it is a mistake, said so.
+            r = run(os.path.join(MESH_DIR, "handle.off"), "-o", os.path.join(tmp, "o"), "--original",
+                    os.path.join(MESH_DIR, "handle.off"), "--no-pictures")
+            self.assertEqual(r.returncode, 1)
+            self.assertIn("is not a polycube", r.stderr)
+
     def test_count_only(self):
         with tempfile.TemporaryDirectory() as tmp:
             out = os.path.join(tmp, "out")
@@ -256,9 +290,16 @@ class CommandLineTest(unittest.TestCase):
         with tempfile.TemporaryDirectory() as tmp:
             out = os.path.join(tmp, "out")
             mesh = os.path.join(MESH_DIR, "fandisk.off")
-            r = run(mesh, "-o", out, "--no-pictures")
+            # A mesh the polycube map cannot do (a tetrahedron: no labeling of four triangles is a
+            # polycube's): the map's reason, and the other way in.
+            tetrahedron = os.path.join(tmp, "tetrahedron.obj")
+            with open(tetrahedron, "w") as f:
+                f.write("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n")
+            r = run(tetrahedron, "-o", out, "--no-pictures")
             self.assertEqual(r.returncode, 1)
-            self.assertIn("--voxelize N makes a polycube of it first", r.stderr)
+            self.assertIn("PolycubeMap: no polycube map: the charts cannot be made a polycube's", r.stderr)
+            self.assertIn("--voxelize N makes a polycube of any closed mesh instead", r.stderr)
+            self.assertFalse(os.path.exists(out))
             r = run(mesh, "--voxelize", "8", "--plane-jitter", "0.2", "--seed", "3", "--count-only", "-o", out)
             self.assertEqual(r.returncode, 0, r.stderr)
             self.assertIn("voxelize: 8 voxels along the longest side, plane jitter 0.2 (seed 3)", r.stdout)

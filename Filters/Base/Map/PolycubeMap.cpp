@@ -83,16 +83,16 @@ PolycubeMapResult MapToPolycube(const SurfaceMesh& input, const PolycubeMapOptio
   PolycubeMapResult result;
   if (input.polygons.empty())
     throw InputError("the mesh is empty: no triangles");
-  for (size_t t = 0; t < input.polygons.size(); ++t)
-    if (input.polygons[t].size() != 3)
-      throw InputError(Message("cell ", t, " has ", input.polygons[t].size(), " points: the polycube map takes "
-        "triangles (triangulate the mesh first)"));
   CleanReport clean;
   SurfaceMesh mesh = CleanSurface(input, 0.0, &clean); // exact duplicates only: the surface is the user's
   if (clean.mergedPoints > 0 || clean.droppedDegenerateCells > 0 || clean.unusedPoints > 0)
     result.repairs.push_back(Message("input: ", clean.mergedPoints, " duplicate points merged, ",
       clean.droppedDegenerateCells, " degenerate triangles and ", clean.unusedPoints, " unused points dropped"));
   CheckClosedManifold(mesh, &clean); // closed, manifold, one piece, consistently oriented
+  for (size_t t = 0; t < mesh.polygons.size(); ++t)
+    if (mesh.polygons[t].size() != 3)
+      throw InputError(Message("cell ", clean.sourceCell.empty() ? t : clean.sourceCell[t], " has ",
+        mesh.polygons[t].size(), " points: the polycube map takes triangles (triangulate the mesh first)"));
   if (SignedVolume(mesh) < 0)
   {
     FlipOrientation(mesh);

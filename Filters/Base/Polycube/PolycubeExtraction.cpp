@@ -628,6 +628,19 @@ private:
 
 } // namespace
 
+bool IsAxisAligned(const SurfaceMesh& surface, double angleToleranceDegrees)
+{
+  const double cosine = std::cos(angleToleranceDegrees * 3.14159265358979323846 / 180.0);
+  for (size_t c = 0; c < surface.polygons.size(); ++c)
+  {
+    const Vec3 n = PolygonAreaNormal(surface, static_cast<int>(c));
+    const double length = Norm(n);
+    if (length > 0 && std::max({ std::abs(n[0]), std::abs(n[1]), std::abs(n[2]) }) < cosine * length)
+      return false;
+  }
+  return true;
+}
+
 ExtractionResult ExtractPolycube(const SurfaceMesh& input, const ExtractionOptions& options)
 {
   ExtractionResult result;

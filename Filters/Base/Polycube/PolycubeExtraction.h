@@ -39,6 +39,11 @@ struct ExtractionResult
   std::vector<std::string> warnings;
 };
 
+// Whether every cell's normal (Newell's) is within `angleToleranceDegrees` of an axis: the surface can be a
+// polycube as it is (PolycubeExtract decides), or it is an ordinary mesh (a polycube map makes one of it).
+// Cells without area do not count.
+bool IsAxisAligned(const SurfaceMesh& surface, double angleToleranceDegrees);
+
 // Throws InputError naming what is wrong and where when the input is not a valid polycube.
 ExtractionResult ExtractPolycube(const SurfaceMesh& input, const ExtractionOptions& options);
 
