@@ -3,5 +3,5 @@
 polycube_add_base_library(Map
   SOURCES ChartLabeling.cpp ChartLayout.cpp LabelingRepair.cpp PolycubeDeformation.cpp Untangle.cpp
     PolycubeMap.cpp
-  DEPENDS PolycubeBase::Mesh
+  DEPENDS PolycubeBase::Polycube
   PRIVATE_DEPENDS CGAL::CGAL Eigen3::Eigen)

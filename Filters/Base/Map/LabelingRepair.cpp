@@ -37,12 +37,24 @@ int ChartAtFault(const LabelingDefect& defect, const std::vector<int>& size,
 }
 } // namespace
 
+bool ForbidChartLabel(const Charts& charts, int chart, ForbiddenLabels& forbidden)
+{
+  bool left = true;
+  for (size_t t = 0; t < charts.chartOf.size(); ++t)
+    if (charts.chartOf[t] == chart)
+    {
+      forbidden[t][charts.label[chart]] = true;
+      left = left && !std::all_of(forbidden[t].begin(), forbidden[t].end(), [](bool f) { return f; });
+    }
+  return left;
+}
+
 RepairedLabeling RepairLabeling(const SurfaceMesh& mesh, const EdgeAdjacency& adjacency,
   const LabelingOptions& options, const ChartLabeling& start, int maxRounds)
 {
   RepairedLabeling result;
   result.labeling = start;
-  std::vector<std::array<bool, kChartLabels>> forbidden(mesh.polygons.size());
+  ForbiddenLabels forbidden(mesh.polygons.size());
   for (auto& f : forbidden)
     f.fill(false);
   for (int round = 1;; ++round)
@@ -73,12 +85,9 @@ RepairedLabeling RepairLabeling(const SurfaceMesh& mesh, const EdgeAdjacency& ad
       result.repairs.push_back({ round, chart, charts.label[chart], size[chart], defect.what });
     }
     bool exhausted = false;
-    for (size_t t = 0; t < mesh.polygons.size(); ++t)
-      if (blamed[charts.chartOf[t]])
-      {
-        forbidden[t][charts.label[charts.chartOf[t]]] = true;
-        exhausted = exhausted || std::all_of(forbidden[t].begin(), forbidden[t].end(), [](bool f) { return f; });
-      }
+    for (int c = 0; c < static_cast<int>(charts.label.size()); ++c)
+      if (blamed[c])
+        exhausted = !ForbidChartLabel(charts, c, forbidden) || exhausted;
     if (exhausted)
       return result; // some triangle has no label left: what remains cannot be repaired this way
     result.labeling = LabelCharts(mesh, adjacency, options, &forbidden);

@@ -36,8 +36,14 @@ struct RepairedLabeling
                                          // when the labeling is valid
 };
 
+// The labels forbidden per triangle so far (LabelCharts' `forbidden`).
+using ForbiddenLabels = std::vector<std::array<bool, kChartLabels>>;
+
 // From `start` (usually LabelCharts' result for the same mesh and options).
 RepairedLabeling RepairLabeling(const SurfaceMesh& triangles, const EdgeAdjacency& adjacency,
   const LabelingOptions& options, const ChartLabeling& start, int maxRounds = kDefaultRepairRounds);
+
+// Forbids `chart`'s label on its triangles (charts of `charts`); false when a triangle then has no label left.
+bool ForbidChartLabel(const Charts& charts, int chart, ForbiddenLabels& forbidden);
 
 } // namespace polycube

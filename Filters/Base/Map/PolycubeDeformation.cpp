@@ -166,7 +166,6 @@ std::vector<double> OrderedPlanes(const SurfaceMesh& mesh, const Charts& charts,
   for (int k = 0; k < n; ++k)
     plane[k] = count[k] > 0 ? plane[k] / count[k] : 0.0;
   std::vector<std::vector<int>> above(n); // above[i]: the planes that must lie gap beyond plane i
-  std::vector<int> chartOfRow;
   std::vector<int> indegree(n, 0);
   for (size_t k = 0; k < charts.segments.size(); ++k)
   {
@@ -179,11 +178,10 @@ std::vector<double> OrderedPlanes(const SurfaceMesh& mesh, const Charts& charts,
     const int d = direction[k];
     const int low = d >= 0 ? classOf[axis][a] : classOf[axis][b], high = d >= 0 ? classOf[axis][b] : classOf[axis][a];
     if (low == high)
-      throw InputError(Message("the boundary of charts ", s.chart, " and ", s.other, " would have no length: its ",
-        "two ends are on one ", AxisName(axis), " plane"));
+      throw PlacementError(Message("the boundary of charts ", s.chart, " and ", s.other, " would have no length: its ",
+        "two ends are on one ", AxisName(axis), " plane"), s.chart, s.other);
     above[low].push_back(high);
     ++indegree[high];
-    chartOfRow.push_back(s.chart);
   }
   std::vector<int> order;
   for (int k = 0; k < n; ++k)
@@ -194,8 +192,24 @@ std::vector<double> OrderedPlanes(const SurfaceMesh& mesh, const Charts& charts,
       if (--indegree[next] == 0)
         order.push_back(next);
   if (static_cast<int>(order.size()) != n)
-    throw InputError(Message("the charts ask their ", AxisName(axis), " planes to lie above each other in a cycle "
-      "(a global contradiction of the labeling; e.g. chart ", chartOfRow.empty() ? -1 : chartOfRow.front(), ")"));
+  {
+    // A segment both of whose planes are left over lies on a cycle or after one: name its charts.
+    std::vector<char> placed(n, 0);
+    for (int k : order)
+      placed[k] = 1;
+    int chart = -1, other = -1;
+    for (const ChartSegment& s : charts.segments)
+      if (3 - LabelAxis(charts.label[s.chart]) - LabelAxis(charts.label[s.other]) == axis &&
+        !placed[classOf[axis][s.vertices.front()]] && !placed[classOf[axis][s.vertices.back()]])
+      {
+        chart = s.chart;
+        other = s.other;
+        break;
+      }
+    throw PlacementError(Message("the charts ask their ", AxisName(axis), " planes to lie above each other in a "
+      "cycle (a global contradiction of the labeling), through the boundary of charts ", chart, " and ", other),
+      chart, other);
+  }
   for (int k : order)
     for (int next : above[k])
       plane[next] = std::max(plane[next], plane[k] + gap);

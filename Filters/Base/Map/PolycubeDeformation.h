@@ -18,6 +18,7 @@
 // polycube only when it is 0.
 #pragma once
 
+#include "Common/Error.h"
 #include "Mesh/SurfaceMesh.h"
 
 #include <vector>
@@ -36,6 +37,21 @@ struct PolycubeDeformation
   SurfaceMesh polycube;        // the same points and triangles, deformed
   int splitTriangles = 0;      // edges split at their midpoint (points added; each made two triangles four)
   int flipped = 0;             // triangles of `polycube` not facing their label's direction (or degenerate)
+};
+
+// A labeling whose charts the deformation cannot place: the boundary of `chart` and `other` (charts as
+// ComputeCharts numbers them on the labelled mesh) would have no length, or lies on a cycle of planes that
+// must each lie above the next. A repair can take a label away from one of the two.
+class PlacementError : public InputError
+{
+public:
+  PlacementError(const std::string& what, int chart, int other)
+    : InputError(what)
+    , chart(chart)
+    , other(other)
+  {
+  }
+  int chart, other;
 };
 
 // `triangles`: a closed triangle mesh; `labels`: one chart label (0..5) per triangle. Throws InputError on

@@ -3,6 +3,7 @@
 #include "Common/Error.h"
 #include "Map/ChartLayout.h"
 #include "Map/PolycubeDeformation.h"
+#include "Polycube/PolycubeExtraction.h"
 
 #include <algorithm>
 #include <cmath>
@@ -110,6 +111,8 @@ PolycubeMapResult MapToPolycube(const SurfaceMesh& input, const PolycubeMapOptio
       " repairs: ", repaired.remaining.front().what));
   report(0.5, Message("polycube map: ", repaired.charts.label.size(), " charts, ", repaired.repairs.size(),
     " repairs; deforming"));
+  // Taking labels away from the charts the deformation cannot place (PlacementError) or that keep folds
+  // was tried and made things worse on the polycube-eval meshes (BENCHMARKS.md): those are errors.
   PolycubeDeformation deformed = DeformToPolycube(mesh, repaired.labeling.label);
   if (deformed.flipped > 0)
   {
@@ -128,6 +131,16 @@ PolycubeMapResult MapToPolycube(const SurfaceMesh& input, const PolycubeMapOptio
   result.charts = static_cast<int>(charts.label.size());
   result.corners = static_cast<int>(charts.corners.size());
   result.distortion = MeasureDistortion(result.model, result.polycube);
+  // The final check: the polycube must be one (closed, manifold, axis-aligned, no fold, no
+  // self-intersection) as PolycubeExtract sees it.
+  try
+  {
+    ExtractPolycube(result.polycube, ExtractionOptions());
+  }
+  catch (const InputError& e)
+  {
+    throw InputError(Message("the map's polycube is not valid: ", e.what()));
+  }
   report(0.9, Message("polycube map: ", result.charts, " charts, ", result.corners, " corners, 0 flipped"));
   return result;
 }

@@ -1,0 +1,118 @@
+#!/usr/bin/python3
+"""Polycube-map benchmark: every mesh of ../shared/data/polycube-eval/ (its manifest's groups) and of
+../shared/data/meshes/, each through the whole command-line run from the mesh (vtkPolycubeMap, the default
+chain, the layout carried onto the mesh) in a child process of its own: triangles, charts, corners, repairs,
+valid or the error, flipped triangles, distortion, layout patches on the mesh, time, peak memory. Then the
+share of valid maps per group. Not a test: it prints figures (BENCHMARKS.md has a run and the machine).
+
+    ./benchmarks/map_benchmark.py [--timeout 300] [--only NAME[,NAME...]] [--json FILE]
+
+Needs a build (scripts/build.sh); runs in Debian's /usr/bin/python3 with the build's `polycubelayout`.
+"""
+import argparse
+import glob
+import json
+import os
+import resource
+import subprocess
+import sys
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+BUILD = os.environ.get("BUILD_DIR", os.path.join(ROOT, "build"))
+SHARED = os.environ.get("POLYCUBE_SHARED_DIR", os.path.join(ROOT, "..", "shared", "data"))
+sys.path[:0] = glob.glob(os.path.join(BUILD, "lib", "python3*", "site-packages"))
+
+
+def meshes():
+    """(group, name, path, genus) of every benchmark mesh."""
+    found = []
+    manifest = os.path.join(SHARED, "polycube-eval", "manifest.json")
+    if os.path.isfile(manifest):
+        with open(manifest) as f:
+            for entry in json.load(f)["files"]:
+                found.append((entry["category"], os.path.basename(entry["file"]),
+                              os.path.join(SHARED, "polycube-eval", entry["file"]), entry["genus"]))
+    for path in sorted(glob.glob(os.path.join(SHARED, "meshes", "*.off"))):
+        found.append(("cgal-meshes", os.path.basename(path), path, None))
+    return found
+
+
+def run_one(path):
+    """In the child: the whole run from the mesh; prints one JSON line of figures."""
+    from polycubelayout import pipeline
+    start = time.perf_counter()
+    figures = {}
+    try:
+        result = pipeline.run(path, pipeline.Parameters(hex=False), log=lambda *a: None)
+        report = result.report
+        mapped = report.get("polycube_map")
+        figures.update({"valid": mapped is not None and mapped["flipped"] == 0,
+                        "mapped": mapped is not None, "input_patches": report["input_patches"],
+                        "output_patches": report["output_patches"],
+                        "patches_on_mesh": report.get("original_patches"),
+                        "unlocated": report.get("original_unlocated_points")})
+        if mapped is not None:
+            figures.update({k: mapped[k] for k in ("charts", "corners", "flipped", "triangles_in", "triangles_out")})
+            figures["repairs"] = len(mapped["repairs"])
+            figures["area"] = mapped["area_distortion"]
+            figures["angle"] = mapped["angle_distortion"]
+            figures["map_s"] = mapped["time_s"]
+    except pipeline.PipelineError as e:
+        figures.update({"valid": False, "error": str(e)})
+    figures["total_s"] = time.perf_counter() - start
+    figures["peak_rss_mb"] = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
+    print("FIGURES " + json.dumps(figures), flush=True)
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p.add_argument("--timeout", type=float, default=300.0, help="seconds per mesh (default %(default)g)")
+    p.add_argument("--only", help="comma-separated mesh names")
+    p.add_argument("--json", help="also write every row to this file")
+    p.add_argument("--child", help=argparse.SUPPRESS)
+    args = p.parse_args()
+    if args.child:
+        run_one(args.child)
+        return 0
+    rows = []
+    only = set(args.only.split(",")) if args.only else None
+    print("| group | mesh | triangles | charts | corners | repairs | flipped | area mean/max | angle mean/max | "
+          "patches on mesh | time (s) | peak MB | result |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    for group, name, path, genus in meshes():
+        if only and name not in only:
+            continue
+        try:
+            child = subprocess.run([sys.executable, __file__, "--child", path], capture_output=True, text=True,
+                                   timeout=args.timeout, env=dict(os.environ, PYTHONPATH=os.pathsep.join(sys.path)))
+            line = [l for l in child.stdout.splitlines() if l.startswith("FIGURES ")]
+            f = json.loads(line[-1][8:]) if line else {"valid": False, "error": "crashed: " +
+                                                       (child.stderr.strip().splitlines() or ["?"])[-1]}
+        except subprocess.TimeoutExpired:
+            f = {"valid": False, "error": "no result in %g s" % args.timeout}
+        f.update({"group": group, "mesh": name, "genus": genus})
+        rows.append(f)
+        dist = lambda d: "%.2f / %.1f" % (d["mean"], d["max"]) if d else "-"  # noqa: E731
+        result = "valid" if f["valid"] else (f.get("error", "invalid")[:90].replace("|", "/"))
+        print("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %.1f | %.0f | %s |" % (
+            group, name, f.get("triangles_in", "-"), f.get("charts", "-"), f.get("corners", "-"),
+            f.get("repairs", "-"), f.get("flipped", "-"), dist(f.get("area")), dist(f.get("angle")),
+            f.get("patches_on_mesh", "-"), f.get("total_s", float("nan")), f.get("peak_rss_mb", float("nan")),
+            result), flush=True)
+    print()
+    print("| group | meshes | valid maps | share |")
+    print("|---|---|---|---|")
+    for group in sorted({r["group"] for r in rows}):
+        of = [r for r in rows if r["group"] == group]
+        valid = sum(1 for r in of if r["valid"])
+        print("| %s | %d | %d | %.0f%% |" % (group, len(of), valid, 100.0 * valid / len(of)))
+    if args.json:
+        with open(args.json, "w") as f:
+            json.dump(rows, f, indent=1)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
