@@ -2,6 +2,7 @@
 
 #include "Common/Error.h"
 #include "Map/PolycubeMap.h"
+#include "Polycube/PolycubeExtraction.h"
 #include "PolycubeArrayNames.h"
 #include "PolycubeFilterRanges.h"
 #include "PolycubeVTKConversion.h"
@@ -24,11 +25,13 @@ vtkPolycubeMap::vtkPolycubeMap()
   this->Fidelity = defaults.labeling.fidelity;
   this->Compactness = defaults.labeling.compactness;
   this->RepairRounds = defaults.repairRounds;
+  this->AngleTolerance = polycube::ExtractionOptions().angleToleranceDegrees;
 }
 
 polycubeDefineRangeMacro(vtkPolycubeMap, Fidelity, polycube::LabelingRange::fidelity);
 polycubeDefineRangeMacro(vtkPolycubeMap, Compactness, polycube::LabelingRange::compactness);
 polycubeDefineRangeMacro(vtkPolycubeMap, RepairRounds, polycube::PolycubeMapRange::repairRounds);
+polycubeDefineRangeMacro(vtkPolycubeMap, AngleTolerance, polycube::ExtractionRange::angleToleranceDegrees);
 
 void vtkPolycubeMap::PrintSelf(ostream& os, vtkIndent indent)
 {
@@ -36,6 +39,8 @@ void vtkPolycubeMap::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Fidelity: " << this->Fidelity << "\n";
   os << indent << "Compactness: " << this->Compactness << "\n";
   os << indent << "RepairRounds: " << this->RepairRounds << "\n";
+  os << indent << "PassPolycubes: " << this->PassPolycubes << "\n";
+  os << indent << "AngleTolerance: " << this->AngleTolerance << "\n";
 }
 
 std::string vtkPolycubeMap::FailurePrefix(bool badInput) const
@@ -51,6 +56,16 @@ void vtkPolycubeMap::Execute(vtkInformationVector** inputVector, vtkInformationV
   vtkPolyData* model = vtkPolyData::GetData(outputVector, 1);
   int ignored = 0;
   const polycube::SurfaceMesh mesh = PolycubeVTK::ToSurfaceMesh(input, &ignored);
+  polycube::CheckParameter("AngleTolerance", this->AngleTolerance, polycube::ExtractionRange::angleToleranceDegrees);
+  if (this->PassPolycubes && polycube::IsAxisAligned(mesh, this->AngleTolerance))
+  {
+    for (vtkPolyData* out : { polycube, model })
+    {
+      out->ShallowCopy(input);
+      PolycubeVTK::AddFieldInts(out->GetFieldData(), A::InputWasPolycube, { 1 });
+    }
+    return;
+  }
   polycube::PolycubeMapOptions options;
   options.labeling.fidelity = this->Fidelity;
   options.labeling.compactness = this->Compactness;
@@ -77,6 +92,7 @@ void vtkPolycubeMap::Execute(vtkInformationVector** inputVector, vtkInformationV
     PolycubeVTK::AddFieldInts(fd, A::NumberOfCorners, { map.corners });
     PolycubeVTK::AddFieldInts(fd, A::NumberOfRepairs, { static_cast<int>(map.repairs.size()) });
     PolycubeVTK::AddFieldInts(fd, A::FlippedTriangles, { map.flipped });
+    PolycubeVTK::AddFieldInts(fd, A::InputWasPolycube, { 0 });
     PolycubeVTK::AddFieldInts(fd, A::SplitEdges, { map.splitEdges });
     PolycubeVTK::AddFieldDouble(fd, A::AreaDistortionMean, map.distortion.areaMean);
     PolycubeVTK::AddFieldDouble(fd, A::AreaDistortionMax, map.distortion.areaMax);

@@ -17,7 +17,7 @@
  * with port 1 as its model give the layout on the user's mesh. Both carry the cell arrays ChartLabel (0..5:
  * +X, -X, +Y, -Y, +Z, -Z) and ChartId, and the field data NumberOfCharts, NumberOfCorners, NumberOfRepairs,
  * MapRepairs (one sentence each), FlippedTriangles (0), SplitEdges, AreaDistortionMean/Max and
- * AngleDistortionMean/Max (formulas in README.md).
+ * AngleDistortionMean/Max (formulas in README.md), InputWasPolycube (1: passed through, PassPolycubes).
  */
 #ifndef vtkPolycubeMap_h
 #define vtkPolycubeMap_h
@@ -56,6 +56,24 @@ public:
   static double GetRepairRoundsMaxValue();
   ///@}
 
+  ///@{
+  /// On (default): an input whose cells are all within AngleTolerance of an axis is a polycube already and
+  /// passes through unchanged (both ports; field data InputWasPolycube 1), so the map can stand in front of
+  /// any chain. Off: every input is mapped.
+  vtkSetMacro(PassPolycubes, bool);
+  vtkGetMacro(PassPolycubes, bool);
+  vtkBooleanMacro(PassPolycubes, bool);
+  ///@}
+
+  ///@{
+  /// The angle (degrees) within which a cell normal counts as on its axis, for PassPolycubes; as
+  /// vtkPolycubeExtract's AngleTolerance. Range (0, 45); default 5.
+  vtkSetMacro(AngleTolerance, double);
+  vtkGetMacro(AngleTolerance, double);
+  static double GetAngleToleranceMinValue();
+  static double GetAngleToleranceMaxValue();
+  ///@}
+
 protected:
   vtkPolycubeMap();
   ~vtkPolycubeMap() override = default;
@@ -67,6 +85,8 @@ protected:
   double Fidelity;
   double Compactness;
   int RepairRounds;
+  bool PassPolycubes = true;
+  double AngleTolerance;
 
 private:
   vtkPolycubeMap(const vtkPolycubeMap&) = delete;

@@ -32,6 +32,15 @@
         <IntRangeDomain name="range" min="0" max="1000"/>
         <Documentation>Rounds of labeling repairs at most.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="PassPolycubes" command="SetPassPolycubes" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>An input whose cells are all axis-aligned (within AngleTolerance) is a polycube already and
+          passes through unchanged.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="AngleTolerance" command="SetAngleTolerance" number_of_elements="1" default_values="5">
+        <DoubleRangeDomain name="range" min="0" max="45"/>
+        <Documentation>Largest angle (degrees) between a cell normal and its axis, for PassPolycubes.</Documentation>
+      </DoubleVectorProperty>
       <OutputPort name="Polycube" index="0"/>
       <OutputPort name="Model" index="1"/>
       <Hints>

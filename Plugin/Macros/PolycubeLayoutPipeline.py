@@ -1,7 +1,8 @@
 """ParaView macro: builds the whole PolycubeLayout pipeline on the active source, with the thesis's colours.
 
 Load it from the GUI (Macros > Import new macro..., or paste into View > Python Shell) after loading the
-plugin; select a polycube surface (or a VoxelPolycube output) and run it. To see the layout on the model the
+plugin; select a polycube surface (or a VoxelPolycube output), or an ordinary closed triangle mesh, and run
+it: a mesh is mapped to a polycube first (PolycubeMap) and the layout is carried back onto it. To see the layout on the model the
 polycube was made from (a polycube map: same vertices and cells), select the polycube, Ctrl-click the model,
 then run it: LayoutTransfer carries the layout to the model. Works in pvpython/pvbatch too:
     from paraview.simple import *; exec(open("Plugin/Macros/PolycubeLayoutPipeline.py").read())
@@ -30,7 +31,18 @@ def build_polycube_layout_pipeline(source=None, max_distance=None, max_distance_
     # VoronoiAdjacency's candidates follow the method (the chain asks AlignmentSolve which it takes).
     parameters = {"max_distance": max_distance, "max_distance_unit": max_distance_unit, "method": method,
                   "alpha": alpha, "beta": beta}
-    chain = polycube_chain.connect_proxies(source, simple, parameters, registration_names=True)
+    # PolycubeMap in front: a polycube passes through it unchanged, a mesh becomes its polycube map, whose
+    # second port (the mesh after the map's splits) is the model the layout goes back to.
+    mapping = simple.PolycubeMap(registrationName="PolycubeMap", Input=source)
+    mapping.UpdatePipeline()
+    from paraview import servermanager
+    passed = servermanager.Fetch(mapping).GetFieldData().GetArray("InputWasPolycube")
+    if passed is None:
+        raise RuntimeError("PolycubeMap failed on the active source (the output messages say why)")
+    shown_model = original  # what the layout on the model replaces on screen
+    if passed.GetValue(0) == 0 and original is None:
+        original, shown_model = OutputPort(mapping, 1), mapping
+    chain = polycube_chain.connect_proxies(mapping, simple, parameters, registration_names=True)
     extract, voronoi, dummies, solve, layout = chain
     hexes = polycube_chain.connect_branch_proxies(chain, simple, parameters, registration_names=True)["HexGrid"]
     transfer = None
@@ -61,7 +73,7 @@ def build_polycube_layout_pipeline(source=None, max_distance=None, max_distance_
     ColorBy(shown_blocks, ("CELLS", active_cell_scalars(hexes, 2)))
     shown_blocks.Visibility = 0
     if transfer is not None:  # the layout on the model, in place of the polycube's (one click brings it back)
-        Hide(original, view)
+        Hide(shown_model, view)
         shown.Visibility = separatrices.Visibility = 0
         on_model = Show(OutputPort(transfer, 0), view)
         ColorBy(on_model, ("CELLS", active_cell_scalars(transfer)))

@@ -155,6 +155,29 @@ class PluginTest(unittest.TestCase):
         solve = layout.Input  # QuadGrid's input: this macro call's AlignmentSolve
         self.assertEqual(servermanager.Fetch(solve, idx=0).GetFieldData().GetArray("Method").GetValue(0), 0)
 
+    def test_the_macro_maps_an_ordinary_mesh_and_shows_the_layout_on_it(self):
+        # A mesh (CGAL's handle) as the active source: PolycubeMap in front, the chain on its polycube, and
+        # LayoutTransfer onto the map's model, with the polycube's patch count.
+        macro = os.path.join(os.path.dirname(PLUGIN_FILE_SOURCE), "Macros", "PolycubeLayoutPipeline.py")
+        reader = PolycubeOFFReader(FileName=os.path.join(MESH_DIR, "handle.off"))
+        namespace = {"__name__": "macro"}
+        with open(macro) as f:
+            exec(compile(f.read(), macro, "exec"), namespace)
+        simple.SetActiveSource(reader)
+        layout = namespace["build_polycube_layout_pipeline"](show=False)
+        layout.UpdatePipeline()
+        mapping = layout.Input.Input.Input.Input.Input  # QuadGrid < ... < PolycubeExtract < PolycubeMap
+        self.assertEqual(mapping.GetXMLName(), "PolycubeMap")
+        self.assertEqual(servermanager.Fetch(mapping).GetFieldData().GetArray("InputWasPolycube").GetValue(0), 0)
+        on_model = [p for (name, _), p in simple.GetSources().items() if name == "LayoutOnModel" and p.Input == layout]
+        self.assertEqual(len(on_model), 1)
+        on_model = on_model[0]
+        on_model.UpdatePipeline()
+        patches = servermanager.Fetch(layout, idx=0).GetFieldData().GetArray("NumberOfPatches").GetValue(0)
+        mapped = servermanager.Fetch(on_model, idx=0)
+        self.assertEqual(mapped.GetFieldData().GetArray("NumberOfPatches").GetValue(0), patches)
+        self.assertEqual(mapped.GetFieldData().GetArray("ModelUnlocatedPoints").GetValue(0), 0)
+
     def test_bad_input_gives_empty_output_not_a_crash(self):
         # A sphere is closed and manifold but its cells are not axis-aligned.
         sphere = simple.Sphere(ThetaResolution=16, PhiResolution=16)

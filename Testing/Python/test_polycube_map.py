@@ -3,7 +3,7 @@ the chain runs on it and LayoutTransfer carries the layout back onto the mesh; b
 import os
 import unittest
 
-from polycube_testing import MESH_DIR, ErrorCatcher
+from polycube_testing import MESH_DIR, ErrorCatcher, data
 from polycubelayout import PolycubeLayoutFilters, chain, vtkLayoutTransfer, vtkPolycubeMap
 from polycubelayout import arraynames as names
 from polycubelayout.io import surface_reader
@@ -60,6 +60,19 @@ class PolycubeMapTest(unittest.TestCase):
         self.assertEqual(extract_errors.errors, [])
         self.assertEqual(extract.GetOutput(0).GetFieldData().GetArray(names.FaceLabels).GetNumberOfTuples(), 6)
 
+    def test_a_polycube_passes_through_unless_asked_to_be_mapped(self):
+        reader = surface_reader(data("l_prism.obj"))
+        f, errors = mapped(reader.GetOutputPort())
+        self.assertEqual(errors, [])
+        self.assertEqual(field(f.GetOutput(0), names.InputWasPolycube), 1)
+        self.assertEqual(f.GetOutput(0).GetNumberOfPoints(), reader.GetOutput().GetNumberOfPoints())
+        self.assertEqual(f.GetOutput(1).GetNumberOfCells(), reader.GetOutput().GetNumberOfCells())
+        f, errors = mapped(reader.GetOutputPort(), PassPolycubes=False)  # mapped like any mesh: its own faces
+        self.assertEqual(errors, [])
+        self.assertEqual(field(f.GetOutput(0), names.InputWasPolycube), 0)
+        self.check_map(f)
+        self.assertEqual(field(f.GetOutput(0), names.NumberOfCharts), 8)
+
     def test_the_chain_from_a_mesh_puts_the_layout_on_it(self):
         # The handle mesh: map, then the default chain on the polycube, then the layout carried to the model.
         reader = surface_reader(os.path.join(MESH_DIR, "handle.off"))
@@ -92,7 +105,7 @@ class PolycubeMapTest(unittest.TestCase):
         triangulated_cube = vtkTriangleFilter()
         triangulated_cube.SetInputConnection(cube.GetOutputPort())
         cases = [(open_mesh.GetOutputPort(), {}, "open"),
-                 (cube.GetOutputPort(), {}, "triangulate"),
+                 (cube.GetOutputPort(), {"PassPolycubes": False}, "triangulate"),  # a polycube, but quads
                  (two.GetOutputPort(), {}, "more than one connected component"),
                  (plain.GetOutputPort(), {"Fidelity": 0.0}, "Fidelity must be in"),
                  (plain.GetOutputPort(), {"RepairRounds": -1}, "RepairRounds must be in")]
@@ -102,7 +115,7 @@ class PolycubeMapTest(unittest.TestCase):
             self.assertEqual(f.GetOutput(0).GetNumberOfPoints(), 0, message)  # nothing half-valid
             self.assertEqual(f.GetOutput(1).GetNumberOfPoints(), 0, message)
         # vtkCubeSource's faces do not share their points: the exact duplicates are merged, and said so.
-        f, errors = mapped(triangulated_cube.GetOutputPort())
+        f, errors = mapped(triangulated_cube.GetOutputPort(), PassPolycubes=False)
         self.assertEqual(errors, [])
         self.check_map(f)
         repairs = f.GetOutput(0).GetFieldData().GetAbstractArray(names.MapRepairs)
