@@ -35,6 +35,16 @@ const char* LabelingDefectName(LabelingDefectKind kind)
   }
 }
 
+std::vector<std::vector<int>> ChartsAtPoints(const SurfaceMesh& mesh, const std::vector<int>& chartOf)
+{
+  std::vector<std::vector<int>> at(mesh.points.size());
+  for (size_t t = 0; t < mesh.polygons.size(); ++t)
+    for (int p : mesh.polygons[t])
+      if (std::find(at[p].begin(), at[p].end(), chartOf[t]) == at[p].end())
+        at[p].push_back(chartOf[t]);
+  return at;
+}
+
 Charts ComputeCharts(const SurfaceMesh& mesh, const EdgeAdjacency& adjacency, const std::vector<int>& labels)
 {
   const int n = static_cast<int>(mesh.polygons.size());
@@ -59,14 +69,7 @@ Charts ComputeCharts(const SurfaceMesh& mesh, const EdgeAdjacency& adjacency, co
     charts.chartOf[t] = chart;
   }
   // Corners: vertices around which three or more charts meet.
-  std::vector<std::vector<int>> chartsAt(mesh.points.size());
-  for (int t = 0; t < n; ++t)
-    for (int p : mesh.polygons[t])
-    {
-      auto& at = chartsAt[p];
-      if (std::find(at.begin(), at.end(), charts.chartOf[t]) == at.end())
-        at.push_back(charts.chartOf[t]);
-    }
+  const std::vector<std::vector<int>> chartsAt = ChartsAtPoints(mesh, charts.chartOf);
   std::vector<char> corner(mesh.points.size(), 0);
   for (size_t p = 0; p < chartsAt.size(); ++p)
     if (chartsAt[p].size() >= 3)
@@ -165,14 +168,7 @@ std::vector<LabelingDefect> CheckCharts(const SurfaceMesh& mesh, const Charts& c
       defects.push_back({ LabelingDefectKind::TooFewSegments, c, -1, -1,
         Message(chartName(c), " has ", charts.segmentsOfChart[c], " boundary segments (a polycube face has at "
           "least 4)") });
-  std::vector<std::vector<int>> chartsAt(mesh.points.size());
-  for (size_t t = 0; t < mesh.polygons.size(); ++t)
-    for (int p : mesh.polygons[t])
-    {
-      auto& at = chartsAt[p];
-      if (std::find(at.begin(), at.end(), charts.chartOf[t]) == at.end())
-        at.push_back(charts.chartOf[t]);
-    }
+  const std::vector<std::vector<int>> chartsAt = ChartsAtPoints(mesh, charts.chartOf);
   for (int p : charts.corners)
   {
     const auto& at = chartsAt[p];

@@ -34,6 +34,9 @@ struct Charts
   std::vector<int> segmentsOfChart;   // per chart: its boundary segments
 };
 
+// Per point of `mesh`, the charts (of `chartOf`, one per triangle) around it, in the order first met.
+std::vector<std::vector<int>> ChartsAtPoints(const SurfaceMesh& mesh, const std::vector<int>& chartOf);
+
 // Charts, corners and boundary segments of a labeling of a closed triangle mesh.
 Charts ComputeCharts(const SurfaceMesh& triangles, const EdgeAdjacency& adjacency, const std::vector<int>& labels);
 

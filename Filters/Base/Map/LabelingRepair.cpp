@@ -67,14 +67,7 @@ RepairedLabeling RepairLabeling(const SurfaceMesh& mesh, const EdgeAdjacency& ad
     std::vector<int> size(charts.label.size(), 0);
     for (int c : charts.chartOf)
       ++size[c];
-    std::vector<std::vector<int>> chartsAtVertex(mesh.points.size());
-    for (size_t t = 0; t < mesh.polygons.size(); ++t)
-      for (int p : mesh.polygons[t])
-      {
-        auto& at = chartsAtVertex[p];
-        if (std::find(at.begin(), at.end(), charts.chartOf[t]) == at.end())
-          at.push_back(charts.chartOf[t]);
-      }
+    const std::vector<std::vector<int>> chartsAtVertex = ChartsAtPoints(mesh, charts.chartOf);
     std::vector<char> blamed(charts.label.size(), 0);
     for (const LabelingDefect& defect : result.remaining)
     {

@@ -377,15 +377,10 @@ PolycubeDeformation DeformToPolycube(const SurfaceMesh& triangles, const std::ve
   // 3. The charts' insides: mean-value embedding with the boundary fixed, one system per axis.
   EmbedInsides(model, known, result.polycube);
   // 4. What the embedding folded near reflex corners and holes, unfolded vertex by vertex.
-  std::vector<int> chartAt(model.points.size(), -1);
-  std::vector<char> movable(model.points.size(), 1); // inside one chart
-  for (size_t t = 0; t < model.polygons.size(); ++t)
-    for (int p : model.polygons[t])
-    {
-      if (chartAt[p] >= 0 && chartAt[p] != charts.chartOf[t])
-        movable[p] = 0;
-      chartAt[p] = charts.chartOf[t];
-    }
+  const std::vector<std::vector<int>> chartsAt = ChartsAtPoints(model, charts.chartOf);
+  std::vector<char> movable(model.points.size(), 0); // inside one chart
+  for (size_t p = 0; p < model.points.size(); ++p)
+    movable[p] = chartsAt[p].size() == 1;
   result.flipped = static_cast<int>(UntangleCharts(result.polycube, result.label, movable).size());
   return result;
 }
