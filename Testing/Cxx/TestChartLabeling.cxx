@@ -5,6 +5,7 @@
 #include "Map/ChartLayout.h"
 #include "Map/LabelingRepair.h"
 #include "Map/PolycubeDeformation.h"
+#include "Map/PolycubeMap.h"
 
 #include "Common/Error.h"
 #include "Mesh/SurfaceMesh.h"
@@ -381,4 +382,23 @@ TEST(PolycubeMap, TheHandleMeshMapsToAValidPolycube)
   const ExtractionResult extracted = ExtractPolycube(map.polycube, ExtractionOptions());
   EXPECT_EQ(extracted.polycube.genus, 0);
   EXPECT_EQ(extracted.polycube.faces.size(), repaired.charts.label.size());
+}
+
+TEST(PolycubeMap, FandiskMapsOnceItsLShapedChartIsCut)
+{
+  // CGAL's fandisk (12,946 triangles): one of its charts is L-shaped, where the mean-value embedding alone
+  // folds 59 triangles; the straight cut from its reflex corner makes both pieces convex. The whole map
+  // (MapToPolycube) then passes its own final check, with no flipped triangle.
+  const SurfaceMesh mesh = ReadOFF(std::string(POLYCUBE_MESH_DIR) + "/fandisk.off");
+  const PolycubeMapResult map = MapToPolycube(mesh, PolycubeMapOptions());
+  EXPECT_EQ(map.flipped, 0);
+  EXPECT_EQ(FlippedTriangles(map.polycube, map.label).size(), 0u);
+  EXPECT_EQ(map.model.polygons, map.polycube.polygons);
+  EXPECT_GE(map.charts, 6);
+  EXPECT_GE(map.distortion.areaMax, map.distortion.areaMean);
+  EXPECT_GE(map.distortion.areaMean, 1.0);
+  EXPECT_GE(map.distortion.angleMean, 1.0);
+  const ExtractionResult extracted = ExtractPolycube(map.polycube, ExtractionOptions());
+  EXPECT_EQ(static_cast<int>(extracted.polycube.faces.size()), map.charts);
+  EXPECT_EQ(extracted.polycube.genus, 0);
 }

@@ -3,6 +3,7 @@
 #include "Common/Error.h"
 #include "Common/UnionFind.h"
 #include "Map/ChartLabeling.h"
+#include "Map/ChartCuts.h"
 #include "Map/ChartLayout.h"
 #include "Map/Untangle.h"
 
@@ -374,14 +375,32 @@ PolycubeDeformation DeformToPolycube(const SurfaceMesh& triangles, const std::ve
       known[axis][v[i]] = 1;
     }
   }
-  // 3. The charts' insides: mean-value embedding with the boundary fixed, one system per axis.
-  EmbedInsides(model, known, result.polycube);
-  // 4. What the embedding folded near reflex corners and holes, unfolded vertex by vertex.
+  // 3. The charts' insides: mean-value embedding with the boundary fixed, one system per axis; 4. what it
+  // folded unfolded vertex by vertex. When folds remain, again from step 2 with straight cuts from the
+  // charts' reflex corners fixed too (every piece convex), and the better of the two is kept: the cuts fix
+  // L-shaped charts and can hurt charts with holes, whose cuts cross.
   const std::vector<std::vector<int>> chartsAt = ChartsAtPoints(model, charts.chartOf);
-  std::vector<char> movable(model.points.size(), 0); // inside one chart
-  for (size_t p = 0; p < model.points.size(); ++p)
-    movable[p] = chartsAt[p].size() == 1;
-  result.flipped = static_cast<int>(UntangleCharts(result.polycube, result.label, movable).size());
+  auto embed = [&](SurfaceMesh& polycube, std::vector<char> fixed[3], bool cut) {
+    const std::vector<char> onCut = cut ? CutAtReflexCorners(model, charts, polycube, fixed)
+                                        : std::vector<char>(model.points.size(), 0);
+    EmbedInsides(model, fixed, polycube);
+    std::vector<char> movable(model.points.size(), 0); // inside one chart, on no cut
+    for (size_t p = 0; p < model.points.size(); ++p)
+      movable[p] = chartsAt[p].size() == 1 && !onCut[p];
+    return static_cast<int>(UntangleCharts(polycube, result.label, movable).size());
+  };
+  SurfaceMesh placed = result.polycube;
+  std::vector<char> placedKnown[3] = { known[0], known[1], known[2] };
+  result.flipped = embed(result.polycube, known, false);
+  if (result.flipped > 0)
+  {
+    const int flipped = embed(placed, placedKnown, true);
+    if (flipped < result.flipped)
+    {
+      result.polycube = std::move(placed);
+      result.flipped = flipped;
+    }
+  }
   return result;
 }
 

@@ -9,8 +9,9 @@
 //     charts); the planes are then pushed apart in topological order until every row holds.
 //  2. Boundaries: a segment's inner vertices lie on its line, spread by their arc length on the mesh between
 //     the two corners: monotone whatever the mesh's boundary did.
-//  3. Insides: each chart's inner vertices by Floater's mean-value embedding in the chart's plane, the
-//     boundary fixed (positive weights: no triangle flips where the chart's polygon is convex).
+//  3. Insides: each chart is cut straight from its reflex corners (Map/ChartCuts.h), then its inner vertices
+//     placed by Floater's mean-value embedding in the chart's plane, boundary and cuts fixed (positive
+//     weights: no triangle flips where a piece's polygon is convex).
 // Triangles whose three vertices would share a plane of a second axis (all on one chart boundary: a line in
 // the polycube) are split first, at the midpoint of an edge inside their chart (the triangle across it too),
 // which does not move the surface. `flipped` counts the
