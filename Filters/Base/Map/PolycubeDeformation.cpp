@@ -351,11 +351,29 @@ PolycubeDeformation DeformToPolycube(const SurfaceMesh& triangles, const std::ve
   }
   result.polycube = model;
   // 1. The planes, in order along each segment's axis.
+  // The directions from the labels and the mesh's convexity; where they make a cycle of planes on an axis,
+  // the mesh's own corner-to-corner directions are tried on that axis before it is an error.
   const std::vector<int> direction = SegmentDirections(model, charts);
+  std::vector<int> meshDirection(charts.segments.size(), 1);
+  for (size_t k = 0; k < charts.segments.size(); ++k)
+  {
+    const auto& v = charts.segments[k].vertices;
+    const int axis = 3 - LabelAxis(charts.label[charts.segments[k].chart]) - LabelAxis(charts.label[charts.segments[k].other]);
+    if (axis >= 0 && axis <= 2)
+      meshDirection[k] = model.points[v.back()][axis] >= model.points[v.front()][axis] ? 1 : -1;
+  }
   for (int axis = 0; axis < 3; ++axis)
   {
-    const std::vector<double> plane = OrderedPlanes(model, charts, classOf, known, direction, axis, classes[axis],
-      kMinimumPlaneGap * diagonal);
+    std::vector<double> plane;
+    try
+    {
+      plane = OrderedPlanes(model, charts, classOf, known, direction, axis, classes[axis], kMinimumPlaneGap * diagonal);
+    }
+    catch (const PlacementError&)
+    {
+      plane = OrderedPlanes(model, charts, classOf, known, meshDirection, axis, classes[axis],
+        kMinimumPlaneGap * diagonal);
+    }
     for (size_t p = 0; p < model.points.size(); ++p)
       if (known[axis][p])
         result.polycube.points[p][axis] = plane[classOf[axis][p]];

@@ -5,8 +5,9 @@
 //     (Map/ChartLayout.h) becomes a polycube edge along the third axis from one corner to the other; it
 //     runs the way the two charts' labels and the mesh's convexity there ask (n_F x n_G where convex, the
 //     other way where concave) and is at least kMinimumPlaneGap of the diagonal long: a difference row
-//     between two planes. The rows must have no cycle (a global contradiction, an error naming the
-//     charts); the planes are then pushed apart in topological order until every row holds.
+//     between two planes. Where those rows make a cycle on an axis, the mesh's own corner-to-corner
+//     directions are tried on it; a cycle of both is a global contradiction, an error naming the charts.
+//     The planes are then pushed apart in topological order until every row holds.
 //  2. Boundaries: a segment's inner vertices lie on its line, spread by their arc length on the mesh between
 //     the two corners: monotone whatever the mesh's boundary did.
 //  3. Insides: each chart is cut straight from its reflex corners (Map/ChartCuts.h), then its inner vertices
