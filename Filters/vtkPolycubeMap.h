@@ -41,7 +41,7 @@ public:
   ///@}
 
   ///@{
-  /// Weight of the chart boundaries (their length, less along sharp features). Range [0, 1e6]; default 1.
+  /// Weight of the chart boundaries (their length, less along sharp features). Range [0, 1e6]; default 2.
   vtkSetMacro(Compactness, double);
   vtkGetMacro(Compactness, double);
   static double GetCompactnessMinValue();

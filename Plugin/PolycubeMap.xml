@@ -24,7 +24,7 @@
         <DoubleRangeDomain name="range" min="0" max="1e6"/>
         <Documentation>Weight of each triangle's distance from its label's direction (more than 0).</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="Compactness" command="SetCompactness" number_of_elements="1" default_values="1">
+      <DoubleVectorProperty name="Compactness" command="SetCompactness" number_of_elements="1" default_values="2">
         <DoubleRangeDomain name="range" min="0" max="1e6"/>
         <Documentation>Weight of the chart boundaries (their length, less along sharp features).</Documentation>
       </DoubleVectorProperty>

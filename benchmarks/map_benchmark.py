@@ -6,6 +6,7 @@ valid or the error, flipped triangles, distortion, layout patches on the mesh, t
 share of valid maps per group. Not a test: it prints figures (BENCHMARKS.md has a run and the machine).
 
     ./benchmarks/map_benchmark.py [--timeout 300] [--only NAME[,NAME...]] [--json FILE]
+        [--fidelity F] [--compactness C]
 
 Needs a build (scripts/build.sh); runs in Debian's /usr/bin/python3 with the build's `polycubelayout`.
 """
@@ -39,13 +40,16 @@ def meshes():
     return found
 
 
-def run_one(path):
+def run_one(path, fidelity, compactness):
     """In the child: the whole run from the mesh; prints one JSON line of figures."""
     from polycubelayout import pipeline
     start = time.perf_counter()
     figures = {}
+    d = pipeline.Parameters()
+    params = pipeline.Parameters(hex=False, fidelity=d.fidelity if fidelity is None else fidelity,
+                                 compactness=d.compactness if compactness is None else compactness)
     try:
-        result = pipeline.run(path, pipeline.Parameters(hex=False), log=lambda *a: None)
+        result = pipeline.run(path, params, log=lambda *a: None)
         report = result.report
         mapped = report.get("polycube_map")
         figures.update({"valid": mapped is not None and mapped["flipped"] == 0,
@@ -71,11 +75,15 @@ def main():
     p.add_argument("--timeout", type=float, default=300.0, help="seconds per mesh (default %(default)g)")
     p.add_argument("--only", help="comma-separated mesh names")
     p.add_argument("--json", help="also write every row to this file")
+    p.add_argument("--fidelity", type=float, help="vtkPolycubeMap's Fidelity (default: the filter's)")
+    p.add_argument("--compactness", type=float, help="vtkPolycubeMap's Compactness (default: the filter's)")
     p.add_argument("--child", help=argparse.SUPPRESS)
     args = p.parse_args()
     if args.child:
-        run_one(args.child)
+        run_one(args.child, args.fidelity, args.compactness)
         return 0
+    weights = [a for name in ("fidelity", "compactness") if getattr(args, name) is not None
+               for a in ("--" + name, str(getattr(args, name)))]
     rows = []
     only = set(args.only.split(",")) if args.only else None
     print("| group | mesh | triangles | charts | corners | repairs | flipped | area mean/max | angle mean/max | "
@@ -85,7 +93,7 @@ def main():
         if only and name not in only:
             continue
         try:
-            child = subprocess.run([sys.executable, __file__, "--child", path], capture_output=True, text=True,
+            child = subprocess.run([sys.executable, __file__, "--child", path] + weights, capture_output=True, text=True,
                                    timeout=args.timeout, env=dict(os.environ, PYTHONPATH=os.pathsep.join(sys.path)))
             line = [l for l in child.stdout.splitlines() if l.startswith("FIGURES ")]
             f = json.loads(line[-1][8:]) if line else {"valid": False, "error": "crashed: " +

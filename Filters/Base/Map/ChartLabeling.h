@@ -30,7 +30,9 @@ constexpr double kDihedralSigma = 0.5235987755982988;
 struct LabelingOptions
 {
   double fidelity = 1.0;    // weight of each triangle's distance from its label's direction
-  double compactness = 1.0; // weight of the chart boundaries (shorter, along features)
+  // weight of the chart boundaries (shorter, along features); 2 mapped the most polycube-eval meshes of
+  // 0.25, 0.5, 1, 2 and 4 at Fidelity 1, with the same distortion (BENCHMARKS.md, "Polycube map")
+  double compactness = 2.0;
 };
 namespace LabelingRange
 {
