@@ -402,3 +402,52 @@ TEST(PolycubeMap, FandiskMapsOnceItsLShapedChartIsCut)
   EXPECT_EQ(static_cast<int>(extracted.polycube.faces.size()), map.charts);
   EXPECT_EQ(extracted.polycube.genus, 0);
 }
+
+TEST(PolycubeMap, ARoundedBoxHasItsSixFacesAsCharts)
+{
+  // A subdivided cube pulled half-way onto its circumscribed sphere: rounded edges and corners, six charts
+  // meeting at eight corners, each chart the triangles of one face of the cube.
+  SurfaceMesh box = SubdividedBox(8);
+  std::vector<int> faceLabel(box.polygons.size());
+  for (size_t t = 0; t < box.polygons.size(); ++t)
+    faceLabel[t] = NearestLabel(box, static_cast<int>(t));
+  const Vec3 centre{ 0.5, 0.5, 0.5 };
+  for (auto& p : box.points)
+  {
+    const Vec3 d = p - centre;
+    p = centre + 0.5 * d + 0.5 * (0.5 * std::sqrt(3.0) / Norm(d)) * d;
+  }
+  const PolycubeMapResult map = MapToPolycube(box, PolycubeMapOptions());
+  EXPECT_EQ((std::make_pair(map.charts, map.corners)), std::make_pair(6, 8));
+  EXPECT_EQ(map.flipped, 0);
+  ASSERT_EQ(map.label.size(), faceLabel.size() + 2 * static_cast<size_t>(map.splitEdges));
+  for (size_t t = 0; t < faceLabel.size(); ++t)
+    EXPECT_EQ(map.label[t], faceLabel[t]) << t;
+  ExtractPolycube(map.polycube, ExtractionOptions());
+}
+
+TEST(PolycubeMap, AWarpedPolycubeGetsItsOwnFacesBack)
+{
+  // A Data polycube (the two-block tower: 11 faces, one with a hole) bent smoothly so that no face is flat:
+  // the map's charts are its faces again, each triangle labelled as its face, and the polycube extracts with
+  // the same counts.
+  const SurfaceMesh tower = ReadOBJ(std::string(POLYCUBE_DATA_DIR) + "/two_block_tower.obj");
+  const ExtractionResult original = ExtractPolycube(tower, ExtractionOptions());
+  SurfaceMesh warped = original.surface;
+  const Bounds b = ComputeBounds(warped.points);
+  const double size = b.Diagonal();
+  for (auto& p : warped.points)
+  {
+    const Vec3 q = (1.0 / size) * (p - b.min);
+    p = p + (0.03 * size) * Vec3{ std::sin(3.0 * q[1] + 1.0), std::sin(3.0 * q[2] + 2.0), std::sin(3.0 * q[0]) };
+  }
+  PolycubeMapResult map;
+  ASSERT_NO_THROW(map = MapToPolycube(warped, PolycubeMapOptions()));
+  EXPECT_EQ(map.charts, static_cast<int>(original.polycube.faces.size()));
+  for (size_t t = 0; t < warped.polygons.size(); ++t)
+    EXPECT_EQ(map.label[t], original.polycube.faces[original.cellFace[t]].label) << t;
+  const ExtractionResult again = ExtractPolycube(map.polycube, ExtractionOptions());
+  EXPECT_EQ(again.polycube.faces.size(), original.polycube.faces.size());
+  EXPECT_EQ(again.polycube.corners.size(), original.polycube.corners.size());
+  EXPECT_EQ(again.polycube.genus, original.polycube.genus);
+}
