@@ -23,6 +23,7 @@
 
 #include <cmath>
 #include <functional>
+#include <utility>
 
 vtkStandardNewMacro(vtkAlignmentSolve);
 
@@ -187,11 +188,11 @@ void vtkAlignmentSolve::Execute(vtkInformationVector** inputVector, vtkInformati
   request.method = static_cast<polycube::AlignmentMethod>(this->Method);
   request.maxDistance = { this->MaxDistance, static_cast<polycube::DistanceUnit>(this->MaxDistanceUnit) };
   request.options = OptionsOf(this);
-  request.pairs = structure.pairs;
+  request.pairs = std::move(structure.pairs); // read no more here
   request.pairsMode = static_cast<polycube::CandidateMode>(
     FieldInt(input, A::CandidateMode, static_cast<int>(polycube::CandidateMode::Voronoi)));
-  request.dummies = structure.dummies;
-  request.guards = structure.guards;
+  request.dummies = std::move(structure.dummies);
+  request.guards = std::move(structure.guards);
   const auto progress = [this](double fraction, const std::string& message) { this->ReportProgress(fraction, message); };
   const polycube::AlignmentRun run =
     polycube::Align(structure.cube, structure.inputGrid, structure.grid.spacing, request, progress);

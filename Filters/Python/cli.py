@@ -26,10 +26,9 @@ OUTPUTS = ("optimized_polycube.obj and .vtp, quadmesh.obj (one group per patch) 
            "mapped mesh polycube.obj and original.obj")
 
 # Options of the thesis method alone (--method thesis): given with plane merging they are a usage error,
-# as --max-distance is with the thesis method. (option, Parameters field or None)
-THESIS_ONLY = (("--alpha", "alpha"), ("--beta", "beta"), ("--max-iterations", "max_iterations"),
-               ("--node-limit", "node_limit"), ("--keep-optimized", None), ("--save-models", None),
-               ("--hold-planes-apart", None))
+# as --max-distance is with the thesis method.
+THESIS_ONLY = ("--alpha", "--beta", "--max-iterations", "--node-limit", "--keep-optimized", "--save-models",
+               "--hold-planes-apart")
 
 
 def parse_arguments(argv):
@@ -127,7 +126,7 @@ def check_usage(p, args):
         p.error("--max-distance and --max-distance-percent bound --method planes; the thesis method has no distance "
                 "bound (its distance is reported)")
     if args.method == "planes":
-        given = [option for option, name in THESIS_ONLY
+        given = [option for option in THESIS_ONLY
                  if getattr(args, option[2:].replace("-", "_")) not in (None, False)]
         if given:
             p.error("%s %s the thesis method's (--method thesis); plane merging (the default) has no %s" % (

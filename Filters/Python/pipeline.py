@@ -171,6 +171,7 @@ class _Run:
         self.timings, self.facts = {}, {}
         self.mesh = None  # the user's mesh when it was voxelized (its reader)
         self.map = None   # the polycube map of the user's mesh (vtkPolycubeMap), when it was mapped
+        self.map_facts = None  # and report.json's `polycube_map` of it
 
     def all(self, input_path, models_dir, original=None):
         if original is not None and self.params.voxelize:
@@ -194,7 +195,7 @@ class _Run:
             report.update(self.from_mesh(input_path, source, stages["AlignmentSolve"]))
         self.log(reporting.summary(report))
         if self.map is not None:
-            report["polycube_map"] = reporting.map_report(self.map, self.timings["map"])
+            report["polycube_map"] = self.map_facts
         hexes = self.hex_layouts(stages, report) if self.params.hex else None
         if self.map is not None:  # the layout on the user's own mesh: the map's model
             transfer = self.on_original(input_path, self.map, stages, report, model_port=1)
@@ -226,7 +227,7 @@ class _Run:
         self.timings["input_layout"] = update(layout, "QuadGrid (input)", self.log)
         report = reporting.count_report(input_path, self.params, structure, layout.GetOutput(0), self.timings)
         if self.map is not None:
-            report["polycube_map"] = reporting.map_report(self.map, self.timings["map"])
+            report["polycube_map"] = self.map_facts
         if self.mesh is not None:
             report.update(self.from_mesh(input_path, source, None))
         self.log("input layout: %d patches, %d singular vertices, %d corners" % (
@@ -261,6 +262,7 @@ class _Run:
         self.log("polycube map: %d cells, not a polycube: mapping it (Fidelity %g, Compactness %g)..." % (
             reader.GetOutput().GetNumberOfCells(), self.params.fidelity, self.params.compactness))
         mapping = F.vtkPolycubeMap()
+        mapping.PassPolycubesOff()  # decided already (IsAxisAligned): not checked a second time
         mapping.SetInputConnection(reader.GetOutputPort())
         mapping.SetFidelity(self.params.fidelity)
         mapping.SetCompactness(self.params.compactness)
@@ -271,7 +273,7 @@ class _Run:
             raise PipelineError("%s (--voxelize N makes a polycube of any closed mesh instead)" % e)
         mapping._reader = reader  # keep the reader alive
         self.map = mapping
-        facts = reporting.map_report(mapping, self.timings["map"])
+        self.map_facts = facts = reporting.map_report(mapping, self.timings["map"])
         self.log("polycube map: %d charts, %d corners, %d repairs, %d flipped; distortion area %.3f mean, %.3f max, "
                  "angle %.3f mean, %.3f max (%.3f s)" % (
                      facts["charts"], facts["corners"], len(facts["repairs"]), facts["flipped"],

@@ -29,9 +29,14 @@ def diagonal(structure):
 
 def steps_table(fd):
     """The results table (field data of AlignmentSolve's output) as a list of dicts."""
-    steps = []
+    steps, columns = [], {}
+
+    def value(array):
+        if array not in columns:
+            columns[array] = column(fd, array)
+        return columns[array][i]
+
     for i, name in enumerate(column(fd, names.StepName)):
-        value = lambda array: column(fd, array)[i]  # noqa: E731
         steps.append({
             "step": int(name) if name.isdigit() else name,
             "alpha": value(names.StepAlpha), "beta": value(names.StepBeta),

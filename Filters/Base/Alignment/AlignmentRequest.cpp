@@ -46,12 +46,12 @@ AlignmentRun Align(Polycube pc, const std::vector<Vec3>& inputPositions, double 
   {
     // The thesis's step 1 takes the upstream pairs only when they are its own (Voronoi) candidates.
     const bool voronoi = request.pairsMode == CandidateMode::Voronoi;
-    if (!voronoi && !request.pairs.empty())
-      run.notes.push_back("the input's candidates are not Voronoi pairs: the Thesis method computed its own");
     run.result = OptimizeAlignment(pc, voronoi && !request.pairs.empty() ? &request.pairs : nullptr,
       request.dummies.empty() ? nullptr : &request.dummies, request.options, progress);
+    if (!voronoi && !request.pairs.empty()) // what the request asked that the method did otherwise comes first
+      run.result.warnings.insert(run.result.warnings.begin(),
+        "the input's candidates are not Voronoi pairs: the Thesis method computed its own");
   }
-  run.result.warnings.insert(run.result.warnings.begin(), run.notes.begin(), run.notes.end());
   return run;
 }
 

@@ -49,7 +49,6 @@ struct AlignmentRun
   AlignmentResult result;
   double diagonal = 0.0;          // the input polycube's bounding-box diagonal, world units
   double maxDistance = -1.0;      // PlaneMerge's limit in world units (-1 for the Thesis method)
-  std::vector<std::string> notes; // what the request asked that the method did otherwise
 };
 
 // `polycube` in grid coordinates; its corners are moved back to `inputPositions` (the input polycube's, one

@@ -49,6 +49,22 @@ bool Degenerate(const std::vector<int>& triangle, int label, const std::vector<i
       return true;
   return false;
 }
+// Each directed edge of a triangle mesh -> the triangle that runs it.
+std::map<std::pair<int, int>, int> TriangleOfDirectedEdge(const SurfaceMesh& mesh)
+{
+  std::map<std::pair<int, int>, int> triangleOf;
+  for (size_t t = 0; t < mesh.polygons.size(); ++t)
+    for (int k = 0; k < 3; ++k)
+      triangleOf[{ mesh.polygons[t][k], mesh.polygons[t][(k + 1) % 3] }] = static_cast<int>(t);
+  return triangleOf;
+}
+
+// The point of triangle `tri` that is neither a nor b.
+int FarVertex(const std::vector<int>& tri, int a, int b)
+{
+  return tri[0] != a && tri[0] != b ? tri[0] : (tri[1] != a && tri[1] != b ? tri[1] : tri[2]);
+}
+
 // Rounds of degenerate-triangle splits at most (each round splits every degenerate triangle once).
 constexpr int kSplitRounds = 8;
 
@@ -57,10 +73,7 @@ constexpr int kSplitRounds = 8;
 // makes two triangles of each of its two triangles, orientations kept; the surface does not move.
 int SplitDegenerateTriangles(SurfaceMesh& mesh, std::vector<int>& labels, const std::vector<int> classOf[3])
 {
-  std::map<std::pair<int, int>, int> triangleOfEdge; // directed edge -> the triangle that runs it
-  for (size_t t = 0; t < mesh.polygons.size(); ++t)
-    for (int k = 0; k < 3; ++k)
-      triangleOfEdge[{ mesh.polygons[t][k], mesh.polygons[t][(k + 1) % 3] }] = static_cast<int>(t);
+  const std::map<std::pair<int, int>, int> triangleOfEdge = TriangleOfDirectedEdge(mesh);
   std::vector<char> touched(mesh.polygons.size(), 0);
   int splits = 0;
   const size_t count = mesh.polygons.size();
@@ -77,9 +90,7 @@ int SplitDegenerateTriangles(SurfaceMesh& mesh, std::vector<int>& labels, const 
       const auto it = triangleOfEdge.find({ c, a });
       if (it == triangleOfEdge.end() || touched[it->second] || labels[it->second] != labels[t])
         continue;
-      const auto& other = mesh.polygons[it->second];
-      const int far = other[0] != a && other[0] != c ? other[0] : (other[1] != a && other[1] != c ? other[1] : other[2]);
-      if (Degenerate({ a, c, far }, labels[t], classOf))
+      if (Degenerate({ a, c, FarVertex(mesh.polygons[it->second], a, c) }, labels[t], classOf))
         continue; // its far vertex is on the line too
       const double length = Norm(mesh.points[c] - mesh.points[a]);
       if (length > longest)
@@ -92,8 +103,7 @@ int SplitDegenerateTriangles(SurfaceMesh& mesh, std::vector<int>& labels, const 
     if (best < 0)
       continue;
     const int a = tri[best], c = tri[(best + 1) % 3], b = tri[(best + 2) % 3];
-    const auto& other = mesh.polygons[across];
-    const int w = other[0] != a && other[0] != c ? other[0] : (other[1] != a && other[1] != c ? other[1] : other[2]);
+    const int w = FarVertex(mesh.polygons[across], a, c);
     const int m = static_cast<int>(mesh.points.size());
     mesh.points.push_back(0.5 * (mesh.points[a] + mesh.points[c]));
     // t = (a, c, b) -> (a, m, b), (m, c, b); across = (c, a, w) -> (c, m, w), (m, a, w).
@@ -118,16 +128,7 @@ int SplitDegenerateTriangles(SurfaceMesh& mesh, std::vector<int>& labels, const 
 // across fall on, summed over the segment's edges.
 std::vector<int> SegmentDirections(const SurfaceMesh& mesh, const Charts& charts)
 {
-  std::map<std::pair<int, int>, int> triangleOfEdge;
-  for (size_t t = 0; t < mesh.polygons.size(); ++t)
-    for (int k = 0; k < 3; ++k)
-      triangleOfEdge[{ mesh.polygons[t][k], mesh.polygons[t][(k + 1) % 3] }] = static_cast<int>(t);
-  auto farVertex = [&](int t, int a, int b) {
-    for (int p : mesh.polygons[t])
-      if (p != a && p != b)
-        return p;
-    return a;
-  };
+  const std::map<std::pair<int, int>, int> triangleOfEdge = TriangleOfDirectedEdge(mesh);
   std::vector<int> direction(charts.segments.size(), 1);
   for (size_t k = 0; k < charts.segments.size(); ++k)
   {
@@ -144,7 +145,7 @@ std::vector<int> SegmentDirections(const SurfaceMesh& mesh, const Charts& charts
       if (mine == triangleOfEdge.end() || theirs == triangleOfEdge.end())
         continue;
       const Vec3 normal = PolygonAreaNormal(mesh, mine->second);
-      convexity -= Dot(normal, mesh.points[farVertex(theirs->second, a, b)] - mesh.points[a]);
+      convexity -= Dot(normal, mesh.points[FarVertex(mesh.polygons[theirs->second], a, b)] - mesh.points[a]);
     }
     direction[k] = (convexity >= 0 ? 1 : -1) * (along > 0 ? 1 : -1);
   }
@@ -332,7 +333,8 @@ PolycubeDeformation DeformToPolycube(const SurfaceMesh& triangles, const std::ve
   result.splitTriangles = static_cast<int>(result.model.points.size() - triangles.points.size());
   const SurfaceMesh& model = result.model;
   const EdgeAdjacency adjacency = CheckClosedManifold(model);
-  const Charts charts = ComputeCharts(model, adjacency, result.label);
+  result.charts = ComputeCharts(model, adjacency, result.label);
+  const Charts& charts = result.charts;
   for (const LabelingDefect& defect : CheckCharts(model, charts))
     if (defect.kind != LabelingDefectKind::TurningBoundary)
       throw InputError(Message("the labeling is not a polycube's: ", defect.what));

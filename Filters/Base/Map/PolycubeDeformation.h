@@ -21,6 +21,7 @@
 #pragma once
 
 #include "Common/Error.h"
+#include "Map/ChartLayout.h"
 #include "Mesh/SurfaceMesh.h"
 
 #include <vector>
@@ -39,6 +40,7 @@ struct PolycubeDeformation
   SurfaceMesh polycube;        // the same points and triangles, deformed
   int splitTriangles = 0;      // edges split at their midpoint (points added; each made two triangles four)
   int flipped = 0;             // triangles of `polycube` not facing their label's direction (or degenerate)
+  Charts charts;               // the charts of `model` and `label` (ComputeCharts)
 };
 
 // A labeling whose charts the deformation cannot place: the boundary of `chart` and `other` (charts as

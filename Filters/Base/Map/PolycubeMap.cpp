@@ -89,7 +89,7 @@ PolycubeMapResult MapToPolycube(const SurfaceMesh& input, const PolycubeMapOptio
   if (clean.mergedPoints > 0 || clean.droppedDegenerateCells > 0 || clean.unusedPoints > 0)
     result.repairs.push_back(Message("input: ", clean.mergedPoints, " duplicate points merged, ",
       clean.droppedDegenerateCells, " degenerate triangles and ", clean.unusedPoints, " unused points dropped"));
-  CheckClosedManifold(mesh, &clean); // closed, manifold, one piece, consistently oriented
+  EdgeAdjacency oriented = CheckClosedManifold(mesh, &clean); // closed, manifold, one piece, consistent
   for (size_t t = 0; t < mesh.polygons.size(); ++t)
     if (mesh.polygons[t].size() != 3)
       throw InputError(Message("cell ", clean.sourceCell.empty() ? t : clean.sourceCell[t], " has ",
@@ -98,8 +98,8 @@ PolycubeMapResult MapToPolycube(const SurfaceMesh& input, const PolycubeMapOptio
   {
     FlipOrientation(mesh);
     result.repairs.push_back("input: the surface faced inwards and was reoriented");
+    oriented = CheckClosedManifold(mesh, &clean); // the cells' edges are numbered the other way now
   }
-  const EdgeAdjacency oriented = CheckClosedManifold(mesh, &clean);
   report(0.1, "polycube map: labelling the charts");
   const ChartLabeling start = LabelCharts(mesh, oriented, options.labeling);
   const RepairedLabeling repaired = RepairLabeling(mesh, oriented, options.labeling, start, options.repairRounds);
@@ -125,11 +125,9 @@ PolycubeMapResult MapToPolycube(const SurfaceMesh& input, const PolycubeMapOptio
   result.polycube = std::move(deformed.polycube);
   result.label = std::move(deformed.label);
   result.splitEdges = deformed.splitTriangles;
-  const EdgeAdjacency adjacencyOfModel = CheckClosedManifold(result.model);
-  const Charts charts = ComputeCharts(result.model, adjacencyOfModel, result.label);
-  result.chart = charts.chartOf;
-  result.charts = static_cast<int>(charts.label.size());
-  result.corners = static_cast<int>(charts.corners.size());
+  result.chart = std::move(deformed.charts.chartOf);
+  result.charts = static_cast<int>(deformed.charts.label.size());
+  result.corners = static_cast<int>(deformed.charts.corners.size());
   result.distortion = MeasureDistortion(result.model, result.polycube);
   // The final check: the polycube must be one (closed, manifold, axis-aligned, no fold, no
   // self-intersection) as PolycubeExtract sees it.
