@@ -2,6 +2,8 @@
 errors, and image regression of each filter's output on the bunny polycube (Testing/Data/Baseline/
 bunny_pairs.png, bunny_dummies.png; POLYCUBE_UPDATE_BASELINES=1 rewrites them)."""
 import os
+import subprocess
+import sys
 import unittest
 
 from polycube_testing import ErrorCatcher, OUTPUT_DIR, assert_matches_baseline, data
@@ -66,6 +68,20 @@ class VoronoiAndDummiesTest(unittest.TestCase):
         produced = os.path.join(OUTPUT_DIR, name)
         render(produced)
         assert_matches_baseline(self, produced, name)
+
+    def test_voronoi_edges_do_not_follow_the_memory_layout(self):
+        # CGAL hands out each Delaunay facet from the cell of the lower address; the edges once followed it, so
+        # a larger environment (another layout of the heap) gave other bytes. Same input, same bytes.
+        script = ("import hashlib, sys; sys.path[:0] = %r; from test_voronoi_dummies import chain; "
+                  "from vtkmodules.util.numpy_support import vtk_to_numpy; "
+                  "edges = chain('handle_polycube.obj')[2].GetOutput(1); "
+                  "print(hashlib.sha1(vtk_to_numpy(edges.GetPoints().GetData()).tobytes()).hexdigest(), "
+                  "edges.GetNumberOfCells())" % [os.path.dirname(os.path.abspath(__file__))])
+        digests = {subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, check=True,
+                                  env=dict(os.environ, POLYCUBE_PADDING="x" * size)).stdout
+                   for size in (0, 100, 1000, 3000, 5000)}
+        self.assertEqual(len(digests), 1, digests)
+        self.assertGreater(int(digests.pop().split()[1]), 0)
 
     def test_images(self):
         _, extract, voronoi, dummies = chain("bunny_polycube.obj")

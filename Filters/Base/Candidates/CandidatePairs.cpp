@@ -10,6 +10,7 @@
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <set>
@@ -53,6 +54,47 @@ bool SameVoronoiVertex(const Delaunay& dt, Delaunay::Cell_handle c, Delaunay::Ce
     return dt.side_of_sphere(c, mirrorOfN->point()) == CGAL::ON_BOUNDARY;
   const Delaunay::Vertex_handle mirrorOfC = c->vertex(c->index(n));
   return dt.side_of_sphere(n, mirrorOfC->point()) == CGAL::ON_BOUNDARY;
+}
+
+// A finite cell by its corners (their indices, sorted): the same key whatever the cell's place in memory.
+std::array<int, 4> CornerKey(Delaunay::Cell_handle c)
+{
+  std::array<int, 4> key{ c->vertex(0)->info(), c->vertex(1)->info(), c->vertex(2)->info(), c->vertex(3)->info() };
+  std::sort(key.begin(), key.end());
+  return key;
+}
+
+// The points of a cell's vertices (indices `order` of it), sorted by corner index.
+std::vector<Kernel::Point_3> PointsInIndexOrder(Delaunay::Cell_handle c, std::vector<int> order)
+{
+  std::sort(order.begin(), order.end(), [&](int i, int j) { return c->vertex(i)->info() < c->vertex(j)->info(); });
+  std::vector<Kernel::Point_3> points;
+  for (int i : order)
+    points.push_back(c->vertex(i)->point());
+  return points;
+}
+
+Vec3 ToVec3(const Kernel::Point_3& p) { return { p.x(), p.y(), p.z() }; }
+
+Vec3 Circumcentre(Delaunay::Cell_handle c)
+{
+  const std::vector<Kernel::Point_3> p = PointsInIndexOrder(c, { 0, 1, 2, 3 });
+  return ToVec3(CGAL::circumcenter(p[0], p[1], p[2], p[3]));
+}
+
+// The normal of facet `i` of finite cell `c` (a hull facet), away from the cell.
+Vec3 OutwardNormal(Delaunay::Cell_handle c, int i)
+{
+  std::vector<int> facet;
+  for (int k = 0; k < 4; ++k)
+    if (k != i)
+      facet.push_back(k);
+  const std::vector<Kernel::Point_3> p = PointsInIndexOrder(c, facet);
+  const Vec3 a = ToVec3(p[0]), u = ToVec3(p[1]) - a, v = ToVec3(p[2]) - a;
+  Vec3 n{ u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0] };
+  if (Dot(n, ToVec3(c->vertex(i)->point()) - a) > 0.0)
+    n = -1.0 * n;
+  return n;
 }
 
 // Liang-Barsky clipping of segment p + t (q - p), t in [t0, t1], to a box.
@@ -140,27 +182,27 @@ VoronoiResult ComputeVoronoiPairs(const Polycube& pc, double boxPadding)
     lo[k] -= pad;
     hi[k] += pad;
   }
+  // CGAL gives each facet from the cell of the lower address, so the facet's side, and with it a segment's
+  // direction and the rounding of its clipped ends, followed the process's memory layout: here every segment
+  // starts at the circumcentre of the cell whose corners come first, computed from its corners in index order.
   for (auto f = dt.finite_facets_begin(); f != dt.finite_facets_end(); ++f)
   {
-    const Delaunay::Cell_handle c = f->first, m = c->neighbor(f->second);
+    Delaunay::Cell_handle c = f->first, m = c->neighbor(f->second);
     if (SameVoronoiVertex(dt, c, m))
       continue;
-    const CGAL::Object dual = dt.dual(*f);
+    if (!dt.is_infinite(c) && !dt.is_infinite(m) && CornerKey(m) < CornerKey(c))
+      std::swap(c, m);
+    if (dt.is_infinite(c))
+      std::swap(c, m);
     Vec3 a, b;
-    if (const Kernel::Segment_3* s = CGAL::object_cast<Kernel::Segment_3>(&dual))
+    const Vec3 p = Circumcentre(c);
+    if (!dt.is_infinite(m))
     {
-      const Vec3 p{ s->source().x(), s->source().y(), s->source().z() };
-      const Vec3 q{ s->target().x(), s->target().y(), s->target().z() };
-      if (Clip(lo, hi, p, q - p, 0.0, 1.0, a, b))
+      if (Clip(lo, hi, p, Circumcentre(m) - p, 0.0, 1.0, a, b))
         result.voronoiEdges.push_back({ a, b });
     }
-    else if (const Kernel::Ray_3* r = CGAL::object_cast<Kernel::Ray_3>(&dual))
-    {
-      const Vec3 p{ r->source().x(), r->source().y(), r->source().z() };
-      const auto v = r->to_vector();
-      if (Clip(lo, hi, p, Vec3{ v.x(), v.y(), v.z() }, 0.0, 1e300, a, b))
-        result.voronoiEdges.push_back({ a, b });
-    }
+    else if (Clip(lo, hi, p, OutwardNormal(c, c->index(m)), 0.0, 1e300, a, b))
+      result.voronoiEdges.push_back({ a, b });
   }
   std::sort(result.voronoiEdges.begin(), result.voronoiEdges.end());
 
