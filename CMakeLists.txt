@@ -67,7 +67,8 @@ vtk_module_wrap_python(
 set(POLYCUBE_PYTHON_DIR "${CMAKE_BINARY_DIR}/${polycube_python_destination}")
 # Pure-Python parts of the package (rendering helpers, the pipeline builder) beside the wrapped module; the
 # chain's wiring is the plugin's own Python module (Plugin/polycube_chain.py), the same file in both places.
-set(POLYCUBE_PYTHON_FILES __init__.py rendering.py io.py cli.py pipeline.py report.py outputs.py messages.py)
+set(POLYCUBE_PYTHON_FILES __init__.py rendering.py io.py cli.py pipeline.py report.py outputs.py messages.py
+  batch.py batchsummary.py modelrun.py)
 foreach(py_file IN LISTS POLYCUBE_PYTHON_FILES)
   configure_file("Filters/Python/${py_file}" "${POLYCUBE_PYTHON_DIR}/polycubelayout/${py_file}" COPYONLY)
 endforeach()

@@ -31,13 +31,17 @@ THESIS_ONLY = ("--alpha", "--beta", "--max-iterations", "--node-limit", "--keep-
                "--hold-planes-apart")
 
 
+# Options that name one model's files: a batch (polycube-layout batch) runs many models, so it has neither.
+SINGLE_MODEL_ONLY = ("--original", "--save-models")
+
+
 def parse_arguments(argv):
-    d = pipeline.Parameters()  # the filters' own defaults
     p = argparse.ArgumentParser(
         prog="polycube-layout",
         description="The coarsest quad layout (and hex mesh) of a polycube within a distance you choose: its "
                     "neighbouring face planes merged while the polycube stays valid (plane merging, the default), "
-                    "or the thesis's algorithm 5.1 (integer QP steps on a grid, --method thesis).",
+                    "or the thesis's algorithm 5.1 (integer QP steps on a grid, --method thesis). "
+                    "'polycube-layout batch --help': many models at once.",
         epilog="With no INPUT, runs on the bundled Data/bunny_polycube.obj. Outputs: " + OUTPUTS + ". "
                "Options marked (thesis) apply to --method thesis only.")
     p.add_argument("input", nargs="?", default=os.environ.get("POLYCUBE_DEFAULT_INPUT"),
@@ -45,6 +49,18 @@ def parse_arguments(argv):
                         "gets the layout on itself (OBJ, PLY, STL, VTP, VTK or OFF)")
     p.add_argument("-o", "--output", default="out", metavar="DIR",
                    help="output folder, made if missing (default: %(default)s)")
+    add_run_options(p)
+    p.add_argument("-q", "--quiet", action="store_true", help="print only errors")
+    args = p.parse_args(argv)
+    check_usage(p, args)
+    return args
+
+
+def add_run_options(p, single_model=True):
+    """The options of one run (all but INPUT, -o and -q) on parser `p`; returns their argparse actions, from which
+    run_options_argv gives them back as arguments. single_model=False leaves out SINGLE_MODEL_ONLY."""
+    d = pipeline.Parameters()  # the filters' own defaults
+    first = len(p._actions)
     p.add_argument("--method", choices=sorted(pipeline.METHODS), default=d.method_name,
                    help="planes: the coarsest layout found within --max-distance of the input (plane merging); "
                         "thesis: the thesis's algorithm 5.1 (integer QP steps on the grid) (default %(default)s)")
@@ -100,20 +116,19 @@ def parse_arguments(argv):
     p.add_argument("--no-pictures", action="store_true",
                    help="do not render before.png, after.png and after_hex.png (pictures need a display; the "
                         "command runs a private Xvfb when there is none)")
-    p.add_argument("--original", metavar="MODEL",
-                   help="the model the polycube was made from (a polycube map: the polycube's vertices and cells, "
-                        "other positions): also write the layout on it (quadmesh_on_original.obj, "
-                        "after_original.png)")
+    if single_model:
+        p.add_argument("--original", metavar="MODEL",
+                       help="the model the polycube was made from (a polycube map: the polycube's vertices and cells, "
+                            "other positions): also write the layout on it (quadmesh_on_original.obj, "
+                            "after_original.png)")
     p.add_argument("--no-hex", action="store_true",
                    help="skip the hex mesh (hexmesh.vtu, hexmesh.mesh) and the hex block counts")
-    p.add_argument("--save-models", metavar="DIR",
-                   help="(thesis) write each step's model as an LP file into DIR, with the solver's start "
-                        "(STEP.start, for polycube-solve --start); a step solved again keeps its earlier models as "
-                        "STEP.solve1.lp, ...")
-    p.add_argument("-q", "--quiet", action="store_true", help="print only errors")
-    args = p.parse_args(argv)
-    check_usage(p, args)
-    return args
+    if single_model:
+        p.add_argument("--save-models", metavar="DIR",
+                       help="(thesis) write each step's model as an LP file into DIR, with the solver's start "
+                            "(STEP.start, for polycube-solve --start); a step solved again keeps its earlier models as "
+                            "STEP.solve1.lp, ...")
+    return p._actions[first:]
 
 
 def check_usage(p, args):
@@ -122,20 +137,41 @@ def check_usage(p, args):
         p.error("no INPUT given and no bundled default")
     if args.original and args.count_only:
         p.error("--original carries the optimised layout to the model; --count-only does not optimise")
+    check_run_options(p, args)
+    if os.path.exists(args.output) and not os.path.isdir(args.output):
+        p.error("-o %s: is a file; the output is a folder (give a new or existing folder)" % args.output)
+    if args.save_models and os.path.exists(args.save_models) and not os.path.isdir(args.save_models):
+        p.error("--save-models %s: is a file; the models go into a folder" % args.save_models)
+
+
+def check_run_options(p, args):
+    """The mistakes among add_run_options' options (a single run's and a batch's)."""
     if args.method == "thesis" and (args.max_distance is not None or args.max_distance_percent is not None):
         p.error("--max-distance and --max-distance-percent bound --method planes; the thesis method has no distance "
                 "bound (its distance is reported)")
     if args.method == "planes":
         given = [option for option in THESIS_ONLY
-                 if getattr(args, option[2:].replace("-", "_")) not in (None, False)]
+                 if getattr(args, option[2:].replace("-", "_"), None) not in (None, False)]
         if given:
             p.error("%s %s the thesis method's (--method thesis); plane merging (the default) has no %s" % (
                 ", ".join(given), "is" if len(given) == 1 else "are",
                 "such option" if len(given) == 1 else "such options"))
-    if os.path.exists(args.output) and not os.path.isdir(args.output):
-        p.error("-o %s: is a file; the output is a folder (give a new or existing folder)" % args.output)
-    if args.save_models and os.path.exists(args.save_models) and not os.path.isdir(args.save_models):
-        p.error("--save-models %s: is a file; the models go into a folder" % args.save_models)
+
+
+def run_options_argv(args, actions):
+    """The options among `actions` (add_run_options') that `args` sets to other than their defaults, as arguments
+    again: what a batch gives each of its single runs."""
+    argv = []
+    for action in actions:
+        value = getattr(args, action.dest)
+        if value == action.default:
+            continue
+        option = action.option_strings[-1]
+        if action.nargs == 0:  # a flag (store_true)
+            argv.append(option)
+        else:
+            argv += [option, repr(value) if isinstance(value, float) else str(value)]
+    return argv
 
 
 def distance(text):
@@ -186,7 +222,11 @@ class UsageError(Exception):
 
 
 def main(argv=None):
-    args = parse_arguments(sys.argv[1:] if argv is None else argv)
+    argv = sys.argv[1:] if argv is None else argv
+    if argv[:1] == ["batch"]:
+        from . import batch
+        return batch.main(argv[1:])
+    args = parse_arguments(argv)
     say = (lambda *a: None) if args.quiet else (lambda *a: print(*a, flush=True))
     output = os.path.abspath(args.output)
     try:

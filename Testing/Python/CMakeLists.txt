@@ -89,3 +89,4 @@ set_property(TEST pvpython.pvserver APPEND PROPERTY ENVIRONMENT "POLYCUBE_PVSERV
 # The layering of the core, file and folder sizes, commit subjects (the tree itself, no build needed).
 polycube_python_test(repository test_repository.py INTERPRETERS "${POLYCUBE_SYSTEM_PYTHON}" LABELS "house")
 polycube_python_test(polycube_map test_polycube_map.py INTERPRETERS "${POLYCUBE_SYSTEM_PYTHON}" "${POLYCUBE_PVPYTHON}")
+polycube_python_test(batch test_batch.py INTERPRETERS "${POLYCUBE_SYSTEM_PYTHON}" LABELS "cli;batch")

@@ -119,7 +119,7 @@ PolycubeMapResult MapToPolycube(const SurfaceMesh& input, const PolycubeMapOptio
     const std::vector<int> flipped = FlippedTriangles(deformed.polycube, deformed.label);
     throw InputError(Message("the deformation leaves ", flipped.size(), " of ", deformed.polycube.polygons.size(),
       " triangles flipped (the first: triangle ", flipped.front(), ", label ", LabelName(deformed.label[flipped.front()]),
-      "): charts with holes or reflex corners are not untangled yet; --voxelize makes a polycube of this mesh"));
+      "): charts with holes or reflex corners are not untangled yet"));
   }
   result.model = std::move(deformed.model);
   result.polycube = std::move(deformed.polycube);
