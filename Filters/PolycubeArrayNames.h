@@ -140,6 +140,8 @@ constexpr const char* NumberOfRepairs = "NumberOfRepairs";     // int (field)
 constexpr const char* MapRepairs = "MapRepairs";               // string (field): one sentence per repair
 constexpr const char* FlippedTriangles = "FlippedTriangles";   // int (field): 0 in every result
 constexpr const char* SplitEdges = "SplitEdges";               // int (field): edges split (points added)
+constexpr const char* MapGuided = "MapGuided";                 // int (field): 1 when deformed from the label flow's guide
+constexpr const char* LabelFlowIterations = "LabelFlowIterations"; // int (field): the label flow's (0: not run)
 constexpr const char* InputWasPolycube = "InputWasPolycube";   // int (field): 1 when passed through (PassPolycubes)
 constexpr const char* AreaDistortionMean = "AreaDistortionMean"; // double (field): area-weighted, >= 1
 constexpr const char* AreaDistortionMax = "AreaDistortionMax";   // double (field)

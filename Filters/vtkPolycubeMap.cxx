@@ -94,6 +94,8 @@ void vtkPolycubeMap::Execute(vtkInformationVector** inputVector, vtkInformationV
     PolycubeVTK::AddFieldInts(fd, A::FlippedTriangles, { map.flipped });
     PolycubeVTK::AddFieldInts(fd, A::InputWasPolycube, { 0 });
     PolycubeVTK::AddFieldInts(fd, A::SplitEdges, { map.splitEdges });
+    PolycubeVTK::AddFieldInts(fd, A::MapGuided, { map.guided ? 1 : 0 });
+    PolycubeVTK::AddFieldInts(fd, A::LabelFlowIterations, { map.flowIterations });
     PolycubeVTK::AddFieldDouble(fd, A::AreaDistortionMean, map.distortion.areaMean);
     PolycubeVTK::AddFieldDouble(fd, A::AreaDistortionMax, map.distortion.areaMax);
     PolycubeVTK::AddFieldDouble(fd, A::AngleDistortionMean, map.distortion.angleMean);

@@ -274,9 +274,11 @@ class _Run:
         mapping._reader = reader  # keep the reader alive
         self.map = mapping
         self.map_facts = facts = reporting.map_report(mapping, self.timings["map"])
-        self.log("polycube map: %d charts, %d corners, %d repairs, %d flipped; distortion area %.3f mean, %.3f max, "
-                 "angle %.3f mean, %.3f max (%.3f s)" % (
+        self.log("polycube map: %d charts, %d corners, %d repairs, %d flipped, deformed from the %s; distortion area "
+                 "%.3f mean, %.3f max, angle %.3f mean, %.3f max (%.3f s)" % (
                      facts["charts"], facts["corners"], len(facts["repairs"]), facts["flipped"],
+                     "label flow's guide (%d iterations)" % facts["label_flow_iterations"]
+                     if facts["deformed_from"] == "label flow" else "mesh",
                      facts["area_distortion"]["mean"], facts["area_distortion"]["max"],
                      facts["angle_distortion"]["mean"], facts["angle_distortion"]["max"], facts["time_s"]))
         for repair in facts["repairs"]:

@@ -129,6 +129,8 @@ def map_report(mapping, seconds):
         "repairs": [repairs.GetValue(i) for i in range(repairs.GetNumberOfValues())],
         "flipped": field(polycube, names.FlippedTriangles),
         "split_edges": field(polycube, names.SplitEdges),
+        "deformed_from": "label flow" if field(polycube, names.MapGuided) else "mesh",
+        "label_flow_iterations": field(polycube, names.LabelFlowIterations),
         "area_distortion": {"mean": field(polycube, names.AreaDistortionMean),
                             "max": field(polycube, names.AreaDistortionMax)},
         "angle_distortion": {"mean": field(polycube, names.AngleDistortionMean),

@@ -3,9 +3,11 @@
 // eight corners) and on labelings made invalid by hand.
 #include "Map/ChartLabeling.h"
 #include "Map/ChartLayout.h"
+#include "Map/LabelFlow.h"
 #include "Map/LabelingRepair.h"
 #include "Map/PolycubeDeformation.h"
 #include "Map/PolycubeMap.h"
+#include "Map/Untangle.h"
 
 #include "Common/Error.h"
 #include "Mesh/SurfaceMesh.h"
@@ -450,4 +452,76 @@ TEST(PolycubeMap, AWarpedPolycubeGetsItsOwnFacesBack)
   EXPECT_EQ(again.polycube.faces.size(), original.polycube.faces.size());
   EXPECT_EQ(again.polycube.corners.size(), original.polycube.corners.size());
   EXPECT_EQ(again.polycube.genus, original.polycube.genus);
+}
+
+TEST(LabelFlow, TurnsASphereTowardsItsCharts)
+{
+  // The six charts of a sphere: the flow turns every triangle towards its chart's axis (the mean angle falls
+  // from about 25 degrees to a few), moves points only, and gives the same result twice, bit for bit.
+  const SurfaceMesh sphere = Icosphere(3);
+  const EdgeAdjacency adjacency = CheckClosedManifold(sphere);
+  const ChartLabeling labeling = LabelCharts(sphere, adjacency, LabelingOptions());
+  const LabelFlow start = FlowTowardsLabels(sphere, labeling.label, 0);
+  EXPECT_EQ(start.iterations, 0);
+  EXPECT_GT(start.meanAngle, 15.0);
+  const LabelFlow flow = FlowTowardsLabels(sphere, labeling.label, 30);
+  EXPECT_LT(flow.meanAngle, 0.5 * start.meanAngle);
+  EXPECT_LT(flow.meanAngle, 10.0);
+  EXPECT_EQ(flow.points.size(), sphere.points.size());
+  EXPECT_EQ(FlowTowardsLabels(sphere, labeling.label, 30).points, flow.points);
+  EXPECT_THROW(FlowTowardsLabels(sphere, std::vector<int>(3, 0), 5), InputError);
+}
+
+TEST(Untangle, TheFoldoverFreeEnergyUnfoldsWhatOneVertexCannot)
+{
+  // The +X face of a subdivided box with all its inner points at one point outside the face, (y, z) = (2, 2):
+  // every inner triangle degenerate or turned over, and no vertex with a kernel to move into (its ring has
+  // no area), so moving one vertex at a time undoes nothing.
+  // The foldover-free energy unfolds all of it, moving inner points in the face's plane only.
+  const SurfaceMesh box = SubdividedBox(6);
+  std::vector<int> labels(box.polygons.size());
+  for (size_t t = 0; t < labels.size(); ++t)
+    labels[t] = NearestLabel(box, static_cast<int>(t));
+  const Charts charts = ComputeCharts(box, CheckClosedManifold(box), labels);
+  const std::vector<std::vector<int>> at = ChartsAtPoints(box, charts.chartOf);
+  std::vector<char> inner(box.points.size(), 0);
+  SurfaceMesh tangled = box;
+  for (size_t p = 0; p < box.points.size(); ++p)
+    if (at[p].size() == 1 && box.points[p][0] == 1.0)
+    {
+      inner[p] = 1;
+      tangled.points[p][1] = 2.0;
+      tangled.points[p][2] = 2.0;
+    }
+  ASSERT_GT(FlippedTriangles(tangled, labels).size(), 20u);
+  SurfaceMesh byVertex = tangled;
+  EXPECT_FALSE(UntangleCharts(byVertex, labels, inner).empty());
+  SurfaceMesh whole = tangled;
+  EXPECT_TRUE(UntangleChartsFoldoverFree(whole, labels, inner, box, charts.chartOf).empty());
+  for (size_t p = 0; p < box.points.size(); ++p)
+  {
+    if (!inner[p])
+      EXPECT_EQ(whole.points[p], tangled.points[p]) << p; // the boundary and the other charts stay
+    EXPECT_EQ(whole.points[p][0], tangled.points[p][0]) << p; // in the plane x = 1
+  }
+}
+
+TEST(PolycubeMap, TheEightMapsThroughTheLabelFlowsGuide)
+{
+  // CGAL's eight (634 triangles, genus 2): from the mesh itself the embedding keeps folds at the holes; from
+  // the label flow's guide, with every triangle given a point to move and the foldover-free untangling, none.
+  // A polycube of genus 2 with a face per chart; the input's points are the model's first, unmoved.
+  const SurfaceMesh mesh = ReadOFF(std::string(POLYCUBE_MESH_DIR) + "/eight.off");
+  const PolycubeMapResult map = MapToPolycube(mesh, PolycubeMapOptions());
+  EXPECT_TRUE(map.guided);
+  EXPECT_GT(map.flowIterations, 0);
+  EXPECT_EQ(FlippedTriangles(map.polycube, map.label).size(), 0u);
+  EXPECT_EQ(map.model.polygons, map.polycube.polygons);
+  const SurfaceMesh cleaned = CleanSurface(mesh, 0.0, nullptr);
+  ASSERT_GE(map.model.points.size(), cleaned.points.size());
+  for (size_t p = 0; p < cleaned.points.size(); ++p)
+    EXPECT_EQ(map.model.points[p], cleaned.points[p]) << p;
+  const ExtractionResult extracted = ExtractPolycube(map.polycube, ExtractionOptions());
+  EXPECT_EQ(extracted.polycube.genus, 2);
+  EXPECT_EQ(static_cast<int>(extracted.polycube.faces.size()), map.charts);
 }

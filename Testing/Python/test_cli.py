@@ -247,7 +247,7 @@ class CommandLineTest(unittest.TestCase):
             r = run(os.path.join(MESH_DIR, "handle.off"), "-o", out, "--no-pictures", "--no-hex")
             self.assertEqual(r.returncode, 0, r.stderr)
             self.assertIn("polycube map: 2326 cells, not a polycube: mapping it", r.stdout)
-            self.assertIn("0 flipped; distortion area", r.stdout)
+            self.assertIn("0 flipped, deformed from the mesh; distortion area", r.stdout)
             with open(os.path.join(out, "report.json")) as f:
                 report = json.load(f)
             mapped = report["polycube_map"]

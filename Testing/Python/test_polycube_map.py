@@ -42,6 +42,20 @@ class PolycubeMapTest(unittest.TestCase):
             self.assertGreaterEqual(field(out, names.AreaDistortionMean), 1.0)
             self.assertGreaterEqual(field(out, names.AngleDistortionMax), field(out, names.AngleDistortionMean))
 
+    def test_a_genus_two_mesh_maps_through_the_label_flow(self):
+        # CGAL's eight: the embedding from the mesh folds at its holes; from the label flow's guide it does not.
+        reader = surface_reader(os.path.join(MESH_DIR, "eight.off"))  # alive while the map reads it
+        f, errors = mapped(reader.GetOutputPort())
+        self.assertEqual(errors, [])
+        self.check_map(f)
+        polycube = f.GetOutput(0)
+        self.assertEqual(field(polycube, names.MapGuided), 1)
+        self.assertGreater(field(polycube, names.LabelFlowIterations), 0)
+        extract = PolycubeLayoutFilters.vtkPolycubeExtract()
+        extract.SetInputConnection(f.GetOutputPort(0))
+        extract.Update()
+        self.assertEqual(field(extract.GetOutput(0), names.Genus), 2)
+
     def test_a_sphere_maps_to_six_charts(self):
         sphere = vtkSphereSource()
         sphere.SetThetaResolution(32)

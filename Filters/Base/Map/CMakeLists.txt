@@ -2,6 +2,6 @@
 # and its validity rules.
 polycube_add_base_library(Map
   SOURCES ChartLabeling.cpp ChartLayout.cpp LabelingRepair.cpp PolycubeDeformation.cpp Untangle.cpp
-    PolycubeMap.cpp ChartCuts.cpp
+    PolycubeMap.cpp ChartCuts.cpp LabelFlow.cpp
   DEPENDS PolycubeBase::Polycube
   PRIVATE_DEPENDS CGAL::CGAL Eigen3::Eigen)

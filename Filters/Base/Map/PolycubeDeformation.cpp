@@ -65,13 +65,38 @@ int FarVertex(const std::vector<int>& tri, int a, int b)
   return tri[0] != a && tri[0] != b ? tri[0] : (tri[1] != a && tri[1] != b ? tri[1] : tri[2]);
 }
 
+// Splits edge k of triangle t (from its point k to k + 1) and of `across`, the triangle on its other side, at
+// the midpoint (added to `modelPoints` too): each makes two, orientations kept; the four are `touched`.
+void SplitEdge(SurfaceMesh& mesh, std::vector<int>& labels, std::vector<Vec3>& modelPoints, std::vector<char>& touched,
+  int t, int k, int across)
+{
+  const std::vector<int> tri = mesh.polygons[t];
+  const int a = tri[k], c = tri[(k + 1) % 3], b = tri[(k + 2) % 3];
+  const int w = FarVertex(mesh.polygons[across], a, c);
+  const int m = static_cast<int>(mesh.points.size());
+  mesh.points.push_back(0.5 * (mesh.points[a] + mesh.points[c]));
+  modelPoints.push_back(0.5 * (modelPoints[a] + modelPoints[c]));
+  // t = (a, c, b) -> (a, m, b), (m, c, b); across = (c, a, w) -> (c, m, w), (m, a, w).
+  mesh.polygons[t] = { a, m, b };
+  mesh.polygons.push_back({ m, c, b });
+  mesh.polygons[across] = { c, m, w };
+  mesh.polygons.push_back({ m, a, w });
+  labels.push_back(labels[t]);
+  labels.push_back(labels[across]);
+  touched[t] = touched[across] = 1;
+  touched.push_back(1);
+  touched.push_back(1);
+}
+
 // Rounds of degenerate-triangle splits at most (each round splits every degenerate triangle once).
 constexpr int kSplitRounds = 8;
 
 // Splits every degenerate triangle (Degenerate) at the midpoint of its longest edge inside its chart whose
 // triangle across has its far vertex off the line, if it has one; returns how many it split. A split edge
-// makes two triangles of each of its two triangles, orientations kept; the surface does not move.
-int SplitDegenerateTriangles(SurfaceMesh& mesh, std::vector<int>& labels, const std::vector<int> classOf[3])
+// makes two triangles of each of its two triangles, orientations kept; the surface does not move. The same
+// midpoint is added to `modelPoints` (the model's positions when `mesh` holds a guide's).
+int SplitDegenerateTriangles(SurfaceMesh& mesh, std::vector<int>& labels, const std::vector<int> classOf[3],
+  std::vector<Vec3>& modelPoints)
 {
   const std::map<std::pair<int, int>, int> triangleOfEdge = TriangleOfDirectedEdge(mesh);
   std::vector<char> touched(mesh.polygons.size(), 0);
@@ -102,22 +127,42 @@ int SplitDegenerateTriangles(SurfaceMesh& mesh, std::vector<int>& labels, const 
     }
     if (best < 0)
       continue;
-    const int a = tri[best], c = tri[(best + 1) % 3], b = tri[(best + 2) % 3];
-    const int w = FarVertex(mesh.polygons[across], a, c);
-    const int m = static_cast<int>(mesh.points.size());
-    mesh.points.push_back(0.5 * (mesh.points[a] + mesh.points[c]));
-    // t = (a, c, b) -> (a, m, b), (m, c, b); across = (c, a, w) -> (c, m, w), (m, a, w).
-    mesh.polygons[t] = { a, m, b };
-    mesh.polygons.push_back({ m, c, b });
-    mesh.polygons[across] = { c, m, w };
-    mesh.polygons.push_back({ m, a, w });
-    labels.push_back(labels[t]);
-    labels.push_back(labels[across]);
-    touched[t] = touched[across] = 1;
-    touched.push_back(1);
-    touched.push_back(1);
+    SplitEdge(mesh, labels, modelPoints, touched, static_cast<int>(t), best, across);
     ++splits;
   }
+  return splits;
+}
+
+// Splits every edge inside a chart whose two ends lie on chart boundaries (a "dividing" edge): a triangle of
+// three boundary points has no point the embedding may move, so a reflex corner or a narrow neck it spans
+// stays folded; the midpoint is an inner point. Returns how many it split.
+int SplitDividingEdges(SurfaceMesh& mesh, std::vector<int>& labels, std::vector<Vec3>& modelPoints)
+{
+  std::vector<char> onBoundary(mesh.points.size(), 0);
+  std::vector<int> firstLabel(mesh.points.size(), -1);
+  for (size_t t = 0; t < mesh.polygons.size(); ++t)
+    for (int p : mesh.polygons[t])
+    {
+      if (firstLabel[p] >= 0 && firstLabel[p] != labels[t])
+        onBoundary[p] = 1;
+      firstLabel[p] = labels[t];
+    }
+  const std::map<std::pair<int, int>, int> triangleOfEdge = TriangleOfDirectedEdge(mesh);
+  std::vector<char> touched(mesh.polygons.size(), 0);
+  int splits = 0;
+  const size_t count = mesh.polygons.size();
+  for (size_t t = 0; t < count; ++t)
+    for (int k = 0; k < 3 && !touched[t]; ++k)
+    {
+      const int a = mesh.polygons[t][k], c = mesh.polygons[t][(k + 1) % 3];
+      if (!onBoundary[a] || !onBoundary[c] || a > c)
+        continue; // each edge once, from the triangle that runs it upwards
+      const auto it = triangleOfEdge.find({ c, a });
+      if (it == triangleOfEdge.end() || touched[it->second] || labels[it->second] != labels[t])
+        continue;
+      SplitEdge(mesh, labels, modelPoints, touched, static_cast<int>(t), k, it->second);
+      ++splits;
+    }
   return splits;
 }
 
@@ -303,7 +348,8 @@ std::vector<int> FlippedTriangles(const SurfaceMesh& polycube, const std::vector
   return flipped;
 }
 
-PolycubeDeformation DeformToPolycube(const SurfaceMesh& triangles, const std::vector<int>& labels)
+PolycubeDeformation DeformToPolycube(const SurfaceMesh& triangles, const std::vector<int>& labels,
+  const std::vector<Vec3>* guide, bool foldoverFree)
 {
   if (labels.size() != triangles.polygons.size())
     throw InputError(Message("the labeling has ", labels.size(), " labels for ", triangles.polygons.size(),
@@ -315,9 +361,15 @@ PolycubeDeformation DeformToPolycube(const SurfaceMesh& triangles, const std::ve
     if (triangles.polygons[t].size() != 3)
       throw InputError(Message("cell ", t, " is not a triangle"));
   }
+  if (guide && guide->size() != triangles.points.size())
+    throw InputError(Message("the guide has ", guide->size(), " points for ", triangles.points.size()));
   PolycubeDeformation result;
-  result.model = triangles;
   result.label = labels;
+  // Every placement below is computed on `model`: the mesh, or the guide's positions of its points.
+  SurfaceMesh geometry = triangles;
+  if (guide)
+    geometry.points = *guide;
+  result.model.points = triangles.points;
   // Split the triangles that would collapse onto a line, at the midpoint of an edge inside their chart: the
   // new vertex belongs to the chart alone and has a neighbour off the line (the far vertex of the triangle
   // across). Rounds, since a split can leave a neighbour to split.
@@ -326,12 +378,17 @@ PolycubeDeformation DeformToPolycube(const SurfaceMesh& triangles, const std::ve
   for (int round = 0; round < kSplitRounds; ++round)
   {
     for (int axis = 0; axis < 3; ++axis)
-      classOf[axis] = PlaneClasses(result.model, result.label, axis, classes[axis]);
-    if (SplitDegenerateTriangles(result.model, result.label, classOf) == 0)
+      classOf[axis] = PlaneClasses(geometry, result.label, axis, classes[axis]);
+    if (SplitDegenerateTriangles(geometry, result.label, classOf, result.model.points) == 0)
       break;
   }
-  result.splitTriangles = static_cast<int>(result.model.points.size() - triangles.points.size());
-  const SurfaceMesh& model = result.model;
+  // The thorough tries also give every triangle a point to move (SplitDividingEdges).
+  for (int round = 0; foldoverFree && round < kSplitRounds; ++round)
+    if (SplitDividingEdges(geometry, result.label, result.model.points) == 0)
+      break;
+  result.model.polygons = geometry.polygons;
+  result.splitTriangles = static_cast<int>(geometry.points.size() - triangles.points.size());
+  const SurfaceMesh& model = geometry;
   const EdgeAdjacency adjacency = CheckClosedManifold(model);
   result.charts = ComputeCharts(model, adjacency, result.label);
   const Charts& charts = result.charts;
@@ -407,7 +464,15 @@ PolycubeDeformation DeformToPolycube(const SurfaceMesh& triangles, const std::ve
     std::vector<char> movable(model.points.size(), 0); // inside one chart, on no cut
     for (size_t p = 0; p < model.points.size(); ++p)
       movable[p] = chartsAt[p].size() == 1 && !onCut[p];
-    return static_cast<int>(UntangleCharts(polycube, result.label, movable).size());
+    if (UntangleCharts(polycube, result.label, movable).empty())
+      return 0;
+    if (!foldoverFree)
+      return static_cast<int>(FlippedTriangles(polycube, result.label).size());
+    // What one vertex at a time cannot unfold, the charts' inner points together (cuts freed).
+    std::vector<char> inner(model.points.size(), 0);
+    for (size_t p = 0; p < model.points.size(); ++p)
+      inner[p] = chartsAt[p].size() == 1;
+    return static_cast<int>(UntangleChartsFoldoverFree(polycube, result.label, inner, model, charts.chartOf).size());
   };
   SurfaceMesh placed = result.polycube;
   std::vector<char> placedKnown[3] = { known[0], known[1], known[2] };

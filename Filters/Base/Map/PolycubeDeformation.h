@@ -62,7 +62,13 @@ public:
 // sizes that disagree, a label out of range, a labeling that breaks a local rule (CheckCharts: opposite
 // neighbours, fewer than four segments, a bad corner; turning boundaries are straightened) or planes that
 // would have to be above each other in a cycle, naming the first chart or corner at fault.
-PolycubeDeformation DeformToPolycube(const SurfaceMesh& triangles, const std::vector<int>& labels);
+// `guide` (optional, a position per point of `triangles`, e.g. FlowTowardsLabels'): the planes, the boundaries
+// and the embedding are computed from it instead of the mesh; `model` keeps the mesh's own positions.
+// `foldoverFree`: the edges inside a chart between two of its boundary points are split first (every triangle
+// then has a point to move), and what the vertex-by-vertex untangling leaves folded, UntangleChartsFoldoverFree
+// unfolds (slower; MapToPolycube tries the quick pass alone first).
+PolycubeDeformation DeformToPolycube(const SurfaceMesh& triangles, const std::vector<int>& labels,
+  const std::vector<Vec3>* guide = nullptr, bool foldoverFree = false);
 
 // Triangles of `polycube` whose orientation in the plane of their label's axis disagrees with the label's
 // sign (or that have no area there), ascending.

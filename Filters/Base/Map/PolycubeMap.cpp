@@ -2,11 +2,13 @@
 
 #include "Common/Error.h"
 #include "Map/ChartLayout.h"
+#include "Map/LabelFlow.h"
 #include "Map/PolycubeDeformation.h"
 #include "Polycube/PolycubeExtraction.h"
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace polycube
 {
@@ -113,7 +115,43 @@ PolycubeMapResult MapToPolycube(const SurfaceMesh& input, const PolycubeMapOptio
     " repairs; deforming"));
   // Taking labels away from the charts the deformation cannot place (PlacementError) or that keep folds
   // was tried and made things worse on the polycube-eval meshes (BENCHMARKS.md): those are errors.
-  PolycubeDeformation deformed = DeformToPolycube(mesh, repaired.labeling.label);
+  // Three tries, the cheapest first, the first without a fold kept (else the one with the fewest): from the
+  // mesh itself with the vertex-by-vertex untangling alone (enough for most CAD shapes, and the least
+  // distorted); from the label flow's guide (the mesh turned towards its polycube) with the foldover-free
+  // untangling too; from the mesh with both. A try that cannot order the planes (PlacementError) is skipped;
+  // all three failing so is the first try's error.
+  const std::vector<int>& labels = repaired.labeling.label;
+  std::optional<PolycubeDeformation> best;
+  std::optional<PlacementError> unplaced;
+  std::vector<Vec3> guide;
+  for (int attempt = 0; attempt < 3 && (!best || best->flipped > 0); ++attempt)
+  {
+    if (attempt == 1)
+    {
+      report(0.6, "polycube map: deforming again from the label flow's guide");
+      const LabelFlow flow = FlowTowardsLabels(mesh, labels, kLabelFlowIterations);
+      result.flowIterations = flow.iterations;
+      guide = flow.points;
+    }
+    try
+    {
+      PolycubeDeformation tried = DeformToPolycube(mesh, labels, attempt == 1 ? &guide : nullptr, attempt > 0);
+      if (!best || tried.flipped < best->flipped)
+      {
+        best = std::move(tried);
+        result.guided = attempt == 1;
+      }
+    }
+    catch (const PlacementError& e)
+    {
+      if (!unplaced)
+        unplaced = e;
+    }
+  }
+  if (!best)
+    throw *unplaced;
+  PolycubeDeformation& fromMesh = *best;
+  PolycubeDeformation deformed = std::move(fromMesh);
   if (deformed.flipped > 0)
   {
     const std::vector<int> flipped = FlippedTriangles(deformed.polycube, deformed.label);

@@ -36,6 +36,9 @@ struct MapDistortion
   double areaMean = 1.0, areaMax = 1.0, angleMean = 1.0, angleMax = 1.0;
 };
 
+// Iterations of the label flow at most (it stops earlier once the normals are within a degree of their axes).
+constexpr int kLabelFlowIterations = 30;
+
 struct PolycubeMapResult
 {
   SurfaceMesh model;        // the input, outward oriented, after the splits (same surface)
@@ -47,6 +50,8 @@ struct PolycubeMapResult
                                     // reoriented surface)
   int splitEdges = 0;
   int flipped = 0;          // always 0 in a result (a map with flips is an error)
+  bool guided = false;      // deformed from the label flow's guide (FlowTowardsLabels), not the mesh
+  int flowIterations = 0;   // the label flow's iterations, when it ran
   MapDistortion distortion;
 };
 

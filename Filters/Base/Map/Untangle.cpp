@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 
 namespace polycube
 {
@@ -115,6 +116,297 @@ std::vector<int> UntangleCharts(SurfaceMesh& polycube, const std::vector<int>& l
       break;
   }
   return flipped;
+}
+
+} // namespace polycube
+
+namespace polycube
+{
+
+namespace
+{
+constexpr double kAreaWeight = 1.0 / 128.0; // theta: the paper's balance of shape against area
+constexpr int kFoldoverRounds = 100;
+constexpr int kLbfgsIterations = 60;
+constexpr int kLbfgsMemory = 8;
+
+// One triangle of the problem: its points' unknowns (-1: fixed) and its reference shape's inverse.
+struct FoldoverTriangle
+{
+  std::array<int, 3> point;
+  std::array<int, 3> unknown;
+  double sInv[2][2];
+  double weight;
+};
+
+struct FoldoverProblem
+{
+  std::vector<FoldoverTriangle> triangles;
+  std::vector<double> fixed; // 2 per point: the flat coordinates of every point (unknowns' start values)
+  double eps = 1.0;
+
+  // The point's flat coordinates in `x` (unknowns) or `fixed`.
+  Point2 At(const FoldoverTriangle& t, int k, const std::vector<double>& x) const
+  {
+    const int u = t.unknown[k];
+    return u >= 0 ? Point2{ x[2 * u], x[2 * u + 1] } : Point2{ fixed[2 * t.point[k]], fixed[2 * t.point[k] + 1] };
+  }
+
+  void Jacobian(const FoldoverTriangle& t, const std::vector<double>& x, double j[2][2]) const
+  {
+    const Point2 a = At(t, 0, x), b = At(t, 1, x), c = At(t, 2, x);
+    const double e[2][2] = { { b[0] - a[0], c[0] - a[0] }, { b[1] - a[1], c[1] - a[1] } };
+    for (int r = 0; r < 2; ++r)
+      for (int q = 0; q < 2; ++q)
+        j[r][q] = e[r][0] * t.sInv[0][q] + e[r][1] * t.sInv[1][q];
+  }
+
+  double MinDet(const std::vector<double>& x) const
+  {
+    double least = 1e300;
+    for (const FoldoverTriangle& t : triangles)
+    {
+      double j[2][2];
+      Jacobian(t, x, j);
+      least = std::min(least, j[0][0] * j[1][1] - j[0][1] * j[1][0]);
+    }
+    return least;
+  }
+
+  // The energy at `x`, and its gradient into `g` when given.
+  double Energy(const std::vector<double>& x, std::vector<double>* g) const
+  {
+    if (g)
+      std::fill(g->begin(), g->end(), 0.0);
+    double total = 0.0;
+    for (const FoldoverTriangle& t : triangles)
+    {
+      double j[2][2];
+      Jacobian(t, x, j);
+      const double det = j[0][0] * j[1][1] - j[0][1] * j[1][0];
+      const double root = std::sqrt(eps * eps + det * det);
+      const double chi = 0.5 * (det + root), chiPrime = 0.5 * (1.0 + det / root);
+      const double frob = j[0][0] * j[0][0] + j[0][1] * j[0][1] + j[1][0] * j[1][0] + j[1][1] * j[1][1];
+      const double f = frob / chi, h = (det * det + 1.0) / chi;
+      total += t.weight * ((1.0 - kAreaWeight) * f + kAreaWeight * h);
+      if (!g)
+        continue;
+      const double cof[2][2] = { { j[1][1], -j[1][0] }, { -j[0][1], j[0][0] } }; // d det / d J
+      double dj[2][2];
+      for (int r = 0; r < 2; ++r)
+        for (int q = 0; q < 2; ++q)
+          dj[r][q] = t.weight * ((1.0 - kAreaWeight) * (2.0 * j[r][q] - f * chiPrime * cof[r][q]) / chi +
+                                  kAreaWeight * (2.0 * det - h * chiPrime) * cof[r][q] / chi);
+      // J = E S^-1 with E's columns b - a and c - a: dE = dJ S^-T.
+      double de[2][2];
+      for (int r = 0; r < 2; ++r)
+        for (int q = 0; q < 2; ++q)
+          de[r][q] = dj[r][0] * t.sInv[q][0] + dj[r][1] * t.sInv[q][1];
+      const double grad[3][2] = { { -de[0][0] - de[0][1], -de[1][0] - de[1][1] }, { de[0][0], de[1][0] },
+        { de[0][1], de[1][1] } };
+      for (int k = 0; k < 3; ++k)
+        if (t.unknown[k] >= 0)
+        {
+          (*g)[2 * t.unknown[k]] += grad[k][0];
+          (*g)[2 * t.unknown[k] + 1] += grad[k][1];
+        }
+    }
+    return total;
+  }
+};
+
+double DotProduct(const std::vector<double>& a, const std::vector<double>& b)
+{
+  double s = 0.0;
+  for (size_t i = 0; i < a.size(); ++i)
+    s += a[i] * b[i];
+  return s;
+}
+
+// L-BFGS with a backtracking (Armijo) line search, `iterations` at most.
+void MinimizeLbfgs(const FoldoverProblem& problem, std::vector<double>& x, int iterations)
+{
+  const size_t n = x.size();
+  std::vector<double> g(n), direction(n), trial(n), trialGradient(n);
+  std::vector<std::vector<double>> sHistory, yHistory;
+  std::vector<double> rho;
+  double energy = problem.Energy(x, &g);
+  for (int it = 0; it < iterations; ++it)
+  {
+    direction = g;
+    std::vector<double> alpha(sHistory.size());
+    for (int i = static_cast<int>(sHistory.size()) - 1; i >= 0; --i)
+    {
+      alpha[i] = rho[i] * DotProduct(sHistory[i], direction);
+      for (size_t k = 0; k < n; ++k)
+        direction[k] -= alpha[i] * yHistory[i][k];
+    }
+    if (!sHistory.empty())
+    {
+      const double scale = DotProduct(sHistory.back(), yHistory.back()) / DotProduct(yHistory.back(), yHistory.back());
+      for (double& d : direction)
+        d *= scale;
+    }
+    for (size_t i = 0; i < sHistory.size(); ++i)
+    {
+      const double beta = rho[i] * DotProduct(yHistory[i], direction);
+      for (size_t k = 0; k < n; ++k)
+        direction[k] += (alpha[i] - beta) * sHistory[i][k];
+    }
+    for (double& d : direction)
+      d = -d;
+    double slope = DotProduct(direction, g);
+    if (!(slope < 0))
+    {
+      direction = g;
+      for (double& d : direction)
+        d = -d;
+      slope = -DotProduct(g, g);
+      sHistory.clear();
+      yHistory.clear();
+      rho.clear();
+    }
+    if (slope > -1e-30)
+      return;
+    double step = 1.0, trialEnergy = 0.0;
+    bool accepted = false;
+    for (int k = 0; k < 40 && !accepted; ++k, step *= 0.5)
+    {
+      for (size_t i = 0; i < n; ++i)
+        trial[i] = x[i] + step * direction[i];
+      trialEnergy = problem.Energy(trial, &trialGradient);
+      accepted = trialEnergy <= energy + 1e-4 * step * slope;
+    }
+    if (!accepted)
+      return;
+    std::vector<double> s(n), y(n);
+    for (size_t i = 0; i < n; ++i)
+    {
+      s[i] = trial[i] - x[i];
+      y[i] = trialGradient[i] - g[i];
+    }
+    const double sy = DotProduct(s, y);
+    if (sy > 1e-300)
+    {
+      if (static_cast<int>(sHistory.size()) == kLbfgsMemory)
+      {
+        sHistory.erase(sHistory.begin());
+        yHistory.erase(yHistory.begin());
+        rho.erase(rho.begin());
+      }
+      sHistory.push_back(s);
+      yHistory.push_back(y);
+      rho.push_back(1.0 / sy);
+    }
+    const double change = energy - trialEnergy;
+    x.swap(trial);
+    g.swap(trialGradient);
+    energy = trialEnergy;
+    if (change <= 1e-12 * std::abs(energy))
+      return;
+  }
+}
+} // namespace
+
+std::vector<int> UntangleChartsFoldoverFree(SurfaceMesh& polycube, const std::vector<int>& labels,
+  const std::vector<char>& movable, const SurfaceMesh& reference, const std::vector<int>& chartOf)
+{
+  std::vector<int> flipped = FlippedTriangles(polycube, labels);
+  if (flipped.empty())
+    return flipped;
+  const int charts = 1 + *std::max_element(chartOf.begin(), chartOf.end());
+  std::vector<char> tangled(charts, 0);
+  for (int t : flipped)
+    tangled[chartOf[t]] = 1;
+  auto flat = [&](int t, int p) {
+    const int axis = LabelAxis(labels[t]), u = (axis + 1) % 3, v = (axis + 2) % 3;
+    return Point2{ polycube.points[p][u], (labels[t] % 2 == 0 ? 1.0 : -1.0) * polycube.points[p][v] };
+  };
+  // Each tangled chart alone (its unknowns are its own inner points): the outline's area over the reference
+  // area scales the chart's reference shapes, so det J = 1 is the chart's mean area.
+  for (int chart = 0; chart < charts; ++chart)
+  {
+    if (!tangled[chart])
+      continue;
+    FoldoverProblem problem;
+    problem.fixed.assign(2 * polycube.points.size(), 0.0);
+    std::vector<int> unknownOf(polycube.points.size(), -1);
+    std::vector<double> x;
+    double outline = 0.0, referenceArea = 0.0;
+    std::vector<int> members;
+    for (size_t t = 0; t < polycube.polygons.size(); ++t)
+      if (chartOf[t] == chart)
+        members.push_back(static_cast<int>(t));
+    for (int t : members)
+    {
+      const auto& tri = polycube.polygons[t];
+      Point2 q[3];
+      for (int k = 0; k < 3; ++k)
+      {
+        q[k] = flat(t, tri[k]);
+        problem.fixed[2 * tri[k]] = q[k][0];
+        problem.fixed[2 * tri[k] + 1] = q[k][1];
+        if (movable[tri[k]] && unknownOf[tri[k]] < 0)
+        {
+          unknownOf[tri[k]] = static_cast<int>(x.size() / 2);
+          x.push_back(q[k][0]);
+          x.push_back(q[k][1]);
+        }
+      }
+      outline += 0.5 * Orient(q[0], q[1], q[2]);
+      referenceArea += 0.5 * Norm(Cross(reference.points[tri[1]] - reference.points[tri[0]],
+                                        reference.points[tri[2]] - reference.points[tri[0]]));
+    }
+    if (x.empty() || !(outline > 0) || !(referenceArea > 0))
+      continue; // nothing to move, or an outline turning the wrong way: no unfolded map of it exists
+    const double scale = std::sqrt(outline / referenceArea);
+    for (int t : members)
+    {
+      const auto& tri = polycube.polygons[t];
+      // The reference triangle in a frame of its own plane, counter-clockwise, scaled.
+      const Vec3 e1 = reference.points[tri[1]] - reference.points[tri[0]];
+      const Vec3 e2 = reference.points[tri[2]] - reference.points[tri[0]];
+      const double l1 = Norm(e1), area2 = Norm(Cross(e1, e2));
+      if (!(l1 > 0) || !(area2 > 1e-14 * l1 * l1))
+        continue; // a degenerate reference shape: its triangle is left out of the energy
+      const double x2 = Dot(e1, e2) / l1, y2 = area2 / l1;
+      const double s[2][2] = { { scale * l1, scale * x2 }, { 0.0, scale * y2 } };
+      const double det = s[0][0] * s[1][1];
+      FoldoverTriangle ft;
+      ft.point = { tri[0], tri[1], tri[2] };
+      ft.unknown = { unknownOf[tri[0]], unknownOf[tri[1]], unknownOf[tri[2]] };
+      ft.sInv[0][0] = s[1][1] / det;
+      ft.sInv[0][1] = -s[0][1] / det;
+      ft.sInv[1][0] = 0.0;
+      ft.sInv[1][1] = s[0][0] / det;
+      ft.weight = 0.5 * det;
+      problem.triangles.push_back(ft);
+    }
+    // Garanzha et al.'s schedule for eps.
+    double least = problem.MinDet(x);
+    problem.eps = least > 0 ? 1e-10 : std::sqrt(1e-12 + 0.04 * least * least);
+    for (int round = 0; round < kFoldoverRounds; ++round)
+    {
+      const double before = problem.Energy(x, nullptr);
+      MinimizeLbfgs(problem, x, kLbfgsIterations);
+      const double after = problem.Energy(x, nullptr);
+      least = problem.MinDet(x);
+      const double sigma = std::max(1.0 - after / before, 0.1);
+      const double mu = (1.0 - sigma) * 0.5 * (least + std::sqrt(problem.eps * problem.eps + least * least));
+      problem.eps = least < mu ? 2.0 * std::sqrt(mu * (mu - least)) : 1e-10;
+      if (least > 0 && std::abs(before - after) <= 1e-5 * std::abs(after))
+        break;
+    }
+    for (size_t p = 0; p < polycube.points.size(); ++p)
+      if (unknownOf[p] >= 0)
+      {
+        const int t = members.front();
+        const int axis = LabelAxis(labels[t]), u = (axis + 1) % 3, v = (axis + 2) % 3;
+        polycube.points[p][u] = x[2 * unknownOf[p]];
+        polycube.points[p][v] = (labels[t] % 2 == 0 ? 1.0 : -1.0) * x[2 * unknownOf[p] + 1];
+      }
+  }
+  return FlippedTriangles(polycube, labels);
 }
 
 } // namespace polycube
