@@ -72,16 +72,9 @@ SurfaceMesh SubdividedBox(int n)
   return m;
 }
 
-// An icosahedron subdivided `levels` times, on the unit sphere.
-SurfaceMesh Icosphere(int levels)
+// Every triangle cut into four at its edges' midpoints, `levels` times (the surface does not move).
+void Subdivide(SurfaceMesh& m, int levels)
 {
-  const double t = (1.0 + std::sqrt(5.0)) / 2.0;
-  SurfaceMesh m;
-  m.points = { { -1, t, 0 }, { 1, t, 0 }, { -1, -t, 0 }, { 1, -t, 0 }, { 0, -1, t }, { 0, 1, t }, { 0, -1, -t },
-    { 0, 1, -t }, { t, 0, -1 }, { t, 0, 1 }, { -t, 0, -1 }, { -t, 0, 1 } };
-  m.polygons = { { 0, 11, 5 }, { 0, 5, 1 }, { 0, 1, 7 }, { 0, 7, 10 }, { 0, 10, 11 }, { 1, 5, 9 }, { 5, 11, 4 },
-    { 11, 10, 2 }, { 10, 7, 6 }, { 7, 1, 8 }, { 3, 9, 4 }, { 3, 4, 2 }, { 3, 2, 6 }, { 3, 6, 8 }, { 3, 8, 9 },
-    { 4, 9, 5 }, { 2, 4, 11 }, { 6, 2, 10 }, { 8, 6, 7 }, { 9, 8, 1 } };
   for (int level = 0; level < levels; ++level)
   {
     std::map<std::pair<int, int>, int> middle;
@@ -104,8 +97,32 @@ SurfaceMesh Icosphere(int levels)
     }
     m.polygons = std::move(next);
   }
+}
+
+// An icosahedron subdivided `levels` times, on the unit sphere.
+SurfaceMesh Icosphere(int levels)
+{
+  const double t = (1.0 + std::sqrt(5.0)) / 2.0;
+  SurfaceMesh m;
+  m.points = { { -1, t, 0 }, { 1, t, 0 }, { -1, -t, 0 }, { 1, -t, 0 }, { 0, -1, t }, { 0, 1, t }, { 0, -1, -t },
+    { 0, 1, -t }, { t, 0, -1 }, { t, 0, 1 }, { -t, 0, -1 }, { -t, 0, 1 } };
+  m.polygons = { { 0, 11, 5 }, { 0, 5, 1 }, { 0, 1, 7 }, { 0, 7, 10 }, { 0, 10, 11 }, { 1, 5, 9 }, { 5, 11, 4 },
+    { 11, 10, 2 }, { 10, 7, 6 }, { 7, 1, 8 }, { 3, 9, 4 }, { 3, 4, 2 }, { 3, 2, 6 }, { 3, 6, 8 }, { 3, 8, 9 },
+    { 4, 9, 5 }, { 2, 4, 11 }, { 6, 2, 10 }, { 8, 6, 7 }, { 9, 8, 1 } };
+  Subdivide(m, levels);
   for (auto& p : m.points)
     p = (1.0 / Norm(p)) * p;
+  return m;
+}
+
+// A pyramid on the unit square, apex at height `height` above its centre, subdivided `levels` times: four
+// sides that meet at one apex, a corner of four charts of two axes.
+SurfaceMesh Pyramid(double height, int levels)
+{
+  SurfaceMesh m;
+  m.points = { { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 }, { 0.5, 0.5, height } };
+  m.polygons = { { 0, 2, 1 }, { 0, 3, 2 }, { 0, 1, 4 }, { 1, 2, 4 }, { 2, 3, 4 }, { 3, 0, 4 } };
+  Subdivide(m, levels);
   return m;
 }
 
@@ -524,4 +541,27 @@ TEST(PolycubeMap, TheEightMapsThroughTheLabelFlowsGuide)
   const ExtractionResult extracted = ExtractPolycube(map.polycube, ExtractionOptions());
   EXPECT_EQ(extracted.polycube.genus, 2);
   EXPECT_EQ(static_cast<int>(extracted.polycube.faces.size()), map.charts);
+}
+
+TEST(LabelingRepair, APyramidsApexIsCappedByAChartOfTheThirdAxis)
+{
+  // The pyramid's four sides meet at its apex, a corner of two axes, and each has three segments. Forbidding
+  // the sides' labels (the first rule) cannot make it a polycube's; a cap of the third axis at the apex can:
+  // the repair with corner caps leaves no defect, and MapToPolycube, which tries it, maps the pyramid with a
+  // +Z chart on top.
+  const SurfaceMesh pyramid = Pyramid(0.6, 4);
+  const EdgeAdjacency adjacency = CheckClosedManifold(pyramid);
+  const ChartLabeling start = LabelCharts(pyramid, adjacency, LabelingOptions());
+  EXPECT_FALSE(RepairLabeling(pyramid, adjacency, LabelingOptions(), start).remaining.empty());
+  RepairStrategy caps;
+  caps.cornerCaps = true;
+  const RepairedLabeling capped = RepairLabeling(pyramid, adjacency, LabelingOptions(), start, kDefaultRepairRounds,
+    caps);
+  EXPECT_TRUE(capped.remaining.empty());
+  ASSERT_FALSE(capped.repairs.empty());
+  EXPECT_NE(capped.repairs[0].why.find("capped"), std::string::npos) << capped.repairs[0].why;
+  const PolycubeMapResult map = MapToPolycube(pyramid, PolycubeMapOptions());
+  EXPECT_NE(std::find(map.label.begin(), map.label.end(), 4), map.label.end()); // +Z, the cap
+  EXPECT_EQ(FlippedTriangles(map.polycube, map.label).size(), 0u);
+  ExtractPolycube(map.polycube, ExtractionOptions());
 }

@@ -49,8 +49,66 @@ bool ForbidChartLabel(const Charts& charts, int chart, ForbiddenLabels& forbidde
   return left;
 }
 
+// Forbids both labels of opposite neighbours `a` and `b` on their triangles that touch their common boundary;
+// false when a triangle then has no label left.
+bool ForbidAlongBoundary(const SurfaceMesh& mesh, const Charts& charts, int a, int b,
+  const std::vector<std::vector<int>>& chartsAtVertex, ForbiddenLabels& forbidden)
+{
+  bool left = true;
+  for (size_t t = 0; t < charts.chartOf.size(); ++t)
+  {
+    const int c = charts.chartOf[t];
+    if (c != a && c != b)
+      continue;
+    const bool touches = std::any_of(mesh.polygons[t].begin(), mesh.polygons[t].end(), [&](int p) {
+      const auto& at = chartsAtVertex[p];
+      return std::find(at.begin(), at.end(), a) != at.end() && std::find(at.begin(), at.end(), b) != at.end();
+    });
+    if (!touches)
+      continue;
+    forbidden[t][charts.label[a]] = forbidden[t][charts.label[b]] = true;
+    left = left && !std::all_of(forbidden[t].begin(), forbidden[t].end(), [](bool f) { return f; });
+  }
+  return left;
+}
+
+// Forbids the labels of the two axes `axes` (a bit per axis) on the triangles within two rings of it; false when a
+// triangle then has no label left.
+bool CapCorner(const SurfaceMesh& mesh, int corner, int axes,
+  const std::vector<std::vector<int>>& trianglesAt, ForbiddenLabels& forbidden)
+{
+  std::vector<int> ring{ corner }, triangles;
+  std::vector<char> seen(mesh.points.size(), 0);
+  seen[corner] = 1;
+  for (int rings = 0; rings < 2; ++rings)
+  {
+    std::vector<int> next;
+    for (int p : ring)
+      for (int t : trianglesAt[p])
+      {
+        triangles.push_back(t);
+        for (int q : mesh.polygons[t])
+          if (!seen[q])
+          {
+            seen[q] = 1;
+            next.push_back(q);
+          }
+      }
+    ring = std::move(next);
+  }
+  bool left = true;
+  for (int t : triangles)
+  {
+    for (int axis = 0; axis < 3; ++axis)
+      if (axes & (1 << axis))
+        forbidden[t][2 * axis] = forbidden[t][2 * axis + 1] = true;
+    left = left && !std::all_of(forbidden[t].begin(), forbidden[t].end(), [](bool f) { return f; });
+  }
+  return left;
+}
+
 RepairedLabeling RepairLabeling(const SurfaceMesh& mesh, const EdgeAdjacency& adjacency,
-  const LabelingOptions& options, const ChartLabeling& start, int maxRounds)
+  const LabelingOptions& options, const ChartLabeling& start, int maxRounds, RepairStrategy strategy)
 {
   RepairedLabeling result;
   result.labeling = start;
@@ -68,18 +126,50 @@ RepairedLabeling RepairLabeling(const SurfaceMesh& mesh, const EdgeAdjacency& ad
     for (int c : charts.chartOf)
       ++size[c];
     const std::vector<std::vector<int>> chartsAtVertex = ChartsAtPoints(mesh, charts.chartOf);
+    std::vector<std::vector<int>> trianglesAt(mesh.points.size());
+    for (size_t t = 0; t < mesh.polygons.size(); ++t)
+      for (int p : mesh.polygons[t])
+        trianglesAt[p].push_back(static_cast<int>(t));
     std::vector<char> blamed(charts.label.size(), 0);
+    bool exhausted = false;
+    if (strategy.cornerCaps)
+      for (const LabelingDefect& defect : result.remaining)
+      {
+        if (defect.kind != LabelingDefectKind::BadCorner)
+          continue;
+        int axes = 0;
+        for (int c : chartsAtVertex[defect.vertex])
+          axes |= 1 << LabelAxis(charts.label[c]);
+        if (axes != 3 && axes != 5 && axes != 6)
+          continue; // not two axes
+        for (int c : chartsAtVertex[defect.vertex])
+          blamed[c] = 1; // capped, not relabelled
+        result.repairs.push_back({ round, defect.chart, charts.label[defect.chart], size[defect.chart],
+          defect.what + "; capped by a chart of the third axis" });
+        exhausted = !CapCorner(mesh, defect.vertex, axes, trianglesAt, forbidden) || exhausted;
+      }
+    std::vector<char> capped = blamed;
     for (const LabelingDefect& defect : result.remaining)
     {
+      if (defect.kind != LabelingDefectKind::OppositeNeighbours && capped[defect.chart])
+        continue;
+      if (strategy.sideStrips && defect.kind == LabelingDefectKind::OppositeNeighbours)
+      {
+        const int smaller = ChartAtFault(defect, size, chartsAtVertex);
+        result.repairs.push_back({ round, smaller, charts.label[smaller], size[smaller],
+          defect.what + "; a strip of a side label put between them" });
+        exhausted = !ForbidAlongBoundary(mesh, charts, defect.chart, defect.other, chartsAtVertex, forbidden) ||
+          exhausted;
+        continue;
+      }
       const int chart = ChartAtFault(defect, size, chartsAtVertex);
       if (blamed[chart])
         continue;
       blamed[chart] = 1;
       result.repairs.push_back({ round, chart, charts.label[chart], size[chart], defect.what });
     }
-    bool exhausted = false;
     for (int c = 0; c < static_cast<int>(charts.label.size()); ++c)
-      if (blamed[c])
+      if (blamed[c] && !capped[c])
         exhausted = !ForbidChartLabel(charts, c, forbidden) || exhausted;
     if (exhausted)
       return result; // some triangle has no label left: what remains cannot be repaired this way

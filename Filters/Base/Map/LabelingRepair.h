@@ -4,7 +4,7 @@
 // with too few segments; the smaller of two opposite neighbours; the smallest chart at a bad corner. Turning
 // boundaries are left to the deformation, which straightens them. Forbidding only ever grows, so the rounds
 // end: when a triangle has no label left, or after `maxRounds`, the defects that remain are returned (the
-// caller's error names the first).
+// caller's error names the first). RepairStrategy adds two other rules, for what this one leaves invalid.
 #pragma once
 
 #include "Map/ChartLabeling.h"
@@ -39,9 +39,22 @@ struct RepairedLabeling
 // The labels forbidden per triangle so far (LabelCharts' `forbidden`).
 using ForbiddenLabels = std::vector<std::array<bool, kChartLabels>>;
 
+// Other repairs than the rule above, for a labeling it leaves invalid (MapToPolycube tries them then).
+struct RepairStrategy
+{
+  // Two charts of opposite labels that share a boundary: the triangles of both that touch it may take neither
+  // label, so the cut puts a strip of a side label between them (a thin plate's rim, a blade's edge).
+  bool sideStrips = false;
+  // A corner whose charts span two axes only (a pyramid's apex): the triangles within two rings of it may
+  // take neither axis's labels, so a small chart of the third axis caps it; the charts there are not blamed
+  // for too few segments in that round (the cap gives them their fourth).
+  bool cornerCaps = false;
+};
+
 // From `start` (usually LabelCharts' result for the same mesh and options).
 RepairedLabeling RepairLabeling(const SurfaceMesh& triangles, const EdgeAdjacency& adjacency,
-  const LabelingOptions& options, const ChartLabeling& start, int maxRounds = kDefaultRepairRounds);
+  const LabelingOptions& options, const ChartLabeling& start, int maxRounds = kDefaultRepairRounds,
+  RepairStrategy strategy = RepairStrategy());
 
 // Forbids `chart`'s label on its triangles (charts of `charts`); false when a triangle then has no label left.
 bool ForbidChartLabel(const Charts& charts, int chart, ForbiddenLabels& forbidden);

@@ -104,7 +104,18 @@ PolycubeMapResult MapToPolycube(const SurfaceMesh& input, const PolycubeMapOptio
   }
   report(0.1, "polycube map: labelling the charts");
   const ChartLabeling start = LabelCharts(mesh, oriented, options.labeling);
-  const RepairedLabeling repaired = RepairLabeling(mesh, oriented, options.labeling, start, options.repairRounds);
+  RepairedLabeling repaired = RepairLabeling(mesh, oriented, options.labeling, start, options.repairRounds);
+  // What the first rule leaves invalid, the other repairs (LabelingRepair.h) from the start again; the first
+  // that leaves no defect is kept, else the first rule's result and its error.
+  const RepairStrategy others[] = { { true, false }, { false, true }, { true, true } };
+  for (const RepairStrategy& strategy : others)
+  {
+    if (repaired.remaining.empty())
+      break;
+    RepairedLabeling again = RepairLabeling(mesh, oriented, options.labeling, start, options.repairRounds, strategy);
+    if (again.remaining.empty())
+      repaired = std::move(again);
+  }
   for (const LabelingRepair& r : repaired.repairs)
     result.repairs.push_back(Message("round ", r.round, ": chart ", r.chart, " (", LabelName(r.label), ", ",
       r.triangles, " triangles) may not keep its label: ", r.why));
