@@ -565,3 +565,32 @@ TEST(LabelingRepair, APyramidsApexIsCappedByAChartOfTheThirdAxis)
   EXPECT_EQ(FlippedTriangles(map.polycube, map.label).size(), 0u);
   ExtractPolycube(map.polycube, ExtractionOptions());
 }
+
+TEST(PolycubeMap, B20sApexIsCappedByTheRepairs)
+{
+  // A MAMBO part (Apache 2.0, Testing/Data/Meshes/README.md) whose top is a pyramid-like apex of four side
+  // charts: the first repair rule runs out; the corner caps give it a polycube.
+  const SurfaceMesh mesh = ReadOFF(std::string(POLYCUBE_MESH_DIR) + "/B20.off");
+  PolycubeMapResult map;
+  ASSERT_NO_THROW(map = MapToPolycube(mesh, PolycubeMapOptions()));
+  EXPECT_TRUE(std::any_of(map.repairs.begin(), map.repairs.end(),
+    [](const std::string& r) { return r.find("capped") != std::string::npos; }));
+  EXPECT_EQ(FlippedTriangles(map.polycube, map.label).size(), 0u);
+  EXPECT_EQ(ExtractPolycube(map.polycube, ExtractionOptions()).polycube.genus, 0);
+}
+
+TEST(PolycubeMap, B13TakesTheNextLabelingWhenThePlanesCannotBePlaced)
+{
+  // A MAMBO part of genus 1: the first repair rule gives a valid labeling whose planes cannot be placed (a
+  // boundary whose two ends fall on one plane); the map goes on to the next rule's labeling and maps.
+  const SurfaceMesh mesh = CleanSurface(ReadOFF(std::string(POLYCUBE_MESH_DIR) + "/B13.off"), 0.0, nullptr);
+  const EdgeAdjacency adjacency = CheckClosedManifold(mesh);
+  const RepairedLabeling first =
+    RepairLabeling(mesh, adjacency, LabelingOptions(), LabelCharts(mesh, adjacency, LabelingOptions()));
+  ASSERT_TRUE(first.remaining.empty());
+  EXPECT_THROW(DeformToPolycube(mesh, first.labeling.label), PlacementError);
+  PolycubeMapResult map;
+  ASSERT_NO_THROW(map = MapToPolycube(mesh, PolycubeMapOptions()));
+  EXPECT_NE(map.label, first.labeling.label);
+  EXPECT_EQ(ExtractPolycube(map.polycube, ExtractionOptions()).polycube.genus, 1);
+}

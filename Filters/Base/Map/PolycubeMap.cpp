@@ -31,6 +31,81 @@ std::array<double, 4> PlanarFrame(const SurfaceMesh& mesh, const std::vector<int
   return { l1, 0, Dot(e2, x), Dot(e2, y) }; // columns (e1, e2) as (x, y)
 }
 
+// The polycube of one valid labeling, into `result`; false with `error` when it has none. Three tries, the
+// cheapest first, the first without a fold kept (else the one with the fewest): from the mesh itself with the
+// vertex-by-vertex untangling alone (enough for most CAD shapes, and the least distorted); from the label
+// flow's guide (the mesh turned towards its polycube) with the foldover-free untangling too; from the mesh
+// with both. A try that cannot order the planes (PlacementError) is skipped. Then the final check: the
+// polycube must be one (closed, manifold, axis-aligned, no fold, no self-intersection) as PolycubeExtract
+// sees it.
+bool Deform(const SurfaceMesh& mesh, const RepairedLabeling& repaired,
+  const std::function<void(double, const std::string&)>& report, PolycubeMapResult& result, std::string& error)
+{
+  const std::vector<int>& labels = repaired.labeling.label;
+  std::optional<PolycubeDeformation> best;
+  std::string unplaced;
+  std::vector<Vec3> guide;
+  int flowIterations = 0;
+  bool guided = false;
+  for (int attempt = 0; attempt < 3 && (!best || best->flipped > 0); ++attempt)
+  {
+    if (attempt == 1)
+    {
+      report(0.6, "polycube map: deforming again from the label flow's guide");
+      const LabelFlow flow = FlowTowardsLabels(mesh, labels, kLabelFlowIterations);
+      flowIterations = flow.iterations;
+      guide = flow.points;
+    }
+    try
+    {
+      PolycubeDeformation deformed = DeformToPolycube(mesh, labels, attempt == 1 ? &guide : nullptr, attempt > 0);
+      if (!best || deformed.flipped < best->flipped)
+      {
+        best = std::move(deformed);
+        guided = attempt == 1;
+      }
+    }
+    catch (const PlacementError& e)
+    {
+      if (unplaced.empty())
+        unplaced = e.what();
+    }
+  }
+  if (!best)
+  {
+    error = unplaced;
+    return false;
+  }
+  PolycubeDeformation& deformed = *best;
+  if (deformed.flipped > 0)
+  {
+    const std::vector<int> flipped = FlippedTriangles(deformed.polycube, deformed.label);
+    error = Message("the deformation leaves ", flipped.size(), " of ", deformed.polycube.polygons.size(),
+      " triangles flipped (the first: triangle ", flipped.front(), ", label ", LabelName(deformed.label[flipped.front()]),
+      "): charts with holes or reflex corners are not untangled yet");
+    return false;
+  }
+  try
+  {
+    ExtractPolycube(deformed.polycube, ExtractionOptions());
+  }
+  catch (const InputError& e)
+  {
+    error = Message("the map's polycube is not valid: ", e.what());
+    return false;
+  }
+  result.model = std::move(deformed.model);
+  result.polycube = std::move(deformed.polycube);
+  result.label = std::move(deformed.label);
+  result.splitEdges = deformed.splitTriangles;
+  result.chart = std::move(deformed.charts.chartOf);
+  result.charts = static_cast<int>(deformed.charts.label.size());
+  result.corners = static_cast<int>(deformed.charts.corners.size());
+  result.distortion = MeasureDistortion(result.model, result.polycube);
+  result.guided = guided;
+  result.flowIterations = flowIterations;
+  return true;
+}
 } // namespace
 
 MapDistortion MeasureDistortion(const SurfaceMesh& model, const SurfaceMesh& polycube)
@@ -104,92 +179,42 @@ PolycubeMapResult MapToPolycube(const SurfaceMesh& input, const PolycubeMapOptio
   }
   report(0.1, "polycube map: labelling the charts");
   const ChartLabeling start = LabelCharts(mesh, oriented, options.labeling);
-  RepairedLabeling repaired = RepairLabeling(mesh, oriented, options.labeling, start, options.repairRounds);
-  // What the first rule leaves invalid, the other repairs (LabelingRepair.h) from the start again; the first
-  // that leaves no defect is kept, else the first rule's result and its error.
-  const RepairStrategy others[] = { { true, false }, { false, true }, { true, true } };
-  for (const RepairStrategy& strategy : others)
+  // The labelings, one per repair rule (LabelingRepair.h: the first rule, then side strips, corner caps, both),
+  // each deformed in turn until one gives a valid polycube: the first rule's first, so what it maps is mapped
+  // as it was. No valid labeling: the first rule's defect is the error; no valid deformation: the first
+  // labeling's deformation error.
+  const RepairStrategy strategies[] = { {}, { true, false }, { false, true }, { true, true } };
+  std::optional<RepairedLabeling> firstLabeling;
+  std::vector<std::vector<int>> tried;
+  std::string deformationError;
+  for (const RepairStrategy& strategy : strategies)
   {
-    if (repaired.remaining.empty())
-      break;
-    RepairedLabeling again = RepairLabeling(mesh, oriented, options.labeling, start, options.repairRounds, strategy);
-    if (again.remaining.empty())
-      repaired = std::move(again);
-  }
-  for (const LabelingRepair& r : repaired.repairs)
-    result.repairs.push_back(Message("round ", r.round, ": chart ", r.chart, " (", LabelName(r.label), ", ",
-      r.triangles, " triangles) may not keep its label: ", r.why));
-  if (!repaired.remaining.empty())
-    throw InputError(Message("the charts cannot be made a polycube's after ", repaired.repairs.size(),
-      " repairs: ", repaired.remaining.front().what));
-  report(0.5, Message("polycube map: ", repaired.charts.label.size(), " charts, ", repaired.repairs.size(),
-    " repairs; deforming"));
-  // Taking labels away from the charts the deformation cannot place (PlacementError) or that keep folds
-  // was tried and made things worse on the polycube-eval meshes (BENCHMARKS.md): those are errors.
-  // Three tries, the cheapest first, the first without a fold kept (else the one with the fewest): from the
-  // mesh itself with the vertex-by-vertex untangling alone (enough for most CAD shapes, and the least
-  // distorted); from the label flow's guide (the mesh turned towards its polycube) with the foldover-free
-  // untangling too; from the mesh with both. A try that cannot order the planes (PlacementError) is skipped;
-  // all three failing so is the first try's error.
-  const std::vector<int>& labels = repaired.labeling.label;
-  std::optional<PolycubeDeformation> best;
-  std::optional<PlacementError> unplaced;
-  std::vector<Vec3> guide;
-  for (int attempt = 0; attempt < 3 && (!best || best->flipped > 0); ++attempt)
-  {
-    if (attempt == 1)
+    RepairedLabeling repaired = RepairLabeling(mesh, oriented, options.labeling, start, options.repairRounds,
+      strategy);
+    if (!firstLabeling)
+      firstLabeling = repaired;
+    if (!repaired.remaining.empty() ||
+      std::find(tried.begin(), tried.end(), repaired.labeling.label) != tried.end())
+      continue;
+    tried.push_back(repaired.labeling.label);
+    report(0.5, Message("polycube map: ", repaired.charts.label.size(), " charts, ", repaired.repairs.size(),
+      " repairs; deforming"));
+    std::string error;
+    if (Deform(mesh, repaired, report, result, error))
     {
-      report(0.6, "polycube map: deforming again from the label flow's guide");
-      const LabelFlow flow = FlowTowardsLabels(mesh, labels, kLabelFlowIterations);
-      result.flowIterations = flow.iterations;
-      guide = flow.points;
+      for (const LabelingRepair& r : repaired.repairs)
+        result.repairs.push_back(Message("round ", r.round, ": chart ", r.chart, " (", LabelName(r.label), ", ",
+          r.triangles, " triangles) may not keep its label: ", r.why));
+      report(0.9, Message("polycube map: ", result.charts, " charts, ", result.corners, " corners, 0 flipped"));
+      return result;
     }
-    try
-    {
-      PolycubeDeformation tried = DeformToPolycube(mesh, labels, attempt == 1 ? &guide : nullptr, attempt > 0);
-      if (!best || tried.flipped < best->flipped)
-      {
-        best = std::move(tried);
-        result.guided = attempt == 1;
-      }
-    }
-    catch (const PlacementError& e)
-    {
-      if (!unplaced)
-        unplaced = e;
-    }
+    if (deformationError.empty())
+      deformationError = error;
   }
-  if (!best)
-    throw *unplaced;
-  PolycubeDeformation& fromMesh = *best;
-  PolycubeDeformation deformed = std::move(fromMesh);
-  if (deformed.flipped > 0)
-  {
-    const std::vector<int> flipped = FlippedTriangles(deformed.polycube, deformed.label);
-    throw InputError(Message("the deformation leaves ", flipped.size(), " of ", deformed.polycube.polygons.size(),
-      " triangles flipped (the first: triangle ", flipped.front(), ", label ", LabelName(deformed.label[flipped.front()]),
-      "): charts with holes or reflex corners are not untangled yet"));
-  }
-  result.model = std::move(deformed.model);
-  result.polycube = std::move(deformed.polycube);
-  result.label = std::move(deformed.label);
-  result.splitEdges = deformed.splitTriangles;
-  result.chart = std::move(deformed.charts.chartOf);
-  result.charts = static_cast<int>(deformed.charts.label.size());
-  result.corners = static_cast<int>(deformed.charts.corners.size());
-  result.distortion = MeasureDistortion(result.model, result.polycube);
-  // The final check: the polycube must be one (closed, manifold, axis-aligned, no fold, no
-  // self-intersection) as PolycubeExtract sees it.
-  try
-  {
-    ExtractPolycube(result.polycube, ExtractionOptions());
-  }
-  catch (const InputError& e)
-  {
-    throw InputError(Message("the map's polycube is not valid: ", e.what()));
-  }
-  report(0.9, Message("polycube map: ", result.charts, " charts, ", result.corners, " corners, 0 flipped"));
-  return result;
+  if (tried.empty())
+    throw InputError(Message("the charts cannot be made a polycube's after ", firstLabeling->repairs.size(),
+      " repairs: ", firstLabeling->remaining.front().what));
+  throw InputError(deformationError);
 }
 
 } // namespace polycube
