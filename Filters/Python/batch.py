@@ -266,22 +266,28 @@ class Progress:
         self.total, self.done, self.failed, self.quiet = total, skipped, 0, quiet
         self.to_run, self.started = total - skipped, time.monotonic()
         self.bar = sys.stderr.isatty() and not quiet
+        if self.bar:
+            print(self.bar_text(), end="", file=sys.stderr, flush=True)
 
     def finished(self, record):
         self.done += 1
         self.failed += record["status"] != "ok"
         if self.quiet:
             return
-        line = "[%d/%d] %s: %s%s (%.1f s)" % (self.done, self.total, record["name"], record["status"],
-                                              ", " + record["error"] if record["error"] else "", record["time_s"])
+        line = "[%d/%d] %s: %s%s (%.1f s; %s left)" % (
+            self.done, self.total, record["name"], record["status"], ", " + record["error"] if record["error"] else "",
+            record["time_s"], clock(self.left()))
         print(("\r\033[K" if self.bar else "") + line, file=sys.stderr, flush=True)
         if self.bar:
             print(self.bar_text(), end="", file=sys.stderr, flush=True)
 
-    def bar_text(self):
+    def left(self):
+        """Seconds left at the pace of the models run so far in this invocation (NaN before the first)."""
         ran = self.done - (self.total - self.to_run)
-        elapsed = time.monotonic() - self.started
-        left = elapsed / ran * (self.total - self.done) if ran else float("nan")
+        return (time.monotonic() - self.started) / ran * (self.total - self.done) if ran else float("nan")
+
+    def bar_text(self):
+        left = self.left()
         filled = int(30 * self.done / max(self.total, 1))
         return "[%s%s] %d/%d done, %d failed, %s left" % ("#" * filled, "-" * (30 - filled), self.done, self.total,
                                                         self.failed, clock(left))
