@@ -224,6 +224,17 @@ TEST(ChartLabeling, ForbiddenLabelsAreNeverChosen)
   EXPECT_THROW(LabelCharts(box, adjacency, bad), InputError);
 }
 
+TEST(ChartLabeling, AWarmStartAtTheSolutionStaysThere)
+{
+  // Alpha expansion only ever lowers the energy: started from its own result, it returns that result.
+  const SurfaceMesh sphere = Icosphere(3);
+  const EdgeAdjacency adjacency = CheckClosedManifold(sphere);
+  const ChartLabeling cold = LabelCharts(sphere, adjacency, LabelingOptions());
+  const ChartLabeling warm = LabelCharts(sphere, adjacency, LabelingOptions(), nullptr, &cold.label);
+  EXPECT_EQ(warm.label, cold.label);
+  EXPECT_EQ(warm.energy, cold.energy);
+}
+
 TEST(ChartLayout, InvalidLabelingsNameTheirDefects)
 {
   const SurfaceMesh box = SubdividedBox(4);

@@ -98,7 +98,7 @@ double LabelingEnergy(const LabelingCosts& costs, const std::vector<int>& labels
 }
 
 ChartLabeling LabelCharts(const SurfaceMesh& mesh, const EdgeAdjacency& adjacency, const LabelingOptions& options,
-  const std::vector<std::array<bool, kChartLabels>>* forbidden)
+  const std::vector<std::array<bool, kChartLabels>>* forbidden, const std::vector<int>* warmStart)
 {
   LabelingCosts costs = ComputeLabelingCosts(mesh, adjacency, options);
   const size_t n = costs.data.size();
@@ -117,7 +117,8 @@ ChartLabeling LabelCharts(const SurfaceMesh& mesh, const EdgeAdjacency& adjacenc
     }
     if (best < 0)
       throw InputError(Message("triangle ", t, ": every chart label is forbidden"));
-    labels[t] = static_cast<std::size_t>(best);
+    const int warm = warmStart ? (*warmStart)[t] : -1;
+    labels[t] = static_cast<std::size_t>(warm >= 0 && !(forbidden && (*forbidden)[t][warm]) ? warm : best);
   }
   if (n > 0)
     CGAL::alpha_expansion_graphcut(costs.edges.empty() ? std::vector<std::pair<std::size_t, std::size_t>>() :

@@ -173,7 +173,8 @@ RepairedLabeling RepairLabeling(const SurfaceMesh& mesh, const EdgeAdjacency& ad
         exhausted = !ForbidChartLabel(charts, c, forbidden) || exhausted;
     if (exhausted)
       return result; // some triangle has no label left: what remains cannot be repaired this way
-    result.labeling = LabelCharts(mesh, adjacency, options, &forbidden);
+    const std::vector<int> previous = result.labeling.label;
+    result.labeling = LabelCharts(mesh, adjacency, options, &forbidden, &previous);
   }
 }
 
