@@ -100,13 +100,14 @@ class BatchTest(unittest.TestCase):
 
     def test_limits_stop_one_model_and_not_the_others(self):
         out = os.path.join(self.tmp.name, "limits")
-        r = batch(data("cube.obj"), data("bunny_polycube.obj"), "-o", out, "--model-time-limit", "0.5",
+        # The cube runs in a fraction of a second (a few under a loaded CI); CGAL's bunny takes about 20 s to map.
+        r = batch(data("cube.obj"), os.path.join(MESH_DIR, "bunny00.off"), "-o", out, "--model-time-limit", "4",
                   "--no-pictures")
         self.assertEqual(r.returncode, 1, r.stderr)
         rows = summary_rows(out)
-        self.assertEqual(rows["cube"]["status"], "ok")
-        self.assertEqual(rows["bunny_polycube"]["status"], "timeout")
-        self.assertLess(float(rows["bunny_polycube"]["time_s"]), 5.0)  # stopped, not waited for
+        self.assertEqual(rows["cube"]["status"], "ok", rows["cube"]["error"])
+        self.assertEqual(rows["bunny00"]["status"], "timeout")
+        self.assertLess(float(rows["bunny00"]["time_s"]), 10.0)  # stopped, not waited for
         self.assertEqual(no_process_under(out), [])
 
         out = os.path.join(self.tmp.name, "memory")
