@@ -35,9 +35,9 @@ std::array<double, 4> PlanarFrame(const SurfaceMesh& mesh, const std::vector<int
 // cheapest first, the first without a fold kept (else the one with the fewest): from the mesh itself with the
 // vertex-by-vertex untangling alone (enough for most CAD shapes, and the least distorted); from the label
 // flow's guide (the mesh turned towards its polycube) with the foldover-free untangling too; from the mesh
-// with both. A try that cannot order the planes (PlacementError) is skipped. Then the final check: the
-// polycube must be one (closed, manifold, axis-aligned, no fold, no self-intersection) as PolycubeExtract
-// sees it.
+// with both. A try that cannot order the planes (PlacementError) is skipped, and so is a try without folds
+// that fails the final check: the polycube must be one (closed, manifold, axis-aligned, no fold, no
+// self-intersection) as PolycubeExtract sees it.
 bool Deform(const SurfaceMesh& mesh, const RepairedLabeling& repaired,
   const std::function<void(double, const std::string&)>& report, PolycubeMapResult& result, std::string& error)
 {
@@ -47,7 +47,9 @@ bool Deform(const SurfaceMesh& mesh, const RepairedLabeling& repaired,
   std::vector<Vec3> guide;
   int flowIterations = 0;
   bool guided = false;
-  for (int attempt = 0; attempt < 3 && (!best || best->flipped > 0); ++attempt)
+  std::string invalid; // the final check's verdict on a try without folds
+  bool passed = false;
+  for (int attempt = 0; attempt < 3 && !passed; ++attempt)
   {
     if (attempt == 1)
     {
@@ -59,7 +61,21 @@ bool Deform(const SurfaceMesh& mesh, const RepairedLabeling& repaired,
     try
     {
       PolycubeDeformation deformed = DeformToPolycube(mesh, labels, attempt == 1 ? &guide : nullptr, attempt > 0);
-      if (!best || deformed.flipped < best->flipped)
+      if (deformed.flipped == 0)
+      {
+        try
+        {
+          ExtractPolycube(deformed.polycube, ExtractionOptions());
+          passed = true;
+        }
+        catch (const InputError& e)
+        {
+          if (invalid.empty())
+            invalid = Message("the map's polycube is not valid: ", e.what());
+          continue; // a try without folds that is no polycube: the next try may be one
+        }
+      }
+      if (passed || !best || deformed.flipped < best->flipped)
       {
         best = std::move(deformed);
         guided = attempt == 1;
@@ -71,29 +87,19 @@ bool Deform(const SurfaceMesh& mesh, const RepairedLabeling& repaired,
         unplaced = e.what();
     }
   }
-  if (!best)
+  if (!passed)
   {
-    error = unplaced;
+    if (best)
+    {
+      const std::vector<int> flipped = FlippedTriangles(best->polycube, best->label);
+      error = Message("the deformation leaves ", flipped.size(), " of ", best->polycube.polygons.size(),
+        " triangles flipped (the first: triangle ", flipped.front(), ", label ", LabelName(best->label[flipped.front()]),
+        "): charts with holes or reflex corners are not untangled yet");
+    }
+    error = !invalid.empty() ? invalid : (best ? error : unplaced);
     return false;
   }
   PolycubeDeformation& deformed = *best;
-  if (deformed.flipped > 0)
-  {
-    const std::vector<int> flipped = FlippedTriangles(deformed.polycube, deformed.label);
-    error = Message("the deformation leaves ", flipped.size(), " of ", deformed.polycube.polygons.size(),
-      " triangles flipped (the first: triangle ", flipped.front(), ", label ", LabelName(deformed.label[flipped.front()]),
-      "): charts with holes or reflex corners are not untangled yet");
-    return false;
-  }
-  try
-  {
-    ExtractPolycube(deformed.polycube, ExtractionOptions());
-  }
-  catch (const InputError& e)
-  {
-    error = Message("the map's polycube is not valid: ", e.what());
-    return false;
-  }
   result.model = std::move(deformed.model);
   result.polycube = std::move(deformed.polycube);
   result.label = std::move(deformed.label);
