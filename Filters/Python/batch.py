@@ -189,12 +189,20 @@ def runner_command(job):
     return [RUN_PYTHON, "-I", RUNNER, json.dumps(job)]
 
 
-def run_model(job):
-    """One model through modelrun.py; its record. The same in a local thread and on a Dask worker."""
-    done = subprocess.run(runner_command(job), stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+# How modelrun.py is run, locally and as a Dask task: its record is its standard output's last line.
+RUNNER_OUTPUT = {"stdout": subprocess.PIPE, "stderr": subprocess.PIPE, "text": True}
+
+
+def record_of(done):
+    """The record a finished modelrun.py printed (a CompletedProcess); RuntimeError if the runner itself failed."""
     if done.returncode != 0:
         raise RuntimeError("the model runner failed (%d): %s" % (done.returncode, done.stderr.strip()[-2000:]))
     return json.loads(done.stdout.strip().splitlines()[-1])
+
+
+def run_model(job):
+    """One model through modelrun.py in a local thread; its record."""
+    return record_of(subprocess.run(runner_command(job), **RUNNER_OUTPUT))
 
 
 def local_engine(jobs, workers, on_done):
@@ -216,8 +224,7 @@ def dask_engine(jobs, address, on_done):
     with client:
         # subprocess.run, not run_model: the task is then the standard library's, which a worker has without
         # this package on its path.
-        futures = {client.submit(subprocess.run, runner_command(job), stdout=subprocess.PIPE,
-                                 stderr=subprocess.PIPE, text=True, pure=False,
+        futures = {client.submit(subprocess.run, runner_command(job), **RUNNER_OUTPUT, pure=False,
                                  key="polycube-layout-%s-%d" % (os.path.basename(job["folder"]), time.time_ns())): job
                    for job in jobs}
         for future in distributed.as_completed(futures):
@@ -231,10 +238,7 @@ class DaskResult:
         self.future = future
 
     def result(self):
-        done = self.future.result()
-        if done.returncode != 0:
-            raise RuntimeError("the model runner failed (%d): %s" % (done.returncode, done.stderr.strip()[-2000:]))
-        return json.loads(done.stdout.strip().splitlines()[-1])
+        return record_of(self.future.result())
 
 
 def import_dask():

@@ -49,37 +49,33 @@ def wait(process, time_limit):
     return process.returncode, usage.ru_maxrss / 1024.0, time.monotonic() - started, timed_out
 
 
-def last_error(log_path):
-    """The single run's own error line ("polycube-layout: error: ..."), else the log's last line."""
+def log_lines(log_path):
+    """The single run's log, a line each, colours stripped, blank lines left out."""
     try:
         with open(log_path, errors="replace") as log:
-            lines = [ANSI.sub("", line).strip() for line in log if line.strip()]
+            return [ANSI.sub("", line).strip() for line in log if line.strip()]
     except OSError:
-        return ""
+        return []
+
+
+def last_error(lines):
+    """The single run's own error line ("polycube-layout: error: ..."), else the log's last line."""
     errors = [line for line in lines if line.startswith("polycube-layout: error:")]
     if errors:
         return errors[-1][len("polycube-layout: error:"):].strip()
     return lines[-1] if lines else ""
 
 
-def mentions(log_path, signs):
-    try:
-        with open(log_path, errors="replace") as log:
-            text = log.read()
-    except OSError:
-        return False
-    return any(sign in text for sign in signs)
-
-
 def outcome(job, exit_code, peak_mb, timed_out, folder, log_path):
     """(status, error) of a finished single run."""
     if timed_out:
         return "timeout", "stopped after the model time limit of %g s" % job["time_limit"]
-    error = last_error(log_path)
-    cap = job.get("memory_limit_mb")
     if exit_code == 0 and os.path.isfile(os.path.join(folder, "report.json")):
         return "ok", ""
-    if cap and (mentions(log_path, OUT_OF_MEMORY) or peak_mb > 0.95 * cap):
+    lines = log_lines(log_path)
+    error = last_error(lines)
+    cap = job.get("memory_limit_mb")
+    if cap and (any(sign in line for line in lines for sign in OUT_OF_MEMORY) or peak_mb > 0.95 * cap):
         return "memory", "stopped at the memory cap of %g MB (%s)" % (cap, error or "no message")
     if exit_code < 0:
         name = signal.Signals(-exit_code).name if -exit_code in signal.valid_signals() else str(-exit_code)

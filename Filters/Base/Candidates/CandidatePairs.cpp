@@ -90,8 +90,8 @@ Vec3 OutwardNormal(Delaunay::Cell_handle c, int i)
     if (k != i)
       facet.push_back(k);
   const std::vector<Kernel::Point_3> p = PointsInIndexOrder(c, facet);
-  const Vec3 a = ToVec3(p[0]), u = ToVec3(p[1]) - a, v = ToVec3(p[2]) - a;
-  Vec3 n{ u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0] };
+  const Vec3 a = ToVec3(p[0]);
+  Vec3 n = Cross(ToVec3(p[1]) - a, ToVec3(p[2]) - a);
   if (Dot(n, ToVec3(c->vertex(i)->point()) - a) > 0.0)
     n = -1.0 * n;
   return n;

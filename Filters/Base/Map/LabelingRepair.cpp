@@ -37,6 +37,14 @@ int ChartAtFault(const LabelingDefect& defect, const std::vector<int>& size,
 }
 } // namespace
 
+namespace
+{
+bool HasLabelLeft(const std::array<bool, kChartLabels>& forbidden)
+{
+  return !std::all_of(forbidden.begin(), forbidden.end(), [](bool f) { return f; });
+}
+} // namespace
+
 bool ForbidChartLabel(const Charts& charts, int chart, ForbiddenLabels& forbidden)
 {
   bool left = true;
@@ -44,7 +52,7 @@ bool ForbidChartLabel(const Charts& charts, int chart, ForbiddenLabels& forbidde
     if (charts.chartOf[t] == chart)
     {
       forbidden[t][charts.label[chart]] = true;
-      left = left && !std::all_of(forbidden[t].begin(), forbidden[t].end(), [](bool f) { return f; });
+      left = left && HasLabelLeft(forbidden[t]);
     }
   return left;
 }
@@ -67,7 +75,7 @@ bool ForbidAlongBoundary(const SurfaceMesh& mesh, const Charts& charts, int a, i
     if (!touches)
       continue;
     forbidden[t][charts.label[a]] = forbidden[t][charts.label[b]] = true;
-    left = left && !std::all_of(forbidden[t].begin(), forbidden[t].end(), [](bool f) { return f; });
+    left = left && HasLabelLeft(forbidden[t]);
   }
   return left;
 }
@@ -102,7 +110,7 @@ bool CapCorner(const SurfaceMesh& mesh, int corner, int axes,
     for (int axis = 0; axis < 3; ++axis)
       if (axes & (1 << axis))
         forbidden[t][2 * axis] = forbidden[t][2 * axis + 1] = true;
-    left = left && !std::all_of(forbidden[t].begin(), forbidden[t].end(), [](bool f) { return f; });
+    left = left && HasLabelLeft(forbidden[t]);
   }
   return left;
 }
@@ -115,6 +123,10 @@ RepairedLabeling RepairLabeling(const SurfaceMesh& mesh, const EdgeAdjacency& ad
   ForbiddenLabels forbidden(mesh.polygons.size());
   for (auto& f : forbidden)
     f.fill(false);
+  std::vector<std::vector<int>> trianglesAt(strategy.cornerCaps ? mesh.points.size() : 0); // the caps' rings
+  for (size_t t = 0; strategy.cornerCaps && t < mesh.polygons.size(); ++t)
+    for (int p : mesh.polygons[t])
+      trianglesAt[p].push_back(static_cast<int>(t));
   for (int round = 1;; ++round)
   {
     result.charts = ComputeCharts(mesh, adjacency, result.labeling.label);
@@ -126,10 +138,6 @@ RepairedLabeling RepairLabeling(const SurfaceMesh& mesh, const EdgeAdjacency& ad
     for (int c : charts.chartOf)
       ++size[c];
     const std::vector<std::vector<int>> chartsAtVertex = ChartsAtPoints(mesh, charts.chartOf);
-    std::vector<std::vector<int>> trianglesAt(mesh.points.size());
-    for (size_t t = 0; t < mesh.polygons.size(); ++t)
-      for (int p : mesh.polygons[t])
-        trianglesAt[p].push_back(static_cast<int>(t));
     std::vector<char> blamed(charts.label.size(), 0);
     bool exhausted = false;
     if (strategy.cornerCaps)
@@ -173,7 +181,7 @@ RepairedLabeling RepairLabeling(const SurfaceMesh& mesh, const EdgeAdjacency& ad
         exhausted = !ForbidChartLabel(charts, c, forbidden) || exhausted;
     if (exhausted)
       return result; // some triangle has no label left: what remains cannot be repaired this way
-    const std::vector<int> previous = result.labeling.label;
+    const std::vector<int> previous = std::move(result.labeling.label);
     result.labeling = LabelCharts(mesh, adjacency, options, &forbidden, &previous);
   }
 }

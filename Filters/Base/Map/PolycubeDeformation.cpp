@@ -464,10 +464,9 @@ PolycubeDeformation DeformToPolycube(const SurfaceMesh& triangles, const std::ve
     std::vector<char> movable(model.points.size(), 0); // inside one chart, on no cut
     for (size_t p = 0; p < model.points.size(); ++p)
       movable[p] = chartsAt[p].size() == 1 && !onCut[p];
-    if (UntangleCharts(polycube, result.label, movable).empty())
-      return 0;
-    if (!foldoverFree)
-      return static_cast<int>(FlippedTriangles(polycube, result.label).size());
+    const std::vector<int> left = UntangleCharts(polycube, result.label, movable);
+    if (left.empty() || !foldoverFree)
+      return static_cast<int>(left.size());
     // What one vertex at a time cannot unfold, the charts' inner points together (cuts freed).
     std::vector<char> inner(model.points.size(), 0);
     for (size_t p = 0; p < model.points.size(); ++p)

@@ -38,10 +38,9 @@ std::array<double, 4> PlanarFrame(const SurfaceMesh& mesh, const std::vector<int
 // with both. A try that cannot order the planes (PlacementError) is skipped, and so is a try without folds
 // that fails the final check: the polycube must be one (closed, manifold, axis-aligned, no fold, no
 // self-intersection) as PolycubeExtract sees it.
-bool Deform(const SurfaceMesh& mesh, const RepairedLabeling& repaired,
+bool Deform(const SurfaceMesh& mesh, const std::vector<int>& labels,
   const std::function<void(double, const std::string&)>& report, PolycubeMapResult& result, std::string& error)
 {
-  const std::vector<int>& labels = repaired.labeling.label;
   std::optional<PolycubeDeformation> best;
   std::string unplaced;
   std::vector<Vec3> guide;
@@ -89,14 +88,17 @@ bool Deform(const SurfaceMesh& mesh, const RepairedLabeling& repaired,
   }
   if (!passed)
   {
-    if (best)
+    if (!invalid.empty())
+      error = invalid;
+    else if (!best)
+      error = unplaced;
+    else
     {
       const std::vector<int> flipped = FlippedTriangles(best->polycube, best->label);
       error = Message("the deformation leaves ", flipped.size(), " of ", best->polycube.polygons.size(),
         " triangles flipped (the first: triangle ", flipped.front(), ", label ", LabelName(best->label[flipped.front()]),
         "): charts with holes or reflex corners are not untangled yet");
     }
-    error = !invalid.empty() ? invalid : (best ? error : unplaced);
     return false;
   }
   PolycubeDeformation& deformed = *best;
@@ -190,15 +192,16 @@ PolycubeMapResult MapToPolycube(const SurfaceMesh& input, const PolycubeMapOptio
   // as it was. No valid labeling: the first rule's defect is the error; no valid deformation: the first
   // labeling's deformation error.
   const RepairStrategy strategies[] = { {}, { true, false }, { false, true }, { true, true } };
-  std::optional<RepairedLabeling> firstLabeling;
+  std::string labelingError; // the first rule's, when its labeling stays invalid
   std::vector<std::vector<int>> tried;
   std::string deformationError;
   for (const RepairStrategy& strategy : strategies)
   {
     RepairedLabeling repaired = RepairLabeling(mesh, oriented, options.labeling, start, options.repairRounds,
       strategy);
-    if (!firstLabeling)
-      firstLabeling = repaired;
+    if (&strategy == strategies && !repaired.remaining.empty()) // the first rule's
+      labelingError = Message("the charts cannot be made a polycube's after ", repaired.repairs.size(),
+        " repairs: ", repaired.remaining.front().what);
     if (!repaired.remaining.empty() ||
       std::find(tried.begin(), tried.end(), repaired.labeling.label) != tried.end())
       continue;
@@ -206,7 +209,7 @@ PolycubeMapResult MapToPolycube(const SurfaceMesh& input, const PolycubeMapOptio
     report(0.5, Message("polycube map: ", repaired.charts.label.size(), " charts, ", repaired.repairs.size(),
       " repairs; deforming"));
     std::string error;
-    if (Deform(mesh, repaired, report, result, error))
+    if (Deform(mesh, repaired.labeling.label, report, result, error))
     {
       for (const LabelingRepair& r : repaired.repairs)
         result.repairs.push_back(Message("round ", r.round, ": chart ", r.chart, " (", LabelName(r.label), ", ",
@@ -217,10 +220,7 @@ PolycubeMapResult MapToPolycube(const SurfaceMesh& input, const PolycubeMapOptio
     if (deformationError.empty())
       deformationError = error;
   }
-  if (tried.empty())
-    throw InputError(Message("the charts cannot be made a polycube's after ", firstLabeling->repairs.size(),
-      " repairs: ", firstLabeling->remaining.front().what));
-  throw InputError(deformationError);
+  throw InputError(tried.empty() ? labelingError : deformationError);
 }
 
 } // namespace polycube

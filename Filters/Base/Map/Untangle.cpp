@@ -18,6 +18,22 @@ double Orient(const Point2& a, const Point2& b, const Point2& p)
   return (b[0] - a[0]) * (p[1] - a[1]) - (b[1] - a[1]) * (p[0] - a[0]);
 }
 
+// A point's two coordinates in the plane of a chart of `label`, (u, +-v) with u, v the next axes, so that a
+// triangle facing the label's direction turns counter-clockwise (FlippedTriangles' convention).
+Point2 InChartPlane(const Vec3& p, int label)
+{
+  const int axis = LabelAxis(label);
+  return { p[(axis + 1) % 3], (label % 2 == 0 ? 1.0 : -1.0) * p[(axis + 2) % 3] };
+}
+
+// The inverse of InChartPlane: sets p's two coordinates off the chart's axis.
+void SetInChartPlane(Vec3& p, int label, const Point2& q)
+{
+  const int axis = LabelAxis(label);
+  p[(axis + 1) % 3] = q[0];
+  p[(axis + 2) % 3] = (label % 2 == 0 ? 1.0 : -1.0) * q[1];
+}
+
 // The convex polygon `poly` cut to the side of a -> b where Orient > 0 (Sutherland-Hodgman, one edge).
 std::vector<Point2> ClipLeftOf(const std::vector<Point2>& poly, const Point2& a, const Point2& b)
 {
@@ -83,9 +99,7 @@ std::vector<int> UntangleCharts(SurfaceMesh& polycube, const std::vector<int>& l
     for (int p : candidates)
     {
       const int label = labels[around[p].front()];
-      const int axis = LabelAxis(label), u = (axis + 1) % 3, v = (axis + 2) % 3;
-      const double sign = label % 2 == 0 ? 1.0 : -1.0;
-      auto flat = [&](int q) { return Point2{ polycube.points[q][u], sign * polycube.points[q][v] }; };
+      auto flat = [&](int q) { return InChartPlane(polycube.points[q], label); };
       // The kernel, from a box around the ring: each triangle (p, a, b) wants p left of a -> b.
       double lo[2] = { 1e300, 1e300 }, hi[2] = { -1e300, -1e300 };
       for (int t : around[p])
@@ -106,9 +120,7 @@ std::vector<int> UntangleCharts(SurfaceMesh& polycube, const std::vector<int>& l
       }
       if (kernel.size() < 3)
         continue; // no place inside its ring: not fixable by this vertex alone
-      const Point2 c = Centroid(kernel);
-      polycube.points[p][u] = c[0];
-      polycube.points[p][v] = sign * c[1];
+      SetInChartPlane(polycube.points[p], label, Centroid(kernel));
       moved = true;
     }
     flipped = FlippedTriangles(polycube, labels);
@@ -318,10 +330,10 @@ std::vector<int> UntangleChartsFoldoverFree(SurfaceMesh& polycube, const std::ve
   std::vector<char> tangled(charts, 0);
   for (int t : flipped)
     tangled[chartOf[t]] = 1;
-  auto flat = [&](int t, int p) {
-    const int axis = LabelAxis(labels[t]), u = (axis + 1) % 3, v = (axis + 2) % 3;
-    return Point2{ polycube.points[p][u], (labels[t] % 2 == 0 ? 1.0 : -1.0) * polycube.points[p][v] };
-  };
+  std::vector<std::vector<int>> members(charts);
+  for (size_t t = 0; t < polycube.polygons.size(); ++t)
+    if (tangled[chartOf[t]])
+      members[chartOf[t]].push_back(static_cast<int>(t));
   // Each tangled chart alone (its unknowns are its own inner points): the outline's area over the reference
   // area scales the chart's reference shapes, so det J = 1 is the chart's mean area.
   for (int chart = 0; chart < charts; ++chart)
@@ -333,17 +345,14 @@ std::vector<int> UntangleChartsFoldoverFree(SurfaceMesh& polycube, const std::ve
     std::vector<int> unknownOf(polycube.points.size(), -1);
     std::vector<double> x;
     double outline = 0.0, referenceArea = 0.0;
-    std::vector<int> members;
-    for (size_t t = 0; t < polycube.polygons.size(); ++t)
-      if (chartOf[t] == chart)
-        members.push_back(static_cast<int>(t));
-    for (int t : members)
+    const int label = labels[members[chart].front()];
+    for (int t : members[chart])
     {
       const auto& tri = polycube.polygons[t];
       Point2 q[3];
       for (int k = 0; k < 3; ++k)
       {
-        q[k] = flat(t, tri[k]);
+        q[k] = InChartPlane(polycube.points[tri[k]], label);
         problem.fixed[2 * tri[k]] = q[k][0];
         problem.fixed[2 * tri[k] + 1] = q[k][1];
         if (movable[tri[k]] && unknownOf[tri[k]] < 0)
@@ -360,7 +369,7 @@ std::vector<int> UntangleChartsFoldoverFree(SurfaceMesh& polycube, const std::ve
     if (x.empty() || !(outline > 0) || !(referenceArea > 0))
       continue; // nothing to move, or an outline turning the wrong way: no unfolded map of it exists
     const double scale = std::sqrt(outline / referenceArea);
-    for (int t : members)
+    for (int t : members[chart])
     {
       const auto& tri = polycube.polygons[t];
       // The reference triangle in a frame of its own plane, counter-clockwise, scaled.
@@ -399,12 +408,7 @@ std::vector<int> UntangleChartsFoldoverFree(SurfaceMesh& polycube, const std::ve
     }
     for (size_t p = 0; p < polycube.points.size(); ++p)
       if (unknownOf[p] >= 0)
-      {
-        const int t = members.front();
-        const int axis = LabelAxis(labels[t]), u = (axis + 1) % 3, v = (axis + 2) % 3;
-        polycube.points[p][u] = x[2 * unknownOf[p]];
-        polycube.points[p][v] = (labels[t] % 2 == 0 ? 1.0 : -1.0) * x[2 * unknownOf[p] + 1];
-      }
+        SetInChartPlane(polycube.points[p], label, { x[2 * unknownOf[p]], x[2 * unknownOf[p] + 1] });
   }
   return FlippedTriangles(polycube, labels);
 }
