@@ -142,6 +142,7 @@ constexpr const char* FlippedTriangles = "FlippedTriangles";   // int (field): 0
 constexpr const char* SplitEdges = "SplitEdges";               // int (field): edges split (points added)
 constexpr const char* MapGuided = "MapGuided";                 // int (field): 1 when deformed from the label flow's guide
 constexpr const char* LabelFlowIterations = "LabelFlowIterations"; // int (field): the label flow's (0: not run)
+constexpr const char* MapCompactness = "MapCompactness";       // double (field): the Compactness whose labeling mapped
 constexpr const char* InputWasPolycube = "InputWasPolycube";   // int (field): 1 when passed through (PassPolycubes)
 constexpr const char* AreaDistortionMean = "AreaDistortionMean"; // double (field): area-weighted, >= 1
 constexpr const char* AreaDistortionMax = "AreaDistortionMax";   // double (field)

@@ -25,6 +25,7 @@ vtkPolycubeMap::vtkPolycubeMap()
   this->Fidelity = defaults.labeling.fidelity;
   this->Compactness = defaults.labeling.compactness;
   this->RepairRounds = defaults.repairRounds;
+  this->SearchCompactness = defaults.searchCompactness;
   this->AngleTolerance = polycube::ExtractionOptions().angleToleranceDegrees;
 }
 
@@ -39,6 +40,7 @@ void vtkPolycubeMap::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Fidelity: " << this->Fidelity << "\n";
   os << indent << "Compactness: " << this->Compactness << "\n";
   os << indent << "RepairRounds: " << this->RepairRounds << "\n";
+  os << indent << "SearchCompactness: " << this->SearchCompactness << "\n";
   os << indent << "PassPolycubes: " << this->PassPolycubes << "\n";
   os << indent << "AngleTolerance: " << this->AngleTolerance << "\n";
 }
@@ -70,6 +72,7 @@ void vtkPolycubeMap::Execute(vtkInformationVector** inputVector, vtkInformationV
   options.labeling.fidelity = this->Fidelity;
   options.labeling.compactness = this->Compactness;
   options.repairRounds = this->RepairRounds;
+  options.searchCompactness = this->SearchCompactness;
   const polycube::PolycubeMapResult map = polycube::MapToPolycube(mesh, options,
     [this](double fraction, const std::string& text) { this->ReportProgress(fraction, text); });
   PolycubeVTK::FromSurfaceMesh(map.polycube, polycube);
@@ -96,6 +99,7 @@ void vtkPolycubeMap::Execute(vtkInformationVector** inputVector, vtkInformationV
     PolycubeVTK::AddFieldInts(fd, A::SplitEdges, { map.splitEdges });
     PolycubeVTK::AddFieldInts(fd, A::MapGuided, { map.guided ? 1 : 0 });
     PolycubeVTK::AddFieldInts(fd, A::LabelFlowIterations, { map.flowIterations });
+    PolycubeVTK::AddFieldDouble(fd, A::MapCompactness, map.compactness);
     PolycubeVTK::AddFieldDouble(fd, A::AreaDistortionMean, map.distortion.areaMean);
     PolycubeVTK::AddFieldDouble(fd, A::AreaDistortionMax, map.distortion.areaMax);
     PolycubeVTK::AddFieldDouble(fd, A::AngleDistortionMean, map.distortion.angleMean);

@@ -3,11 +3,12 @@
  * @brief   The polycube map of an ordinary closed triangle mesh: the mesh deformed so that every triangle
  *          lies in an axis-aligned plane, with the same points and triangles as the model.
  *
- * Input: one closed, manifold piece of triangles, any genus, any scale (exact duplicate points are merged;
- * an inward-facing surface is reoriented; both are reported). Every triangle gets a chart label by a graph
- * cut (Fidelity: how far each normal may be from its axis; Compactness: how dear chart boundaries are,
+ * Input: one closed, manifold piece of triangles or polygons, any genus, any scale (exact duplicate points
+ * are merged, polygons split into triangles, an inward-facing surface reoriented; each is reported). Every
+ * triangle gets a chart label by a graph cut (Fidelity: how far each normal may be from its axis; Compactness: how dear chart boundaries are,
  * cheap along sharp features; CGAL's alpha expansion), the labeling is repaired until its charts can be a
- * polycube's (RepairRounds at most), and the mesh is deformed: the charts' planes ordered, their
+ * polycube's (RepairRounds at most; other Compactness values when SearchCompactness is on, and a
+ * coarse mesh split in four when none maps it), and the mesh is deformed: the charts' planes ordered, their
  * boundaries straight and monotone, their insides embedded (polycube::MapToPolycube). A mesh the map cannot
  * do (a labeling that stays invalid, a triangle that stays flipped) is an error naming why and where.
  *
@@ -17,7 +18,7 @@
  * with port 1 as its model give the layout on the user's mesh. Both carry the cell arrays ChartLabel (0..5:
  * +X, -X, +Y, -Y, +Z, -Z) and ChartId, and the field data NumberOfCharts, NumberOfCorners, NumberOfRepairs,
  * MapRepairs (one sentence each), FlippedTriangles (0), SplitEdges, AreaDistortionMean/Max and
- * AngleDistortionMean/Max (formulas in README.md), InputWasPolycube (1: passed through, PassPolycubes).
+ * AngleDistortionMean/Max (formulas in README.md), MapCompactness (the Compactness that mapped), InputWasPolycube (1: passed through, PassPolycubes).
  */
 #ifndef vtkPolycubeMap_h
 #define vtkPolycubeMap_h
@@ -46,6 +47,15 @@ public:
   vtkGetMacro(Compactness, double);
   static double GetCompactnessMinValue();
   static double GetCompactnessMaxValue();
+  ///@}
+
+  ///@{
+  /// On (default): when the labeling at Compactness gives no map, the map is tried again at Compactness
+  /// times 1/2, 4, 1/4 and 2 in turn (the first that maps is kept; the repairs and the field data
+  /// MapCompactness say which). Off: Compactness only.
+  vtkSetMacro(SearchCompactness, bool);
+  vtkGetMacro(SearchCompactness, bool);
+  vtkBooleanMacro(SearchCompactness, bool);
   ///@}
 
   ///@{
@@ -85,6 +95,7 @@ protected:
   double Fidelity;
   double Compactness;
   int RepairRounds;
+  bool SearchCompactness;
   bool PassPolycubes = true;
   double AngleTolerance;
 

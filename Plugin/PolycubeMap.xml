@@ -18,7 +18,7 @@
         <DataTypeDomain name="input_type">
           <DataType value="vtkPolyData"/>
         </DataTypeDomain>
-        <Documentation>A closed, manifold triangle mesh of one piece.</Documentation>
+        <Documentation>A closed, manifold mesh of one piece (triangles, or polygons: split into triangles).</Documentation>
       </InputProperty>
       <DoubleVectorProperty name="Fidelity" command="SetFidelity" number_of_elements="1" default_values="1">
         <DoubleRangeDomain name="range" min="0" max="1e6"/>
@@ -28,6 +28,11 @@
         <DoubleRangeDomain name="range" min="0" max="1e6"/>
         <Documentation>Weight of the chart boundaries (their length, less along sharp features).</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="SearchCompactness" command="SetSearchCompactness" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>When the labeling at Compactness gives no map, try Compactness times 1/2, 4, 1/4 and 2 in
+          turn (the repairs and MapCompactness say which mapped).</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="RepairRounds" command="SetRepairRounds" number_of_elements="1" default_values="20">
         <IntRangeDomain name="range" min="0" max="1000"/>
         <Documentation>Rounds of labeling repairs at most.</Documentation>

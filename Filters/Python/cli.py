@@ -103,7 +103,9 @@ def add_run_options(p, single_model=True):
                         "its chart's axis (default %(default)g)")
     p.add_argument("--compactness", type=float, default=d.compactness,
                    help="the same map: weight of the chart boundaries, less along sharp features (default "
-                        "%(default)g)")
+                        "%(default)g); when it gives no map, the map tries it times 1/2, 4, 1/4 and 2 in turn")
+    p.add_argument("--fixed-compactness", action="store_true",
+                   help="the same map: --compactness only, no other values tried when it gives no map")
     p.add_argument("--voxelize", type=int, default=d.voxelize, metavar="N",
                    help="make a polycube of any closed mesh first: N voxels along its longest side "
                         "(vtkVoxelPolycube; the report gives the distances from the mesh; default: the input is a "
@@ -204,7 +206,8 @@ def parameters_of(args):
                                node_limit=given(args.node_limit, d.node_limit),
                                keep_fewer_patches=not args.keep_optimized, voxelize=args.voxelize,
                                plane_jitter=args.plane_jitter, seed=args.seed, hex=not args.no_hex,
-                               fidelity=args.fidelity, compactness=args.compactness)
+                               fidelity=args.fidelity, compactness=args.compactness,
+                               search_compactness=not args.fixed_compactness)
 
 
 def staging_folder(output):

@@ -69,6 +69,8 @@ class Parameters:
     map: bool = True
     fidelity: float = _default("vtkPolycubeMap", "Fidelity")
     compactness: float = _default("vtkPolycubeMap", "Compactness")
+    # when `compactness` gives no map, try other values (vtkPolycubeMap's SearchCompactness)
+    search_compactness: bool = _default("vtkPolycubeMap", "SearchCompactness")
 
     @property
     def method_name(self):
@@ -266,6 +268,7 @@ class _Run:
         mapping.SetInputConnection(reader.GetOutputPort())
         mapping.SetFidelity(self.params.fidelity)
         mapping.SetCompactness(self.params.compactness)
+        mapping.SetSearchCompactness(self.params.search_compactness)
         _watch_progress(mapping, self.log)
         try:
             self.timings["map"] = update(mapping, "PolycubeMap", self.log)
@@ -274,9 +277,9 @@ class _Run:
         mapping._reader = reader  # keep the reader alive
         self.map = mapping
         self.map_facts = facts = reporting.map_report(mapping, self.timings["map"])
-        self.log("polycube map: %d charts, %d corners, %d repairs, %d flipped, deformed from the %s; distortion area "
-                 "%.3f mean, %.3f max, angle %.3f mean, %.3f max (%.3f s)" % (
-                     facts["charts"], facts["corners"], len(facts["repairs"]), facts["flipped"],
+        self.log("polycube map (Compactness %g): %d charts, %d corners, %d repairs, %d flipped, deformed from the %s; "
+                 "distortion area %.3f mean, %.3f max, angle %.3f mean, %.3f max (%.3f s)" % (
+                     facts["compactness"], facts["charts"], facts["corners"], len(facts["repairs"]), facts["flipped"],
                      "label flow's guide (%d iterations)" % facts["label_flow_iterations"]
                      if facts["deformed_from"] == "label flow" else "mesh",
                      facts["area_distortion"]["mean"], facts["area_distortion"]["max"],

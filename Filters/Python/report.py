@@ -131,6 +131,7 @@ def map_report(mapping, seconds):
         "split_edges": field(polycube, names.SplitEdges),
         "deformed_from": "label flow" if field(polycube, names.MapGuided) else "mesh",
         "label_flow_iterations": field(polycube, names.LabelFlowIterations),
+        "compactness": field(polycube, names.MapCompactness),
         "area_distortion": {"mean": field(polycube, names.AreaDistortionMean),
                             "max": field(polycube, names.AreaDistortionMax)},
         "angle_distortion": {"mean": field(polycube, names.AngleDistortionMean),

@@ -18,7 +18,8 @@ add_executable(PolycubeBaseTests
   TestPlaneMerge.cxx
   TestHexLayout.cxx
   TestLayoutTransfer.cxx
-  TestChartLabeling.cxx)
+  TestChartLabeling.cxx
+  TestCellSplitting.cxx)
 target_link_libraries(PolycubeBaseTests PRIVATE PolycubeBase GTest::gtest GTest::gtest_main)
 target_compile_definitions(PolycubeBaseTests PRIVATE
   POLYCUBE_DATA_DIR="${POLYCUBE_DATA_DIR}"

@@ -1,6 +1,7 @@
 """The bad-input corpus (Testing/Data/Bad): every file gets a clear error from the first filter that can see
 the problem, naming it, and no output that looks valid — from Python and through the command line's exit
 status (nothing written)."""
+import json
 import os
 import subprocess
 import tempfile
@@ -35,8 +36,8 @@ EXPECTED = {
 
 
 # The command line maps a mesh whose cells are not all axis-aligned (vtkPolycubeMap) instead of extracting it:
-# there the map's own check speaks.
-COMMAND_LINE = dict(EXPECTED, **{"off_axis_10_degrees.obj": "the polycube map takes triangles"})
+# the box of quads 10 degrees off its axes is no bad input there (test_off_axis_box_is_mapped).
+COMMAND_LINE = {name: text for name, text in EXPECTED.items() if name != "off_axis_10_degrees.obj"}
 
 
 class BadInputs(unittest.TestCase):
@@ -66,6 +67,19 @@ class BadInputs(unittest.TestCase):
                 self.assertEqual(r.returncode, 1, (name, r.stdout, r.stderr))
                 self.assertIn(text, r.stderr, name)
                 self.assertEqual(os.listdir(tmp), [], name)
+
+    def test_off_axis_box_is_mapped(self):
+        # Its six quads are split into triangles (a repair the report names) and become its six charts.
+        with tempfile.TemporaryDirectory() as tmp:
+            out = os.path.join(tmp, "out")
+            r = subprocess.run([CLI, os.path.join(BAD, "off_axis_10_degrees.obj"), "-o", out, "--no-pictures",
+                                "--no-hex"], capture_output=True, text=True, timeout=300)
+            self.assertEqual(r.returncode, 0, (r.stdout, r.stderr))
+            with open(os.path.join(out, "report.json")) as f:
+                facts = json.load(f)["polycube_map"]
+            self.assertEqual((facts["charts"], facts["corners"], facts["flipped"]), (6, 8, 0))
+            self.assertEqual((facts["triangles_in"], facts["triangles_out"]), (6, 12))
+            self.assertIn("input: 6 polygons of up to 4 points split into 12 triangles", facts["repairs"])
 
 
 if __name__ == "__main__":

@@ -119,7 +119,6 @@ class PolycubeMapTest(unittest.TestCase):
         triangulated_cube = vtkTriangleFilter()
         triangulated_cube.SetInputConnection(cube.GetOutputPort())
         cases = [(open_mesh.GetOutputPort(), {}, "open"),
-                 (cube.GetOutputPort(), {"PassPolycubes": False}, "triangulate"),  # a polycube, but quads
                  (two.GetOutputPort(), {}, "more than one connected component"),
                  (plain.GetOutputPort(), {"Fidelity": 0.0}, "Fidelity must be in"),
                  (plain.GetOutputPort(), {"RepairRounds": -1}, "RepairRounds must be in")]
@@ -135,6 +134,38 @@ class PolycubeMapTest(unittest.TestCase):
         repairs = f.GetOutput(0).GetFieldData().GetAbstractArray(names.MapRepairs)
         self.assertIn("16 duplicate points merged", repairs.GetValue(0))
         self.assertEqual(f.GetOutput(0).GetNumberOfPoints(), 8)
+        # Its quads as they are: split into triangles first, and said so.
+        f, errors = mapped(cube.GetOutputPort(), PassPolycubes=False)
+        self.assertEqual(errors, [])
+        self.check_map(f)
+        repairs = f.GetOutput(0).GetFieldData().GetAbstractArray(names.MapRepairs)
+        self.assertEqual(repairs.GetValue(1), "input: 6 polygons of up to 4 points split into 12 triangles")
+        self.assertEqual(field(f.GetOutput(0), names.NumberOfCharts), 6)
+
+    def test_a_compactness_that_gives_no_map_is_searched_from(self):
+        # CGAL's eight (634 triangles) at Compactness 8: its labeling stays invalid (opposite charts meet).
+        # Searched, the ladder's 4 and 32 give no map either and 2 does, which the repairs and MapCompactness
+        # say; not searched, the coarse mesh is split (each triangle in four) and maps at 8.
+        eight = surface_reader(os.path.join(MESH_DIR, "eight.off"))
+        f, errors = mapped(eight.GetOutputPort(), Compactness=8.0, SearchCompactness=False)
+        self.assertEqual(errors, [])
+        self.check_map(f)
+        self.assertEqual(field(f.GetOutput(0), names.MapCompactness), 8.0)
+        first = f.GetOutput(0).GetFieldData().GetAbstractArray(names.MapRepairs).GetValue(0)
+        self.assertEqual(first, "input: no map of its 634 triangles: each split in four (the surface unmoved), "
+                                "2536 triangles")
+        f, errors = mapped(eight.GetOutputPort(), Compactness=8.0)
+        self.assertEqual(errors, [])
+        self.check_map(f)
+        self.assertEqual(field(f.GetOutput(0), names.MapCompactness), 2.0)
+        first = f.GetOutput(0).GetFieldData().GetAbstractArray(names.MapRepairs).GetValue(0)
+        self.assertTrue(first.startswith("labeling: no polycube map at Compactness 8 ("), first)
+        self.assertTrue(first.endswith("); Compactness 2 gives one"), first)
+        repairs = f.GetOutput(0).GetFieldData().GetAbstractArray(names.MapRepairs)
+        self.assertFalse(any("split in four" in repairs.GetValue(i) for i in range(repairs.GetNumberOfValues())))
+        # The default maps at its own Compactness.
+        f, errors = mapped(eight.GetOutputPort())
+        self.assertEqual(field(f.GetOutput(0), names.MapCompactness), 2.0)
 
 
 if __name__ == "__main__":

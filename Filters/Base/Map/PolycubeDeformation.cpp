@@ -221,7 +221,8 @@ std::vector<double> OrderedPlanes(const SurfaceMesh& mesh, const Charts& charts,
       continue;
     const int a = s.vertices.front(), b = s.vertices.back();
     if (!known[axis][a] || !known[axis][b])
-      throw InputError(Message("the boundary of charts ", s.chart, " and ", s.other, " does not end at corners"));
+      throw PlacementError(Message("the boundary of charts ", s.chart, " and ", s.other, " does not end at corners"),
+        s.chart, s.other);
     const int d = direction[k];
     const int low = d >= 0 ? classOf[axis][a] : classOf[axis][b], high = d >= 0 ? classOf[axis][b] : classOf[axis][a];
     if (low == high)

@@ -4,6 +4,7 @@
 #include "Map/ChartLayout.h"
 #include "Map/LabelFlow.h"
 #include "Map/PolycubeDeformation.h"
+#include "Mesh/CellSplitting.h"
 #include "Polycube/PolycubeExtraction.h"
 
 #include <algorithm>
@@ -114,6 +115,93 @@ bool Deform(const SurfaceMesh& mesh, const std::vector<int>& labels,
   result.flowIterations = flowIterations;
   return true;
 }
+
+// The map with the charts of one labeling's options (MapToPolycube's steps after the checks of the input):
+// true with `result` filled (its repairs appended), else false with `error`. The labelings, one per repair
+// rule (LabelingRepair.h: the first rule, then side strips, corner caps, both), each deformed in turn until
+// one gives a valid polycube: the first rule's first, so what it maps is mapped as it was. No valid labeling:
+// the first rule's defect is the error; no valid deformation: the first labeling's deformation error.
+bool MapWithLabeling(const SurfaceMesh& mesh, const EdgeAdjacency& oriented, const LabelingOptions& labeling,
+  int repairRounds, const std::function<void(double, const std::string&)>& report, PolycubeMapResult& result,
+  std::string& error)
+{
+  const ChartLabeling start = LabelCharts(mesh, oriented, labeling);
+  const RepairStrategy strategies[] = { {}, { true, false }, { false, true }, { true, true } };
+  std::string labelingError; // the first rule's, when its labeling stays invalid
+  std::vector<std::vector<int>> tried;
+  std::string deformationError;
+  for (const RepairStrategy& strategy : strategies)
+  {
+    RepairedLabeling repaired = RepairLabeling(mesh, oriented, labeling, start, repairRounds, strategy);
+    if (&strategy == strategies && !repaired.remaining.empty()) // the first rule's
+      labelingError = Message("the charts cannot be made a polycube's after ", repaired.repairs.size(),
+        " repairs: ", repaired.remaining.front().what);
+    if (!repaired.remaining.empty() ||
+      std::find(tried.begin(), tried.end(), repaired.labeling.label) != tried.end())
+      continue;
+    tried.push_back(repaired.labeling.label);
+    report(0.5, Message("polycube map: ", repaired.charts.label.size(), " charts, ", repaired.repairs.size(),
+      " repairs; deforming"));
+    std::string failure;
+    if (Deform(mesh, repaired.labeling.label, report, result, failure))
+    {
+      for (const LabelingRepair& r : repaired.repairs)
+        result.repairs.push_back(Message("round ", r.round, ": chart ", r.chart, " (", LabelName(r.label), ", ",
+          r.triangles, " triangles) may not keep its label: ", r.why));
+      return true;
+    }
+    if (deformationError.empty())
+      deformationError = failure;
+  }
+  error = tried.empty() ? labelingError : deformationError;
+  return false;
+}
+// The map at the user's Compactness first; when it gives none and SearchCompactness is on, at the others of
+// the ladder (kCompactnessLadder) in turn: how dear boundaries should be depends on the shape (a plane's worth
+// of noise wants them dear, a thin limb cheap), and each rung is the whole map, repairs and checks included.
+// The repair that says which mapped goes at `inputRepairs` (after the input's own).
+bool MapWithCompactnessLadder(const SurfaceMesh& mesh, const EdgeAdjacency& oriented,
+  const PolycubeMapOptions& options, const std::function<void(double, const std::string&)>& report,
+  size_t inputRepairs, PolycubeMapResult& result, std::string& error)
+{
+  std::vector<double> ladder{ options.labeling.compactness };
+  for (double factor : kCompactnessLadder)
+  {
+    const double c = options.labeling.compactness * factor;
+    if (options.searchCompactness && c <= LabelingRange::compactness.max &&
+      std::find(ladder.begin(), ladder.end(), c) == ladder.end())
+      ladder.push_back(c);
+  }
+  std::string firstError;
+  for (size_t rung = 0; rung < ladder.size(); ++rung)
+  {
+    LabelingOptions labeling = options.labeling;
+    labeling.compactness = ladder[rung];
+    report(0.1, rung == 0 ? std::string("polycube map: labelling the charts")
+                          : Message("polycube map: no map at Compactness ", ladder[0],
+                              "; labelling the charts at Compactness ", ladder[rung]));
+    std::string error;
+    if (MapWithLabeling(mesh, oriented, labeling, options.repairRounds, report, result, error))
+    {
+      result.compactness = ladder[rung];
+      if (rung > 0)
+        result.repairs.insert(result.repairs.begin() + static_cast<std::ptrdiff_t>(inputRepairs),
+          Message("labeling: no polycube map at Compactness ", ladder[0], " (", firstError, "); Compactness ",
+            ladder[rung], " gives one"));
+      return true;
+    }
+    if (firstError.empty())
+      firstError = error;
+  }
+  error = firstError;
+  if (ladder.size() == 1)
+    return false;
+  std::string others;
+  for (size_t rung = 1; rung < ladder.size(); ++rung)
+    others += Message(rung == 1 ? "" : rung + 1 == ladder.size() ? " and " : ", ", ladder[rung]);
+  error = Message(firstError, " (at Compactness ", ladder[0], "; ", others, " gave no map either)");
+  return false;
+}
 } // namespace
 
 MapDistortion MeasureDistortion(const SurfaceMesh& model, const SurfaceMesh& polycube)
@@ -175,52 +263,44 @@ PolycubeMapResult MapToPolycube(const SurfaceMesh& input, const PolycubeMapOptio
     result.repairs.push_back(Message("input: ", clean.mergedPoints, " duplicate points merged, ",
       clean.droppedDegenerateCells, " degenerate triangles and ", clean.unusedPoints, " unused points dropped"));
   EdgeAdjacency oriented = CheckClosedManifold(mesh, &clean); // closed, manifold, one piece, consistent
-  for (size_t t = 0; t < mesh.polygons.size(); ++t)
-    if (mesh.polygons[t].size() != 3)
-      throw InputError(Message("cell ", clean.sourceCell.empty() ? t : clean.sourceCell[t], " has ",
-        mesh.polygons[t].size(), " points: the polycube map takes triangles (triangulate the mesh first)"));
+  const TriangulationReport split = TriangulatePolygons(mesh, &clean.sourceCell);
+  if (split.polygons > 0)
+  {
+    result.repairs.push_back(Message("input: ", split.polygons, " polygons of up to ", split.largest,
+      " points split into ", split.triangles, " triangles"));
+    oriented = CheckClosedManifold(mesh, &clean);
+  }
   if (SignedVolume(mesh) < 0)
   {
     FlipOrientation(mesh);
     result.repairs.push_back("input: the surface faced inwards and was reoriented");
     oriented = CheckClosedManifold(mesh, &clean); // the cells' edges are numbered the other way now
   }
-  report(0.1, "polycube map: labelling the charts");
-  const ChartLabeling start = LabelCharts(mesh, oriented, options.labeling);
-  // The labelings, one per repair rule (LabelingRepair.h: the first rule, then side strips, corner caps, both),
-  // each deformed in turn until one gives a valid polycube: the first rule's first, so what it maps is mapped
-  // as it was. No valid labeling: the first rule's defect is the error; no valid deformation: the first
-  // labeling's deformation error.
-  const RepairStrategy strategies[] = { {}, { true, false }, { false, true }, { true, true } };
-  std::string labelingError; // the first rule's, when its labeling stays invalid
-  std::vector<std::vector<int>> tried;
-  std::string deformationError;
-  for (const RepairStrategy& strategy : strategies)
+  // A coarse mesh that does not map is refined (each triangle in four, the surface unmoved) and mapped again,
+  // while it has fewer than kRefineBelowTriangles: too few triangles leave the cut no place for the boundaries.
+  std::string firstError;
+  for (int refinements = 0;; ++refinements)
   {
-    RepairedLabeling repaired = RepairLabeling(mesh, oriented, options.labeling, start, options.repairRounds,
-      strategy);
-    if (&strategy == strategies && !repaired.remaining.empty()) // the first rule's
-      labelingError = Message("the charts cannot be made a polycube's after ", repaired.repairs.size(),
-        " repairs: ", repaired.remaining.front().what);
-    if (!repaired.remaining.empty() ||
-      std::find(tried.begin(), tried.end(), repaired.labeling.label) != tried.end())
-      continue;
-    tried.push_back(repaired.labeling.label);
-    report(0.5, Message("polycube map: ", repaired.charts.label.size(), " charts, ", repaired.repairs.size(),
-      " repairs; deforming"));
     std::string error;
-    if (Deform(mesh, repaired.labeling.label, report, result, error))
+    if (MapWithCompactnessLadder(mesh, oriented, options, report, result.repairs.size(), result, error))
     {
-      for (const LabelingRepair& r : repaired.repairs)
-        result.repairs.push_back(Message("round ", r.round, ": chart ", r.chart, " (", LabelName(r.label), ", ",
-          r.triangles, " triangles) may not keep its label: ", r.why));
       report(0.9, Message("polycube map: ", result.charts, " charts, ", result.corners, " corners, 0 flipped"));
       return result;
     }
-    if (deformationError.empty())
-      deformationError = error;
+    if (firstError.empty())
+      firstError = error;
+    if (static_cast<int>(mesh.polygons.size()) >= kRefineBelowTriangles)
+      throw InputError(refinements == 0 ? firstError
+                                        : Message(firstError, "; its triangles split in four ", refinements,
+                                            refinements == 1 ? " time" : " times", ", ", mesh.polygons.size(),
+                                            " triangles: no map either"));
+    SplitTrianglesInFour(mesh);
+    oriented = CheckClosedManifold(mesh); // as closed and manifold as before: only the adjacency is new
+    result.repairs.push_back(Message("input: no map of its ", mesh.polygons.size() / 4,
+      " triangles: each split in four (the surface unmoved), ", mesh.polygons.size(), " triangles"));
+    report(0.1, Message("polycube map: no map of a coarse mesh; its triangles split in four, ",
+      mesh.polygons.size(), " triangles"));
   }
-  throw InputError(tried.empty() ? labelingError : deformationError);
 }
 
 } // namespace polycube

@@ -25,7 +25,15 @@ struct PolycubeMapOptions
 {
   LabelingOptions labeling;
   int repairRounds = kDefaultRepairRounds;
+  // When the labeling at labeling.compactness gives no map, try it at the ladder's other values too.
+  bool searchCompactness = true;
 };
+// The factors of the user's Compactness tried in turn when it gives no map (searchCompactness): halving it
+// mapped airplane1 and bottle1 of polycube-eval, four times it buste (BENCHMARKS.md, "Polycube map").
+constexpr double kCompactnessLadder[] = { 0.5, 4.0, 0.25, 2.0 };
+// A mesh of fewer triangles that does not map is split (each triangle in four) and mapped again: CGAL's
+// polygonal double torus (460 triangles) maps once split.
+constexpr int kRefineBelowTriangles = 4000;
 namespace PolycubeMapRange
 {
 constexpr ParameterRange repairRounds{ 0, 1000 };
@@ -52,12 +60,14 @@ struct PolycubeMapResult
   int flipped = 0;          // always 0 in a result (a map with flips is an error)
   bool guided = false;      // deformed from the label flow's guide (FlowTowardsLabels), not the mesh
   int flowIterations = 0;   // the label flow's iterations, when it ran
+  double compactness = 0.0; // the Compactness of the labeling that mapped (the options' unless searched)
   MapDistortion distortion;
 };
 
-// Throws InputError, naming what and where, when the input is not one closed, manifold piece of triangles
-// (NaN coordinates, open edges, non-manifold points, polygons, several pieces), when the labeling cannot be
-// repaired (the first chart or corner at fault) or when the deformation leaves a triangle flipped.
+// Polygons are split into triangles first (TriangulatePolygons). Throws InputError, naming what and where,
+// when the input is not one closed, manifold piece (NaN coordinates, open edges, non-manifold points, several
+// pieces, a polygon folded in its plane), when no labeling can be repaired (the first chart or corner at
+// fault at the user's Compactness) or when every deformation leaves a triangle flipped.
 PolycubeMapResult MapToPolycube(const SurfaceMesh& triangles, const PolycubeMapOptions& options,
   const std::function<void(double, const std::string&)>& progress = nullptr);
 

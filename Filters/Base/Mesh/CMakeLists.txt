@@ -1,4 +1,4 @@
 polycube_add_base_library(Mesh
-  SOURCES SurfaceMesh.cpp SurfaceIO.cpp SelfIntersection.cpp HausdorffDistance.cpp MeditFile.cpp
+  SOURCES SurfaceMesh.cpp SurfaceIO.cpp SelfIntersection.cpp HausdorffDistance.cpp MeditFile.cpp CellSplitting.cpp
   DEPENDS PolycubeBase::Common
   PRIVATE_DEPENDS CGAL::CGAL)
