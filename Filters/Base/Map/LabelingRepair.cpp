@@ -57,26 +57,37 @@ bool ForbidChartLabel(const Charts& charts, int chart, ForbiddenLabels& forbidde
   return left;
 }
 
-// Forbids both labels of opposite neighbours `a` and `b` on their triangles that touch their common boundary;
-// false when a triangle then has no label left.
+// Forbids both labels of opposite neighbours `a` and `b` on their triangles within kStripRings rings of their
+// common boundary; false when a triangle then has no label left.
 bool ForbidAlongBoundary(const SurfaceMesh& mesh, const Charts& charts, int a, int b,
   const std::vector<std::vector<int>>& chartsAtVertex, ForbiddenLabels& forbidden)
 {
-  bool left = true;
-  for (size_t t = 0; t < charts.chartOf.size(); ++t)
+  auto inStrip = [&](size_t t) { return charts.chartOf[t] == a || charts.chartOf[t] == b; };
+  std::vector<char> near(mesh.points.size(), 0); // the boundary's points, then the rings' beyond them
+  for (size_t p = 0; p < mesh.points.size(); ++p)
   {
-    const int c = charts.chartOf[t];
-    if (c != a && c != b)
-      continue;
-    const bool touches = std::any_of(mesh.polygons[t].begin(), mesh.polygons[t].end(), [&](int p) {
-      const auto& at = chartsAtVertex[p];
-      return std::find(at.begin(), at.end(), a) != at.end() && std::find(at.begin(), at.end(), b) != at.end();
-    });
-    if (!touches)
-      continue;
-    forbidden[t][charts.label[a]] = forbidden[t][charts.label[b]] = true;
-    left = left && HasLabelLeft(forbidden[t]);
+    const auto& at = chartsAtVertex[p];
+    near[p] = std::find(at.begin(), at.end(), a) != at.end() && std::find(at.begin(), at.end(), b) != at.end();
   }
+  auto touches = [&](size_t t) {
+    return std::any_of(mesh.polygons[t].begin(), mesh.polygons[t].end(), [&](int p) { return near[p] != 0; });
+  };
+  for (int ring = 1; ring < kStripRings; ++ring)
+  {
+    std::vector<char> next = near;
+    for (size_t t = 0; t < mesh.polygons.size(); ++t)
+      if (inStrip(t) && touches(t))
+        for (int p : mesh.polygons[t])
+          next[p] = 1;
+    near = std::move(next);
+  }
+  bool left = true;
+  for (size_t t = 0; t < mesh.polygons.size(); ++t)
+    if (inStrip(t) && touches(t))
+    {
+      forbidden[t][charts.label[a]] = forbidden[t][charts.label[b]] = true;
+      left = left && HasLabelLeft(forbidden[t]);
+    }
   return left;
 }
 

@@ -18,6 +18,11 @@ namespace polycube
 
 constexpr int kDefaultRepairRounds = 20;
 
+// The width of a side strip (RepairStrategy::sideStrips) in rings of triangles from the boundary it parts:
+// one ring left strips of slivers whose charts broke the four-segment rule again (CAD part B30 ran out of
+// repairs); three give the cut room for charts of their own.
+constexpr int kStripRings = 3;
+
 struct LabelingRepair
 {
   int round = 0;        // 1, 2, ...
@@ -42,8 +47,9 @@ using ForbiddenLabels = std::vector<std::array<bool, kChartLabels>>;
 // Other repairs than the rule above, for a labeling it leaves invalid (MapToPolycube tries them then).
 struct RepairStrategy
 {
-  // Two charts of opposite labels that share a boundary: the triangles of both that touch it may take neither
-  // label, so the cut puts a strip of a side label between them (a thin plate's rim, a blade's edge).
+  // Two charts of opposite labels that share a boundary: the triangles of both within kStripRings rings of it
+  // may take neither label, so the cut puts a strip of a side label between them (a thin plate's rim, a
+  // blade's edge).
   bool sideStrips = false;
   // A corner whose charts span two axes only (a pyramid's apex): the triangles within two rings of it may
   // take neither axis's labels, so a small chart of the third axis caps it; the charts there are not blamed
