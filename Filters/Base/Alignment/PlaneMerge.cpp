@@ -11,6 +11,10 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
+#include <exception>
+#include <mutex>
+#include <thread>
 #include <chrono>
 #include <cmath>
 
@@ -101,15 +105,22 @@ public:
       }
     std::stable_sort(accepted.begin(), accepted.end(), Better);
     // The far ones with fewer patches than the best within the distance, fewest first: moving runs (not
-    // splitting them) may bring one within it.
+    // splitting them) may bring one within it. Moving runs shaves a little off the distance, not half of it:
+    // hopeless ones are left. The descents are independent (hundreds of distance measurements each): they run
+    // side by side first, then are taken in this order as one thread would, so the result is the same.
     std::stable_sort(far.begin(), far.end(), Better);
-    for (Candidate& c : far)
+    auto worthMoving = [&](const Candidate& c) {
+      return c.valid && c.patches < accepted.front().patches && c.distance.estimate <= 1.5 * this->Options.maxDistance;
+    };
+    std::vector<char> speculative(far.size(), 0);
+    for (size_t k = 0; k < far.size(); ++k)
+      speculative[k] = worthMoving(far[k]); // accepted.front() only gets better below: a superset
+    std::vector<Candidate> descended = this->DescendSideBySide(far, speculative);
+    for (size_t k = 0; k < far.size(); ++k)
     {
-      // Moving runs shaves a little off the distance, not half of it: hopeless ones are left.
-      if (!c.valid || c.patches >= accepted.front().patches || c.distance.estimate > 1.5 * this->Options.maxDistance ||
-        this->TimeUp())
+      if (!worthMoving(far[k]) || this->TimeUp())
         continue;
-      Candidate moved = this->Descend(std::move(c));
+      Candidate moved = std::move(descended[k]);
       moved.name += ", runs moved";
       result.steps.push_back(this->Report(moved, "runs moved towards the faces farthest from the input"));
       if (this->WithinDistance(moved))
@@ -492,6 +503,43 @@ private:
       if (t >= 0)
         c.farFaces.push_back(triangleFace[t]);
     return c;
+  }
+
+  // Descend of each candidate whose `which` is set (an empty candidate for the others), on up to
+  // hardware_concurrency threads; each result depends on its candidate only.
+  std::vector<Candidate> DescendSideBySide(const std::vector<Candidate>& candidates, const std::vector<char>& which) const
+  {
+    std::vector<Candidate> result(candidates.size());
+    std::vector<size_t> jobs;
+    for (size_t k = 0; k < candidates.size(); ++k)
+      if (which[k])
+        jobs.push_back(k);
+    const size_t threads = std::min<size_t>(jobs.size(), std::max(1u, std::thread::hardware_concurrency()));
+    std::atomic<size_t> next{ 0 };
+    std::exception_ptr failure;
+    std::mutex failureLock;
+    auto work = [&]() {
+      for (size_t j = next++; j < jobs.size(); j = next++)
+        try
+        {
+          result[jobs[j]] = this->Descend(candidates[jobs[j]]);
+        }
+        catch (...)
+        {
+          const std::lock_guard<std::mutex> lock(failureLock);
+          if (!failure)
+            failure = std::current_exception();
+        }
+    };
+    std::vector<std::thread> pool;
+    for (size_t t = 1; t < threads; ++t)
+      pool.emplace_back(work);
+    work();
+    for (std::thread& t : pool)
+      t.join();
+    if (failure)
+      std::rethrow_exception(failure);
+    return result;
   }
 
   // Brings a candidate's distance down by moving runs, not splitting them: where the distance is realized
