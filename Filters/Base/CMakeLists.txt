@@ -17,7 +17,7 @@
 set(POLYCUBE_BASE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 
 find_package(CGAL REQUIRED)
-find_package(Threads REQUIRED) # plane merging's descents run side by side
+find_package(Threads REQUIRED) # Common/ParallelFor.h
 # TetGen (Debian's libtet1.5-dev) has no CMake config: an imported target from its header and library.
 find_path(TETGEN_INCLUDE_DIR tetgen.h)
 find_library(TETGEN_LIBRARY NAMES tet tetgen)

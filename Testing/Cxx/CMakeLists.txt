@@ -19,7 +19,9 @@ add_executable(PolycubeBaseTests
   TestHexLayout.cxx
   TestLayoutTransfer.cxx
   TestChartLabeling.cxx
-  TestCellSplitting.cxx)
+  TestCellSplitting.cxx
+  TestLabelingRepairs.cxx
+  TestParallelFor.cxx)
 target_link_libraries(PolycubeBaseTests PRIVATE PolycubeBase GTest::gtest GTest::gtest_main)
 target_compile_definitions(PolycubeBaseTests PRIVATE
   POLYCUBE_DATA_DIR="${POLYCUBE_DATA_DIR}"

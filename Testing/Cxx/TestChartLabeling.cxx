@@ -605,25 +605,3 @@ TEST(PolycubeMap, B13TakesTheNextLabelingWhenThePlanesCannotBePlaced)
   EXPECT_NE(map.label, first.labeling.label);
   EXPECT_EQ(ExtractPolycube(map.polycube, ExtractionOptions()).polycube.genus, 1);
 }
-
-TEST(LabelingRepair, B30sPlatesArePartedByStripsThreeRingsWide)
-{
-  // A MAMBO part whose thin plates put opposite charts side by side: the first rule runs out of repairs
-  // (opposite charts still meet); side strips of kStripRings rings part them and the map is a polycube.
-  const SurfaceMesh mesh = CleanSurface(ReadOFF(std::string(POLYCUBE_MESH_DIR) + "/B30.off"), 0.0, nullptr);
-  const EdgeAdjacency adjacency = CheckClosedManifold(mesh);
-  const ChartLabeling start = LabelCharts(mesh, adjacency, LabelingOptions());
-  const RepairedLabeling first = RepairLabeling(mesh, adjacency, LabelingOptions(), start);
-  ASSERT_FALSE(first.remaining.empty());
-  EXPECT_EQ(first.remaining.front().kind, LabelingDefectKind::OppositeNeighbours);
-  const RepairedLabeling strips =
-    RepairLabeling(mesh, adjacency, LabelingOptions(), start, kDefaultRepairRounds, RepairStrategy{ true, false });
-  EXPECT_TRUE(strips.remaining.empty()) << strips.remaining.front().what;
-  PolycubeMapResult map;
-  ASSERT_NO_THROW(map = MapToPolycube(mesh, PolycubeMapOptions()));
-  EXPECT_EQ(map.compactness, LabelingOptions().compactness);
-  EXPECT_TRUE(std::any_of(map.repairs.begin(), map.repairs.end(),
-    [](const std::string& r) { return r.find("a strip of a side label") != std::string::npos; }));
-  EXPECT_EQ(FlippedTriangles(map.polycube, map.label).size(), 0u);
-  EXPECT_EQ(ExtractPolycube(map.polycube, ExtractionOptions()).polycube.genus, 0);
-}

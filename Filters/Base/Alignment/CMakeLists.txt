@@ -1,4 +1,4 @@
 polycube_add_base_library(Alignment
   SOURCES AlignmentModel.cpp PolycubeValidation.cpp AlignmentOptimizer.cpp PlaneMerge.cpp AlignmentRequest.cpp
   DEPENDS PolycubeBase::Layout PolycubeBase::Candidates PolycubeBase::SolverSearch PolycubeBase::SolverFormat
-  PRIVATE_DEPENDS CGAL::CGAL TetGen::TetGen Threads::Threads)
+  PRIVATE_DEPENDS CGAL::CGAL TetGen::TetGen)

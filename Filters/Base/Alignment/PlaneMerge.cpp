@@ -2,6 +2,7 @@
 
 #include "Alignment/PolycubeValidation.h"
 #include "Common/Error.h"
+#include "Common/ParallelFor.h"
 #include "Layout/BaseComplex.h"
 #include "Mesh/HausdorffDistance.h"
 #include "Polycube/PlaneRanks.h"
@@ -11,10 +12,6 @@
 
 #include <algorithm>
 #include <array>
-#include <atomic>
-#include <exception>
-#include <mutex>
-#include <thread>
 #include <chrono>
 #include <cmath>
 
@@ -505,8 +502,8 @@ private:
     return c;
   }
 
-  // Descend of each candidate whose `which` is set (an empty candidate for the others), on up to
-  // hardware_concurrency threads; each result depends on its candidate only.
+  // Descend of each candidate whose `which` is set (an empty candidate for the others), side by side
+  // (ParallelFor); each result depends on its candidate only.
   std::vector<Candidate> DescendSideBySide(const std::vector<Candidate>& candidates, const std::vector<char>& which) const
   {
     std::vector<Candidate> result(candidates.size());
@@ -514,31 +511,7 @@ private:
     for (size_t k = 0; k < candidates.size(); ++k)
       if (which[k])
         jobs.push_back(k);
-    const size_t threads = std::min<size_t>(jobs.size(), std::max(1u, std::thread::hardware_concurrency()));
-    std::atomic<size_t> next{ 0 };
-    std::exception_ptr failure;
-    std::mutex failureLock;
-    auto work = [&]() {
-      for (size_t j = next++; j < jobs.size(); j = next++)
-        try
-        {
-          result[jobs[j]] = this->Descend(candidates[jobs[j]]);
-        }
-        catch (...)
-        {
-          const std::lock_guard<std::mutex> lock(failureLock);
-          if (!failure)
-            failure = std::current_exception();
-        }
-    };
-    std::vector<std::thread> pool;
-    for (size_t t = 1; t < threads; ++t)
-      pool.emplace_back(work);
-    work();
-    for (std::thread& t : pool)
-      t.join();
-    if (failure)
-      std::rethrow_exception(failure);
+    ParallelFor(jobs.size(), [&](size_t j) { result[jobs[j]] = this->Descend(candidates[jobs[j]]); });
     return result;
   }
 

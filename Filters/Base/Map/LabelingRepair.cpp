@@ -3,6 +3,9 @@
 #include "Common/Error.h"
 
 #include <algorithm>
+#include <cmath>
+#include <functional>
+#include <queue>
 
 namespace polycube
 {
@@ -91,6 +94,48 @@ bool ForbidAlongBoundary(const SurfaceMesh& mesh, const Charts& charts, int a, i
   return left;
 }
 
+// Forbids `chart`'s label on its triangles that have a point within `radius` of a point of `seeds` along the
+// chart's edges; false when a triangle then has no label left.
+bool ForbidNear(const SurfaceMesh& mesh, const Charts& charts, int chart, const std::vector<int>& seeds,
+  double radius, const std::vector<std::vector<int>>& trianglesAt, ForbiddenLabels& forbidden)
+{
+  std::vector<double> distance(mesh.points.size(), INFINITY);
+  using Entry = std::pair<double, int>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
+  for (int p : seeds)
+  {
+    distance[p] = 0.0;
+    queue.push({ 0.0, p });
+  }
+  while (!queue.empty())
+  {
+    const auto [d, p] = queue.top();
+    queue.pop();
+    if (d > distance[p] || d > radius)
+      continue;
+    for (int t : trianglesAt[p])
+      if (charts.chartOf[t] == chart)
+        for (int q : mesh.polygons[t])
+        {
+          const double e = d + Norm(mesh.points[q] - mesh.points[p]);
+          if (e < distance[q])
+          {
+            distance[q] = e;
+            queue.push({ e, q });
+          }
+        }
+  }
+  bool left = true;
+  for (size_t t = 0; t < mesh.polygons.size(); ++t)
+    if (charts.chartOf[t] == chart &&
+      std::any_of(mesh.polygons[t].begin(), mesh.polygons[t].end(), [&](int p) { return distance[p] <= radius; }))
+    {
+      forbidden[t][charts.label[chart]] = true;
+      left = left && HasLabelLeft(forbidden[t]);
+    }
+  return left;
+}
+
 // Forbids the labels of the two axes `axes` (a bit per axis) on the triangles within two rings of it; false when a
 // triangle then has no label left.
 bool CapCorner(const SurfaceMesh& mesh, int corner, int axes,
@@ -134,10 +179,12 @@ RepairedLabeling RepairLabeling(const SurfaceMesh& mesh, const EdgeAdjacency& ad
   ForbiddenLabels forbidden(mesh.polygons.size());
   for (auto& f : forbidden)
     f.fill(false);
-  std::vector<std::vector<int>> trianglesAt(strategy.cornerCaps ? mesh.points.size() : 0); // the caps' rings
-  for (size_t t = 0; strategy.cornerCaps && t < mesh.polygons.size(); ++t)
+  const bool rings = strategy.cornerCaps || strategy.nearDefects;
+  std::vector<std::vector<int>> trianglesAt(rings ? mesh.points.size() : 0); // the caps' and the walks' rings
+  for (size_t t = 0; rings && t < mesh.polygons.size(); ++t)
     for (int p : mesh.polygons[t])
       trianglesAt[p].push_back(static_cast<int>(t));
+  const double diagonal = ComputeBounds(mesh.points).Diagonal();
   for (int round = 1;; ++round)
   {
     result.charts = ComputeCharts(mesh, adjacency, result.labeling.label);
@@ -182,6 +229,24 @@ RepairedLabeling RepairLabeling(const SurfaceMesh& mesh, const EdgeAdjacency& ad
         continue;
       }
       const int chart = ChartAtFault(defect, size, chartsAtVertex);
+      if (strategy.nearDefects && defect.kind != LabelingDefectKind::TooFewSegments)
+      {
+        std::vector<int> seeds; // the corner, or the two charts' common boundary
+        if (defect.kind == LabelingDefectKind::BadCorner)
+          seeds.push_back(defect.vertex);
+        else
+          for (size_t p = 0; p < mesh.points.size(); ++p)
+          {
+            const auto& at = chartsAtVertex[p];
+            if (std::find(at.begin(), at.end(), defect.chart) != at.end() &&
+              std::find(at.begin(), at.end(), defect.other) != at.end())
+              seeds.push_back(static_cast<int>(p));
+          }
+        result.repairs.push_back({ round, chart, charts.label[chart], size[chart], defect.what + "; near it only" });
+        exhausted = !ForbidNear(mesh, charts, chart, seeds, kNearDefectRadius * diagonal, trianglesAt, forbidden) ||
+          exhausted;
+        continue;
+      }
       if (blamed[chart])
         continue;
       blamed[chart] = 1;

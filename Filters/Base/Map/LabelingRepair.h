@@ -23,6 +23,11 @@ constexpr int kDefaultRepairRounds = 20;
 // repairs); three give the cut room for charts of their own.
 constexpr int kStripRings = 3;
 
+// How far from the defect a chart loses its label under RepairStrategy::nearDefects, in bounding-box
+// diagonals: far enough for the cut to put a chart of another label there (a tenth of blub's diagonal is
+// about ten rings of its triangles; a twentieth left its fins' defects).
+constexpr double kNearDefectRadius = 0.1;
+
 struct LabelingRepair
 {
   int round = 0;        // 1, 2, ...
@@ -55,6 +60,10 @@ struct RepairStrategy
   // take neither axis's labels, so a small chart of the third axis caps it; the charts there are not blamed
   // for too few segments in that round (the cap gives them their fourth).
   bool cornerCaps = false;
+  // Two opposite neighbours or a bad corner: the chart at fault loses its label only on its triangles within
+  // kNearDefectRadius (of the bounding-box diagonal, along its edges) of their common boundary or of the
+  // corner, not on all of them — a fin's rim blames the whole side of a body, which must keep its label.
+  bool nearDefects = false;
 };
 
 // From `start` (usually LabelCharts' result for the same mesh and options).

@@ -1,6 +1,7 @@
 #include "Map/PolycubeMap.h"
 
 #include "Common/Error.h"
+#include "Common/ParallelFor.h"
 #include "Map/ChartLayout.h"
 #include "Map/LabelFlow.h"
 #include "Map/PolycubeDeformation.h"
@@ -118,36 +119,41 @@ bool Deform(const SurfaceMesh& mesh, const std::vector<int>& labels,
 
 // The map with the charts of one labeling's options (MapToPolycube's steps after the checks of the input):
 // true with `result` filled (its repairs appended), else false with `error`. The labelings, one per repair
-// rule (LabelingRepair.h: the first rule, then side strips, corner caps, both), each deformed in turn until
-// one gives a valid polycube: the first rule's first, so what it maps is mapped as it was. No valid labeling:
-// the first rule's defect is the error; no valid deformation: the first labeling's deformation error.
+// rule of `strategies` (LabelingRepair.h), each deformed in turn until one gives a valid polycube: the first
+// rule's first, so what it maps is mapped as it was. No valid labeling: the first rule's defect is the error;
+// no valid deformation: the first labeling's deformation error.
 bool MapWithLabeling(const SurfaceMesh& mesh, const EdgeAdjacency& oriented, const LabelingOptions& labeling,
-  int repairRounds, const std::function<void(double, const std::string&)>& report, PolycubeMapResult& result,
-  std::string& error)
+  int repairRounds, const std::vector<RepairStrategy>& strategies,
+  const std::function<void(double, const std::string&)>& report, PolycubeMapResult& result, std::string& error)
 {
   const ChartLabeling start = LabelCharts(mesh, oriented, labeling);
-  const RepairStrategy strategies[] = { {}, { true, false }, { false, true }, { true, true } };
+  // The first rule's labeling alone (it maps most meshes); the others' only when it does not, side by side
+  // (each depends on `start` alone), then deformed in order, as one by one.
+  std::vector<RepairedLabeling> repaired(strategies.size());
+  repaired[0] = RepairLabeling(mesh, oriented, labeling, start, repairRounds, strategies[0]);
   std::string labelingError; // the first rule's, when its labeling stays invalid
   std::vector<std::vector<int>> tried;
   std::string deformationError;
-  for (const RepairStrategy& strategy : strategies)
+  for (size_t k = 0; k < strategies.size(); ++k)
   {
-    RepairedLabeling repaired = RepairLabeling(mesh, oriented, labeling, start, repairRounds, strategy);
-    if (&strategy == strategies && !repaired.remaining.empty()) // the first rule's
-      labelingError = Message("the charts cannot be made a polycube's after ", repaired.repairs.size(),
-        " repairs: ", repaired.remaining.front().what);
-    if (!repaired.remaining.empty() ||
-      std::find(tried.begin(), tried.end(), repaired.labeling.label) != tried.end())
+    if (k == 1)
+      ParallelFor(strategies.size() - 1, [&](size_t i) {
+        repaired[i + 1] = RepairLabeling(mesh, oriented, labeling, start, repairRounds, strategies[i + 1]);
+      });
+    const RepairedLabeling& r = repaired[k];
+    if (k == 0 && !r.remaining.empty())
+      labelingError = Message("the charts cannot be made a polycube's after ", r.repairs.size(), " repairs: ",
+        r.remaining.front().what);
+    if (!r.remaining.empty() || std::find(tried.begin(), tried.end(), r.labeling.label) != tried.end())
       continue;
-    tried.push_back(repaired.labeling.label);
-    report(0.5, Message("polycube map: ", repaired.charts.label.size(), " charts, ", repaired.repairs.size(),
-      " repairs; deforming"));
+    tried.push_back(r.labeling.label);
+    report(0.5, Message("polycube map: ", r.charts.label.size(), " charts, ", r.repairs.size(), " repairs; deforming"));
     std::string failure;
-    if (Deform(mesh, repaired.labeling.label, report, result, failure))
+    if (Deform(mesh, r.labeling.label, report, result, failure))
     {
-      for (const LabelingRepair& r : repaired.repairs)
-        result.repairs.push_back(Message("round ", r.round, ": chart ", r.chart, " (", LabelName(r.label), ", ",
-          r.triangles, " triangles) may not keep its label: ", r.why));
+      for (const LabelingRepair& repair : r.repairs)
+        result.repairs.push_back(Message("round ", repair.round, ": chart ", repair.chart, " (",
+          LabelName(repair.label), ", ", repair.triangles, " triangles) may not keep its label: ", repair.why));
       return true;
     }
     if (deformationError.empty())
@@ -156,10 +162,13 @@ bool MapWithLabeling(const SurfaceMesh& mesh, const EdgeAdjacency& oriented, con
   error = tried.empty() ? labelingError : deformationError;
   return false;
 }
+
 // The map at the user's Compactness first; when it gives none and SearchCompactness is on, at the others of
 // the ladder (kCompactnessLadder) in turn: how dear boundaries should be depends on the shape (a plane's worth
 // of noise wants them dear, a thin limb cheap), and each rung is the whole map, repairs and checks included.
-// The repair that says which mapped goes at `inputRepairs` (after the input's own).
+// The rungs run with the first four repair rules, then, when none maps, again with the repairs near the
+// defects only: the last resort, after every Compactness with the others (a mesh that maps with those
+// does not pay for it). The repair that says which mapped goes at `inputRepairs` (after the input's own).
 bool MapWithCompactnessLadder(const SurfaceMesh& mesh, const EdgeAdjacency& oriented,
   const PolycubeMapOptions& options, const std::function<void(double, const std::string&)>& report,
   size_t inputRepairs, PolycubeMapResult& result, std::string& error)
@@ -172,16 +181,20 @@ bool MapWithCompactnessLadder(const SurfaceMesh& mesh, const EdgeAdjacency& orie
       std::find(ladder.begin(), ladder.end(), c) == ladder.end())
       ladder.push_back(c);
   }
+  const std::vector<RepairStrategy> rules[] = { { {}, { true, false }, { false, true }, { true, true } },
+    { { false, false, true } } };
   std::string firstError;
-  for (size_t rung = 0; rung < ladder.size(); ++rung)
+  for (size_t step = 0; step < 2 * ladder.size(); ++step)
   {
+    const size_t rung = step % ladder.size();
+    const std::vector<RepairStrategy>& strategies = rules[step / ladder.size()];
     LabelingOptions labeling = options.labeling;
     labeling.compactness = ladder[rung];
-    report(0.1, rung == 0 ? std::string("polycube map: labelling the charts")
-                          : Message("polycube map: no map at Compactness ", ladder[0],
-                              "; labelling the charts at Compactness ", ladder[rung]));
+    report(0.1, step == 0 ? std::string("polycube map: labelling the charts")
+                          : Message("polycube map: no map yet; labelling the charts at Compactness ", ladder[rung],
+                              step < ladder.size() ? "" : ", repairs near the defects only"));
     std::string error;
-    if (MapWithLabeling(mesh, oriented, labeling, options.repairRounds, report, result, error))
+    if (MapWithLabeling(mesh, oriented, labeling, options.repairRounds, strategies, report, result, error))
     {
       result.compactness = ladder[rung];
       if (rung > 0)

@@ -1,0 +1,77 @@
+// The labeling repairs' other rules on real parts, each where the first rule runs out (MAMBO parts, Apache
+// 2.0, and Keenan Crane's blub, CC0: Testing/Data/Meshes/README.md).
+#include "Map/ChartLabeling.h"
+#include "Map/ChartLayout.h"
+#include "Map/LabelingRepair.h"
+#include "Map/PolycubeDeformation.h"
+#include "Map/PolycubeMap.h"
+
+#include "Common/Error.h"
+#include "Mesh/SurfaceIO.h"
+#include "Mesh/SurfaceMesh.h"
+#include "Polycube/PolycubeExtraction.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+
+using namespace polycube;
+
+namespace
+{
+SurfaceMesh TestMesh(const std::string& name)
+{
+  return CleanSurface(ReadOFF(std::string(POLYCUBE_MESH_DIR) + "/" + name), 0.0, nullptr);
+}
+
+// The map at the default options: one of its repairs says `repair`, no flip, a polycube of genus 0.
+void ExpectAPolycubeAtTheDefaultCompactness(const SurfaceMesh& mesh, const std::string& repair)
+{
+  PolycubeMapResult map;
+  ASSERT_NO_THROW(map = MapToPolycube(mesh, PolycubeMapOptions()));
+  EXPECT_EQ(map.compactness, LabelingOptions().compactness);
+  EXPECT_TRUE(std::any_of(map.repairs.begin(), map.repairs.end(),
+    [&](const std::string& r) { return r.find(repair) != std::string::npos; }))
+    << repair;
+  EXPECT_EQ(FlippedTriangles(map.polycube, map.label).size(), 0u);
+  EXPECT_EQ(ExtractPolycube(map.polycube, ExtractionOptions()).polycube.genus, 0);
+}
+} // namespace
+
+TEST(LabelingRepair, B30sPlatesArePartedByStripsThreeRingsWide)
+{
+  // A MAMBO part whose thin plates put opposite charts side by side: the first rule runs out of repairs
+  // (opposite charts still meet); side strips of kStripRings rings part them and the map is a polycube.
+  const SurfaceMesh mesh = TestMesh("B30.off");
+  const EdgeAdjacency adjacency = CheckClosedManifold(mesh);
+  const ChartLabeling start = LabelCharts(mesh, adjacency, LabelingOptions());
+  const RepairedLabeling first = RepairLabeling(mesh, adjacency, LabelingOptions(), start);
+  ASSERT_FALSE(first.remaining.empty());
+  EXPECT_EQ(first.remaining.front().kind, LabelingDefectKind::OppositeNeighbours);
+  const RepairedLabeling strips =
+    RepairLabeling(mesh, adjacency, LabelingOptions(), start, kDefaultRepairRounds, RepairStrategy{ true, false });
+  EXPECT_TRUE(strips.remaining.empty()) << strips.remaining.front().what;
+  ExpectAPolycubeAtTheDefaultCompactness(mesh, "a strip of a side label");
+}
+
+#ifndef POLYCUBE_SANITIZED_BUILD // 14,208 triangles, every repair rule at least once: the main suite's
+TEST(LabelingRepair, BlubsFinsLoseTheirLabelsNearTheirRimsOnly)
+{
+  // A fish whose thin fins and tail put +x and -x side by side: the first rule blames the whole -x side of
+  // the body (the smaller of the two) and strips it of its label, and so on until no label is left; side
+  // strips and caps do no better. Forbidding the label only within a tenth of the diagonal of the rim, the
+  // labeling is valid and the map a polycube, at the default Compactness.
+  const SurfaceMesh mesh = TestMesh("blub.off");
+  const EdgeAdjacency adjacency = CheckClosedManifold(mesh);
+  const ChartLabeling start = LabelCharts(mesh, adjacency, LabelingOptions());
+  for (const RepairStrategy strategy : { RepairStrategy{}, RepairStrategy{ true, false },
+         RepairStrategy{ false, true }, RepairStrategy{ true, true } })
+    EXPECT_FALSE(
+      RepairLabeling(mesh, adjacency, LabelingOptions(), start, kDefaultRepairRounds, strategy).remaining.empty());
+  const RepairedLabeling near = RepairLabeling(mesh, adjacency, LabelingOptions(), start, kDefaultRepairRounds,
+    RepairStrategy{ false, false, true });
+  EXPECT_TRUE(near.remaining.empty()) << near.remaining.front().what;
+  ExpectAPolycubeAtTheDefaultCompactness(mesh, "; near it only");
+}
+#endif
