@@ -163,6 +163,18 @@ class PolycubeMapTest(unittest.TestCase):
         self.assertTrue(first.endswith("); Compactness 2 gives one"), first)
         repairs = f.GetOutput(0).GetFieldData().GetAbstractArray(names.MapRepairs)
         self.assertFalse(any("split in four" in repairs.GetValue(i) for i in range(repairs.GetNumberOfValues())))
+        # The progress goes forwards through the search and names each Compactness tried.
+        f = vtkPolycubeMap()
+        f.SetCompactness(8.0)
+        f.SetInputConnection(eight.GetOutputPort())
+        events = []
+        f.AddObserver("ProgressEvent", lambda o, e: events.append((o.GetProgress(), o.GetProgressText() or "")))
+        f.Update()
+        fractions = [p for p, _ in events]
+        self.assertEqual(fractions, sorted(fractions))
+        texts = [t for _, t in events]
+        for c in ("4", "32", "2"):
+            self.assertIn("polycube map: no map yet; labelling the charts at Compactness " + c, texts)
         # The default maps at its own Compactness.
         f, errors = mapped(eight.GetOutputPort())
         self.assertEqual(field(f.GetOutput(0), names.MapCompactness), 2.0)

@@ -184,17 +184,22 @@ bool MapWithCompactnessLadder(const SurfaceMesh& mesh, const EdgeAdjacency& orie
   const std::vector<RepairStrategy> rules[] = { { {}, { true, false }, { false, true }, { true, true } },
     { { false, false, true } } };
   std::string firstError;
-  for (size_t step = 0; step < 2 * ladder.size(); ++step)
+  const size_t steps = 2 * ladder.size();
+  for (size_t step = 0; step < steps; ++step)
   {
+    // Each step's own stages (0..1) as a slice of [0.1, 0.9], so the progress only goes forwards.
+    const auto stepReport = [&](double fraction, const std::string& text) {
+      report(0.1 + 0.8 * (static_cast<double>(step) + fraction) / static_cast<double>(steps), text);
+    };
     const size_t rung = step % ladder.size();
     const std::vector<RepairStrategy>& strategies = rules[step / ladder.size()];
     LabelingOptions labeling = options.labeling;
     labeling.compactness = ladder[rung];
-    report(0.1, step == 0 ? std::string("polycube map: labelling the charts")
-                          : Message("polycube map: no map yet; labelling the charts at Compactness ", ladder[rung],
-                              step < ladder.size() ? "" : ", repairs near the defects only"));
+    stepReport(0.0, step == 0 ? std::string("polycube map: labelling the charts")
+                              : Message("polycube map: no map yet; labelling the charts at Compactness ", ladder[rung],
+                                  step < ladder.size() ? "" : ", repairs near the defects only"));
     std::string error;
-    if (MapWithLabeling(mesh, oriented, labeling, options.repairRounds, strategies, report, result, error))
+    if (MapWithLabeling(mesh, oriented, labeling, options.repairRounds, strategies, stepReport, result, error))
     {
       result.compactness = ladder[rung];
       if (rung > 0)
