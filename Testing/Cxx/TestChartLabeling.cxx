@@ -1,6 +1,6 @@
 // The first step of the polycube map (issue 25): the graph-cut chart labeling and the charts' local rules,
 // on shapes whose charts are known (a subdivided box: its six faces; a sphere: six cap-like charts meeting at
-// eight corners) and on labelings made invalid by hand.
+// eight corners; a torus: a square ring) and on labelings made invalid by hand.
 #include "Map/ChartLabeling.h"
 #include "Map/ChartLayout.h"
 #include "Map/LabelFlow.h"
@@ -431,6 +431,43 @@ TEST(PolycubeMap, FandiskMapsOnceItsLShapedChartIsCut)
   const ExtractionResult extracted = ExtractPolycube(map.polycube, ExtractionOptions());
   EXPECT_EQ(static_cast<int>(extracted.polycube.faces.size()), map.charts);
   EXPECT_EQ(extracted.polycube.genus, 0);
+}
+
+TEST(PolycubeMap, ATorusOfGenusOneBecomesASquareRing)
+{
+  // A round torus about z (radii 2 and 0.7, 48 x 24 quads split in two): its polycube is a square ring, the
+  // top and the bottom one ring-shaped chart each (+z, -z), four charts outside and four inside (their
+  // normals point at the axis), 16 corners, genus 1, no repair.
+  SurfaceMesh torus;
+  const int n = 48, m = 24;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < m; ++j)
+    {
+      const double u = 2 * M_PI * i / n, v = 2 * M_PI * j / m;
+      torus.points.push_back({ (2.0 + 0.7 * std::cos(v)) * std::cos(u), (2.0 + 0.7 * std::cos(v)) * std::sin(u),
+        0.7 * std::sin(v) });
+    }
+  auto id = [&](int i, int j) { return (i % n) * m + (j % m); };
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < m; ++j)
+    {
+      torus.polygons.push_back({ id(i, j), id(i + 1, j), id(i + 1, j + 1) });
+      torus.polygons.push_back({ id(i, j), id(i + 1, j + 1), id(i, j + 1) });
+    }
+  const PolycubeMapResult map = MapToPolycube(torus, PolycubeMapOptions());
+  EXPECT_EQ(map.charts, 10);
+  EXPECT_EQ(map.corners, 16);
+  EXPECT_TRUE(map.repairs.empty());
+  std::map<int, std::set<int>> chartsOfLabel;
+  for (size_t t = 0; t < map.label.size(); ++t)
+    chartsOfLabel[map.label[t]].insert(map.chart[t]);
+  EXPECT_EQ(chartsOfLabel[4].size(), 1u); // +z: the top ring
+  EXPECT_EQ(chartsOfLabel[5].size(), 1u);
+  for (int label = 0; label < 4; ++label) // +-x, +-y: one outside, one inside
+    EXPECT_EQ(chartsOfLabel[label].size(), 2u) << LabelName(label);
+  const ExtractionResult extracted = ExtractPolycube(map.polycube, ExtractionOptions());
+  EXPECT_EQ(extracted.polycube.genus, 1);
+  EXPECT_EQ(extracted.polycube.faces.size(), 10u);
 }
 
 TEST(PolycubeMap, ARoundedBoxHasItsSixFacesAsCharts)
