@@ -1,9 +1,13 @@
 #!/usr/bin/python3
 """Pipeline benchmark: the time of every stage, peak memory and SCIP on the same step models, in one run.
 
-The thesis's method (its integer QP steps; plane merging has none). Models: every Data polycube, and
+The thesis's method (its integer QP steps; plane merging has none). Models: every Data polycube,
 generated "skyline" polycubes of growing size (Data/make_skyline.py, each face plane then moved by up to
-0.25 cells with vtkVoxelPolycube, as the Data polycubes from meshes were), up to about 10,000 corners. Each model runs in a child process (so that its peak memory is its own):
+0.25 cells with vtkVoxelPolycube, as the Data polycubes from meshes were), up to about 10,000 corners, and
+the voxel family: jittered voxel polycubes of real shapes (`--voxel-meshes`, from ../shared/data, at
+`--voxel-sizes` voxels along the longest side, each face plane moved by up to `--voxel-jitter` voxels, one
+model per `--voxel-seeds` seed; the grid at as many cells as voxels), what `--voxelize N --plane-jitter J`
+makes: more interlocked alignments and dummies per corner than the skylines. Each model runs in a child process (so that its peak memory is its own):
 read, extract, adjacency, dummies, each alignment step's solve, the final step's solve, the rest of the
 alignment filter (model building, validation with TetGen), quad grid and layout (timed apart by the
 filter's progress events), peak resident memory. Then SCIP (pyscipopt, build/venv) solves each step's
@@ -13,7 +17,8 @@ number of corners (a power law fitted to the generated models). Not a test: it p
 (BENCHMARKS.md has a run and the machine).
 
     ./benchmarks/pipeline_benchmark.py [--time-limit 60] [--scip-time-limit 20] [--sizes 16,24,32,48,64,104]
-        [--no-scip] [--data-only | --generated-only]
+        [--voxel-meshes meshes/bunny00.off,...] [--voxel-sizes 32,40,48,64] [--voxel-seeds 1,2]
+        [--voxel-jitter 0.3] [--model-timeout SECONDS] [--no-scip] [--data-only | --generated-only | --voxel-only]
 
 Needs a build (scripts/build.sh); runs in Debian's /usr/bin/python3 (ParaView's VTK), with the build's
 `polycubelayout` package (BUILD_DIR, default build/).
@@ -118,6 +123,56 @@ def generated_models(sizes, folder):
     return models
 
 
+SHARED_DATA = os.path.join(os.path.dirname(ROOT), "shared", "data")
+VOXEL_MESHES = ("meshes/bunny00.off,meshes/bear.off,meshes/man.off,polycube-eval/cad-genus0/B0.stl,"
+                "polycube-eval/cad-genus0/B17.stl")
+
+
+def voxel_models(meshes, sizes, seeds, jitter, folder):
+    """The voxel family: vtkVoxelPolycube of each mesh at each size and seed, planes jittered; returns
+    (name, path, voxels)."""
+    from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
+    from polycubelayout.io import surface_reader
+    from polycubelayout.PolycubeLayoutFilters import vtkVoxelPolycube
+    models = []
+    for mesh in meshes:
+        stem = os.path.splitext(os.path.basename(mesh))[0]
+        for n in sizes:
+            for seed in seeds:
+                reader = surface_reader(os.path.join(SHARED_DATA, mesh))  # kept: a port does not hold its reader
+                voxel = vtkVoxelPolycube()
+                voxel.SetInputConnection(reader.GetOutputPort())
+                voxel.SetResolution(n)
+                voxel.SetPlaneJitter(jitter)
+                voxel.SetRandomSeed(seed)
+                writer = vtkXMLPolyDataWriter()
+                writer.SetInputConnection(voxel.GetOutputPort())
+                path = os.path.join(folder, "%s_%d_%d.vtp" % (stem, n, seed))
+                writer.SetFileName(path)
+                if not writer.Write():
+                    raise RuntimeError("could not make the voxel polycube of %s at %d" % (mesh, n))
+                models.append(("%s N=%d s=%d" % (stem, n, seed), path, n))
+    return models
+
+
+def growth(rows, title):
+    """How the stages grow with the number of corners: a least-squares power law t = c * n^p."""
+    if len(rows) < 2:
+        return
+    print("\n# growth with the number of corners (%s; least-squares power law t = c * n^p)" % title)
+    for key in ("extract", "input_layout", "adjacency", "dummies_s", "solve", "quad_mesh", "layout", "total"):
+        have = [r for r in rows if r.get(key) is not None and r.get("corners")]  # failed runs: the stages that ran
+        if len(have) < 2:
+            continue
+        xs = [math.log(r["corners"]) for r in have]
+        ys = [math.log(max(r[key], 1e-6)) for r in have]
+        mx, my = sum(xs) / len(xs), sum(ys) / len(ys)
+        p = sum((x - mx) * (y - my) for x, y in zip(xs, ys)) / max(sum((x - mx) ** 2 for x in xs), 1e-12)
+        print("- %s: p = %.2f (%d models)" % (key.replace("_s", ""), p, len(have)))
+    mem = [(r["corners"], r["peak_rss_mb"]) for r in rows if r.get("corners")]
+    print("- peak memory (MB) by corners: " + ", ".join("%d: %.0f" % m for m in mem))
+
+
 def child(args_list, timeout):
     out = subprocess.run(args_list, capture_output=True, text=True, timeout=timeout)
     for line in out.stdout.splitlines():
@@ -139,6 +194,14 @@ def main():
     parser.add_argument("--no-scip", action="store_true")
     parser.add_argument("--data-only", action="store_true")
     parser.add_argument("--generated-only", action="store_true", help="only the generated skylines")
+    parser.add_argument("--voxel-only", action="store_true", help="only the voxel family")
+    parser.add_argument("--voxel-meshes", default=VOXEL_MESHES,
+                        help="the voxel family's meshes, relative to ../shared/data (default %(default)s)")
+    parser.add_argument("--voxel-sizes", default="32,40,48,64", help="voxels along the longest side")
+    parser.add_argument("--voxel-seeds", default="1,2", help="one model per seed of the plane offsets")
+    parser.add_argument("--voxel-jitter", type=float, default=0.3, help="plane offsets, at most this many voxels")
+    parser.add_argument("--model-timeout", type=float, default=36000.0,
+                        help="seconds for one model's whole run (a child process; default %(default)g)")
     parser.add_argument("--run-one", nargs=4, metavar=("PATH", "MODELS_DIR", "TIME_LIMIT", "GRID"), help=argparse.SUPPRESS)
     parser.add_argument("--scip-one", nargs=2, metavar=("LP", "SECONDS"), help=argparse.SUPPRESS)
     args = parser.parse_args()
@@ -150,11 +213,16 @@ def main():
     work = tempfile.mkdtemp(prefix="polycube-benchmark-")
     # (name, path, grid cells along the longest side): the Data models at the default 32; a k x k skyline at
     # max(32, k), so that its columns stay at least one cell wide.
-    models = [] if args.generated_only else [
+    only = args.data_only or args.generated_only or args.voxel_only
+    models = [] if only and not args.data_only else [
         (os.path.basename(p)[:-4], p, 32) for p in sorted(glob.glob(os.path.join(ROOT, "Data", "*.obj")))]
-    if not args.data_only:
+    if args.generated_only or not only:
         sizes = [int(k) for k in args.sizes.split(",") if k]
         models += [(name, path, max(32, k)) for (name, path), k in zip(generated_models(sizes, work), sizes)]
+    if args.voxel_only or not only:
+        models += voxel_models([m for m in args.voxel_meshes.split(",") if m],
+                               [int(n) for n in args.voxel_sizes.split(",") if n],
+                               [int(s) for s in args.voxel_seeds.split(",") if s], args.voxel_jitter, work)
     use_scip = not args.no_scip and os.path.exists(VENV_PYTHON)
     print("# pipeline benchmark: %d models, solve time limit %g s (SCIP: %g s), SCIP %s" % (
         len(models), args.time_limit, args.scip_time_limit, "on" if use_scip else "off (no build/venv or --no-scip)"))
@@ -170,7 +238,7 @@ def main():
         os.makedirs(models_dir, exist_ok=True)
         try:
             f = child([sys.executable, os.path.abspath(__file__), "--run-one", path, models_dir,
-                       str(args.time_limit), str(grid)], timeout=36000)
+                       str(args.time_limit), str(grid)], timeout=args.model_timeout)
         except (RuntimeError, subprocess.TimeoutExpired) as e:
             print("| %s | failed: %s |" % (name, str(e).splitlines()[-1][:200]), flush=True)
             continue
@@ -213,20 +281,8 @@ def main():
             fmt(f["quad_mesh"]), fmt(f["layout"]), fmt(f["total"]), f["peak_rss_mb"], f["input_patches"],
             f["quantized_patches"], f["output_patches"], " ".join(ratios) if ratios else "—"), flush=True)
 
-    generated = [r for r in rows if r["name"].startswith("skyline k=")]
-    if len(generated) >= 2:
-        print("\n# growth with the number of corners (generated models; least-squares power law t = c * n^p)")
-        for key in ("extract", "input_layout", "adjacency", "dummies_s", "solve", "quad_mesh", "layout", "total"):
-            have = [r for r in generated if r.get(key) is not None]  # failed runs: the stages that ran
-            if len(have) < 2:
-                continue
-            xs = [math.log(r["corners"]) for r in have]
-            ys = [math.log(max(r[key], 1e-6)) for r in have]
-            mx, my = sum(xs) / len(xs), sum(ys) / len(ys)
-            p = sum((x - mx) * (y - my) for x, y in zip(xs, ys)) / max(sum((x - mx) ** 2 for x in xs), 1e-12)
-            print("- %s: p = %.2f (%d models)" % (key.replace("_s", ""), p, len(have)))
-        mem = [(r["corners"], r["peak_rss_mb"]) for r in generated]
-        print("- peak memory (MB) by corners: " + ", ".join("%d: %.0f" % m for m in mem))
+    growth([r for r in rows if r["name"].startswith("skyline k=")], "the skylines")
+    growth([r for r in rows if " N=" in r["name"]], "the voxel family")
 
 
 if __name__ == "__main__":
