@@ -239,7 +239,10 @@ def main():
         try:
             f = child([sys.executable, os.path.abspath(__file__), "--run-one", path, models_dir,
                        str(args.time_limit), str(grid)], timeout=args.model_timeout)
-        except (RuntimeError, subprocess.TimeoutExpired) as e:
+        except subprocess.TimeoutExpired:
+            print("| %s | did not finish in %g s (--model-timeout) |" % (name, args.model_timeout), flush=True)
+            continue
+        except RuntimeError as e:
             print("| %s | failed: %s |" % (name, str(e).splitlines()[-1][:200]), flush=True)
             continue
         if "failed" in f:
