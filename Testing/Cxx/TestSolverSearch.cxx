@@ -629,3 +629,46 @@ TEST(IntegerQP, RootCutsNeverChangeTheOptimum)
   EXPECT_GT(raised, 6);
   EXPECT_LE(withNodes, withoutNodes);
 }
+
+TEST(IntegerQP, ProgressIsReportedAndOnlyWatches)
+{
+  // Reported as each round of the root's cuts begins and after every node (progressSeconds 0), nodes counted
+  // up one by one;
+  // and the search is the same as without it (same nodes, same optimum, same solution).
+  long reported = 0;
+  for (unsigned seed = 1; seed <= 6; ++seed)
+  {
+    std::vector<long long> start;
+    const Model m = AxesModel(10, seed, start);
+    Options silent, watched;
+    std::vector<SearchProgress> seen;
+    watched.progress = [&](const SearchProgress& p) { seen.push_back(p); };
+    watched.progressSeconds = 0.0;
+    const Result a = Solve(m, silent), b = Solve(m, watched);
+    ASSERT_EQ(b.status, Status::Optimal) << "seed " << seed;
+    EXPECT_EQ(a.nodes, b.nodes) << "seed " << seed;
+    EXPECT_EQ(a.objective, b.objective) << "seed " << seed;
+    EXPECT_EQ(a.x, b.x) << "seed " << seed;
+    // Each round of the root's cuts as it begins (numbered from 0, the cuts growing), then the tree.
+    size_t rounds = 0;
+    while (rounds < seen.size() && std::string(seen[rounds].stage) == "root cuts")
+    {
+      EXPECT_EQ(seen[rounds].cutRound, static_cast<int>(rounds));
+      EXPECT_EQ(seen[rounds].nodes, 0);
+      if (rounds > 0)
+        EXPECT_GE(seen[rounds].cuts, seen[rounds - 1].cuts);
+      ++rounds;
+    }
+    EXPECT_GE(rounds, 1u) << "seed " << seed;
+    for (size_t k = rounds; k < seen.size(); ++k)
+    {
+      EXPECT_EQ(std::string(seen[k].stage), "tree");
+      EXPECT_EQ(seen[k].nodes, static_cast<long>(k - rounds) + 1) << "seed " << seed;
+      EXPECT_GE(seen[k].open, 0);
+      EXPECT_GE(seen[k].seconds, seen[k - 1].seconds);
+    }
+    EXPECT_LE(static_cast<long>(seen.size() - rounds), b.nodes);
+    reported += static_cast<long>(seen.size() - rounds);
+  }
+  EXPECT_GT(reported, 6); // the models branch, so the tree reported
+}

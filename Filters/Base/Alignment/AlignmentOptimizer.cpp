@@ -13,6 +13,7 @@
 #include <functional>
 #include <cmath>
 #include <map>
+#include <memory>
 #include <set>
 
 namespace polycube
@@ -169,6 +170,7 @@ public:
       return BuildAlignmentModel(test);
     };
     auto feasibleWith = [&](const std::vector<char>& enabled) {
+      ++this->StepChecks;
       return this->Run(feasibilityModel(enabled), feasibility).status != qp::Status::Infeasible;
     };
     std::vector<char> none(pairs.size(), 0);
@@ -290,6 +292,7 @@ public:
     this->StepNodes = 0;
     this->StepSeconds = 0;
     this->StepSolves = 0;
+    this->StepChecks = 0;
   }
 
   void KeepLevelPairs(const std::vector<CandidatePair>& pairs)
@@ -321,6 +324,7 @@ public:
   long StepNodes = 0;                       // the current step's solves so far
   double StepSeconds = 0;
   int StepSolves = 0;
+  int StepChecks = 0; // of StepSolves: the feasibility checks of the infeasible step's attempts
 };
 
 // Solves a step; while its solution makes corners coincide (a vertex collapse the thesis's rows do not
@@ -390,6 +394,9 @@ namespace
 
 // The phases of algorithm 5.1 on one input: the steps, the final step (from two starts), the
 // quantization-only reference and the choice of the output.
+// How often a long step's solves say where they are (AlignmentRun::WatchSolves).
+constexpr double kSolveReportSeconds = 5.0;
+
 class AlignmentRun
 {
 public:
@@ -425,6 +432,7 @@ public:
       }
       this->Opt.KeepLevelPairs(pairs); // pairs level now stay level (the input's alignments are never lost)
       this->Opt.DroppedThisStep.clear();
+      this->WatchSolves(this->Opt, static_cast<double>(step - 1) / (this->Steps + 2), Message("step ", step));
       int guards = 0;
       const StepSolve s =
         SolveGuarded(this->Opt, this->Current, this->Options.alpha, this->Options.beta, pairs, dummies, name, guards);
@@ -481,9 +489,14 @@ public:
   void RunFinalStep()
   {
     std::vector<FinalCandidate> candidates;
+    const double fraction = static_cast<double>(this->Steps) / (this->Steps + 2);
+    this->WatchSolves(this->Opt, fraction, "final step");
     candidates.push_back(this->FinalFrom(this->Opt, this->Current, 0));
     for (auto& [from, o] : this->BeforeConverged)
+    {
+      this->WatchSolves(o, fraction, "final step (second start)");
       candidates.push_back(this->FinalFrom(o, from, candidates.size()));
+    }
     const FinalCandidate* best = &candidates.front();
     for (const FinalCandidate& c : candidates)
       if (c.report.accepted &&
@@ -605,6 +618,31 @@ private:
       }
     }
     return alignments;
+  }
+
+  // A line at most every kSolveReportSeconds while the solves of `what` by `opt` run (qp::Options::progress):
+  // a step is often many solves (guards, the deletion filter's checks), each too short to report alone.
+  void WatchSolves(Optimizer& opt, double fraction, const std::string& what) const
+  {
+    if (!this->Progress)
+      return;
+    auto last = std::make_shared<std::chrono::steady_clock::time_point>(std::chrono::steady_clock::now());
+    const Optimizer* solver = &opt;
+    opt.SolverOptions.progressSeconds = kSolveReportSeconds;
+    opt.SolverOptions.progress = [this, fraction, what, last, solver](const qp::SearchProgress& p) {
+      const auto now = std::chrono::steady_clock::now();
+      if (now - *last < std::chrono::duration<double>(kSolveReportSeconds))
+        return;
+      *last = now;
+      const std::string solve = Message(what, ": solve ", solver->StepSolves + 1, " (", solver->StepChecks,
+        " of them checks of which attempts conflict), ");
+      if (std::string(p.stage) == "tree")
+        this->Say(fraction, Message(solve, p.nodes, " nodes, ", p.open, " open, ",
+          p.haveSolution ? "a solution found" : "no solution yet", " (", std::lround(p.seconds), " s)"));
+      else
+        this->Say(fraction, Message(solve, p.stage, " round ", p.cutRound + 1, " (", p.cuts, " cuts so far, ",
+          std::lround(p.seconds), " s)"));
+    };
   }
 
   void Say(double fraction, const std::string& message) const

@@ -172,6 +172,7 @@ SearchCounts ImproveByBlocks(
   const double deadline = options.timeLimitSeconds > 0 ? kBlockDescentTimeShare * options.timeLimitSeconds : 0.0;
   Options sub = options;
   sub.maxNodes = std::min<long>(options.maxNodes, kBlockDescentNodes);
+  sub.progress = nullptr; // the main tree reports, not these searches
   sub.timeLimitSeconds = deadline;
   double value = ReducedObjective(red, x);
   for (int pass = 0; pass < kBlockDescentPasses && !sets.empty(); ++pass)

@@ -180,6 +180,7 @@ public:
       this->SolveNode();
       if (this->Out.stop != Status::Optimal)
         break;
+      this->ReportProgress();
     }
     if (this->Out.stop != Status::Optimal)
       for (; !this->Open.empty(); this->Open.pop())
@@ -233,6 +234,20 @@ private:
       this->CurrentUpper[c.variable] = c.upper;
     }
     return true;
+  }
+
+  // Options::progress, every progressSeconds (the first after that long).
+  void ReportProgress()
+  {
+    if (!this->Limits.progress)
+      return;
+    const Clock::time_point now = Clock::now();
+    if (now < this->NextReport)
+      return;
+    this->NextReport = now + std::chrono::duration_cast<Clock::duration>(
+      std::chrono::duration<double>(this->Limits.progressSeconds));
+    this->Limits.progress({ this->Nodes, static_cast<long>(this->Open.size()),
+      std::chrono::duration<double>(now - this->Start).count(), this->Out.haveIncumbent });
   }
 
   bool LimitReached()
@@ -320,6 +335,7 @@ private:
       return;
     Options sub = this->Limits;
     sub.maxNodes = std::min(this->Limits.maxNodes, kNeighbourhoodNodes);
+    sub.progress = nullptr; // the tree reports, not its searches
     ImproveOnFreeSet(this->Red, free, n, sub, this->Start, this->SearchLower, this->SearchUpper, this->Out.incumbent,
       this->IncumbentValue, this->Heuristic);
   }
@@ -475,6 +491,8 @@ private:
 
   const ReducedProblem& Red;
   const Options& Limits;
+  Clock::time_point NextReport = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+    std::chrono::duration<double>(this->Limits.progressSeconds));
   bool Heuristics; // the neighbourhood search (off in the heuristics' own sub-searches)
   Clock::time_point Start;
   std::unique_ptr<LPEngine> Engine;
@@ -551,9 +569,13 @@ SearchOutcome SolveReduced(const ReducedProblem& red, const Options& options, Cl
     if (withCuts)
     {
       cut = lp;
+      const auto beginRound = [&](int round, int cuts) {
+        options.progress({ 0, 0, std::chrono::duration<double>(Clock::now() - start).count(), seed != nullptr,
+          "root cuts", round, cuts });
+      };
       rootCuts = AddRootCuts(cut, lower, upper, options.cutRounds, options.basis, LPIterationLimit(cut.numColumns),
         [&] { return TimeUp(options, start); },
-        seed);
+        seed, options.progress ? std::function<void(int, int)>(beginRound) : nullptr);
     }
     counts.lpIterations += rootCuts.lpIterations;
     BranchAndBound search(red, withCuts ? cut : lp, options, start, heuristics);

@@ -169,7 +169,7 @@ std::vector<SparseRow> GomoryCuts(const RelaxedProblem& problem, const LPEngine&
 
 RootCuts AddRootCuts(RelaxedProblem& lp, const std::vector<double>& lower, const std::vector<double>& upper,
   int rounds, BasisKind basis, long iterationLimit, const std::function<bool()>& stop,
-  const std::vector<double>* known)
+  const std::vector<double>* known, const std::function<void(int round, int cuts)>& beginRound)
 {
   RootCuts out;
   // The known solution as an LP point: each epigraph column at its term's value.
@@ -183,6 +183,8 @@ RootCuts AddRootCuts(RelaxedProblem& lp, const std::vector<double>& lower, const
   }
   for (int round = 0;; ++round)
   {
+    if (beginRound)
+      beginRound(round, out.cuts);
     std::unique_ptr<LPEngine> engine = MakeLPEngine(lp, basis);
     engine->SetBounds(lower, upper);
     engine->SetBasis(out.basis.empty() ? engine->InitialBasis() : out.basis);

@@ -37,10 +37,11 @@ struct RootCuts
 // round's basis; adding rows keeps it dual feasible) and appends the GomoryCuts of its optimum to lp.rows
 // (named gomory_x<column>, origin -1). Stops early when a round raises the bound by less than a relative
 // 1e-5, or `stop` says so. `known`, when given, is a solution (coordinates): a cut it violates can only come
-// from rounding, and is dropped.
+// from rounding, and is dropped. `beginRound`, when given, is told each round as it begins (its number from
+// 0 and the cuts so far): a long root is not silent.
 RootCuts AddRootCuts(RelaxedProblem& lp, const std::vector<double>& lower, const std::vector<double>& upper,
   int rounds, BasisKind basis, long iterationLimit, const std::function<bool()>& stop,
-  const std::vector<double>* known);
+  const std::vector<double>* known, const std::function<void(int round, int cuts)>& beginRound = nullptr);
 
 } // namespace qp
 } // namespace polycube

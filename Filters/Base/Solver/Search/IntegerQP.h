@@ -21,6 +21,7 @@
 #include "Solver/Engine/LPEngine.h"
 #include "Solver/Model/QPModel.h"
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -62,6 +63,19 @@ enum class Branching : int
   PseudoCost = 1   // pseudo-costs learnt only from the nodes solved (fewer LP iterations per node, more nodes)
 };
 
+// What a solve reports while it runs (Options::progress): the stage ("root cuts" as each round of them
+// begins, with its number from 0 and the cuts so far; then "tree"), the tree's nodes so far and open ones,
+// the seconds since the solve began, whether it has a solution yet.
+struct SearchProgress
+{
+  long nodes = 0;
+  long open = 0;
+  double seconds = 0.0;
+  bool haveSolution = false;
+  const char* stage = "tree";
+  int cutRound = 0, cuts = 0;
+};
+
 struct Options
 {
   long maxNodes = kDefaultNodeLimit; // branch-and-bound nodes at most
@@ -78,6 +92,11 @@ struct Options
   long neighbourhoodInterval = kDefaultNeighbourhoodInterval;
   // Rounds of Gomory cuts at the root (GomoryCuts.h); 0: none.
   int cutRounds = kDefaultCutRounds;
+  // Called as each round of the root's cuts begins, then every progressSeconds while the tree search runs (not in its
+  // neighbourhood searches), so a long solve is not silent; null: never. It only watches: the search is the
+  // same with or without it.
+  std::function<void(const SearchProgress&)> progress;
+  double progressSeconds = 5.0;
 };
 
 struct Result
