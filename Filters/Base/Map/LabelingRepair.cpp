@@ -60,37 +60,67 @@ bool ForbidChartLabel(const Charts& charts, int chart, ForbiddenLabels& forbidde
   return left;
 }
 
+// Whether charts `a` and `b` both touch a point (chartsAtVertex's entry for it): a point of their boundary.
+bool Between(const std::vector<int>& chartsAtPoint, int a, int b)
+{
+  return std::find(chartsAtPoint.begin(), chartsAtPoint.end(), a) != chartsAtPoint.end() &&
+    std::find(chartsAtPoint.begin(), chartsAtPoint.end(), b) != chartsAtPoint.end();
+}
+
+// The triangles `within` allows that touch a point at most `hops` triangles (of those allowed) from a point of
+// `seeds`, each once, ascending.
+template <class Allowed>
+std::vector<int> TrianglesNear(const SurfaceMesh& mesh, const std::vector<std::vector<int>>& trianglesAt,
+  const std::vector<int>& seeds, int hops, const Allowed& within)
+{
+  std::vector<char> seen(mesh.points.size(), 0), taken(mesh.polygons.size(), 0);
+  std::vector<int> ring, triangles;
+  for (int p : seeds)
+    if (!seen[p])
+    {
+      seen[p] = 1;
+      ring.push_back(p);
+    }
+  for (int hop = 0; hop <= hops; ++hop)
+  {
+    std::vector<int> next;
+    for (int p : ring)
+      for (int t : trianglesAt[p])
+      {
+        if (taken[t] || !within(t))
+          continue;
+        taken[t] = 1;
+        triangles.push_back(t);
+        for (int q : mesh.polygons[t])
+          if (!seen[q])
+          {
+            seen[q] = 1;
+            next.push_back(q);
+          }
+      }
+    ring = std::move(next);
+  }
+  std::sort(triangles.begin(), triangles.end());
+  return triangles;
+}
+
 // Forbids both labels of opposite neighbours `a` and `b` on their triangles within kStripRings rings of their
 // common boundary; false when a triangle then has no label left.
 bool ForbidAlongBoundary(const SurfaceMesh& mesh, const Charts& charts, int a, int b,
-  const std::vector<std::vector<int>>& chartsAtVertex, ForbiddenLabels& forbidden)
+  const std::vector<std::vector<int>>& chartsAtVertex, const std::vector<std::vector<int>>& trianglesAt,
+  ForbiddenLabels& forbidden)
 {
-  auto inStrip = [&](size_t t) { return charts.chartOf[t] == a || charts.chartOf[t] == b; };
-  std::vector<char> near(mesh.points.size(), 0); // the boundary's points, then the rings' beyond them
+  std::vector<int> boundary;
   for (size_t p = 0; p < mesh.points.size(); ++p)
-  {
-    const auto& at = chartsAtVertex[p];
-    near[p] = std::find(at.begin(), at.end(), a) != at.end() && std::find(at.begin(), at.end(), b) != at.end();
-  }
-  auto touches = [&](size_t t) {
-    return std::any_of(mesh.polygons[t].begin(), mesh.polygons[t].end(), [&](int p) { return near[p] != 0; });
-  };
-  for (int ring = 1; ring < kStripRings; ++ring)
-  {
-    std::vector<char> next = near;
-    for (size_t t = 0; t < mesh.polygons.size(); ++t)
-      if (inStrip(t) && touches(t))
-        for (int p : mesh.polygons[t])
-          next[p] = 1;
-    near = std::move(next);
-  }
+    if (Between(chartsAtVertex[p], a, b))
+      boundary.push_back(static_cast<int>(p));
   bool left = true;
-  for (size_t t = 0; t < mesh.polygons.size(); ++t)
-    if (inStrip(t) && touches(t))
-    {
-      forbidden[t][charts.label[a]] = forbidden[t][charts.label[b]] = true;
-      left = left && HasLabelLeft(forbidden[t]);
-    }
+  for (int t : TrianglesNear(mesh, trianglesAt, boundary, kStripRings - 1,
+         [&](int u) { return charts.chartOf[u] == a || charts.chartOf[u] == b; }))
+  {
+    forbidden[t][charts.label[a]] = forbidden[t][charts.label[b]] = true;
+    left = left && HasLabelLeft(forbidden[t]);
+  }
   return left;
 }
 
@@ -141,27 +171,8 @@ bool ForbidNear(const SurfaceMesh& mesh, const Charts& charts, int chart, const 
 bool CapCorner(const SurfaceMesh& mesh, int corner, int axes,
   const std::vector<std::vector<int>>& trianglesAt, ForbiddenLabels& forbidden)
 {
-  std::vector<int> ring{ corner }, triangles;
-  std::vector<char> seen(mesh.points.size(), 0);
-  seen[corner] = 1;
-  for (int rings = 0; rings < 2; ++rings)
-  {
-    std::vector<int> next;
-    for (int p : ring)
-      for (int t : trianglesAt[p])
-      {
-        triangles.push_back(t);
-        for (int q : mesh.polygons[t])
-          if (!seen[q])
-          {
-            seen[q] = 1;
-            next.push_back(q);
-          }
-      }
-    ring = std::move(next);
-  }
   bool left = true;
-  for (int t : triangles)
+  for (int t : TrianglesNear(mesh, trianglesAt, { corner }, 1, [](int) { return true; }))
   {
     for (int axis = 0; axis < 3; ++axis)
       if (axes & (1 << axis))
@@ -179,9 +190,8 @@ RepairedLabeling RepairLabeling(const SurfaceMesh& mesh, const EdgeAdjacency& ad
   ForbiddenLabels forbidden(mesh.polygons.size());
   for (auto& f : forbidden)
     f.fill(false);
-  const bool rings = strategy.cornerCaps || strategy.nearDefects;
-  std::vector<std::vector<int>> trianglesAt(rings ? mesh.points.size() : 0); // the caps' and the walks' rings
-  for (size_t t = 0; rings && t < mesh.polygons.size(); ++t)
+  std::vector<std::vector<int>> trianglesAt(mesh.points.size()); // the strips', caps' and walks' rings
+  for (size_t t = 0; t < mesh.polygons.size(); ++t)
     for (int p : mesh.polygons[t])
       trianglesAt[p].push_back(static_cast<int>(t));
   const double diagonal = ComputeBounds(mesh.points).Diagonal();
@@ -224,7 +234,8 @@ RepairedLabeling RepairLabeling(const SurfaceMesh& mesh, const EdgeAdjacency& ad
         const int smaller = ChartAtFault(defect, size, chartsAtVertex);
         result.repairs.push_back({ round, smaller, charts.label[smaller], size[smaller],
           defect.what + "; a strip of a side label put between them" });
-        exhausted = !ForbidAlongBoundary(mesh, charts, defect.chart, defect.other, chartsAtVertex, forbidden) ||
+        exhausted =
+          !ForbidAlongBoundary(mesh, charts, defect.chart, defect.other, chartsAtVertex, trianglesAt, forbidden) ||
           exhausted;
         continue;
       }
@@ -236,12 +247,8 @@ RepairedLabeling RepairLabeling(const SurfaceMesh& mesh, const EdgeAdjacency& ad
           seeds.push_back(defect.vertex);
         else
           for (size_t p = 0; p < mesh.points.size(); ++p)
-          {
-            const auto& at = chartsAtVertex[p];
-            if (std::find(at.begin(), at.end(), defect.chart) != at.end() &&
-              std::find(at.begin(), at.end(), defect.other) != at.end())
+            if (Between(chartsAtVertex[p], defect.chart, defect.other))
               seeds.push_back(static_cast<int>(p));
-          }
         result.repairs.push_back({ round, chart, charts.label[chart], size[chart], defect.what + "; near it only" });
         exhausted = !ForbidNear(mesh, charts, chart, seeds, kNearDefectRadius * diagonal, trianglesAt, forbidden) ||
           exhausted;
