@@ -119,14 +119,14 @@ bool Deform(const SurfaceMesh& mesh, const std::vector<int>& labels,
 
 // The map with the charts of one labeling's options (MapToPolycube's steps after the checks of the input):
 // true with `result` filled (its repairs appended), else false with `error`. The labelings, one per repair
-// rule of `strategies` (LabelingRepair.h), each deformed in turn until one gives a valid polycube: the first
+// rule of `strategies` (LabelingRepair.h) from `start` (the cut at these options), each deformed in turn
+// until one gives a valid polycube: the first
 // rule's first, so what it maps is mapped as it was. No valid labeling: the first rule's defect is the error;
 // no valid deformation: the first labeling's deformation error.
 bool MapWithLabeling(const SurfaceMesh& mesh, const EdgeAdjacency& oriented, const LabelingOptions& labeling,
-  int repairRounds, const std::vector<RepairStrategy>& strategies,
+  const ChartLabeling& start, int repairRounds, const std::vector<RepairStrategy>& strategies,
   const std::function<void(double, const std::string&)>& report, PolycubeMapResult& result, std::string& error)
 {
-  const ChartLabeling start = LabelCharts(mesh, oriented, labeling);
   // The first rule's labeling alone (it maps most meshes); the others' only when it does not, side by side
   // (each depends on `start` alone), then deformed in order, as one by one.
   std::vector<RepairedLabeling> repaired(strategies.size());
@@ -184,6 +184,7 @@ bool MapWithCompactnessLadder(const SurfaceMesh& mesh, const EdgeAdjacency& orie
   const std::vector<RepairStrategy> rules[] = { { {}, { true, false }, { false, true }, { true, true } },
     { { false, false, true } } };
   std::string firstError;
+  std::vector<std::optional<ChartLabeling>> starts(ladder.size()); // each Compactness's cut, made once
   const size_t steps = 2 * ladder.size();
   for (size_t step = 0; step < steps; ++step)
   {
@@ -198,8 +199,11 @@ bool MapWithCompactnessLadder(const SurfaceMesh& mesh, const EdgeAdjacency& orie
     stepReport(0.0, step == 0 ? std::string("polycube map: labelling the charts")
                               : Message("polycube map: no map yet; labelling the charts at Compactness ", ladder[rung],
                                   step < ladder.size() ? "" : ", repairs near the defects only"));
+    if (!starts[rung])
+      starts[rung] = LabelCharts(mesh, oriented, labeling);
     std::string error;
-    if (MapWithLabeling(mesh, oriented, labeling, options.repairRounds, strategies, stepReport, result, error))
+    if (MapWithLabeling(mesh, oriented, labeling, *starts[rung], options.repairRounds, strategies, stepReport,
+          result, error))
     {
       result.compactness = ladder[rung];
       if (rung > 0)

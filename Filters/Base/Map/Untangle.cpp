@@ -130,11 +130,6 @@ std::vector<int> UntangleCharts(SurfaceMesh& polycube, const std::vector<int>& l
   return flipped;
 }
 
-} // namespace polycube
-
-namespace polycube
-{
-
 namespace
 {
 constexpr double kAreaWeight = 1.0 / 128.0; // theta: the paper's balance of shape against area
