@@ -9,6 +9,7 @@ set(classes
   vtkHexGrid
   vtkPolycubeMeditWriter
   vtkLayoutTransfer
+  vtkHexTransfer
   vtkVoronoiAdjacency
   vtkDummyEdges
   vtkAlignmentSolve
@@ -20,6 +21,6 @@ set(classes
 vtk_module_add_module(PolycubeLayout::Filters
   CLASSES ${classes}
   HEADERS PolycubeArrayNames.h
-  SOURCES PolycubeVTKConversion.cxx PolycubeStructure.cxx
-  PRIVATE_HEADERS PolycubeVTKConversion.h PolycubeStructure.h)
+  SOURCES PolycubeVTKConversion.cxx PolycubeStructure.cxx PolycubeModelInputs.cxx
+  PRIVATE_HEADERS PolycubeVTKConversion.h PolycubeStructure.h PolycubeModelInputs.h)
 vtk_module_link(PolycubeLayout::Filters PRIVATE PolycubeBase)

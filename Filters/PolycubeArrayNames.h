@@ -130,6 +130,23 @@ constexpr const char* NumberOfSingularEdges = "NumberOfSingularEdges"; // int (f
 constexpr const char* NumberOfSheets = "NumberOfSheets";       // int (field): separating sheets
 constexpr const char* HexLatticeCells = "HexLatticeCells";     // double (field): cells of the hex lattice
 constexpr const char* HexLatticeSkipped = "HexLatticeSkipped"; // int (field): 1 when SkipLargeLattices skipped it
+constexpr const char* SurfaceFaceId = "SurfaceFaceId";         // int per point (port 0): the polycube face of a
+                                                               //   boundary point's first quad, -1 inside
+
+// ---- the hex mesh on the model (vtkHexTransfer) ----
+constexpr const char* ScaledJacobian = "ScaledJacobian";       // double per hexahedron (Verdict's HexScaledJacobian)
+constexpr const char* PaddingLayer = "PaddingLayer";           // int per hexahedron: 1 in the padding layer
+constexpr const char* MinScaledJacobian = "MinScaledJacobian"; // double (field)
+constexpr const char* MeanScaledJacobian = "MeanScaledJacobian"; // double (field)
+constexpr const char* InvertedHexahedra = "InvertedHexahedra"; // int (field): scaled Jacobian <= 0 (0 in every result)
+constexpr const char* HarmonicMinScaledJacobian = "HarmonicMinScaledJacobian"; // double (field): before untangling
+constexpr const char* HarmonicMeanScaledJacobian = "HarmonicMeanScaledJacobian"; // double (field)
+constexpr const char* HarmonicInvertedHexahedra = "HarmonicInvertedHexahedra"; // int (field)
+constexpr const char* PaddingHexahedra = "PaddingHexahedra";   // int (field)
+constexpr const char* SlidingPoints = "SlidingPoints";         // int (field): boundary points that slid on the model
+constexpr const char* UntangleRounds = "UntangleRounds";       // int (field): foldover-free rounds run
+constexpr const char* ModelVolume = "ModelVolume";             // double (field): the model's enclosed volume
+constexpr const char* HexMeshVolume = "HexMeshVolume";         // double (field): the hex mesh's
 
 // ---- the polycube map of an ordinary mesh (vtkPolycubeMap, both outputs) ----
 constexpr const char* ChartLabel = "ChartLabel";               // int per triangle: 0..5 for +X, -X, +Y, -Y, +Z, -Z

@@ -1,6 +1,7 @@
 #include "PolycubeStructure.h"
 
 #include "Common/Error.h"
+#include "Layout/LayoutTransfer.h"
 #include "PolycubeArrayNames.h"
 
 #include <vtkCellArray.h>
@@ -556,4 +557,32 @@ void PolycubeStructure::Read(vtkPolyData* input)
   this->guards = ReadGuards(elements);
   this->dummies = ReadDummies(elements);
   this->warnings = ReadWarnings(input);
+}
+
+std::vector<polycube::Vec3> InputPolycubePlaces(const PolycubeStructure& structure,
+  const std::vector<polycube::Vec3>& gridPoints, const std::vector<int>& pointFace, int& unlocated)
+{
+  // The input polycube: the corners at their input positions.
+  polycube::Polycube input = structure.cube;
+  if (structure.inputGrid.size() == input.corners.size())
+    for (size_t c = 0; c < input.corners.size(); ++c)
+      input.corners[c].position = structure.inputGrid[c];
+  for (auto& f : input.faces)
+    f.coordinate = input.corners[f.loops[0][0]].position[polycube::LabelAxis(f.label)];
+  bool moved = false; // straight from PolycubeExtract, the input polycube is this one
+  for (size_t c = 0; c < input.corners.size(); ++c)
+    moved = moved || input.corners[c].position != structure.cube.corners[c].position;
+  std::vector<polycube::Vec3> places(gridPoints.size());
+  unlocated = 0;
+  if (!moved)
+  {
+    for (size_t p = 0; p < gridPoints.size(); ++p)
+      places[p] = structure.grid.ToWorld(gridPoints[p]);
+    return places;
+  }
+  const polycube::PolycubeDeformationMap map(structure.cube, input);
+  for (size_t p = 0; p < gridPoints.size(); ++p)
+    places[p] = structure.grid.ToWorld(pointFace[p] >= 0 ? map.ToInput(pointFace[p], gridPoints[p]) : gridPoints[p]);
+  unlocated = map.Unlocated();
+  return places;
 }

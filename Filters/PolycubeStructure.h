@@ -35,4 +35,11 @@ struct PolycubeStructure
   void Write(vtkPolyData* output) const;
 };
 
+// Points on the structure's polycube (grid coordinates), each with its face (-1: not on the surface), placed on
+// its input polycube (world coordinates; a point without a face is only converted): the InputPolycubePoint
+// array vtkQuadGrid and vtkHexGrid write, where vtkLayoutTransfer and vtkHexTransfer start from. `unlocated`:
+// the points that fell in no triangle of their face (the nearest used).
+std::vector<polycube::Vec3> InputPolycubePlaces(const PolycubeStructure& structure,
+  const std::vector<polycube::Vec3>& gridPoints, const std::vector<int>& pointFace, int& unlocated);
+
 #endif

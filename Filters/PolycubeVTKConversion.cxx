@@ -14,9 +14,16 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkStringArray.h>
+#include <vtkCellType.h>
+#include <vtkTypeInt32Array.h>
+#include <vtkTypeInt64Array.h>
 #include <vtkUnsignedCharArray.h>
+#include <vtkUnstructuredGrid.h>
 
 #include <algorithm>
+#include <array>
+#include <cstdint>
+#include <limits>
 #include <cmath>
 
 namespace PolycubeVTK
@@ -97,4 +104,71 @@ void AddFieldDouble(vtkFieldData* fd, const char* name, double value)
   a->InsertNextValue(value);
   fd->AddArray(a);
 }
+
+vtkSmartPointer<vtkDoubleArray> Vec3Array(const char* name, const std::vector<polycube::Vec3>& values)
+{
+  auto a = vtkSmartPointer<vtkDoubleArray>::New();
+  a->SetName(name);
+  a->SetNumberOfComponents(3);
+  a->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
+  for (size_t i = 0; i < values.size(); ++i)
+    a->SetTypedTuple(static_cast<vtkIdType>(i), values[i].data());
+  return a;
+}
+
+vtkSmartPointer<vtkIntArray> IntArray(const char* name, const std::vector<int>& values)
+{
+  auto a = vtkSmartPointer<vtkIntArray>::New();
+  a->SetName(name);
+  a->SetNumberOfValues(static_cast<vtkIdType>(values.size()));
+  for (size_t i = 0; i < values.size(); ++i)
+    a->SetValue(static_cast<vtkIdType>(i), values[i]);
+  return a;
+}
+
+vtkSmartPointer<vtkDoubleArray> DoubleArray(const char* name, const std::vector<double>& values)
+{
+  auto a = vtkSmartPointer<vtkDoubleArray>::New();
+  a->SetName(name);
+  a->SetNumberOfValues(static_cast<vtkIdType>(values.size()));
+  for (size_t i = 0; i < values.size(); ++i)
+    a->SetValue(static_cast<vtkIdType>(i), values[i]);
+  return a;
+}
+
+namespace
+{
+// Hexahedra as one cell type: offsets and connectivity in one go, in 32-bit storage when the ids fit (half
+// the memory of VTK's default 64-bit ids: millions of hexahedra).
+template <typename IdArray>
+void SetHexahedraAs(vtkUnstructuredGrid* grid, const std::vector<std::array<int, 8>>& hexahedra)
+{
+  const vtkIdType n = static_cast<vtkIdType>(hexahedra.size());
+  vtkNew<IdArray> offsets, connectivity;
+  offsets->SetNumberOfValues(n + 1);
+  connectivity->SetNumberOfValues(8 * n);
+  for (vtkIdType h = 0; h < n; ++h)
+  {
+    offsets->SetValue(h, static_cast<typename IdArray::ValueType>(8 * h));
+    for (int c = 0; c < 8; ++c)
+      connectivity->SetValue(8 * h + c, hexahedra[static_cast<size_t>(h)][c]);
+  }
+  offsets->SetValue(n, static_cast<typename IdArray::ValueType>(8 * n));
+  vtkNew<vtkCellArray> cells;
+  cells->SetData(offsets, connectivity);
+  vtkNew<vtkUnsignedCharArray> types;
+  types->SetNumberOfValues(n);
+  types->FillValue(VTK_HEXAHEDRON);
+  grid->SetCells(types, cells);
+}
+}
+
+void SetHexahedra(vtkUnstructuredGrid* grid, const std::vector<std::array<int, 8>>& hexahedra)
+{
+  if (8 * static_cast<int64_t>(hexahedra.size()) < std::numeric_limits<vtkTypeInt32>::max())
+    SetHexahedraAs<vtkTypeInt32Array>(grid, hexahedra);
+  else
+    SetHexahedraAs<vtkTypeInt64Array>(grid, hexahedra);
+}
+
 }

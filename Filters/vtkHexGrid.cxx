@@ -4,6 +4,7 @@
 #include "Layout/HexBaseComplex.h"
 #include "Layout/HexLattice.h"
 #include "PolycubeArrayNames.h"
+#include "PolycubeFilterRanges.h"
 #include "PolycubeStructure.h"
 #include "PolycubeVTKConversion.h"
 
@@ -19,6 +20,7 @@
 #include <vtkIntArray.h>
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
+#include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkUnsignedCharArray.h>
@@ -45,7 +47,10 @@ void vtkHexGrid::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "GridMode: " << ChoiceName(this->GridMode, polycube::kGridModeNames) << "\n";
   os << indent << "OutputHexahedra: " << this->OutputHexahedra << "\n";
   os << indent << "SkipLargeLattices: " << this->SkipLargeLattices << "\n";
+  os << indent << "Resolution: " << this->Resolution << "\n";
 }
+
+polycubeDefineRangeMacro(vtkHexGrid, Resolution, polycube::HexLatticeRange::resolution);
 
 std::string vtkHexGrid::FailurePrefix(bool) const
 {
@@ -70,38 +75,6 @@ vtkNew<vtkIntArray> IntArray(const char* name, vtkIdType n)
   return a;
 }
 
-// Hexahedra as one cell type: offsets and connectivity in one go, in 32-bit storage when the ids fit (half
-// the memory of VTK's default 64-bit ids: millions of hexahedra).
-template <typename IdArray>
-void SetHexahedraAs(vtkUnstructuredGrid* grid, const std::vector<std::array<int, 8>>& hexahedra)
-{
-  const vtkIdType n = static_cast<vtkIdType>(hexahedra.size());
-  vtkNew<IdArray> offsets, connectivity;
-  offsets->SetNumberOfValues(n + 1);
-  connectivity->SetNumberOfValues(8 * n);
-  for (vtkIdType h = 0; h < n; ++h)
-  {
-    offsets->SetValue(h, static_cast<typename IdArray::ValueType>(8 * h));
-    for (int c = 0; c < 8; ++c)
-      connectivity->SetValue(8 * h + c, hexahedra[static_cast<size_t>(h)][c]);
-  }
-  offsets->SetValue(n, static_cast<typename IdArray::ValueType>(8 * n));
-  vtkNew<vtkCellArray> cells;
-  cells->SetData(offsets, connectivity);
-  vtkNew<vtkUnsignedCharArray> types;
-  types->SetNumberOfValues(n);
-  types->FillValue(VTK_HEXAHEDRON);
-  grid->SetCells(types, cells);
-}
-
-void SetHexahedra(vtkUnstructuredGrid* grid, const std::vector<std::array<int, 8>>& hexahedra)
-{
-  if (8 * static_cast<int64_t>(hexahedra.size()) < std::numeric_limits<vtkTypeInt32>::max())
-    SetHexahedraAs<vtkTypeInt32Array>(grid, hexahedra);
-  else
-    SetHexahedraAs<vtkTypeInt64Array>(grid, hexahedra);
-}
-
 vtkNew<vtkPoints> WorldPoints(const std::vector<polycube::Vec3>& gridPoints, const polycube::GridMapping& grid)
 {
   vtkNew<vtkPoints> points;
@@ -112,12 +85,20 @@ vtkNew<vtkPoints> WorldPoints(const std::vector<polycube::Vec3>& gridPoints, con
   return points;
 }
 
-void WriteHexahedra(const polycube::HexLattice& mesh, const polycube::HexBaseComplex& complex,
-  const polycube::GridMapping& grid, vtkUnstructuredGrid* output)
+// The hexahedra with their blocks, and each boundary point's face and place on the input polycube (where
+// vtkHexTransfer starts from). Returns the points that fell in no triangle of their face on the way.
+int WriteHexahedra(const PolycubeStructure& structure, const polycube::HexLattice& mesh,
+  const polycube::HexBaseComplex& complex, vtkUnstructuredGrid* output)
 {
+  const polycube::GridMapping& grid = structure.grid;
   const polycube::HexahedralMesh hexes = polycube::Hexahedra(mesh, &complex.blockOfCell);
   output->SetPoints(WorldPoints(hexes.points, grid));
-  SetHexahedra(output, hexes.hexahedra);
+  const std::vector<int> pointFace = polycube::HexPointFaces(structure.cube, mesh, hexes);
+  int unlocated = 0;
+  const std::vector<polycube::Vec3> onInput = InputPolycubePlaces(structure, hexes.points, pointFace, unlocated);
+  output->GetPointData()->AddArray(PolycubeVTK::IntArray(A::SurfaceFaceId, pointFace));
+  output->GetPointData()->AddArray(PolycubeVTK::Vec3Array(A::InputPolycubePoint, onInput));
+  PolycubeVTK::SetHexahedra(output, hexes.hexahedra);
   const vtkIdType n = static_cast<vtkIdType>(hexes.hexahedra.size());
   auto blockId = IntArray(A::BlockId, n), blockColor = IntArray(A::BlockColor, n);
   for (vtkIdType h = 0; h < n; ++h)
@@ -129,6 +110,7 @@ void WriteHexahedra(const polycube::HexLattice& mesh, const polycube::HexBaseCom
   output->GetCellData()->AddArray(blockId);
   output->GetCellData()->AddArray(blockColor);
   output->GetCellData()->SetActiveScalars(A::BlockColor);
+  return unlocated;
 }
 
 void WriteBlocks(const polycube::HexLattice& mesh, const polycube::HexBaseComplex& complex,
@@ -150,7 +132,7 @@ void WriteBlocks(const polycube::HexLattice& mesh, const polycube::HexBaseComple
     hexahedra.push_back(hex);
   }
   output->SetPoints(WorldPoints(corners, grid));
-  SetHexahedra(output, hexahedra);
+  PolycubeVTK::SetHexahedra(output, hexahedra);
   const vtkIdType n = static_cast<vtkIdType>(complex.blocks.size());
   auto blockId = IntArray(A::BlockId, n), blockColor = IntArray(A::BlockColor, n), cells = IntArray(A::BlockCells, n);
   for (vtkIdType b = 0; b < n; ++b)
@@ -204,10 +186,16 @@ void vtkHexGrid::Execute(vtkInformationVector** inputVector, vtkInformationVecto
   CheckChoice("GridMode", this->GridMode, polycube::kGridModeNames);
   PolycubeStructure structure;
   structure.Read(input);
+  polycube::CheckParameter("Resolution", this->Resolution, polycube::HexLatticeRange::resolution);
+  if (this->Resolution > 0 && this->GridMode != Graded)
+    throw polycube::InputError(polycube::Message("Resolution ", this->Resolution, " needs GridMode Graded (2); ",
+      ChoiceName(this->GridMode, polycube::kGridModeNames), " takes Resolution 0"));
   // Without the hexahedra the blocks are counted on the corner planes, the cheapest lattice (same blocks).
   const polycube::GridMode mode =
     this->OutputHexahedra ? static_cast<polycube::GridMode>(this->GridMode) : polycube::GridMode::CornerPlanes;
-  const double cells = polycube::HexLatticeCells(structure.cube, mode);
+  const double cellSize = mode == polycube::GridMode::Graded
+    ? polycube::CellSizeForResolution(structure.cube, this->Resolution) : 1.0;
+  const double cells = polycube::HexLatticeCells(structure.cube, mode, cellSize);
   vtkFieldData* fd = hexahedra->GetFieldData();
   fd->PassData(input->GetFieldData());
   PolycubeVTK::AddFieldDouble(fd, A::HexLatticeCells, cells);
@@ -221,7 +209,7 @@ void vtkHexGrid::Execute(vtkInformationVector** inputVector, vtkInformationVecto
     blocks->GetFieldData()->PassData(fd);
     return;
   }
-  const polycube::HexLattice mesh = polycube::BuildHexLattice(structure.cube, mode);
+  const polycube::HexLattice mesh = polycube::BuildHexLattice(structure.cube, mode, cellSize);
   this->ReportProgress(0.3, "hex cells classified");
   const polycube::HexBaseComplex complex = polycube::ComputeHexBaseComplex(mesh, true);
   this->ReportProgress(0.6, "blocks counted");
@@ -229,7 +217,8 @@ void vtkHexGrid::Execute(vtkInformationVector** inputVector, vtkInformationVecto
   WriteBlocks(mesh, complex, structure.grid, blocks);
   if (this->OutputHexahedra)
   {
-    WriteHexahedra(mesh, complex, structure.grid, hexahedra);
+    const int unlocated = WriteHexahedra(structure, mesh, complex, hexahedra);
+    PolycubeVTK::AddFieldInts(fd, A::InputMapUnlocated, { unlocated });
     this->ReportProgress(0.9, "hexahedra built");
   }
   PolycubeVTK::AddFieldInts(fd, A::NumberOfBlocks, { Checked(complex.numberOfBlocks, "blocks") });

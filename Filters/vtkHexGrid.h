@@ -12,7 +12,9 @@
  * every mode.
  *
  * Output port 0: vtkUnstructuredGrid of VTK_HEXAHEDRON cells in world coordinates; cell data BlockId,
- * BlockColor (active scalars); field data NumberOfBlocks, NumberOfHexahedra, NumberOfSingularEdges,
+ * BlockColor (active scalars); point data SurfaceFaceId (the polycube face of a boundary point's first quad,
+ * as vtkQuadGrid's FaceId; -1 inside) and InputPolycubePoint (a boundary point's place on the input polycube,
+ * where vtkHexTransfer starts from; inside: the point itself); field data NumberOfBlocks, NumberOfHexahedra, NumberOfSingularEdges,
  * NumberOfSheets, HexLatticeCells, HexLatticeSkipped (with OutputHexahedra off: no cells, the counts only).
  * Output port 1: the singular edges as lines (straight runs of one valence), cell data Valence (1 convex,
  * 3 concave).
@@ -52,6 +54,16 @@ public:
   ///@}
 
   ///@{
+  /// Graded: hexahedra along the polycube's longest side (each interval between corner planes cut into
+  /// equal cells of at most longest side / Resolution); 0 (default): one per grid unit, as vtkQuadGrid.
+  /// Other modes take 0 only. The blocks are the same at every resolution.
+  vtkSetMacro(Resolution, int);
+  vtkGetMacro(Resolution, int);
+  static double GetResolutionMinValue();
+  static double GetResolutionMaxValue();
+  ///@}
+
+  ///@{
   /// On: a lattice of more cells than the filter handles (polycube::kMaxHexLatticeCells, about 2.7e8) is
   /// skipped with a warning instead of an error: empty outputs, field data HexLatticeSkipped 1 (a jittered
   /// input's corner planes can make such a lattice; its blocks are then not counted). Default off.
@@ -78,6 +90,7 @@ protected:
   int GridMode;
   bool OutputHexahedra = true;
   bool SkipLargeLattices = false;
+  int Resolution = 0;
 
 private:
   vtkHexGrid(const vtkHexGrid&) = delete;

@@ -4,6 +4,7 @@
 #include "Layout/LayoutTransfer.h"
 #include "Layout/QuadLayout.h"
 #include "PolycubeArrayNames.h"
+#include "PolycubeModelInputs.h"
 #include "PolycubeVTKConversion.h"
 
 #include <vtkCellArray.h>
@@ -43,58 +44,8 @@ std::string vtkLayoutTransfer::FailurePrefix(bool badInput) const
 namespace
 {
 namespace A = PolycubeArrays;
-
-vtkDataArray* Required(vtkPolyData* data, vtkFieldData* arrays, const char* name, const char* what)
-{
-  vtkDataArray* a = arrays->GetArray(name);
-  if (!a || (data && a->GetNumberOfTuples() == 0))
-    throw polycube::InputError(polycube::Message(what, " has no ", name, " array"));
-  return a;
-}
-
-std::vector<int> IntValues(vtkDataArray* a)
-{
-  std::vector<int> values(static_cast<size_t>(a->GetNumberOfTuples()));
-  for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
-    values[static_cast<size_t>(i)] = static_cast<int>(a->GetComponent(i, 0));
-  return values;
-}
-
-std::string Points(const std::vector<int>& ids)
-{
-  std::string text = "(";
-  for (size_t i = 0; i < ids.size(); ++i)
-    text += (i ? ", " : "") + std::to_string(ids[i]);
-  return text + ")";
-}
-
-// The model must be the polycube with other positions: its points and cells, each cell with the same points.
-void CheckSameConnectivity(const polycube::SurfaceMesh& model, const polycube::SurfaceMesh& dense,
-  const std::vector<int>& denseCellOfInput, const std::vector<int>& densePointOfInput, int polycubePoints,
-  int polycubeCells)
-{
-  if (static_cast<int>(model.points.size()) != polycubePoints || static_cast<int>(model.polygons.size()) != polycubeCells)
-    throw polycube::InputError(polycube::Message("the model has ", model.points.size(), " points and ",
-      model.polygons.size(), " cells, the polycube ", polycubePoints, " and ", polycubeCells,
-      ": a polycube map keeps the model's vertices and cells (vertex i of the polycube is vertex i of the model); "
-      "is this the model the polycube was made from?"));
-  for (size_t c = 0; c < dense.polygons.size(); ++c)
-  {
-    const int cell = denseCellOfInput[c];
-    std::vector<int> polycube, mine;
-    for (int p : dense.polygons[c])
-      polycube.push_back(densePointOfInput[static_cast<size_t>(p)]);
-    if (cell < 0 || cell >= polycubeCells)
-      throw polycube::InputError(polycube::Message("polycube surface cell ", c, " names input cell ", cell));
-    mine = model.polygons[static_cast<size_t>(cell)];
-    std::vector<int> a = polycube, b = mine;
-    std::sort(a.begin(), a.end());
-    std::sort(b.begin(), b.end());
-    if (a != b)
-      throw polycube::InputError(polycube::Message("cell ", cell, " differs: the polycube's has points ",
-        Points(polycube), ", the model's ", Points(mine), " (the model must have the polycube's connectivity)"));
-  }
-}
+using PolycubeVTK::IntValues;
+using PolycubeVTK::RequiredArray;
 }
 
 void vtkLayoutTransfer::Execute(vtkInformationVector** inputVector, vtkInformationVector* outputVector)
@@ -108,23 +59,10 @@ void vtkLayoutTransfer::Execute(vtkInformationVector** inputVector, vtkInformati
     throw polycube::InputError("three inputs are needed: the quad mesh (QuadGrid), the model, and the input polycube "
                                "surface (PolycubeExtract's second output)");
   const char* quadWhat = "the quad mesh (input 0, QuadGrid's first output)";
-  const char* surfaceWhat = "the polycube surface (input 2, PolycubeExtract's second output)";
-  vtkDataArray* onInput = Required(quads, quads->GetPointData(), A::InputPolycubePoint, quadWhat);
-  const std::vector<int> quadFace = IntValues(Required(quads, quads->GetCellData(), A::FaceId, quadWhat));
-  const std::vector<int> densePointOfInput =
-    IntValues(Required(surfaceData, surfaceData->GetPointData(), A::InputPointId, surfaceWhat));
-  const std::vector<int> denseCellOfInput =
-    IntValues(Required(surfaceData, surfaceData->GetCellData(), A::InputCellId, surfaceWhat));
-  const std::vector<int> denseCellFace = IntValues(Required(surfaceData, surfaceData->GetCellData(), A::FaceId, surfaceWhat));
-  const std::vector<int> faceLabels = IntValues(Required(nullptr, surfaceData->GetFieldData(), A::FaceLabels, surfaceWhat));
-  const int polycubePoints =
-    static_cast<int>(Required(nullptr, surfaceData->GetFieldData(), A::InputNumberOfPoints, surfaceWhat)->GetComponent(0, 0));
-  const int polycubeCells =
-    static_cast<int>(Required(nullptr, surfaceData->GetFieldData(), A::InputNumberOfCells, surfaceWhat)->GetComponent(0, 0));
-
-  const polycube::SurfaceMesh model = PolycubeVTK::ToSurfaceMesh(modelData, nullptr);
-  const polycube::SurfaceMesh dense = PolycubeVTK::ToSurfaceMesh(surfaceData, nullptr);
-  CheckSameConnectivity(model, dense, denseCellOfInput, densePointOfInput, polycubePoints, polycubeCells);
+  vtkDataArray* onInput = RequiredArray(quads, quads->GetPointData(), A::InputPolycubePoint, quadWhat);
+  const std::vector<int> quadFace = IntValues(RequiredArray(quads, quads->GetCellData(), A::FaceId, quadWhat));
+  PolycubeModelInputs inputs;
+  inputs.Read(modelData, surfaceData);
   this->ReportProgress(0.2, "the model has the polycube's connectivity");
 
   // Each quad-mesh point on the input polycube, with the face of its first quad.
@@ -140,15 +78,7 @@ void vtkLayoutTransfer::Execute(vtkInformationVector** inputVector, vtkInformati
   std::vector<polycube::Vec3> start(mesh.points.size());
   for (size_t p = 0; p < mesh.points.size(); ++p)
     onInput->GetTuple(static_cast<vtkIdType>(p), start[p].data());
-  std::vector<int> faceAxis;
-  for (int label : faceLabels)
-    faceAxis.push_back(polycube::LabelAxis(label));
-  for (int f : pointFace)
-    if (f < 0 || f >= static_cast<int>(faceAxis.size()))
-      throw polycube::InputError(polycube::Message(quadWhat, " names face ", f, "; the polycube surface has ",
-        faceAxis.size(), " faces (a quad mesh of another polycube?)"));
-  const polycube::ModelPlacement placed =
-    polycube::PlaceOnModel(start, pointFace, dense, denseCellFace, faceAxis, densePointOfInput, model.points);
+  const polycube::ModelPlacement placed = inputs.Place(start, pointFace, quadWhat);
   this->ReportProgress(0.7, "points placed on the model");
 
   output->ShallowCopy(quads);

@@ -72,18 +72,6 @@ void WriteSeparatrices(const polycube::BaseComplex& layout, const polycube::Grid
   output->GetCellData()->AddArray(separatrixId);
 }
 
-// The input polycube of a structure: its corners at their input positions.
-polycube::Polycube InputPolycube(const PolycubeStructure& structure)
-{
-  polycube::Polycube input = structure.cube;
-  if (structure.inputGrid.size() == input.corners.size())
-    for (size_t c = 0; c < input.corners.size(); ++c)
-      input.corners[c].position = structure.inputGrid[c];
-  for (auto& f : input.faces)
-    f.coordinate = input.corners[f.loops[0][0]].position[polycube::LabelAxis(f.label)];
-  return input;
-}
-
 // Each quad-mesh point's place on the input polycube (world), through its first quad's face: where
 // vtkLayoutTransfer starts from. Returns the points that fell in no triangle of their face.
 int WriteInputPolycubePoints(const PolycubeStructure& structure, const polycube::QuadMesh& mesh, vtkPolyData* quads)
@@ -93,26 +81,9 @@ int WriteInputPolycubePoints(const PolycubeStructure& structure, const polycube:
     for (int p : mesh.quads[q])
       if (pointFace[static_cast<size_t>(p)] < 0)
         pointFace[static_cast<size_t>(p)] = mesh.quadFace[q];
-  const polycube::Polycube input = InputPolycube(structure);
-  bool moved = false; // straight from PolycubeExtract, the input polycube is this one
-  for (size_t c = 0; c < input.corners.size(); ++c)
-    moved = moved || input.corners[c].position != structure.cube.corners[c].position;
-  vtkNew<vtkDoubleArray> mapped;
-  mapped->SetName(PolycubeArrays::InputPolycubePoint);
-  mapped->SetNumberOfComponents(3);
-  mapped->SetNumberOfTuples(static_cast<vtkIdType>(mesh.points.size()));
   int unlocated = 0;
-  if (moved)
-  {
-    const polycube::PolycubeDeformationMap map(structure.cube, input);
-    for (size_t p = 0; p < mesh.points.size(); ++p)
-      mapped->SetTypedTuple(static_cast<vtkIdType>(p), structure.grid.ToWorld(map.ToInput(pointFace[p], mesh.points[p])).data());
-    unlocated = map.Unlocated();
-  }
-  else
-    for (size_t p = 0; p < mesh.points.size(); ++p)
-      mapped->SetTypedTuple(static_cast<vtkIdType>(p), structure.grid.ToWorld(mesh.points[p]).data());
-  quads->GetPointData()->AddArray(mapped);
+  const std::vector<polycube::Vec3> places = InputPolycubePlaces(structure, mesh.points, pointFace, unlocated);
+  quads->GetPointData()->AddArray(PolycubeVTK::Vec3Array(PolycubeArrays::InputPolycubePoint, places));
   return unlocated;
 }
 

@@ -14,6 +14,7 @@ paraview_add_plugin(PolycubeLayout
     QuadGrid.xml
     HexGrid.xml
     LayoutTransfer.xml
+    HexTransfer.xml
     VoronoiAdjacency.xml
     DummyEdges.xml
     AlignmentSolve.xml)

@@ -33,6 +33,12 @@
           CornerPlanes: grid planes only through the corners' coordinates (the coarsest hex mesh). The blocks are
           the same in all three.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="Resolution" command="SetResolution" number_of_elements="1" default_values="0">
+        <IntRangeDomain name="range" min="0" max="1048576"/>
+        <Documentation>Graded: hexahedra along the polycube's longest side (each interval between corner planes cut
+          into equal cells of at most longest side / Resolution). 0: one per grid unit, as Quad Grid. Other modes
+          take 0 only.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="OutputHexahedra" command="SetOutputHexahedra" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
         <Documentation>Build the hex mesh (output 0). Off: only the counts (field data), the singular edges and the

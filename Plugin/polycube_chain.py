@@ -32,7 +32,7 @@ STAGES = (
 STAGE_NAMES = tuple(stage for stage, _, _ in STAGES)
 # (stage, VTK class, properties, upstream stage): filters on a stage's first output beside the chain.
 BRANCHES = (
-    ("HexGrid", "vtkHexGrid", (), "AlignmentSolve"),
+    ("HexGrid", "vtkHexGrid", (("Resolution", "hex_resolution"),), "AlignmentSolve"),
 )
 BRANCH_NAMES = tuple(stage for stage, _, _, _ in BRANCHES)
 

@@ -8,6 +8,7 @@
 #   < Layout (lattices, quad and hex meshes, their base complexes, the layout on the model)
 #     and Candidates (Voronoi and plane-order pairs, corner LUTs, dummy edges, plane guards)
 #   Map (the polycube map of an ordinary mesh: chart labeling by graph cut, the charts' rules; Mesh)
+#   Volume (the hex mesh carried into the model: padding, untangling, sliding on the model, quality; Mesh)
 #   Solver/Model (the integer QP model; Common) < Solver/Engine (the LP engine: dual simplex, sparse LU,
 #     basis, pricing; Eigen only) < Solver/Search (presolve, branch and bound, cuts, block descent: the
 #     solver) and Solver/Format (LP files)
@@ -62,6 +63,7 @@ add_subdirectory(Polycube)
 add_subdirectory(Layout)
 add_subdirectory(Candidates)
 add_subdirectory(Map)
+add_subdirectory(Volume)
 add_subdirectory(Solver/Model)
 add_subdirectory(Solver/Engine)
 add_subdirectory(Solver/Search)
@@ -70,4 +72,4 @@ add_subdirectory(Alignment)
 
 add_library(PolycubeBase INTERFACE)
 target_link_libraries(PolycubeBase INTERFACE PolycubeBase::Alignment PolycubeBase::Layout PolycubeBase::SolverFormat
-  PolycubeBase::Map)
+  PolycubeBase::Map PolycubeBase::Volume)

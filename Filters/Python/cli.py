@@ -124,7 +124,16 @@ def add_run_options(p, single_model=True):
                             "other positions): also write the layout on it (quadmesh_on_original.obj, "
                             "after_original.png)")
     p.add_argument("--no-hex", action="store_true",
-                   help="skip the hex mesh (hexmesh.vtu, hexmesh.mesh) and the hex block counts")
+                   help="skip the hex meshes (hexmesh.vtu, hexmesh.mesh and, with a model, hexmesh_on_original.*) "
+                        "and the hex block counts")
+    p.add_argument("--hex-resolution", type=int, default=d.hex_resolution, metavar="N",
+                   help="hexahedra along the output polycube's longest side (default: one per grid cell)")
+    p.add_argument("--no-padding", action="store_true",
+                   help="the hex mesh of the model without its padding layer (a hexahedron with two faces on a "
+                        "smooth part of the surface is then flattened)")
+    p.add_argument("--fixed-hex-boundary", action="store_true",
+                   help="the hex mesh of the model: every boundary point where the surface map puts it (by default "
+                        "those off the model's sharp features slide on it while the inside is untangled)")
     if single_model:
         p.add_argument("--save-models", metavar="DIR",
                        help="(thesis) write each step's model as an LP file into DIR, with the solver's start "
@@ -137,6 +146,9 @@ def check_usage(p, args):
     """Every mistake in the command itself, before any work (argparse's error: exit status 2)."""
     if not args.input:
         p.error("no INPUT given and no bundled default")
+    if getattr(args, "hex_resolution", 0) < 0:
+        p.error("--hex-resolution must be >= 0 (hexahedra along the longest side; 0: one per grid cell), not %d"
+                % args.hex_resolution)
     if args.original and args.count_only:
         p.error("--original carries the optimised layout to the model; --count-only does not optimise")
     check_run_options(p, args)
@@ -206,6 +218,8 @@ def parameters_of(args):
                                node_limit=given(args.node_limit, d.node_limit),
                                keep_fewer_patches=not args.keep_optimized, voxelize=args.voxelize,
                                plane_jitter=args.plane_jitter, seed=args.seed, hex=not args.no_hex,
+                               hex_resolution=args.hex_resolution, padding=not args.no_padding,
+                               slide_boundary=not args.fixed_hex_boundary,
                                fidelity=args.fidelity, compactness=args.compactness,
                                search_compactness=not args.fixed_compactness)
 

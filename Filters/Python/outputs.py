@@ -47,6 +47,9 @@ def write_outputs(result, folder, pictures=True, log=print):
         io.write_vtp(result.quadmesh_on_original, out("quadmesh_on_original.vtp"))
         io.write_obj(result.quadmesh_on_original, out("quadmesh_on_original.obj"))
         io.write_vtp(result.separatrices_on_original, out("separatrices_on_original.vtp"))
+    if result.hexmesh_on_original is not None:
+        io.write_vtu(result.hexmesh_on_original, out("hexmesh_on_original.vtu"))
+        io.write_medit(result.hexmesh_on_original, out("hexmesh_on_original.mesh"))
     if pictures:
         _pictures(result, out, input_quads)
     _write_reports(result.report, out, reporting.report_markdown(result.report))
@@ -89,5 +92,8 @@ def _pictures(result, out, input_quads):
             render_vtp_in_subprocess(out("quadmesh_on_original.vtp"), names.PatchColor, out("after_original.png"),
                                      bounds=bounds if inside else list(model),
                                      lines_vtp=out("separatrices_on_original.vtp"))
+        if result.hexmesh_on_original is not None:  # the model's hexahedra, shrunk each about its centre
+            render_vtp_in_subprocess(out("hexmesh_on_original.vtu"), names.BlockColor, out("after_hex_original.png"),
+                                     bounds=list(result.hexmesh_on_original.GetBounds()), shrink=HEX_PICTURE_SHRINK)
     except (RuntimeError, OSError) as e:
         raise OutputError("%s (use --no-pictures to skip the pictures)" % e)

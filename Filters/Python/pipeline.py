@@ -64,6 +64,10 @@ class Parameters:
     plane_jitter: float = _default("vtkVoxelPolycube", "PlaneJitter")  # with voxelize: voxels
     seed: int = _default("vtkVoxelPolycube", "RandomSeed")  # with voxelize: of the plane offsets
     hex: bool = True  # the output's hex mesh and the hex blocks before and after (vtkHexGrid)
+    hex_resolution: int = _default("vtkHexGrid", "Resolution")  # hexahedra along the longest side, 0: the grid's
+    # the hex mesh carried into the model (vtkHexTransfer), whenever there is a model (a map or --original)
+    padding: bool = _default("vtkHexTransfer", "Padding")
+    slide_boundary: bool = _default("vtkHexTransfer", "SlideBoundary")
     # An input that is not a polycube (a cell normal off every axis) is mapped first (vtkPolycubeMap) and the
     # layout carried back onto it; False: never (the input must be a polycube)
     map: bool = True
@@ -96,6 +100,7 @@ class RunResult:
     hex_singular_edges: Any = None
     hex_blocks: Any = None
     quadmesh_on_original: Any = None  # the layout carried to --original or the mapped mesh (LayoutTransfer)
+    hexmesh_on_original: Any = None   # the hex mesh carried into it (HexTransfer); None when it failed or --no-hex
     separatrices_on_original: Any = None
     map_polycube: Any = None  # with a polycube map: its polycube (vtkPolycubeMap port 0) and model (port 1)
     map_model: Any = None
@@ -201,8 +206,12 @@ class _Run:
         hexes = self.hex_layouts(stages, report) if self.params.hex else None
         if self.map is not None:  # the layout on the user's own mesh: the map's model
             transfer = self.on_original(input_path, self.map, stages, report, model_port=1)
+            model_port = (self.map, 1)
         else:
             transfer = self.on_original(original, model, stages, report) if model is not None else None
+            model_port = (model, 0) if model is not None else None
+        hex_transfer = self.hex_on_original(model_port, hexes, stages, report) \
+            if hexes is not None and model_port is not None else None
         report["total_time_s"] = sum(self.timings.values())
         extract, voronoi, dummies, solve, layout = (stages[s] for s in chain.STAGE_NAMES)
         return RunResult(
@@ -215,8 +224,9 @@ class _Run:
             hex_blocks=hexes and hexes.GetOutputDataObject(2),
             quadmesh_on_original=transfer and transfer.GetOutput(0),
             separatrices_on_original=transfer and transfer.GetOutput(1),
+            hexmesh_on_original=hex_transfer and hex_transfer.GetOutputDataObject(0),
             map_polycube=self.map and self.map.GetOutput(0), map_model=self.map and self.map.GetOutput(1),
-            keep=(source, self.mesh, input_layout, stages, watcher, transfer))
+            keep=(source, self.mesh, input_layout, stages, watcher, transfer, hex_transfer))
 
     def count(self, input_path):
         source = self.polycube_source(input_path)
@@ -425,6 +435,29 @@ class _Run:
             report["hex_cells"], reporting.or_dash(report["input_hex_blocks"]), report["output_hex_blocks"],
             self.timings["hex"]))
         return hexes
+
+    def hex_on_original(self, model_port, hexes, stages, report):
+        """The output's hex mesh carried into the model (vtkHexTransfer); adds report.json's `original_hex_*`.
+        A model it cannot do (a hexahedron stays inverted) is reported, not fatal: the other outputs stand."""
+        transfer = F.vtkHexTransfer()
+        transfer.SetInputConnection(hexes.GetOutputPort(0))
+        transfer.SetModelConnection(model_port[0].GetOutputPort(model_port[1]))
+        transfer.SetPolycubeSurfaceConnection(stages["PolycubeExtract"].GetOutputPort(1))
+        transfer.SetPadding(self.params.padding)
+        transfer.SetSlideBoundary(self.params.slide_boundary)
+        transfer._model = model_port[0]  # keep the model's source alive
+        self.log("hex on the original: carrying %d hexahedra into the model%s..." % (
+            report["hex_cells"], " with a padding layer" if self.params.padding else ""))
+        try:
+            self.timings["original_hex"] = update(transfer, "HexTransfer", self.log)
+        except PipelineError as e:
+            self.timings["original_hex"] = 0.0
+            report.update(reporting.original_hex_report(None, 0.0, str(e)))
+            self.log("hex on the original: none (%s)" % e)
+            return None
+        report.update(reporting.original_hex_report(transfer.GetOutputDataObject(0), self.timings["original_hex"]))
+        self.log(reporting.original_hex_summary(report))
+        return transfer
 
     def read_original(self, original, extract):
         """The model, read before the optimisation so that one of another connectivity fails at once."""

@@ -150,6 +150,39 @@ def original_report(original, mapped):
             "original_unlocated_points": field(mapped, names.ModelUnlocatedPoints)}
 
 
+def original_hex_report(hexes, seconds, error=None):
+    """report.json's keys of the hex mesh carried into the model (HexTransfer's output; None with `error`)."""
+    if hexes is None:
+        return {"original_hex_cells": None, "original_hex_blocks": None, "original_hex_min_scaled_jacobian": None,
+                "original_hex_mean_scaled_jacobian": None, "original_hex_inverted": None,
+                "original_hex": {"error": error, "time_s": seconds}}
+    value = lambda name: field(hexes, name)  # noqa: E731
+    return {"original_hex_cells": value(names.NumberOfHexahedra),
+            "original_hex_blocks": value(names.NumberOfBlocks),
+            "original_hex_min_scaled_jacobian": value(names.MinScaledJacobian),
+            "original_hex_mean_scaled_jacobian": value(names.MeanScaledJacobian),
+            "original_hex_inverted": value(names.InvertedHexahedra),
+            "original_hex": {"error": None, "padding_hexahedra": value(names.PaddingHexahedra),
+                             "sliding_points": value(names.SlidingPoints),
+                             "untangle_rounds": value(names.UntangleRounds),
+                             "harmonic": {"min_scaled_jacobian": value(names.HarmonicMinScaledJacobian),
+                                          "mean_scaled_jacobian": value(names.HarmonicMeanScaledJacobian),
+                                          "inverted": value(names.HarmonicInvertedHexahedra)},
+                             "model_volume": value(names.ModelVolume), "hex_volume": value(names.HexMeshVolume),
+                             "time_s": seconds}}
+
+
+def original_hex_summary(report):
+    """The hex mesh on the model in one line (the command line prints it)."""
+    h = report["original_hex"]
+    return ("hex on the original: %d hexahedra (%d padding), %d blocks; scaled Jacobian min %.3f, mean %.3f, %d "
+            "inverted (after the harmonic extension: min %.3f, %d inverted); volume %.4g of the model's %.4g (%.3f s)"
+            % (report["original_hex_cells"], h["padding_hexahedra"], report["original_hex_blocks"],
+               report["original_hex_min_scaled_jacobian"], report["original_hex_mean_scaled_jacobian"],
+               report["original_hex_inverted"], h["harmonic"]["min_scaled_jacobian"], h["harmonic"]["inverted"],
+               h["hex_volume"], h["model_volume"], h["time_s"]))
+
+
 def _distance(report):
     return "moved %.4g (%.2f%% of the diagonal)" % (report["hausdorff"], report["hausdorff_percent"])
 
@@ -231,7 +264,7 @@ def report_markdown(report):
               "", "Distance of the output from the input polycube (symmetric Hausdorff): %.6g world units, %.3f%% of "
               "its bounding-box diagonal (the Thesis method has no distance bound)." % (report["hausdorff"],
                                                                                       report["hausdorff_percent"]),
-              ] + _hex_markdown(report) + _original_markdown(report) + [
+              ] + _hex_markdown(report) + _original_markdown(report) + _original_hex_markdown(report) + [
               "", "\"# quantized quad\" is the quantization-only reference (alpha = 1, beta = 0 from the start, same "
               "grid and constraints): how much of the reduction rounding alone gives."]
     if report.get("output_source") == "quantized":
@@ -259,7 +292,7 @@ def _planes_markdown(report):
               "", "Corners %d, edges %d, faces %d, genus %d; %d candidate plane pairs, %d dummy edges and plane "
               "guards. Result valid: %s." % (report["corners"], report["edges"], report["faces"], report["genus"],
                                              report["pairs"], report["dummies"], "yes" if report["valid"] else "no")]
-    lines += _hex_markdown(report) + _original_markdown(report)
+    lines += _hex_markdown(report) + _original_markdown(report) + _original_hex_markdown(report)
     return "\n".join(lines) + "\n"
 
 
@@ -278,6 +311,23 @@ def _original_markdown(report):
         return []
     return ["", "On the original model `%s` (`quadmesh_on_original.obj`): %d patches, %d singular vertices, as on "
             "the polycube." % (report["original"], report["original_patches"], report["original_singular_vertices"])]
+
+
+def _original_hex_markdown(report):
+    hexes = report.get("original_hex")
+    if hexes is None:
+        return []
+    if hexes["error"] is not None:
+        return ["", "No hex mesh of the model: %s" % hexes["error"]]
+    return ["", "Hex mesh of the model (`hexmesh_on_original.vtu`, `hexmesh_on_original.mesh`): %d hexahedra (%d in "
+            "the padding layer), %d blocks; scaled Jacobian min %.3f, mean %.3f, %d inverted (after the harmonic "
+            "extension, before untangling: min %.3f, mean %.3f, %d inverted; %d rounds, %d boundary points slid); "
+            "volume %.6g, the model's %.6g." % (
+                report["original_hex_cells"], hexes["padding_hexahedra"], report["original_hex_blocks"],
+                report["original_hex_min_scaled_jacobian"], report["original_hex_mean_scaled_jacobian"],
+                report["original_hex_inverted"], hexes["harmonic"]["min_scaled_jacobian"],
+                hexes["harmonic"]["mean_scaled_jacobian"], hexes["harmonic"]["inverted"], hexes["untangle_rounds"],
+                hexes["sliding_points"], hexes["hex_volume"], hexes["model_volume"])]
 
 
 def _hex_markdown(report):

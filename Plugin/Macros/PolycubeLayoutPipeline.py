@@ -4,7 +4,8 @@ Load it from the GUI (Macros > Import new macro..., or paste into View > Python 
 plugin; select a polycube surface (or a VoxelPolycube output), or an ordinary closed triangle mesh, and run
 it: a mesh is mapped to a polycube first (PolycubeMap) and the layout is carried back onto it. To see the layout on the model the
 polycube was made from (a polycube map: same vertices and cells), select the polycube, Ctrl-click the model,
-then run it: LayoutTransfer carries the layout to the model. Works in pvpython/pvbatch too:
+then run it: LayoutTransfer carries the layout to the model, and HexTransfer ("HexOnModel", made when you
+click its eye) the hex mesh into it. Works in pvpython/pvbatch too:
     from paraview.simple import *; exec(open("Plugin/Macros/PolycubeLayoutPipeline.py").read())
 """
 from paraview import simple
@@ -49,6 +50,10 @@ def build_polycube_layout_pipeline(source=None, max_distance=None, max_distance_
     if original is not None:
         transfer = simple.LayoutTransfer(registrationName="LayoutOnModel", Input=layout, Model=original,
                                          PolycubeSurface=OutputPort(extract, 1))
+        # The hex mesh of the model: in the pipeline browser, not shown (it takes seconds to minutes; click
+        # its eye to make it).
+        simple.HexTransfer(registrationName="HexOnModel", Input=hexes, Model=original,
+                           PolycubeSurface=OutputPort(extract, 1))
     SetActiveSource(layout)
     if not show:
         return layout

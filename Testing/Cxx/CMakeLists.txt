@@ -21,7 +21,8 @@ add_executable(PolycubeBaseTests
   TestChartLabeling.cxx
   TestCellSplitting.cxx
   TestLabelingRepairs.cxx
-  TestParallelFor.cxx)
+  TestParallelFor.cxx
+  TestHexOnModel.cxx)
 target_link_libraries(PolycubeBaseTests PRIVATE PolycubeBase GTest::gtest GTest::gtest_main)
 target_compile_definitions(PolycubeBaseTests PRIVATE
   POLYCUBE_DATA_DIR="${POLYCUBE_DATA_DIR}"

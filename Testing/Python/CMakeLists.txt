@@ -39,6 +39,7 @@ polycube_python_test(parameters test_parameters.py INTERPRETERS "${POLYCUBE_SYST
 polycube_python_test(install test_install.py INTERPRETERS "${POLYCUBE_SYSTEM_PYTHON}" LABELS "install")
 polycube_python_test(quad_grid test_quad_grid.py INTERPRETERS "${POLYCUBE_SYSTEM_PYTHON}")
 polycube_python_test(layout_transfer test_layout_transfer.py INTERPRETERS "${POLYCUBE_SYSTEM_PYTHON}")
+polycube_python_test(hex_transfer test_hex_transfer.py INTERPRETERS "${POLYCUBE_SYSTEM_PYTHON}")
 polycube_python_test(hex_grid test_hex_grid.py INTERPRETERS "${POLYCUBE_SYSTEM_PYTHON}" "${POLYCUBE_PVPYTHON}")
 polycube_python_test(counts test_counts.py INTERPRETERS "${POLYCUBE_SYSTEM_PYTHON}" LABELS "counts")
 polycube_python_test(image.bunny_layout test_image_bunny_layout.py

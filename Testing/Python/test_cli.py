@@ -274,6 +274,50 @@ class CommandLineTest(unittest.TestCase):
             self.assertEqual(r.returncode, 1)
             self.assertIn("is not a polycube", r.stderr)
 
+    def test_the_hex_mesh_of_the_model(self):
+        # A polycube map made elsewhere (Data/maps: a smooth warp of the polycube as the model): the output's
+        # hex mesh carried into the model, with its files, picture, report keys and log line; --no-hex none.
+        polycube, model = (data(os.path.join("maps", "eight_%s.obj" % kind)) for kind in ("polycube", "model"))
+        with tempfile.TemporaryDirectory() as tmp:
+            out = os.path.join(tmp, "out")
+            r = run(polycube, "--original", model, "-o", out, "--hex-resolution", "24")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertIn("hex on the original: carrying", r.stdout)
+            with open(os.path.join(out, "report.json")) as f:
+                report = json.load(f)
+            self.assertEqual(report["original_hex_inverted"], 0)
+            self.assertGreater(report["original_hex_min_scaled_jacobian"], 0.0)
+            self.assertGreaterEqual(report["original_hex_mean_scaled_jacobian"],
+                                    report["original_hex_min_scaled_jacobian"])
+            self.assertEqual(report["original_hex_blocks"], report["output_hex_blocks"])
+            hexes = report["original_hex"]
+            self.assertIsNone(hexes["error"])
+            self.assertEqual(report["original_hex_cells"], report["hex_cells"] + hexes["padding_hexahedra"])
+            self.assertGreater(report["original_hex_min_scaled_jacobian"], hexes["harmonic"]["min_scaled_jacobian"])
+            self.assertAlmostEqual(hexes["hex_volume"] / hexes["model_volume"], 1.0, delta=0.02)
+            for name in ("hexmesh_on_original.vtu", "hexmesh_on_original.mesh", "after_hex_original.png"):
+                self.assertGreater(os.path.getsize(os.path.join(out, name)), 0, name)
+            with open(os.path.join(out, "hexmesh_on_original.mesh")) as f:
+                text = f.read().split()
+            self.assertEqual(int(text[text.index("Hexahedra") + 1]), report["original_hex_cells"])
+            with open(os.path.join(out, "report.md")) as f:
+                self.assertIn("Hex mesh of the model (`hexmesh_on_original.vtu`", f.read())
+            # A coarser mesh at --hex-resolution 12, and none with --no-hex.
+            r = run(polycube, "--original", model, "-o", os.path.join(tmp, "coarse"), "--hex-resolution", "12",
+                    "--no-pictures", "--no-padding")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            with open(os.path.join(tmp, "coarse", "report.json")) as f:
+                coarse = json.load(f)
+            self.assertLess(coarse["hex_cells"], report["hex_cells"])
+            self.assertEqual(coarse["original_hex"]["padding_hexahedra"], 0)
+            self.assertEqual(coarse["original_hex_cells"], coarse["hex_cells"])
+            r = run(polycube, "--original", model, "-o", os.path.join(tmp, "none"), "--no-pictures", "--no-hex")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertFalse(any(n.startswith("hexmesh") for n in os.listdir(os.path.join(tmp, "none"))))
+            r = run(polycube, "-o", os.path.join(tmp, "bad"), "--hex-resolution", "-3")
+            self.assertEqual(r.returncode, 2)
+            self.assertIn("--hex-resolution must be >= 0", r.stderr)
+
     def test_count_only(self):
         with tempfile.TemporaryDirectory() as tmp:
             out = os.path.join(tmp, "out")

@@ -130,6 +130,15 @@ class PluginTest(unittest.TestCase):
         on_model.UpdatePipeline()
         self.assertEqual(servermanager.Fetch(on_model, idx=0).GetFieldData().GetArray("NumberOfPatches").GetValue(0),
                          expected)
+        # The hex mesh of the model, as the GUI makes it: HexTransfer on HexGrid, and the macro's HexOnModel.
+        hexes = HexTransfer(Input=HexGrid(Input=layout.Input), Model=model,
+                            PolycubeSurface=servermanager.OutputPort(extract, 1))
+        hexes.UpdatePipeline()
+        on_model_hexes = servermanager.Fetch(hexes, idx=0)
+        self.assertGreater(on_model_hexes.GetNumberOfCells(), 1000)
+        self.assertEqual(on_model_hexes.GetFieldData().GetArray("InvertedHexahedra").GetValue(0), 0)
+        self.assertIsNotNone(on_model_hexes.GetCellData().GetArray("ScaledJacobian"))
+        self.assertEqual(simple.FindSource("HexOnModel").GetXMLName(), "HexTransfer")
 
     def test_macro_builds_the_pipeline_on_the_active_source(self):
         macro = os.path.join(os.path.dirname(PLUGIN_FILE_SOURCE), "Macros", "PolycubeLayoutPipeline.py")

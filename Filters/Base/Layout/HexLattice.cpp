@@ -1,9 +1,12 @@
 #include "Layout/HexLattice.h"
 
 #include "Common/Error.h"
+#include "Layout/QuadMesh.h"
 #include "Polycube/FaceRows.h"
 
 #include <algorithm>
+#include <cmath>
+#include <map>
 
 namespace polycube
 {
@@ -17,15 +20,34 @@ double CellsOf(const PolycubeLattice& lattice)
 }
 } // namespace
 
-double HexLatticeCells(const Polycube& pc, GridMode mode)
+double CellSizeForResolution(const Polycube& pc, int resolution)
 {
-  return CellsOf(MakeLattice(pc, mode));
+  CheckParameter("Resolution", resolution, HexLatticeRange::resolution);
+  if (resolution == 0 || pc.corners.empty())
+    return 1.0;
+  double longest = 0.0;
+  for (int a = 0; a < 3; ++a)
+  {
+    double low = INFINITY, high = -INFINITY;
+    for (const auto& c : pc.corners)
+    {
+      low = std::min(low, c.position[a]);
+      high = std::max(high, c.position[a]);
+    }
+    longest = std::max(longest, high - low);
+  }
+  return longest > 0 ? longest / resolution : 1.0;
 }
 
-HexLattice BuildHexLattice(const Polycube& pc, GridMode mode)
+double HexLatticeCells(const Polycube& pc, GridMode mode, double cellSize)
+{
+  return CellsOf(MakeLattice(pc, mode, cellSize));
+}
+
+HexLattice BuildHexLattice(const Polycube& pc, GridMode mode, double cellSize)
 {
   HexLattice mesh;
-  mesh.lattice = MakeLattice(pc, mode);
+  mesh.lattice = MakeLattice(pc, mode, cellSize);
   const auto& size = mesh.lattice.size;
   const double cells = CellsOf(mesh.lattice);
   if (cells > static_cast<double>(kMaxHexLatticeCells))
@@ -97,6 +119,24 @@ HexahedralMesh Hexahedra(const HexLattice& mesh, const std::vector<int32_t>* blo
     out.references.push_back(blockOfCell ? (*blockOfCell)[c] + 1 : 1);
   });
   return out;
+}
+
+std::vector<int> HexPointFaces(const Polycube& pc, const HexLattice& mesh, const HexahedralMesh& hexahedra)
+{
+  // Both meshes take their points from the lattice (PolycubeLattice::Point): equal positions, bit for bit.
+  const QuadMesh quads = BuildQuadMesh(pc, mesh.lattice);
+  std::map<Vec3, int> faceAt;
+  for (size_t q = 0; q < quads.quads.size(); ++q)
+    for (int p : quads.quads[q])
+      faceAt.emplace(quads.points[p], quads.quadFace[q]);
+  std::vector<int> faces(hexahedra.points.size(), -1);
+  for (size_t p = 0; p < hexahedra.points.size(); ++p)
+  {
+    const auto it = faceAt.find(hexahedra.points[p]);
+    if (it != faceAt.end())
+      faces[p] = it->second;
+  }
+  return faces;
 }
 
 } // namespace polycube

@@ -3,8 +3,10 @@
 // hexahedra themselves, with their points, are a HexahedralMesh (Mesh/HexahedralMesh.h, Hexahedra below).
 #pragma once
 
+#include "Common/ParameterRange.h"
 #include "Layout/Lattice.h"
 #include "Mesh/HexahedralMesh.h"
+#include "Polycube/GridMapping.h"
 
 #include <cstdint>
 #include <vector>
@@ -44,6 +46,15 @@ struct HexLattice
   }
 };
 
+// HexGrid's Resolution: hexahedra along the polycube's longest side (Graded; 0: one per grid unit).
+namespace HexLatticeRange
+{
+constexpr ParameterRange resolution{ 0, kMaxGridResolution };
+}
+
+// Graded's largest cell for `resolution` hexahedra along the polycube's longest side (1, the unit grid's, for 0).
+double CellSizeForResolution(const Polycube& polycube, int resolution);
+
 // The lattice cells at most this many (about 1.3 GB of hex mesh and layout work at most).
 constexpr int64_t kMaxHexLatticeCells = int64_t(1) << 28;
 
@@ -51,13 +62,18 @@ constexpr int64_t kMaxHexLatticeCells = int64_t(1) << 28;
 // before them, each crossing entering at a -x face and leaving at a +x face. Throws InputError when the
 // lattice has more than kMaxHexLatticeCells cells (naming the mode that is coarser) or when the faces do not
 // bound a solid (an invalid polycube).
-HexLattice BuildHexLattice(const Polycube& polycube, GridMode mode);
+// `cellSize`: MakeLattice's (Graded: the largest cell).
+HexLattice BuildHexLattice(const Polycube& polycube, GridMode mode, double cellSize = 1.0);
 
 // The number of lattice cells BuildHexLattice would classify (a double: it can be past any integer type).
-double HexLatticeCells(const Polycube& polycube, GridMode mode);
+double HexLatticeCells(const Polycube& polycube, GridMode mode, double cellSize = 1.0);
 
 // The hexahedra (in lattice-cell order) with the lattice points they use, in the polycube's space; each
 // hexahedron's reference is blockOfCell + 1 when given (per lattice cell), else 1.
 HexahedralMesh Hexahedra(const HexLattice& mesh, const std::vector<int32_t>* blockOfCell = nullptr);
+
+// Per point of `hexahedra` (Hexahedra of `mesh`, the lattice of `polycube`): the polycube face of its first quad
+// in the quad mesh on the same lattice (BuildQuadMesh), as vtkQuadGrid gives its points; -1 inside.
+std::vector<int> HexPointFaces(const Polycube& polycube, const HexLattice& mesh, const HexahedralMesh& hexahedra);
 
 } // namespace polycube

@@ -55,14 +55,16 @@ PolycubeLattice UnitLattice(const Polycube& pc)
 
 } // namespace
 
-PolycubeLattice MakeLattice(const Polycube& pc, GridMode mode)
+PolycubeLattice MakeLattice(const Polycube& pc, GridMode mode, double cellSize)
 {
   if (pc.corners.empty() || pc.faces.empty())
     throw InputError("the polycube has no corners or faces");
+  if (!(cellSize > 0) || !std::isfinite(cellSize))
+    throw InputError(Message("the largest lattice cell must be a positive size, not ", cellSize));
   if (mode == GridMode::UnitGrid)
     return UnitLattice(pc);
   // CornerPlanes: one cell per interval between neighbouring planes; Graded: an interval of length L gets
-  // ceil(L) equal cells (so an integer interval of n units gets n cells).
+  // ceil(L / cellSize) equal cells (so, cellSize 1, an integer interval of n units gets n cells).
   const PlaneRanks ranks = RankPlanes(pc); // also checks that the loops are planar and axis-aligned
   PolycubeLattice lattice;
   std::vector<int64_t> planeLine[3]; // per axis: the grid line of each plane
@@ -72,7 +74,7 @@ PolycubeLattice MakeLattice(const Polycube& pc, GridMode mode)
     planeLine[a].assign(p.size(), 0);
     for (size_t r = 1; r < p.size(); ++r)
     {
-      const double cells = mode == GridMode::Graded ? std::ceil(p[r] - p[r - 1]) : 1.0;
+      const double cells = mode == GridMode::Graded ? std::ceil((p[r] - p[r - 1]) / cellSize) : 1.0;
       if (!(cells <= static_cast<double>(kMaxGridIndex)))
         CheckSize(a, kMaxGridIndex + 1);
       planeLine[a][r] = planeLine[a][r - 1] + std::max<int64_t>(1, static_cast<int64_t>(cells));

@@ -40,6 +40,7 @@ struct PolycubeLattice
 
 // Throws InputError when UnitGrid is asked of a polycube with non-integer corners, when a loop is not
 // axis-aligned or a corner is off its face's plane, or when the grid would exceed 2^21 - 1 lines per axis.
-PolycubeLattice MakeLattice(const Polycube& polycube, GridMode mode);
+// `cellSize` (Graded only): the largest cell, in the polycube's units (1: the unit grid's).
+PolycubeLattice MakeLattice(const Polycube& polycube, GridMode mode, double cellSize = 1.0);
 
 } // namespace polycube

@@ -86,4 +86,9 @@ QuadMesh BuildQuadMesh(const Polycube& pc, GridMode mode)
   return UnitSquares(pc, MakeLattice(pc, mode));
 }
 
+QuadMesh BuildQuadMesh(const Polycube& pc, const PolycubeLattice& lattice)
+{
+  return UnitSquares(pc, lattice);
+}
+
 } // namespace polycube

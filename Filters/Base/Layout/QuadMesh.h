@@ -21,5 +21,7 @@ struct QuadMesh
 // asked of a polycube with non-integer corners, when a face loop is not axis-aligned, or when the result is
 // not a closed, welded quad surface (an invalid polycube).
 QuadMesh BuildQuadMesh(const Polycube& polycube, GridMode mode);
+// The same on a lattice made for the polycube (MakeLattice).
+QuadMesh BuildQuadMesh(const Polycube& polycube, const PolycubeLattice& lattice);
 
 } // namespace polycube

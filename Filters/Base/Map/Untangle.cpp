@@ -1,5 +1,6 @@
 #include "Map/Untangle.h"
 
+#include "Common/Lbfgs.h"
 #include "Map/PolycubeDeformation.h"
 
 #include <algorithm>
@@ -135,7 +136,6 @@ namespace
 constexpr double kAreaWeight = 1.0 / 128.0; // theta: the paper's balance of shape against area
 constexpr int kFoldoverRounds = 100;
 constexpr int kLbfgsIterations = 60;
-constexpr int kLbfgsMemory = 8;
 
 // One triangle of the problem: its points' unknowns (-1: fixed) and its reference shape's inverse.
 struct FoldoverTriangle
@@ -222,97 +222,6 @@ struct FoldoverProblem
   }
 };
 
-double DotProduct(const std::vector<double>& a, const std::vector<double>& b)
-{
-  double s = 0.0;
-  for (size_t i = 0; i < a.size(); ++i)
-    s += a[i] * b[i];
-  return s;
-}
-
-// L-BFGS with a backtracking (Armijo) line search, `iterations` at most.
-void MinimizeLbfgs(const FoldoverProblem& problem, std::vector<double>& x, int iterations)
-{
-  const size_t n = x.size();
-  std::vector<double> g(n), direction(n), trial(n), trialGradient(n);
-  std::vector<std::vector<double>> sHistory, yHistory;
-  std::vector<double> rho;
-  double energy = problem.Energy(x, &g);
-  for (int it = 0; it < iterations; ++it)
-  {
-    direction = g;
-    std::vector<double> alpha(sHistory.size());
-    for (int i = static_cast<int>(sHistory.size()) - 1; i >= 0; --i)
-    {
-      alpha[i] = rho[i] * DotProduct(sHistory[i], direction);
-      for (size_t k = 0; k < n; ++k)
-        direction[k] -= alpha[i] * yHistory[i][k];
-    }
-    if (!sHistory.empty())
-    {
-      const double scale = DotProduct(sHistory.back(), yHistory.back()) / DotProduct(yHistory.back(), yHistory.back());
-      for (double& d : direction)
-        d *= scale;
-    }
-    for (size_t i = 0; i < sHistory.size(); ++i)
-    {
-      const double beta = rho[i] * DotProduct(yHistory[i], direction);
-      for (size_t k = 0; k < n; ++k)
-        direction[k] += (alpha[i] - beta) * sHistory[i][k];
-    }
-    for (double& d : direction)
-      d = -d;
-    double slope = DotProduct(direction, g);
-    if (!(slope < 0))
-    {
-      direction = g;
-      for (double& d : direction)
-        d = -d;
-      slope = -DotProduct(g, g);
-      sHistory.clear();
-      yHistory.clear();
-      rho.clear();
-    }
-    if (slope > -1e-30)
-      return;
-    double step = 1.0, trialEnergy = 0.0;
-    bool accepted = false;
-    for (int k = 0; k < 40 && !accepted; ++k, step *= 0.5)
-    {
-      for (size_t i = 0; i < n; ++i)
-        trial[i] = x[i] + step * direction[i];
-      trialEnergy = problem.Energy(trial, &trialGradient);
-      accepted = trialEnergy <= energy + 1e-4 * step * slope;
-    }
-    if (!accepted)
-      return;
-    std::vector<double> s(n), y(n);
-    for (size_t i = 0; i < n; ++i)
-    {
-      s[i] = trial[i] - x[i];
-      y[i] = trialGradient[i] - g[i];
-    }
-    const double sy = DotProduct(s, y);
-    if (sy > 1e-300)
-    {
-      if (static_cast<int>(sHistory.size()) == kLbfgsMemory)
-      {
-        sHistory.erase(sHistory.begin());
-        yHistory.erase(yHistory.begin());
-        rho.erase(rho.begin());
-      }
-      sHistory.push_back(s);
-      yHistory.push_back(y);
-      rho.push_back(1.0 / sy);
-    }
-    const double change = energy - trialEnergy;
-    x.swap(trial);
-    g.swap(trialGradient);
-    energy = trialEnergy;
-    if (change <= 1e-12 * std::abs(energy))
-      return;
-  }
-}
 } // namespace
 
 std::vector<int> UntangleChartsFoldoverFree(SurfaceMesh& polycube, const std::vector<int>& labels,
@@ -386,18 +295,15 @@ std::vector<int> UntangleChartsFoldoverFree(SurfaceMesh& polycube, const std::ve
       ft.weight = 0.5 * det;
       problem.triangles.push_back(ft);
     }
-    // Garanzha et al.'s schedule for eps.
     double least = problem.MinDet(x);
-    problem.eps = least > 0 ? 1e-10 : std::sqrt(1e-12 + 0.04 * least * least);
+    problem.eps = FirstFoldoverEps(least);
     for (int round = 0; round < kFoldoverRounds; ++round)
     {
       const double before = problem.Energy(x, nullptr);
       MinimizeLbfgs(problem, x, kLbfgsIterations);
       const double after = problem.Energy(x, nullptr);
       least = problem.MinDet(x);
-      const double sigma = std::max(1.0 - after / before, 0.1);
-      const double mu = (1.0 - sigma) * 0.5 * (least + std::sqrt(problem.eps * problem.eps + least * least));
-      problem.eps = least < mu ? 2.0 * std::sqrt(mu * (mu - least)) : 1e-10;
+      problem.eps = NextFoldoverEps(problem.eps, before, after, least);
       if (least > 0 && std::abs(before - after) <= 1e-5 * std::abs(after))
         break;
     }

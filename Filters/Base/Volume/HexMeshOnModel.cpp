@@ -1,0 +1,128 @@
+#include "Volume/HexMeshOnModel.h"
+
+#include "Common/Error.h"
+#include "Volume/HexPadding.h"
+#include "Volume/HexUntangle.h"
+#include "Volume/ModelSurface.h"
+
+#include <cmath>
+#include <memory>
+#include <cstdio>
+#include <cstdlib>
+
+namespace polycube
+{
+
+double EnclosedVolume(const std::vector<Vec3>& points, const std::vector<std::vector<int>>& polygons)
+{
+  double six = 0.0;
+  for (const auto& poly : polygons)
+    for (size_t k = 1; k + 1 < poly.size(); ++k)
+      six += Dot(points[poly[0]], Cross(points[poly[k]], points[poly[k + 1]]));
+  return six / 6.0;
+}
+
+namespace
+{
+std::vector<std::vector<int>> QuadPolygons(const HexahedralMesh& mesh)
+{
+  std::vector<std::vector<int>> polygons;
+  for (const auto& q : BoundaryQuads(mesh))
+    polygons.push_back({ q.points[0], q.points[1], q.points[2], q.points[3] });
+  return polygons;
+}
+} // namespace
+
+HexOnModel CarryHexMeshToModel(const HexahedralMesh& polycubeSpace, const std::vector<Vec3>& boundaryOnModel,
+  const SurfaceMesh& model, const HexOnModelOptions& options)
+{
+  if (polycubeSpace.hexahedra.empty())
+    throw InputError("the hex mesh has no hexahedra");
+  if (boundaryOnModel.size() != polycubeSpace.points.size())
+    throw InputError(Message("the hex mesh has ", polycubeSpace.points.size(), " points and ",
+      boundaryOnModel.size(), " places on the model"));
+  CheckParameter("UntangleRounds", options.untangleRounds, HexOnModelRange::untangleRounds);
+  const std::vector<char> boundary = BoundaryPoints(polycubeSpace);
+  for (size_t p = 0; p < boundary.size(); ++p)
+    if (boundary[p] && !(std::isfinite(boundaryOnModel[p][0]) && std::isfinite(boundaryOnModel[p][1]) &&
+                         std::isfinite(boundaryOnModel[p][2])))
+      throw InputError(Message("boundary point ", p, " of the hex mesh has no finite place on the model"));
+
+  HexOnModel result;
+  HexahedralMesh reference;
+  std::vector<char> movable;
+  std::vector<int> originalOf; // per point of `reference`: the boundary point of `polycubeSpace` it stands for
+  if (options.padding)
+  {
+    PaddedHexMesh padded = PadBoundary(polycubeSpace);
+    reference = std::move(padded.mesh);
+    result.paddingHexahedra = static_cast<int>(reference.hexahedra.size() - polycubeSpace.hexahedra.size());
+    result.mesh = reference;
+    movable.assign(reference.points.size(), 1);
+    originalOf.assign(reference.points.size(), -1);
+    for (size_t i = 0; i < padded.copyOf.size(); ++i)
+    {
+      const size_t p = polycubeSpace.points.size() + i;
+      movable[p] = 0;
+      originalOf[p] = padded.copyOf[i];
+      result.mesh.points[p] = boundaryOnModel[padded.copyOf[i]];
+    }
+  }
+  else
+  {
+    reference = polycubeSpace;
+    result.mesh = polycubeSpace;
+    movable.assign(reference.points.size(), 1);
+    originalOf.assign(reference.points.size(), -1);
+    for (size_t p = 0; p < boundary.size(); ++p)
+      if (boundary[p])
+      {
+        movable[p] = 0;
+        originalOf[p] = static_cast<int>(p);
+        result.mesh.points[p] = boundaryOnModel[p];
+      }
+  }
+  HarmonicHexExtension(reference, movable, result.mesh.points);
+  result.harmonic = MeasureHexQuality(result.mesh);
+
+  // The reference's unit in the model: the two volumes the (same) boundary quads enclose.
+  const auto quads = QuadPolygons(reference);
+  const double polycubeVolume = EnclosedVolume(reference.points, quads);
+  const double mappedVolume = EnclosedVolume(result.mesh.points, quads);
+  if (!(polycubeVolume > 0) || !(mappedVolume > 0))
+    throw InputError(Message("the hex mesh's boundary encloses no positive volume (", polycubeVolume,
+      " in the polycube, ", mappedVolume, " on the model): the surface map is turned over"));
+  const double scale = std::cbrt(mappedVolume / polycubeVolume);
+  // Every boundary point slides but those on the model's sharp features.
+  std::unique_ptr<ModelSurface> surface;
+  std::vector<SlidingPoint> sliding;
+  if (options.slideBoundary)
+  {
+    surface = std::make_unique<ModelSurface>(model);
+    for (size_t p = 0; p < reference.points.size(); ++p)
+      if (originalOf[p] >= 0 && !surface->OnFeature(result.mesh.points[p]))
+        sliding.push_back({ static_cast<int>(p) });
+  }
+  result.slidingPoints = static_cast<int>(sliding.size());
+  const UntangleResult untangled =
+    UntangleHexMesh(reference, movable, scale, result.mesh.points, options.untangleRounds, surface.get(), sliding);
+  result.untangleRounds = untangled.rounds;
+  result.quality = MeasureHexQuality(result.mesh);
+  if (result.quality.inverted > 0)
+  {
+    const int worst = result.quality.worstCell;
+    const auto& hex = result.mesh.hexahedra[worst];
+    const Vec3& at = result.mesh.points[hex[0]];
+    throw InputError(Message(result.quality.inverted, " of ", result.mesh.hexahedra.size(),
+      " hexahedra stay inverted in the model after ", result.untangleRounds, " rounds of untangling; the worst, "
+      "hexahedron ", worst, result.mesh.references.empty() ? "" : Message(" (block ",
+      result.mesh.references[worst] - 1, ")"), " near (", at[0], ", ", at[1], ", ", at[2], "), has scaled Jacobian ",
+      result.quality.minimum, options.padding ? "" : " (padding is off: a hexahedron with two faces on a smooth "
+      "part of the surface cannot be unfolded)"));
+  }
+  result.modelVolume = EnclosedVolume(model.points, model.polygons);
+  result.hexVolume = EnclosedVolume(result.mesh.points, QuadPolygons(result.mesh));
+  return result;
+}
+
+} // namespace polycube

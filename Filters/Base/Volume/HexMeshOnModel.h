@@ -1,0 +1,56 @@
+// The hex mesh of the model's own solid (issue 26): the polycube's hex mesh carried into the model. Its boundary
+// points are placed on the model's surface by the surface map (as the quad layout's are, Layout/LayoutTransfer),
+// an optional padding layer is added (Volume/HexPadding), and the inner points are solved for in the model:
+// harmonic, then untangled and shaped by the foldover-free energy against their polycube shapes
+// (Volume/HexUntangle). Blocks (the references) come along. A hexahedron still inverted at the end is an
+// InputError naming it: never a silent result.
+#pragma once
+
+#include "Common/ParameterRange.h"
+#include "Mesh/HexahedralMesh.h"
+#include "Mesh/SurfaceMesh.h"
+#include "Volume/HexQuality.h"
+
+
+#include <vector>
+
+namespace polycube
+{
+
+constexpr int kDefaultUntangleRounds = 100;
+namespace HexOnModelRange
+{
+constexpr ParameterRange untangleRounds{ 0, 10000 };
+}
+
+struct HexOnModelOptions
+{
+  bool padding = true;
+  // Boundary points slide on the model while the inside is untangled, except those on the model's sharp
+  // features (Volume/ModelSurface), which stay where the surface map puts them.
+  bool slideBoundary = true;
+  int untangleRounds = kDefaultUntangleRounds;
+};
+
+struct HexOnModel
+{
+  HexahedralMesh mesh;         // in the model; references as given (padding hexahedra: their neighbour's)
+  HexQuality harmonic;         // the quality after the harmonic extension (before untangling)
+  HexQuality quality;          // at the end
+  int paddingHexahedra = 0;
+  int slidingPoints = 0;       // boundary points that slid on the model (the others are on sharp features)
+  int untangleRounds = 0;
+  double modelVolume = 0;      // enclosed by the model's surface
+  double hexVolume = 0;        // enclosed by the hex mesh's boundary quads (each as two triangles)
+};
+
+// `polycubeSpace`: a hex mesh of a polycube's volume (its boundary on the polycube's faces); `boundaryOnModel`:
+// per point of it, its place on the model (read for the boundary points only, which must be finite);
+// `model`: the model's closed, outward oriented surface (its volume; the boundary slides on it).
+HexOnModel CarryHexMeshToModel(const HexahedralMesh& polycubeSpace, const std::vector<Vec3>& boundaryOnModel,
+  const SurfaceMesh& model, const HexOnModelOptions& options = {});
+
+// The volume a closed, outward oriented surface of triangles (or polygons, fanned) encloses.
+double EnclosedVolume(const std::vector<Vec3>& points, const std::vector<std::vector<int>>& polygons);
+
+} // namespace polycube

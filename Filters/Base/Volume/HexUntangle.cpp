@@ -1,0 +1,349 @@
+#include "Volume/HexUntangle.h"
+
+#include "Common/Error.h"
+#include "Common/Lbfgs.h"
+#include "Common/ParallelFor.h"
+#include "Volume/HexQuality.h"
+
+#include <Eigen/Dense>
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace polycube
+{
+
+namespace
+{
+constexpr double kAreaWeight = 1.0 / 128.0; // theta, as on triangles
+constexpr int kLbfgsIterations = 60;
+constexpr size_t kCornersPerJob = 4096;
+constexpr int kStallRounds = 10;
+constexpr double kSlideNormalCosine = 0.5; // a sliding point's surface turns by 60 degrees at most in a round
+
+// One hexahedron corner: its point and three neighbours (right-handed), whether any of them moves, the
+// inverse of its target frame and its target volume.
+struct Corner
+{
+  std::array<int, 4> point;
+  Eigen::Matrix3d sInv;
+  double weight;
+};
+
+// The unknowns: 3 per free point (its model position), 2 per sliding point (its move in the tangent plane at
+// its anchor, the place where the round started).
+struct CornerEnergy
+{
+  std::vector<Corner> corners;
+  std::vector<Vec3> base;          // every point's position; free and sliding ones are overwritten from x
+  std::vector<int> freePoint;      // unknown block k (3 values at 3k) moves this point
+  const std::vector<SlidingPoint>* sliding = nullptr;
+  const ModelSurface* surface = nullptr;
+  std::vector<std::array<Vec3, 3>> anchor; // per sliding point: its anchor and two tangent directions
+  std::vector<Vec3> anchorNormal;          // per sliding point: the surface's normal at its anchor
+  std::vector<double> reach;               // per sliding point: how far it may move this round
+  std::vector<std::vector<int>> neighbours; // per sliding point: the points it shares a hexahedron edge with
+  size_t freeValues = 0;           // 3 * freePoint.size(); sliding unknowns follow, 2 each
+  double eps = 1.0;
+  // Per evaluation: positions, and per corner its energy and gradient on its four points, kept so the sums
+  // run in a fixed order (the same result on any number of threads).
+  mutable std::vector<Vec3> at;
+  mutable std::vector<double> cornerEnergy;
+  mutable std::vector<std::array<Eigen::Vector3d, 4>> cornerGradient;
+  mutable std::vector<Eigen::Vector3d> pointGradient;
+
+  // Each sliding point's anchor is where it is now, its tangent plane the surface's there; its unknowns 0.
+  void Anchor(std::vector<double>& x)
+  {
+    if (!sliding)
+      return;
+    anchor.resize(sliding->size());
+    anchorNormal.resize(sliding->size());
+    reach.resize(sliding->size());
+    for (size_t s = 0; s < sliding->size(); ++s)
+    {
+      int triangle = 0;
+      const Vec3 p = surface->Closest(at[(*sliding)[s].point], &triangle);
+      const Vec3 n = surface->Normal(triangle);
+      // A tangent direction: the axis least along the normal, made orthogonal to it.
+      int least = 0;
+      for (int a = 1; a < 3; ++a)
+        if (std::abs(n[a]) < std::abs(n[least]))
+          least = a;
+      Vec3 e{ 0, 0, 0 };
+      e[least] = 1.0;
+      Vec3 t1 = e - Dot(e, n) * n;
+      t1 = (1.0 / Norm(t1)) * t1;
+      anchor[s] = { p, t1, Cross(n, t1) };
+      anchorNormal[s] = n;
+      // Half its shortest edge a round: far enough to even out its quads, not so far as to reach another
+      // part of the surface (across a thin part of the model).
+      double shortest = INFINITY;
+      for (int q : neighbours[s])
+        shortest = std::min(shortest, Norm(at[q] - p));
+      reach[s] = 0.5 * shortest;
+      x[freeValues + 2 * s] = x[freeValues + 2 * s + 1] = 0.0;
+    }
+  }
+
+  void Positions(const std::vector<double>& x) const
+  {
+    at = base;
+    for (size_t k = 0; k < freePoint.size(); ++k)
+      at[freePoint[k]] = { x[3 * k], x[3 * k + 1], x[3 * k + 2] };
+    if (!sliding || anchor.empty())
+      return;
+    ParallelFor((sliding->size() + kCornersPerJob - 1) / kCornersPerJob, [&](size_t job) {
+      const size_t end = std::min(sliding->size(), (job + 1) * kCornersPerJob);
+      for (size_t s = job * kCornersPerJob; s < end; ++s)
+      {
+        const auto& [p, t1, t2] = anchor[s];
+        double a = x[freeValues + 2 * s], b = x[freeValues + 2 * s + 1];
+        const double length = std::sqrt(a * a + b * b);
+        if (length > reach[s]) // no farther than its reach: the place there
+        {
+          a *= reach[s] / length;
+          b *= reach[s] / length;
+        }
+        int triangle = 0;
+        const Vec3 moved = surface->Closest(p + a * t1 + b * t2, &triangle);
+        // A place on a part of the surface turned away from the anchor's (the other side of a thin part, or
+        // past a sharp turn) is not taken: the point stays at its anchor.
+        at[(*sliding)[s].point] = Dot(surface->Normal(triangle), anchorNormal[s]) >= kSlideNormalCosine ? moved : p;
+      }
+    });
+  }
+
+  Eigen::Matrix3d Jacobian(const Corner& c) const
+  {
+    Eigen::Matrix3d e;
+    for (int k = 0; k < 3; ++k)
+      for (int a = 0; a < 3; ++a)
+        e(a, k) = at[c.point[k + 1]][a] - at[c.point[0]][a];
+    return e * c.sInv;
+  }
+
+  double SmallestDet(const std::vector<double>& x) const
+  {
+    Positions(x);
+    double least = INFINITY;
+    for (const Corner& c : corners)
+      least = std::min(least, Jacobian(c).determinant());
+    return least;
+  }
+
+  double Energy(const std::vector<double>& x, std::vector<double>* g) const
+  {
+    Positions(x);
+    cornerEnergy.resize(corners.size());
+    if (g)
+      cornerGradient.resize(corners.size());
+    const size_t jobs = (corners.size() + kCornersPerJob - 1) / kCornersPerJob;
+    ParallelFor(jobs, [&](size_t job) {
+      const size_t end = std::min(corners.size(), (job + 1) * kCornersPerJob);
+      for (size_t i = job * kCornersPerJob; i < end; ++i)
+        cornerEnergy[i] = One(corners[i], g ? &cornerGradient[i] : nullptr);
+    });
+    double total = 0.0;
+    for (double e : cornerEnergy)
+      total += e;
+    if (!g)
+      return total;
+    pointGradient.assign(at.size(), Eigen::Vector3d::Zero());
+    for (size_t i = 0; i < corners.size(); ++i)
+      for (int k = 0; k < 4; ++k)
+        pointGradient[corners[i].point[k]] += cornerGradient[i][k];
+    g->assign(x.size(), 0.0);
+    for (size_t k = 0; k < freePoint.size(); ++k)
+      for (int a = 0; a < 3; ++a)
+        (*g)[3 * k + a] = pointGradient[freePoint[k]][a];
+    // A sliding point's gradient: the tangent part of its position's (exact at its anchor).
+    if (sliding)
+      for (size_t s = 0; s < sliding->size(); ++s)
+      {
+        const Eigen::Vector3d& gp = pointGradient[(*sliding)[s].point];
+        for (int d = 0; d < 2; ++d)
+        {
+          const Vec3& t = anchor[s][d + 1];
+          (*g)[freeValues + 2 * s + d] = gp[0] * t[0] + gp[1] * t[1] + gp[2] * t[2];
+        }
+      }
+    return total;
+  }
+
+  double One(const Corner& c, std::array<Eigen::Vector3d, 4>* grad) const
+  {
+    const Eigen::Matrix3d j = Jacobian(c);
+    const double det = j.determinant();
+    const double root = std::sqrt(eps * eps + det * det);
+    const double chi = 0.5 * (det + root), chiPrime = 0.5 * (1.0 + det / root);
+    const double frob = j.squaredNorm(), chi23 = std::cbrt(chi * chi);
+    const double f = frob / chi23, h = (det * det + 1.0) / chi;
+    if (grad)
+    {
+      Eigen::Matrix3d cof; // d det / d J
+      cof << j(1, 1) * j(2, 2) - j(1, 2) * j(2, 1), j(1, 2) * j(2, 0) - j(1, 0) * j(2, 2),
+        j(1, 0) * j(2, 1) - j(1, 1) * j(2, 0), j(0, 2) * j(2, 1) - j(0, 1) * j(2, 2),
+        j(0, 0) * j(2, 2) - j(0, 2) * j(2, 0), j(0, 1) * j(2, 0) - j(0, 0) * j(2, 1),
+        j(0, 1) * j(1, 2) - j(0, 2) * j(1, 1), j(0, 2) * j(1, 0) - j(0, 0) * j(1, 2),
+        j(0, 0) * j(1, 1) - j(0, 1) * j(1, 0);
+      const Eigen::Matrix3d dj = c.weight *
+        ((1.0 - kAreaWeight) * (2.0 * j / chi23 - (2.0 / 3.0) * f / chi * chiPrime * cof) +
+          kAreaWeight * (2.0 * det - h * chiPrime) / chi * cof);
+      const Eigen::Matrix3d de = dj * c.sInv.transpose(); // J = E S^-1: dE = dJ S^-T
+      (*grad)[0] = -de.col(0) - de.col(1) - de.col(2);
+      for (int k = 0; k < 3; ++k)
+        (*grad)[k + 1] = de.col(k);
+    }
+    return c.weight * ((1.0 - kAreaWeight) * f + kAreaWeight * h);
+  }
+};
+} // namespace
+
+void HarmonicHexExtension(const HexahedralMesh& topology, const std::vector<char>& movable, std::vector<Vec3>& model)
+{
+  std::vector<int> unknown(model.size(), -1);
+  int n = 0;
+  for (size_t p = 0; p < model.size(); ++p)
+    if (movable[p])
+      unknown[p] = n++;
+  if (n == 0)
+    return;
+  std::vector<Eigen::Triplet<double>> entries;
+  Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(n, 3);
+  auto edge = [&](int a, int b) {
+    for (const auto& [from, to] : { std::pair{ a, b }, std::pair{ b, a } })
+    {
+      const int i = unknown[from];
+      if (i < 0)
+        continue;
+      entries.push_back({ i, i, 1.0 });
+      if (unknown[to] >= 0)
+        entries.push_back({ i, unknown[to], -1.0 });
+      else
+        for (int c = 0; c < 3; ++c)
+          rhs(i, c) += model[to][c];
+    }
+  };
+  for (const auto& hex : topology.hexahedra)
+    for (int c = 0; c < 4; ++c)
+    {
+      edge(hex[c], hex[(c + 1) % 4]);
+      edge(hex[4 + c], hex[4 + (c + 1) % 4]);
+      edge(hex[c], hex[c + 4]);
+    }
+  Eigen::SparseMatrix<double> laplacian(n, n);
+  laplacian.setFromTriplets(entries.begin(), entries.end());
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(laplacian);
+  if (solver.info() != Eigen::Success)
+    throw InputError("the hex mesh's harmonic extension could not be factored (an inner part without boundary?)");
+  const Eigen::MatrixXd x = solver.solve(rhs);
+  for (size_t p = 0; p < model.size(); ++p)
+    if (unknown[p] >= 0)
+      model[p] = { x(unknown[p], 0), x(unknown[p], 1), x(unknown[p], 2) };
+}
+
+UntangleResult UntangleHexMesh(const HexahedralMesh& reference, const std::vector<char>& movable, double scale,
+  std::vector<Vec3>& model, int rounds, const ModelSurface* surface, const std::vector<SlidingPoint>& sliding)
+{
+  UntangleResult result;
+  CornerEnergy energy;
+  energy.base = model;
+  std::vector<char> moves(model.size(), 0);
+  std::vector<double> x;
+  for (size_t p = 0; p < model.size(); ++p)
+    if (movable[p])
+    {
+      energy.freePoint.push_back(static_cast<int>(p));
+      x.insert(x.end(), model[p].begin(), model[p].end());
+      moves[p] = 1;
+    }
+  energy.freeValues = x.size();
+  if (surface && !sliding.empty())
+  {
+    energy.surface = surface;
+    energy.sliding = &sliding;
+    std::vector<int> slot(model.size(), -1);
+    for (size_t k = 0; k < sliding.size(); ++k)
+    {
+      if (moves[sliding[k].point])
+        throw std::logic_error("a sliding point is also free");
+      moves[sliding[k].point] = 1;
+      slot[sliding[k].point] = static_cast<int>(k);
+    }
+    x.resize(x.size() + 2 * sliding.size(), 0.0);
+    energy.neighbours.resize(sliding.size());
+    for (const auto& hex : reference.hexahedra)
+      for (int c = 0; c < 8; ++c)
+        for (int n : kHexCornerNeighbours[c])
+          if (slot[hex[c]] >= 0)
+            energy.neighbours[slot[hex[c]]].push_back(hex[n]);
+  }
+  for (size_t h = 0; h < reference.hexahedra.size(); ++h)
+  {
+    const auto& hex = reference.hexahedra[h];
+    for (int c = 0; c < 8; ++c)
+    {
+      Corner corner;
+      corner.point = { hex[c], hex[kHexCornerNeighbours[c][0]], hex[kHexCornerNeighbours[c][1]],
+        hex[kHexCornerNeighbours[c][2]] };
+      Vec3 edge[3];
+      for (int k = 0; k < 3; ++k)
+        edge[k] = reference.points[corner.point[k + 1]] - reference.points[corner.point[0]];
+      if (!(Dot(edge[0], Cross(edge[1], edge[2])) > 0))
+        throw InputError(Message("corner ", c, " of hexahedron ", h, " is not positive in polycube space"));
+      if (!(moves[corner.point[0]] || moves[corner.point[1]] || moves[corner.point[2]] || moves[corner.point[3]]))
+        continue; // a constant of the energy
+      // The target: a right angle between every two edges, each of its polycube length (the padding layer's
+      // hexahedra are not boxes in polycube space, but should be in the model).
+      const Eigen::Vector3d lengths(scale * Norm(edge[0]), scale * Norm(edge[1]), scale * Norm(edge[2]));
+      corner.sInv = lengths.cwiseInverse().asDiagonal();
+      corner.weight = lengths.prod() / 8.0;
+      energy.corners.push_back(corner);
+    }
+  }
+  if (x.empty() || energy.corners.empty())
+  {
+    result.smallestCorner = energy.corners.empty() ? INFINITY : energy.SmallestDet(x);
+    return result;
+  }
+  energy.at = model;
+  energy.Anchor(x);
+  double least = energy.SmallestDet(x);
+  energy.eps = FirstFoldoverEps(least);
+  double bestLeast = least;
+  int bestRound = 0;
+  for (result.rounds = 1; result.rounds <= rounds; ++result.rounds)
+  {
+    if (result.rounds > 1)
+    {
+      energy.Positions(x);
+      energy.Anchor(x);
+    }
+    const double before = energy.Energy(x, nullptr);
+    MinimizeLbfgs(energy, x, kLbfgsIterations);
+    const double after = energy.Energy(x, nullptr);
+    least = energy.SmallestDet(x);
+    energy.eps = NextFoldoverEps(energy.eps, before, after, least);
+    if (least > 0 && std::abs(before - after) <= 1e-5 * std::abs(after))
+      break;
+    // Still folded and no better for kStallRounds: more rounds would not unfold it (the caller says where).
+    if (least > bestLeast)
+    {
+      bestLeast = least;
+      bestRound = result.rounds;
+    }
+    if (least <= 0 && result.rounds - bestRound >= kStallRounds)
+      break;
+  }
+  result.rounds = std::min(result.rounds, rounds);
+  energy.Positions(x);
+  model = energy.at;
+  result.smallestCorner = least;
+  return result;
+}
+
+} // namespace polycube

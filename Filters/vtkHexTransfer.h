@@ -1,0 +1,84 @@
+/**
+ * @class   vtkHexTransfer
+ * @brief   The hex mesh of the user's own solid: the polycube's hex mesh carried into the model.
+ *
+ * vtkLayoutTransfer's volume twin. Inputs: port 0 the hex mesh (vtkHexGrid's first output: BlockId per cell,
+ * SurfaceFaceId and InputPolycubePoint per point); port 1 the model (the polycube's connectivity, other
+ * positions); port 2 the input polycube surface (vtkPolycubeExtract's second output). Each boundary point of
+ * the hex mesh is placed on the model as vtkLayoutTransfer places the quad layout's points (the same points
+ * land at the same places); with Padding, a layer of hexahedra is added between the boundary and the rest
+ * (each of its hexahedra has one face on the surface); the inner points are solved for in the model (harmonic,
+ * then untangled and shaped by the foldover-free energy against their polycube shapes:
+ * polycube::CarryHexMeshToModel). A hexahedron that stays inverted is an error naming it.
+ *
+ * Output port 0: vtkUnstructuredGrid of VTK_HEXAHEDRON cells on the model; cell data BlockId, BlockColor (the
+ * polycube's blocks; a padding hexahedron takes the block of the hexahedron it covers), ScaledJacobian,
+ * PaddingLayer; field data the input's (NumberOfBlocks, ...) with NumberOfHexahedra recounted,
+ * MinScaledJacobian, MeanScaledJacobian, InvertedHexahedra (0), the same three after the harmonic extension
+ * (Harmonic...), PaddingHexahedra, SlidingPoints, UntangleRounds, ModelVolume, HexMeshVolume, ModelUnlocatedPoints and
+ * ModelLocationDistance.
+ */
+#ifndef vtkHexTransfer_h
+#define vtkHexTransfer_h
+
+#include "PolycubeLayoutFiltersModule.h"
+#include "vtkPolycubeAlgorithm.h"
+
+class POLYCUBELAYOUTFILTERS_EXPORT vtkHexTransfer : public vtkPolycubeAlgorithm
+{
+public:
+  static vtkHexTransfer* New();
+  vtkTypeMacro(vtkHexTransfer, vtkPolycubeAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// The model (port 1) and the input polycube surface (port 2), beside SetInputConnection for the hex mesh.
+  void SetModelConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
+  void SetPolycubeSurfaceConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(2, output); }
+
+  ///@{
+  /// The padding layer: one layer of hexahedra between the boundary and the inside, so no hexahedron has two
+  /// faces on the surface (where the model is smooth across a polycube edge such a hexahedron is flattened).
+  /// Default on.
+  vtkSetMacro(Padding, bool);
+  vtkGetMacro(Padding, bool);
+  vtkBooleanMacro(Padding, bool);
+  ///@}
+
+  ///@{
+  /// Boundary points slide on the model while the inside is untangled (moved in the tangent plane, put back
+  /// at the closest point of the surface), except those on the model's sharp features (edges turning by more
+  /// than polycube::kFeatureAngleDegrees), which stay where the surface layout puts them. Off: every boundary
+  /// point stays where the surface map puts it. Default on.
+  vtkSetMacro(SlideBoundary, bool);
+  vtkGetMacro(SlideBoundary, bool);
+  vtkBooleanMacro(SlideBoundary, bool);
+  ///@}
+
+  ///@{
+  /// Rounds of the foldover-free untangling at most (each up to 60 quasi-Newton steps); it stops earlier
+  /// once nothing is folded and the energy no longer falls. Default 100.
+  vtkSetMacro(UntangleRounds, int);
+  vtkGetMacro(UntangleRounds, int);
+  static double GetUntangleRoundsMinValue();
+  static double GetUntangleRoundsMaxValue();
+  ///@}
+
+protected:
+  vtkHexTransfer();
+  ~vtkHexTransfer() override = default;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
+  void Execute(vtkInformationVector** inputVector, vtkInformationVector* outputVector) override;
+  std::string FailurePrefix(bool badInput) const override;
+
+  bool Padding = true;
+  bool SlideBoundary = true;
+  int UntangleRounds;
+
+private:
+  vtkHexTransfer(const vtkHexTransfer&) = delete;
+  void operator=(const vtkHexTransfer&) = delete;
+};
+
+#endif

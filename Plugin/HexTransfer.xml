@@ -1,0 +1,68 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="filters">
+    <SourceProxy name="HexTransfer" class="vtkHexTransfer" label="Hex Transfer">
+      <Documentation
+        long_help="The hex mesh of the model's own solid: the polycube's hex mesh carried into the model."
+        short_help="Hex mesh of the original model.">
+        Layout Transfer's volume twin. The hex mesh's boundary points are placed on the model through the polycube
+        map (as the quad layout's), a padding layer is added (each hexahedron of it has one face on the surface),
+        and the inner points are solved for in the model: harmonic, then untangled and shaped against their
+        polycube shapes, the boundary points sliding on the model (off its sharp features). Output: the hex mesh on
+        the model with BlockId/BlockColor (the polycube's blocks), ScaledJacobian and PaddingLayer per cell; field
+        data MinScaledJacobian, MeanScaledJacobian, InvertedHexahedra (0), the same after the harmonic extension,
+        ModelVolume and HexMeshVolume. A hexahedron that stays inverted is an error naming it.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection" port_index="0">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkUnstructuredGrid"/>
+        </DataTypeDomain>
+        <Documentation>The hex mesh: Hex Grid's first output.</Documentation>
+      </InputProperty>
+      <InputProperty name="Model" command="SetInputConnection" port_index="1">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>The model the polycube was made from (Polycube Map's second output, or the model of a
+          polycube map made elsewhere).</Documentation>
+      </InputProperty>
+      <InputProperty name="PolycubeSurface" command="SetInputConnection" port_index="2">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>The input polycube surface: Polycube Extract's second output (with InputPointId).</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="Padding" command="SetPadding" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>One layer of hexahedra between the boundary and the inside, so no hexahedron has two faces
+          on the surface (flattened where the model is smooth across a polycube edge).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="SlideBoundary" command="SetSlideBoundary" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Boundary points slide on the model while the inside is untangled, except those on its sharp
+          features (edges turning by more than 30 degrees); off: every boundary point stays where the surface map
+          puts it.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="UntangleRounds" command="SetUntangleRounds" number_of_elements="1" default_values="100">
+        <IntRangeDomain name="range" min="0" max="10000"/>
+        <Documentation>Rounds of the foldover-free untangling at most (it stops earlier once nothing is folded and
+          the energy no longer falls).</Documentation>
+      </IntVectorProperty>
+      <OutputPort name="Hex Mesh on Model" index="0"/>
+      <Hints>
+        <ShowInMenu category="Polycube Layout"/>
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>

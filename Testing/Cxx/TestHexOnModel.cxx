@@ -1,0 +1,218 @@
+// The hex mesh carried into the model (issue 26): the scaled Jacobian by hand, a box mapped to itself (every
+// hexahedron a box), a smoothly warped box (every element positive, blocks kept), a box carried onto a sphere
+// (the case padding exists for: without it the corner hexahedra cannot unfold), volumes, errors.
+#include "Common/Error.h"
+#include "Volume/HexMeshOnModel.h"
+#include "Volume/HexPadding.h"
+#include "Volume/HexQuality.h"
+#include "Volume/ModelSurface.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace polycube;
+
+namespace
+{
+// An nx x ny x nz block of unit cubes, references 1 + (the cube's x half: 0 or 1).
+HexahedralMesh BoxHexMesh(int nx, int ny, int nz)
+{
+  HexahedralMesh mesh;
+  auto id = [&](int i, int j, int k) { return i + (nx + 1) * (j + (ny + 1) * k); };
+  for (int k = 0; k <= nz; ++k)
+    for (int j = 0; j <= ny; ++j)
+      for (int i = 0; i <= nx; ++i)
+        mesh.points.push_back({ double(i), double(j), double(k) });
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i)
+      {
+        mesh.hexahedra.push_back({ id(i, j, k), id(i + 1, j, k), id(i + 1, j + 1, k), id(i, j + 1, k),
+          id(i, j, k + 1), id(i + 1, j, k + 1), id(i + 1, j + 1, k + 1), id(i, j + 1, k + 1) });
+        mesh.references.push_back(1 + (2 * i >= nx));
+      }
+  return mesh;
+}
+
+// The boundary quads as a surface (the model's for volume checks).
+SurfaceMesh BoundarySurface(const HexahedralMesh& mesh, const std::vector<Vec3>& at)
+{
+  SurfaceMesh s;
+  s.points = at;
+  for (const auto& q : BoundaryQuads(mesh))
+    s.polygons.push_back({ q.points[0], q.points[1], q.points[2], q.points[3] });
+  return s;
+}
+} // namespace
+
+TEST(HexQuality, ScaledJacobianByHand)
+{
+  std::array<Vec3, 8> cube{ Vec3{ 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 }, { 0, 0, 1 }, { 1, 0, 1 },
+    { 1, 1, 1 }, { 0, 1, 1 } };
+  EXPECT_NEAR(HexScaledJacobian(cube), 1.0, 1e-15);
+  std::array<Vec3, 8> box = cube;
+  for (auto& p : box)
+    p = { 3 * p[0], 0.5 * p[1], 2 * p[2] };
+  EXPECT_NEAR(HexScaledJacobian(box), 1.0, 1e-15);
+  std::array<Vec3, 8> sheared = cube; // the top moved by 1 along x: corner frames at 45 degrees
+  for (int c = 4; c < 8; ++c)
+    sheared[c][0] += 1.0;
+  EXPECT_NEAR(HexScaledJacobian(sheared), std::sqrt(0.5), 1e-12);
+  std::array<Vec3, 8> mirrored = cube; // reflected: every corner's frame turns over
+  for (auto& p : mirrored)
+    p[0] = -p[0];
+  EXPECT_NEAR(HexScaledJacobian(mirrored), -1.0, 1e-15);
+  std::array<Vec3, 8> flat = cube;
+  for (int c = 4; c < 8; ++c)
+    flat[c][2] = 0.0;
+  EXPECT_LE(HexScaledJacobian(flat), 0.0);
+}
+
+TEST(HexPadding, OneLayerOneBoundaryFaceEach)
+{
+  const HexahedralMesh box = BoxHexMesh(3, 2, 2);
+  const PaddedHexMesh padded = PadBoundary(box);
+  const auto quads = BoundaryQuads(box);
+  EXPECT_EQ(quads.size(), 2u * (3 * 2 + 3 * 2 + 2 * 2));
+  EXPECT_EQ(padded.mesh.hexahedra.size(), box.hexahedra.size() + quads.size());
+  EXPECT_EQ(padded.copyOf.size(), 4u * 3 * 3 - 2u * 1 * 1); // every point but the two inside
+  // The new boundary is the copies, each hexahedron of the layer has one face on it, all positive.
+  const auto outer = BoundaryQuads(padded.mesh);
+  EXPECT_EQ(outer.size(), quads.size());
+  for (const auto& q : outer)
+  {
+    EXPECT_GE(q.hexahedron, static_cast<int>(box.hexahedra.size()));
+    for (int p : q.points)
+      EXPECT_GE(p, static_cast<int>(box.points.size()));
+  }
+  const HexQuality quality = MeasureHexQuality(padded.mesh);
+  EXPECT_EQ(quality.inverted, 0);
+  EXPECT_EQ(padded.mesh.references.size(), padded.mesh.hexahedra.size());
+}
+
+TEST(HexOnModel, BoxMappedToItselfWithoutPaddingIsUnchanged)
+{
+  const HexahedralMesh box = BoxHexMesh(4, 3, 2);
+  HexOnModelOptions options;
+  options.padding = false;
+  const HexOnModel result = CarryHexMeshToModel(box, box.points, BoundarySurface(box, box.points), options);
+  EXPECT_EQ(result.quality.inverted, 0);
+  EXPECT_NEAR(result.quality.minimum, 1.0, 1e-6);
+  EXPECT_NEAR(result.quality.mean, 1.0, 1e-6);
+  EXPECT_NEAR(result.hexVolume, 24.0, 1e-9);
+  EXPECT_NEAR(result.modelVolume, 24.0, 1e-9);
+  EXPECT_EQ(result.mesh.references, box.references);
+  for (size_t p = 0; p < box.points.size(); ++p)
+    for (int a = 0; a < 3; ++a)
+      EXPECT_NEAR(result.mesh.points[p][a], box.points[p][a], 1e-6);
+}
+
+TEST(HexOnModel, BoxMappedToItselfWithPaddingStaysGood)
+{
+  // Padding a solid with sharp edges costs angle there: the layer's hexahedra turn around each edge of the box
+  // (at best 45 degrees at the edges, a cube corner's frame at its corners: 1/sqrt(3) = 0.577).
+  const HexahedralMesh box = BoxHexMesh(4, 4, 4);
+  const HexOnModel result = CarryHexMeshToModel(box, box.points, BoundarySurface(box, box.points));
+  EXPECT_EQ(result.quality.inverted, 0);
+  EXPECT_GT(result.quality.minimum, 0.5);
+  EXPECT_GT(result.quality.mean, 0.8);
+  EXPECT_EQ(result.paddingHexahedra, 6 * 16);
+  EXPECT_NEAR(result.hexVolume, 64.0, 1e-9); // the boundary is the box's
+}
+
+TEST(HexOnModel, WarpedBoxEveryElementPositiveBlocksKept)
+{
+  const HexahedralMesh box = BoxHexMesh(6, 4, 4);
+  std::vector<Vec3> warped = box.points;
+  for (Vec3& p : warped)
+    p = { p[0] + 0.4 * std::sin(0.5 * p[1]), p[1] + 0.3 * std::sin(0.6 * p[2] + 0.2 * p[0]),
+      p[2] * (1.0 + 0.05 * p[0]) };
+  const SurfaceMesh surface = BoundarySurface(box, warped);
+  const ModelSurface onSurface(surface);
+  for (bool padding : { false, true })
+    for (bool slide : { false, true })
+    {
+      HexOnModelOptions options;
+      options.padding = padding;
+      options.slideBoundary = slide;
+      const HexOnModel result = CarryHexMeshToModel(box, warped, surface, options);
+      const std::string what = std::string(padding ? "padded" : "bare") + (slide ? ", sliding" : ", fixed");
+      EXPECT_EQ(result.quality.inverted, 0) << what;
+      EXPECT_GT(result.quality.minimum, padding ? 0.4 : 0.5) << what;
+      EXPECT_GT(result.quality.mean, padding ? 0.8 : 0.9) << what;
+      // Blocks: every hexahedron of the box keeps its reference; padding ones copy a neighbour's.
+      for (size_t h = 0; h < box.hexahedra.size(); ++h)
+        EXPECT_EQ(result.mesh.references[h], box.references[h]) << what;
+      // The boundary lies where the surface map put it, or (sliding) on the model's surface.
+      const auto boundary = BoundaryPoints(result.mesh);
+      int slid = 0;
+      for (size_t p = 0; p < boundary.size(); ++p)
+        if (boundary[p])
+        {
+          const Vec3& at = result.mesh.points[p];
+          const size_t source = padding ? PadBoundary(box).copyOf[p - box.points.size()] : p;
+          EXPECT_LT(Norm(onSurface.Closest(at) - at), 1e-9) << what << " point " << p;
+          slid += at != warped[source];
+        }
+      EXPECT_EQ(slid > 0, slide) << what;
+      EXPECT_EQ(result.slidingPoints > 0, slide) << what;
+      if (!slide) // the same boundary quads: the same enclosed volume
+        EXPECT_NEAR(result.hexVolume, result.modelVolume, 1e-9 * result.modelVolume) << what;
+      else // chords of the curved model moved along it
+        EXPECT_NEAR(result.hexVolume, result.modelVolume, 0.01 * result.modelVolume) << what;
+    }
+}
+
+TEST(HexOnModel, CubeOntoSphereNeedsPadding)
+{
+  // A cube's hex mesh with its boundary pushed radially onto the sphere: each cube corner's hexahedron has three
+  // faces on a smooth surface, so (its boundary fixed) its frame at the corner is nearly flat (all three edges on
+  // the sphere); the padding layer gives every boundary hexahedron one face on the surface, and room to turn.
+  const int n = 8;
+  const HexahedralMesh cube = BoxHexMesh(n, n, n);
+  std::vector<Vec3> onSphere = cube.points;
+  for (Vec3& p : onSphere)
+  {
+    const Vec3 d = p - Vec3{ n / 2.0, n / 2.0, n / 2.0 };
+    p = (n / 2.0 / Norm(d)) * d;
+  }
+  const SurfaceMesh sphere = BoundarySurface(cube, onSphere);
+  HexOnModelOptions noPadding; // and the boundary where the map puts it: the corner frames stay as they are
+  noPadding.padding = false;
+  noPadding.slideBoundary = false;
+  const HexOnModel bare = CarryHexMeshToModel(cube, onSphere, sphere, noPadding);
+  const HexOnModel padded = CarryHexMeshToModel(cube, onSphere, sphere);
+  EXPECT_EQ(bare.quality.inverted, 0);
+  EXPECT_LT(bare.quality.minimum, 0.1);
+  EXPECT_EQ(padded.quality.inverted, 0);
+  EXPECT_GT(padded.quality.minimum, 0.3);
+  EXPECT_GT(padded.quality.mean, bare.quality.mean);
+  EXPECT_EQ(padded.paddingHexahedra, 6 * n * n);
+  // A ball of radius n/2 within the discretisation (the boundary quads are chords).
+  const double ball = 4.0 / 3.0 * M_PI * std::pow(n / 2.0, 3);
+  EXPECT_NEAR(padded.hexVolume, ball, 0.05 * ball);
+  // Sliding moves the boundary along the faceted sphere: its quads cut the facets elsewhere (1.4% here).
+  EXPECT_NEAR(padded.hexVolume, padded.modelVolume, 0.02 * padded.modelVolume);
+}
+
+TEST(HexOnModel, BadInputIsNamed)
+{
+  const HexahedralMesh box = BoxHexMesh(2, 2, 2);
+  std::vector<Vec3> at = box.points;
+  at[0][1] = NAN;
+  EXPECT_THROW(CarryHexMeshToModel(box, at, BoundarySurface(box, box.points)), InputError);
+  EXPECT_THROW(CarryHexMeshToModel(HexahedralMesh{}, {}, SurfaceMesh{}), InputError);
+  std::vector<Vec3> mirrored = box.points;
+  for (Vec3& p : mirrored)
+    p[0] = -p[0];
+  try
+  {
+    CarryHexMeshToModel(box, mirrored, BoundarySurface(box, mirrored));
+    ADD_FAILURE() << "a turned-over boundary was accepted";
+  }
+  catch (const InputError& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("turned over"), std::string::npos) << e.what();
+  }
+}
