@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
 
 using namespace polycube;
 
@@ -194,6 +195,74 @@ TEST(HexOnModel, CubeOntoSphereNeedsPadding)
   EXPECT_NEAR(padded.hexVolume, ball, 0.05 * ball);
   // Sliding moves the boundary along the faceted sphere: its quads cut the facets elsewhere (1.4% here).
   EXPECT_NEAR(padded.hexVolume, padded.modelVolume, 0.02 * padded.modelVolume);
+}
+
+TEST(HexOnModel, SquareRingOntoATorus)
+{
+  // The hex mesh of a square ring (a 12 x 12 x 4 box without its middle 4 x 4 x 4), its boundary carried onto
+  // a round torus: each cross-section's square boundary pushed radially onto a circle, around the axis by its
+  // angle. Genus 1 both sides; every hexahedron positive with the padding layer.
+  const int n = 12;
+  HexahedralMesh ring = BoxHexMesh(n, n, 4);
+  std::vector<std::array<int, 8>> kept;
+  std::vector<int> references;
+  for (size_t h = 0; h < ring.hexahedra.size(); ++h)
+  {
+    const Vec3& p = ring.points[ring.hexahedra[h][0]];
+    if (!(p[0] >= 4 && p[0] < 8 && p[1] >= 4 && p[1] < 8))
+    {
+      kept.push_back(ring.hexahedra[h]);
+      references.push_back(ring.references[h]);
+    }
+  }
+  ring.hexahedra = kept;
+  ring.references = references;
+  std::vector<Vec3> onTorus = ring.points;
+  for (Vec3& p : onTorus)
+  {
+    const double x = p[0] - n / 2.0, y = p[1] - n / 2.0;
+    const double rho = std::max(std::abs(x), std::abs(y)); // 2..6 across the ring, as a square
+    const double angle = std::atan2(y, x);
+    const double du = rho - 4.0, dz = p[2] - 2.0, length = std::hypot(du, dz);
+    const double u = length > 0 ? 2.0 * du / length : 0.0, w = length > 0 ? 2.0 * dz / length : 0.0;
+    p = { (4.0 + u) * std::cos(angle), (4.0 + u) * std::sin(angle), w }; // major radius 4, minor 2
+  }
+  const SurfaceMesh torus = BoundarySurface(ring, onTorus);
+  // The boundary's Euler characteristic (quads): V - E + F = 0, a torus.
+  std::set<std::pair<int, int>> edges;
+  std::set<int> vertices;
+  for (const auto& q : torus.polygons)
+    for (int k = 0; k < 4; ++k)
+    {
+      vertices.insert(q[k]);
+      edges.insert(std::minmax(q[k], q[(k + 1) % 4]));
+    }
+  EXPECT_EQ(static_cast<long>(vertices.size()) - static_cast<long>(edges.size()) +
+      static_cast<long>(torus.polygons.size()), 0);
+  const HexOnModel result = CarryHexMeshToModel(ring, onTorus, torus);
+  EXPECT_EQ(result.quality.inverted, 0);
+  EXPECT_GT(result.quality.minimum, 0.05); // 0.09: a cross-section of 4 x 4 cells made round
+  EXPECT_GT(result.quality.mean, 0.8);     // 0.87
+  // The model is itself coarse (the quads it was made of): the sliding boundary's quads cut across its facets
+  // (2.6% less here).
+  EXPECT_NEAR(result.hexVolume, result.modelVolume, 0.05 * result.modelVolume);
+}
+
+TEST(ModelSurface, ClosestPointsAndSharpFeatures)
+{
+  // A box's surface (quads, fanned): its edges turn by 90 degrees, sharp; a face's inside is not.
+  const HexahedralMesh box = BoxHexMesh(2, 2, 2);
+  const ModelSurface surface(BoundarySurface(box, box.points));
+  int triangle = -1;
+  const Vec3 above = surface.Closest({ 1.2, 0.7, 3.5 }, &triangle);
+  EXPECT_NEAR(above[0], 1.2, 1e-12);
+  EXPECT_NEAR(above[1], 0.7, 1e-12);
+  EXPECT_NEAR(above[2], 2.0, 1e-12);
+  EXPECT_NEAR(surface.Normal(triangle)[2], 1.0, 1e-12); // outward
+  EXPECT_FALSE(surface.OnFeature({ 1.2, 0.7, 2.0 }));
+  EXPECT_FALSE(surface.OnFeature({ 1.0, 1.0, 2.0 })); // a point of the quads, not of a feature
+  EXPECT_TRUE(surface.OnFeature({ 2.0, 0.7, 2.0 }));  // on an edge of the box
+  EXPECT_TRUE(surface.OnFeature({ 0.0, 0.0, 0.0 }));  // a corner
 }
 
 TEST(HexOnModel, BadInputIsNamed)

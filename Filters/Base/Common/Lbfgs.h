@@ -118,4 +118,46 @@ inline double FirstFoldoverEps(double least)
   return least > 0 ? 1e-10 : std::sqrt(1e-12 + 0.04 * least * least);
 }
 
+struct FoldoverRounds
+{
+  int rounds = 0;      // rounds run
+  double least = 0.0;  // the smallest det J at the end (> 0: nothing folded)
+};
+
+// Garanzha et al.'s rounds: minimise at the current eps (`iterations` L-BFGS steps), then take the next eps,
+// until nothing is folded and a round lowers the energy by less than a relative 1e-5, or `rounds` ran, or
+// (stallRounds > 0) the smallest det J, still folded, has not improved for `stallRounds` rounds. `problem`:
+// Energy(x, gradient), MinDet(x) and a member eps; `beforeRound(round)` runs before every round but the first.
+template <class Problem, class BeforeRound>
+FoldoverRounds RunFoldoverRounds(Problem& problem, std::vector<double>& x, int rounds, int iterations,
+  int stallRounds, BeforeRound beforeRound)
+{
+  FoldoverRounds result;
+  result.least = problem.MinDet(x);
+  problem.eps = FirstFoldoverEps(result.least);
+  double best = result.least;
+  int bestRound = 0;
+  for (int round = 1; round <= rounds; ++round)
+  {
+    result.rounds = round;
+    if (round > 1)
+      beforeRound(round);
+    const double before = problem.Energy(x, nullptr);
+    MinimizeLbfgs(problem, x, iterations);
+    const double after = problem.Energy(x, nullptr);
+    result.least = problem.MinDet(x);
+    problem.eps = NextFoldoverEps(problem.eps, before, after, result.least);
+    if (result.least > 0 && std::abs(before - after) <= 1e-5 * std::abs(after))
+      break;
+    if (result.least > best)
+    {
+      best = result.least;
+      bestRound = round;
+    }
+    if (stallRounds > 0 && result.least <= 0 && round - bestRound >= stallRounds)
+      break;
+  }
+  return result;
+}
+
 } // namespace polycube

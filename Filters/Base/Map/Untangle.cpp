@@ -295,18 +295,7 @@ std::vector<int> UntangleChartsFoldoverFree(SurfaceMesh& polycube, const std::ve
       ft.weight = 0.5 * det;
       problem.triangles.push_back(ft);
     }
-    double least = problem.MinDet(x);
-    problem.eps = FirstFoldoverEps(least);
-    for (int round = 0; round < kFoldoverRounds; ++round)
-    {
-      const double before = problem.Energy(x, nullptr);
-      MinimizeLbfgs(problem, x, kLbfgsIterations);
-      const double after = problem.Energy(x, nullptr);
-      least = problem.MinDet(x);
-      problem.eps = NextFoldoverEps(problem.eps, before, after, least);
-      if (least > 0 && std::abs(before - after) <= 1e-5 * std::abs(after))
-        break;
-    }
+    RunFoldoverRounds(problem, x, kFoldoverRounds, kLbfgsIterations, 0, [](int) {});
     for (size_t p = 0; p < polycube.points.size(); ++p)
       if (unknownOf[p] >= 0)
         SetInChartPlane(polycube.points[p], label, { x[2 * unknownOf[p]], x[2 * unknownOf[p] + 1] });

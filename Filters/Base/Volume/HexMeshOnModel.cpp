@@ -82,6 +82,13 @@ HexOnModel CarryHexMeshToModel(const HexahedralMesh& polycubeSpace, const std::v
         result.mesh.points[p] = boundaryOnModel[p];
       }
   }
+  // Points no hexahedron uses (a dataset may have them) stay as they are: nothing places them.
+  std::vector<char> used(reference.points.size(), 0);
+  for (const auto& hex : reference.hexahedra)
+    for (int p : hex)
+      used[p] = 1;
+  for (size_t p = 0; p < movable.size(); ++p)
+    movable[p] = movable[p] && used[p];
   HarmonicHexExtension(reference, movable, result.mesh.points);
   result.harmonic = MeasureHexQuality(result.mesh);
 

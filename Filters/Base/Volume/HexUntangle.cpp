@@ -23,6 +23,7 @@ constexpr int kLbfgsIterations = 60;
 constexpr size_t kCornersPerJob = 4096;
 constexpr int kStallRounds = 10;
 constexpr double kSlideNormalCosine = 0.5; // a sliding point's surface turns by 60 degrees at most in a round
+constexpr double kSlideReach = 0.25;       // of its shortest edge: how far a sliding point moves in a round
 
 // One hexahedron corner: its point and three neighbours (right-handed), whether any of them moves, the
 // inverse of its target frame and its target volume.
@@ -79,12 +80,12 @@ struct CornerEnergy
       t1 = (1.0 / Norm(t1)) * t1;
       anchor[s] = { p, t1, Cross(n, t1) };
       anchorNormal[s] = n;
-      // Half its shortest edge a round: far enough to even out its quads, not so far as to reach another
-      // part of the surface (across a thin part of the model).
+      // A quarter of its shortest edge a round: far enough to even out its quads, not so far as to reach
+      // another part of the surface (across a thin part of the model).
       double shortest = INFINITY;
       for (int q : neighbours[s])
         shortest = std::min(shortest, Norm(at[q] - p));
-      reach[s] = 0.5 * shortest;
+      reach[s] = kSlideReach * shortest;
       x[freeValues + 2 * s] = x[freeValues + 2 * s + 1] = 0.0;
     }
   }
@@ -126,7 +127,7 @@ struct CornerEnergy
     return e * c.sInv;
   }
 
-  double SmallestDet(const std::vector<double>& x) const
+  double MinDet(const std::vector<double>& x) const
   {
     Positions(x);
     double least = INFINITY;
@@ -307,42 +308,20 @@ UntangleResult UntangleHexMesh(const HexahedralMesh& reference, const std::vecto
   }
   if (x.empty() || energy.corners.empty())
   {
-    result.smallestCorner = energy.corners.empty() ? INFINITY : energy.SmallestDet(x);
+    result.smallestCorner = energy.corners.empty() ? INFINITY : energy.MinDet(x);
     return result;
   }
   energy.at = model;
   energy.Anchor(x);
-  double least = energy.SmallestDet(x);
-  energy.eps = FirstFoldoverEps(least);
-  double bestLeast = least;
-  int bestRound = 0;
-  for (result.rounds = 1; result.rounds <= rounds; ++result.rounds)
-  {
-    if (result.rounds > 1)
-    {
-      energy.Positions(x);
-      energy.Anchor(x);
-    }
-    const double before = energy.Energy(x, nullptr);
-    MinimizeLbfgs(energy, x, kLbfgsIterations);
-    const double after = energy.Energy(x, nullptr);
-    least = energy.SmallestDet(x);
-    energy.eps = NextFoldoverEps(energy.eps, before, after, least);
-    if (least > 0 && std::abs(before - after) <= 1e-5 * std::abs(after))
-      break;
-    // Still folded and no better for kStallRounds: more rounds would not unfold it (the caller says where).
-    if (least > bestLeast)
-    {
-      bestLeast = least;
-      bestRound = result.rounds;
-    }
-    if (least <= 0 && result.rounds - bestRound >= kStallRounds)
-      break;
-  }
-  result.rounds = std::min(result.rounds, rounds);
+  // Each round after the first starts the sliding points from where they are.
+  const FoldoverRounds run = RunFoldoverRounds(energy, x, rounds, kLbfgsIterations, kStallRounds, [&](int) {
+    energy.Positions(x);
+    energy.Anchor(x);
+  });
+  result.rounds = run.rounds;
+  result.smallestCorner = run.least;
   energy.Positions(x);
   model = energy.at;
-  result.smallestCorner = least;
   return result;
 }
 
