@@ -147,7 +147,9 @@ void vtkHexTransfer::Execute(vtkInformationVector** inputVector, vtkInformationV
   options.padding = this->Padding;
   options.slideBoundary = this->SlideBoundary;
   options.untangleRounds = this->UntangleRounds;
-  const polycube::HexOnModel result = polycube::CarryHexMeshToModel(polycubeSpace, onModel, inputs.model, options);
+  // Progress: the untangling's rounds, in [0.2, 0.9].
+  const polycube::HexOnModel result = polycube::CarryHexMeshToModel(polycubeSpace, onModel, inputs.model, options,
+    [this](double fraction, const std::string& text) { this->ReportProgress(0.2 + 0.7 * fraction, text); });
   this->ReportProgress(0.9, polycube::Message("hex mesh on the model: ", result.mesh.hexahedra.size(),
     " hexahedra, scaled Jacobian min ", result.quality.minimum, ", mean ", result.quality.mean));
 

@@ -446,6 +446,7 @@ class _Run:
         transfer.SetPadding(self.params.padding)
         transfer.SetSlideBoundary(self.params.slide_boundary)
         transfer._model = model_port[0]  # keep the model's source alive
+        transfer._watcher = _watch_progress(transfer, self.log)  # a line per untangling round
         self.log("hex on the original: carrying %d hexahedra into the model%s..." % (
             report["hex_cells"], " with a padding layer" if self.params.padding else ""))
         try:

@@ -44,7 +44,7 @@ class LayoutTransferTest(unittest.TestCase):
     def setUpClass(cls):
         def parameters(method):
             value = pipeline.METHODS[method]
-            return pipeline.Parameters(method=value)
+            return pipeline.Parameters(method=value, hex=False)  # the surface layout only (HexTransfer: its test)
         cls.results = {(name, method): pipeline.run(pair(name)[0], parameters(method), log=lambda *a: None,
                                                     original=pair(name)[1]) for name in PAIRS for method in METHODS}
 

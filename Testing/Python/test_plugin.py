@@ -130,12 +130,13 @@ class PluginTest(unittest.TestCase):
         on_model.UpdatePipeline()
         self.assertEqual(servermanager.Fetch(on_model, idx=0).GetFieldData().GetArray("NumberOfPatches").GetValue(0),
                          expected)
-        # The hex mesh of the model, as the GUI makes it: HexTransfer on HexGrid, and the macro's HexOnModel.
-        hexes = HexTransfer(Input=HexGrid(Input=layout.Input), Model=model,
+        # The hex mesh of the model, as the GUI makes it: HexTransfer on HexGrid (coarse: 12 along the longest
+        # side), and the macro's HexOnModel.
+        hexes = HexTransfer(Input=HexGrid(Input=layout.Input, Resolution=12), Model=model,
                             PolycubeSurface=servermanager.OutputPort(extract, 1))
         hexes.UpdatePipeline()
         on_model_hexes = servermanager.Fetch(hexes, idx=0)
-        self.assertGreater(on_model_hexes.GetNumberOfCells(), 1000)
+        self.assertGreater(on_model_hexes.GetNumberOfCells(), 100)
         self.assertEqual(on_model_hexes.GetFieldData().GetArray("InvertedHexahedra").GetValue(0), 0)
         self.assertIsNotNone(on_model_hexes.GetCellData().GetArray("ScaledJacobian"))
         self.assertEqual(simple.FindSource("HexOnModel").GetXMLName(), "HexTransfer")

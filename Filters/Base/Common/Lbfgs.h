@@ -125,12 +125,13 @@ struct FoldoverRounds
 };
 
 // Garanzha et al.'s rounds: minimise at the current eps (`iterations` L-BFGS steps), then take the next eps,
-// until nothing is folded and a round lowers the energy by less than a relative 1e-5, or `rounds` ran, or
+// until nothing is folded and a round lowers the energy by less than a relative `settled`, or `rounds` ran, or
 // (stallRounds > 0) the smallest det J, still folded, has not improved for `stallRounds` rounds. `problem`:
-// Energy(x, gradient), MinDet(x) and a member eps; `beforeRound(round)` runs before every round but the first.
+// Energy(x, gradient), MinDet(x) and a member eps; `beforeRound(round, least)` runs before every round but the
+// first, with the smallest det J so far.
 template <class Problem, class BeforeRound>
 FoldoverRounds RunFoldoverRounds(Problem& problem, std::vector<double>& x, int rounds, int iterations,
-  int stallRounds, BeforeRound beforeRound)
+  int stallRounds, BeforeRound beforeRound, double settled = 1e-5)
 {
   FoldoverRounds result;
   result.least = problem.MinDet(x);
@@ -141,13 +142,13 @@ FoldoverRounds RunFoldoverRounds(Problem& problem, std::vector<double>& x, int r
   {
     result.rounds = round;
     if (round > 1)
-      beforeRound(round);
+      beforeRound(round, result.least);
     const double before = problem.Energy(x, nullptr);
     MinimizeLbfgs(problem, x, iterations);
     const double after = problem.Energy(x, nullptr);
     result.least = problem.MinDet(x);
     problem.eps = NextFoldoverEps(problem.eps, before, after, result.least);
-    if (result.least > 0 && std::abs(before - after) <= 1e-5 * std::abs(after))
+    if (result.least > 0 && std::abs(before - after) <= settled * std::abs(after))
       break;
     if (result.least > best)
     {

@@ -295,7 +295,7 @@ std::vector<int> UntangleChartsFoldoverFree(SurfaceMesh& polycube, const std::ve
       ft.weight = 0.5 * det;
       problem.triangles.push_back(ft);
     }
-    RunFoldoverRounds(problem, x, kFoldoverRounds, kLbfgsIterations, 0, [](int) {});
+    RunFoldoverRounds(problem, x, kFoldoverRounds, kLbfgsIterations, 0, [](int, double) {});
     for (size_t p = 0; p < polycube.points.size(); ++p)
       if (unknownOf[p] >= 0)
         SetInChartPlane(polycube.points[p], label, { x[2 * unknownOf[p]], x[2 * unknownOf[p] + 1] });

@@ -5,6 +5,7 @@
 #include "Volume/HexUntangle.h"
 #include "Volume/ModelSurface.h"
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <cstdio>
@@ -34,7 +35,8 @@ std::vector<std::vector<int>> QuadPolygons(const HexahedralMesh& mesh)
 } // namespace
 
 HexOnModel CarryHexMeshToModel(const HexahedralMesh& polycubeSpace, const std::vector<Vec3>& boundaryOnModel,
-  const SurfaceMesh& model, const HexOnModelOptions& options)
+  const SurfaceMesh& model, const HexOnModelOptions& options,
+  const std::function<void(double, const std::string&)>& progress)
 {
   if (polycubeSpace.hexahedra.empty())
     throw InputError("the hex mesh has no hexahedra");
@@ -111,8 +113,13 @@ HexOnModel CarryHexMeshToModel(const HexahedralMesh& polycubeSpace, const std::v
         sliding.push_back({ static_cast<int>(p) });
   }
   result.slidingPoints = static_cast<int>(sliding.size());
-  const UntangleResult untangled =
-    UntangleHexMesh(reference, movable, scale, result.mesh.points, options.untangleRounds, surface.get(), sliding);
+  const int rounds = options.untangleRounds;
+  const UntangleResult untangled = UntangleHexMesh(reference, movable, scale, result.mesh.points, rounds,
+    surface.get(), sliding, [&](int round, double least) {
+      if (progress)
+        progress(static_cast<double>(round) / std::max(1, rounds), Message("untangling: round ", round, " of at most ",
+          rounds, ", smallest corner det J ", least, least > 0 ? " (nothing folded: shaping)" : " (folded)"));
+    });
   result.untangleRounds = untangled.rounds;
   result.quality = MeasureHexQuality(result.mesh);
   if (result.quality.inverted > 0)

@@ -12,6 +12,8 @@
 #include "Volume/HexQuality.h"
 
 
+#include <functional>
+#include <string>
 #include <vector>
 
 namespace polycube
@@ -47,8 +49,10 @@ struct HexOnModel
 // `polycubeSpace`: a hex mesh of a polycube's volume (its boundary on the polycube's faces); `boundaryOnModel`:
 // per point of it, its place on the model (read for the boundary points only, which must be finite);
 // `model`: the model's closed, outward oriented surface (its volume; the boundary slides on it).
+// `progress(fraction, text)`: each untangling round, with the worst corner so far.
 HexOnModel CarryHexMeshToModel(const HexahedralMesh& polycubeSpace, const std::vector<Vec3>& boundaryOnModel,
-  const SurfaceMesh& model, const HexOnModelOptions& options = {});
+  const SurfaceMesh& model, const HexOnModelOptions& options = {},
+  const std::function<void(double, const std::string&)>& progress = nullptr);
 
 // The volume a closed, outward oriented surface of triangles (or polygons, fanned) encloses.
 double EnclosedVolume(const std::vector<Vec3>& points, const std::vector<std::vector<int>>& polygons);

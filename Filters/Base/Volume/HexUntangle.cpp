@@ -22,6 +22,9 @@ constexpr double kAreaWeight = 1.0 / 128.0; // theta, as on triangles
 constexpr int kLbfgsIterations = 60;
 constexpr size_t kCornersPerJob = 4096;
 constexpr int kStallRounds = 10;
+// Once nothing is folded, shaping stops when a round lowers the energy by less than this (relative): the
+// triangles' 1e-5 took 33 s on Data/maps fandisk for a worst scaled Jacobian of 0.25, this 24 s for 0.31.
+constexpr double kShapeSettled = 1e-4;
 constexpr double kSlideNormalCosine = 0.5; // a sliding point's surface turns by 60 degrees at most in a round
 constexpr double kSlideReach = 0.25;       // of its shortest edge: how far a sliding point moves in a round
 
@@ -248,7 +251,8 @@ void HarmonicHexExtension(const HexahedralMesh& topology, const std::vector<char
 }
 
 UntangleResult UntangleHexMesh(const HexahedralMesh& reference, const std::vector<char>& movable, double scale,
-  std::vector<Vec3>& model, int rounds, const ModelSurface* surface, const std::vector<SlidingPoint>& sliding)
+  std::vector<Vec3>& model, int rounds, const ModelSurface* surface, const std::vector<SlidingPoint>& sliding,
+  const std::function<void(int, double)>& progress)
 {
   UntangleResult result;
   CornerEnergy energy;
@@ -314,10 +318,13 @@ UntangleResult UntangleHexMesh(const HexahedralMesh& reference, const std::vecto
   energy.at = model;
   energy.Anchor(x);
   // Each round after the first starts the sliding points from where they are.
-  const FoldoverRounds run = RunFoldoverRounds(energy, x, rounds, kLbfgsIterations, kStallRounds, [&](int) {
-    energy.Positions(x);
-    energy.Anchor(x);
-  });
+  const FoldoverRounds run =
+    RunFoldoverRounds(energy, x, rounds, kLbfgsIterations, kStallRounds, [&](int round, double least) {
+      if (progress)
+        progress(round, least);
+      energy.Positions(x);
+      energy.Anchor(x);
+    }, kShapeSettled);
   result.rounds = run.rounds;
   result.smallestCorner = run.least;
   energy.Positions(x);

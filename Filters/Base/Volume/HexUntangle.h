@@ -13,6 +13,7 @@
 #include "Mesh/HexahedralMesh.h"
 #include "Volume/ModelSurface.h"
 
+#include <functional>
 #include <vector>
 
 namespace polycube
@@ -39,9 +40,10 @@ struct SlidingPoint
 // points' model positions, moved in place for the movable ones (3 unknowns each) and the sliding ones (2
 // each, on `surface`; they must not be movable). `scale`: the reference's length unit in the model (cube
 // root of the model's volume over the polycube's). `rounds`: the most foldover-free rounds; it stops earlier
-// once nothing is folded and the energy stops falling.
+// once nothing is folded and the energy stops falling. `progress(round, least)`: before each round but the
+// first, with the smallest corner det J (relative to its target) so far.
 UntangleResult UntangleHexMesh(const HexahedralMesh& reference, const std::vector<char>& movable, double scale,
   std::vector<Vec3>& model, int rounds, const ModelSurface* surface = nullptr,
-  const std::vector<SlidingPoint>& sliding = {});
+  const std::vector<SlidingPoint>& sliding = {}, const std::function<void(int, double)>& progress = nullptr);
 
 } // namespace polycube
