@@ -449,11 +449,12 @@ class _Run:
         transfer._watcher = _watch_progress(transfer, self.log)  # a line per untangling round
         self.log("hex on the original: carrying %d hexahedra into the model%s..." % (
             report["hex_cells"], " with a padding layer" if self.params.padding else ""))
+        start = time.perf_counter()
         try:
             self.timings["original_hex"] = update(transfer, "HexTransfer", self.log)
         except PipelineError as e:
-            self.timings["original_hex"] = 0.0
-            report.update(reporting.original_hex_report(None, 0.0, str(e)))
+            self.timings["original_hex"] = time.perf_counter() - start  # the time it took to fail
+            report.update(reporting.original_hex_report(None, self.timings["original_hex"], str(e)))
             self.log("hex on the original: none (%s)" % e)
             return None
         report.update(reporting.original_hex_report(transfer.GetOutputDataObject(0), self.timings["original_hex"]))

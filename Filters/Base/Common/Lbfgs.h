@@ -126,7 +126,8 @@ struct FoldoverRounds
 
 // Garanzha et al.'s rounds: minimise at the current eps (`iterations` L-BFGS steps), then take the next eps,
 // until nothing is folded and a round lowers the energy by less than a relative `settled`, or `rounds` ran, or
-// (stallRounds > 0) the smallest det J, still folded, has not improved for `stallRounds` rounds. `problem`:
+// (stallRounds > 0) the smallest det J, still folded, has not improved on its best since the first round for
+// `stallRounds` rounds (the first rounds may fold more on the way: the harmonic start is no measure). `problem`:
 // Energy(x, gradient), MinDet(x) and a member eps; `beforeRound(round, least)` runs before every round but the
 // first, with the smallest det J so far.
 template <class Problem, class BeforeRound>
@@ -136,8 +137,8 @@ FoldoverRounds RunFoldoverRounds(Problem& problem, std::vector<double>& x, int r
   FoldoverRounds result;
   result.least = problem.MinDet(x);
   problem.eps = FirstFoldoverEps(result.least);
-  double best = result.least;
-  int bestRound = 0;
+  double best = 0.0;
+  int bestRound = 1;
   for (int round = 1; round <= rounds; ++round)
   {
     result.rounds = round;
@@ -150,7 +151,7 @@ FoldoverRounds RunFoldoverRounds(Problem& problem, std::vector<double>& x, int r
     problem.eps = NextFoldoverEps(problem.eps, before, after, result.least);
     if (result.least > 0 && std::abs(before - after) <= settled * std::abs(after))
       break;
-    if (result.least > best)
+    if (round == 1 || result.least > best)
     {
       best = result.least;
       bestRound = round;

@@ -44,6 +44,11 @@ HexOnModel CarryHexMeshToModel(const HexahedralMesh& polycubeSpace, const std::v
     throw InputError(Message("the hex mesh has ", polycubeSpace.points.size(), " points and ",
       boundaryOnModel.size(), " places on the model"));
   CheckParameter("UntangleRounds", options.untangleRounds, HexOnModelRange::untangleRounds);
+  // The polycube's own hex mesh must be positive (the padding layer is built from it).
+  const HexQuality given = MeasureHexQuality(polycubeSpace);
+  if (given.inverted > 0)
+    throw InputError(Message("hexahedron ", given.worstCell, " of the polycube's hex mesh is not positive (scaled "
+      "Jacobian ", given.minimum, "): not a hex mesh of the polycube's volume"));
   const std::vector<char> boundary = BoundaryPoints(polycubeSpace);
   for (size_t p = 0; p < boundary.size(); ++p)
     if (boundary[p] && !(std::isfinite(boundaryOnModel[p][0]) && std::isfinite(boundaryOnModel[p][1]) &&

@@ -104,10 +104,23 @@ PaddedHexMesh PadBoundary(const HexahedralMesh& input)
       normals[p][2 * axis + (n[axis] > 0 ? 0 : 1)] = 1;
   }
   for (int p = 0; p < oldPoints; ++p)
-    if (copy[p] >= 0)
-      for (int label = 0; label < 6; ++label)
-        if (normals[p][label])
-          mesh.points[p][label / 2] -= (label % 2 == 0 ? 0.25 : -0.25) * shortest[p];
+  {
+    if (copy[p] < 0)
+      continue;
+    Vec3 in{ 0, 0, 0 };
+    int first = -1;
+    for (int label = 0; label < 6; ++label)
+      if (normals[p][label])
+      {
+        in[label / 2] -= label % 2 == 0 ? 1.0 : -1.0;
+        first = first < 0 ? label : first;
+      }
+    // Opposite faces at one point (a plate that plane merging made one cell thick, or thinner) cancel: the
+    // first face's way in, so the layer keeps a thickness.
+    if (in == Vec3{ 0, 0, 0 } && first >= 0)
+      in[first / 2] = first % 2 == 0 ? -1.0 : 1.0;
+    mesh.points[p] = mesh.points[p] + (0.25 * shortest[p]) * in;
+  }
   for (const auto& q : quads)
   {
     mesh.hexahedra.push_back({ q.points[0], q.points[1], q.points[2], q.points[3], copy[q.points[0]],

@@ -21,7 +21,9 @@ namespace
 constexpr double kAreaWeight = 1.0 / 128.0; // theta, as on triangles
 constexpr int kLbfgsIterations = 60;
 constexpr size_t kCornersPerJob = 4096;
-constexpr int kStallRounds = 10;
+// Still folded and no better than its best for this many rounds: given up (on Polycube-eval's ghost the worst
+// corner went from -9.1 to -0.18 in 100 rounds, slowly but without a pause of 20).
+constexpr int kStallRounds = 20;
 // Once nothing is folded, shaping stops when a round lowers the energy by less than this (relative): the
 // triangles' 1e-5 took 33 s on Data/maps fandisk for a worst scaled Jacobian of 0.25, this 24 s for 0.31.
 constexpr double kShapeSettled = 1e-4;
@@ -287,6 +289,16 @@ UntangleResult UntangleHexMesh(const HexahedralMesh& reference, const std::vecto
           if (slot[hex[c]] >= 0)
             energy.neighbours[slot[hex[c]]].push_back(hex[n]);
   }
+  // Target edges no shorter than a hundredth of the mean edge: two planes of the polycube a rounding apart
+  // (two charts of one plane, coordinates 1e-18 apart) make a lattice layer of no thickness, which the model
+  // should give one, and a padding layer over it has edges of no length.
+  double edgeSum = 0.0;
+  for (const auto& hex : reference.hexahedra)
+    for (int c = 0; c < 8; ++c)
+      edgeSum += Norm(reference.points[hex[kHexCornerNeighbours[c][0]]] - reference.points[hex[c]]);
+  const double shortestTarget = 0.01 * edgeSum / std::max<size_t>(1, 8 * reference.hexahedra.size());
+  if (!(shortestTarget > 0))
+    throw InputError("the hex mesh has no extent in polycube space");
   for (size_t h = 0; h < reference.hexahedra.size(); ++h)
   {
     const auto& hex = reference.hexahedra[h];
@@ -298,13 +310,12 @@ UntangleResult UntangleHexMesh(const HexahedralMesh& reference, const std::vecto
       Vec3 edge[3];
       for (int k = 0; k < 3; ++k)
         edge[k] = reference.points[corner.point[k + 1]] - reference.points[corner.point[0]];
-      if (!(Dot(edge[0], Cross(edge[1], edge[2])) > 0))
-        throw InputError(Message("corner ", c, " of hexahedron ", h, " is not positive in polycube space"));
       if (!(moves[corner.point[0]] || moves[corner.point[1]] || moves[corner.point[2]] || moves[corner.point[3]]))
         continue; // a constant of the energy
       // The target: a right angle between every two edges, each of its polycube length (the padding layer's
       // hexahedra are not boxes in polycube space, but should be in the model).
-      const Eigen::Vector3d lengths(scale * Norm(edge[0]), scale * Norm(edge[1]), scale * Norm(edge[2]));
+      const Eigen::Vector3d lengths(scale * std::max(Norm(edge[0]), shortestTarget),
+        scale * std::max(Norm(edge[1]), shortestTarget), scale * std::max(Norm(edge[2]), shortestTarget));
       corner.sInv = lengths.cwiseInverse().asDiagonal();
       corner.weight = lengths.prod() / 8.0;
       energy.corners.push_back(corner);
