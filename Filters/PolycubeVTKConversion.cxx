@@ -116,24 +116,28 @@ vtkSmartPointer<vtkDoubleArray> Vec3Array(const char* name, const std::vector<po
   return a;
 }
 
-vtkSmartPointer<vtkIntArray> IntArray(const char* name, const std::vector<int>& values)
+namespace
 {
-  auto a = vtkSmartPointer<vtkIntArray>::New();
+template <class Array, class Value>
+vtkSmartPointer<Array> ValueArray(const char* name, const std::vector<Value>& values)
+{
+  auto a = vtkSmartPointer<Array>::New();
   a->SetName(name);
   a->SetNumberOfValues(static_cast<vtkIdType>(values.size()));
   for (size_t i = 0; i < values.size(); ++i)
     a->SetValue(static_cast<vtkIdType>(i), values[i]);
   return a;
 }
+}
+
+vtkSmartPointer<vtkIntArray> IntArray(const char* name, const std::vector<int>& values)
+{
+  return ValueArray<vtkIntArray>(name, values);
+}
 
 vtkSmartPointer<vtkDoubleArray> DoubleArray(const char* name, const std::vector<double>& values)
 {
-  auto a = vtkSmartPointer<vtkDoubleArray>::New();
-  a->SetName(name);
-  a->SetNumberOfValues(static_cast<vtkIdType>(values.size()));
-  for (size_t i = 0; i < values.size(); ++i)
-    a->SetValue(static_cast<vtkIdType>(i), values[i]);
-  return a;
+  return ValueArray<vtkDoubleArray>(name, values);
 }
 
 namespace
