@@ -66,21 +66,13 @@ namespace A = PolycubeArrays;
 using PolycubeVTK::IntValues;
 using PolycubeVTK::RequiredArray;
 
-vtkDataArray* RequiredGridArray(vtkDataSetAttributes* arrays, const char* name, const char* what)
-{
-  vtkDataArray* a = arrays->GetArray(name);
-  if (!a)
-    throw polycube::InputError(polycube::Message(what, " has no ", name, " array"));
-  return a;
-}
-
 // The hex mesh as given: world positions, VTK_HEXAHEDRON cells, references BlockId + 1.
 polycube::HexahedralMesh ReadHexahedra(vtkUnstructuredGrid* grid, const char* what)
 {
   polycube::HexahedralMesh mesh;
   if (grid->GetNumberOfCells() == 0)
     throw polycube::InputError(polycube::Message(what, " has no hexahedra (HexGrid's OutputHexahedra off?)"));
-  const std::vector<int> block = IntValues(RequiredGridArray(grid->GetCellData(), A::BlockId, what));
+  const std::vector<int> block = IntValues(RequiredArray(nullptr, grid->GetCellData(), A::BlockId, what));
   mesh.points.resize(static_cast<size_t>(grid->GetNumberOfPoints()));
   for (vtkIdType p = 0; p < grid->GetNumberOfPoints(); ++p)
     grid->GetPoint(p, mesh.points[static_cast<size_t>(p)].data());
@@ -112,8 +104,9 @@ void vtkHexTransfer::Execute(vtkInformationVector** inputVector, vtkInformationV
   polycube::CheckParameter("UntangleRounds", this->UntangleRounds, polycube::HexOnModelRange::untangleRounds);
   const char* hexWhat = "the hex mesh (input 0, HexGrid's first output)";
   const polycube::HexahedralMesh polycubeSpace = ReadHexahedra(hexData, hexWhat);
-  const std::vector<int> pointFace = IntValues(RequiredGridArray(hexData->GetPointData(), A::SurfaceFaceId, hexWhat));
-  vtkDataArray* onInputArray = RequiredGridArray(hexData->GetPointData(), A::InputPolycubePoint, hexWhat);
+  const std::vector<int> pointFace =
+    IntValues(RequiredArray(nullptr, hexData->GetPointData(), A::SurfaceFaceId, hexWhat));
+  vtkDataArray* onInputArray = RequiredArray(nullptr, hexData->GetPointData(), A::InputPolycubePoint, hexWhat);
   vtkDataArray* colorArray = hexData->GetCellData()->GetArray(A::BlockColor);
   PolycubeModelInputs inputs;
   inputs.Read(modelData, surfaceData);

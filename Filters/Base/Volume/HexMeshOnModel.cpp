@@ -8,8 +8,6 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
-#include <cstdio>
-#include <cstdlib>
 
 namespace polycube
 {
@@ -57,45 +55,37 @@ HexOnModel CarryHexMeshToModel(const HexahedralMesh& polycubeSpace, const std::v
 
   HexOnModel result;
   HexahedralMesh reference;
-  std::vector<char> movable;
   std::vector<int> originalOf; // per point of `reference`: the boundary point of `polycubeSpace` it stands for
   if (options.padding)
   {
     PaddedHexMesh padded = PadBoundary(polycubeSpace);
     reference = std::move(padded.mesh);
     result.paddingHexahedra = static_cast<int>(reference.hexahedra.size() - polycubeSpace.hexahedra.size());
-    result.mesh = reference;
-    movable.assign(reference.points.size(), 1);
     originalOf.assign(reference.points.size(), -1);
     for (size_t i = 0; i < padded.copyOf.size(); ++i)
-    {
-      const size_t p = polycubeSpace.points.size() + i;
-      movable[p] = 0;
-      originalOf[p] = padded.copyOf[i];
-      result.mesh.points[p] = boundaryOnModel[padded.copyOf[i]];
-    }
+      originalOf[polycubeSpace.points.size() + i] = padded.copyOf[i];
   }
   else
   {
     reference = polycubeSpace;
-    result.mesh = polycubeSpace;
-    movable.assign(reference.points.size(), 1);
     originalOf.assign(reference.points.size(), -1);
     for (size_t p = 0; p < boundary.size(); ++p)
       if (boundary[p])
-      {
-        movable[p] = 0;
         originalOf[p] = static_cast<int>(p);
-        result.mesh.points[p] = boundaryOnModel[p];
-      }
   }
-  // Points no hexahedron uses (a dataset may have them) stay as they are: nothing places them.
-  std::vector<char> used(reference.points.size(), 0);
+  // The boundary where the surface map puts it; the inside moves. Points no hexahedron uses (a dataset may
+  // have them) stay as they are: nothing places them.
+  result.mesh = reference;
+  std::vector<char> movable(reference.points.size(), 0);
   for (const auto& hex : reference.hexahedra)
     for (int p : hex)
-      used[p] = 1;
-  for (size_t p = 0; p < movable.size(); ++p)
-    movable[p] = movable[p] && used[p];
+      movable[p] = 1;
+  for (size_t p = 0; p < originalOf.size(); ++p)
+    if (originalOf[p] >= 0)
+    {
+      movable[p] = 0;
+      result.mesh.points[p] = boundaryOnModel[static_cast<size_t>(originalOf[p])];
+    }
   HarmonicHexExtension(reference, movable, result.mesh.points);
   result.harmonic = MeasureHexQuality(result.mesh);
 
@@ -140,7 +130,7 @@ HexOnModel CarryHexMeshToModel(const HexahedralMesh& polycubeSpace, const std::v
       "part of the surface cannot be unfolded)"));
   }
   result.modelVolume = EnclosedVolume(model.points, model.polygons);
-  result.hexVolume = EnclosedVolume(result.mesh.points, QuadPolygons(result.mesh));
+  result.hexVolume = EnclosedVolume(result.mesh.points, quads); // the same hexahedra: the same boundary quads
   return result;
 }
 
