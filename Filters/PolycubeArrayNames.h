@@ -145,6 +145,9 @@ constexpr const char* HarmonicInvertedHexahedra = "HarmonicInvertedHexahedra"; /
 constexpr const char* PaddingHexahedra = "PaddingHexahedra";   // int (field)
 constexpr const char* SlidingPoints = "SlidingPoints";         // int (field): boundary points that slid on the model
 constexpr const char* UntangleRounds = "UntangleRounds";       // int (field): foldover-free rounds run
+constexpr const char* RelaxRounds = "RelaxRounds";             // int (field): rounds evening out the boundary quads
+constexpr const char* RelaxLeastCornerBefore = "RelaxLeastCornerBefore"; // double (field): their smallest corner det J
+constexpr const char* RelaxLeastCornerAfter = "RelaxLeastCornerAfter";   // double (field): the same after
 constexpr const char* ModelVolume = "ModelVolume";             // double (field): the model's enclosed volume
 constexpr const char* HexMeshVolume = "HexMeshVolume";         // double (field): the hex mesh's
 

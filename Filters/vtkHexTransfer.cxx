@@ -28,12 +28,14 @@ vtkStandardNewMacro(vtkHexTransfer);
 
 vtkHexTransfer::vtkHexTransfer()
   : UntangleRounds(polycube::kDefaultUntangleRounds)
+  , RelaxRounds(polycube::kDefaultRelaxRounds)
 {
   this->SetNumberOfInputPorts(3);
   this->SetNumberOfOutputPorts(1);
 }
 
 polycubeDefineRangeMacro(vtkHexTransfer, UntangleRounds, polycube::HexOnModelRange::untangleRounds);
+polycubeDefineRangeMacro(vtkHexTransfer, RelaxRounds, polycube::HexOnModelRange::relaxRounds);
 
 void vtkHexTransfer::PrintSelf(ostream& os, vtkIndent indent)
 {
@@ -41,6 +43,7 @@ void vtkHexTransfer::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Padding: " << this->Padding << "\n";
   os << indent << "SlideBoundary: " << this->SlideBoundary << "\n";
   os << indent << "UntangleRounds: " << this->UntangleRounds << "\n";
+  os << indent << "RelaxRounds: " << this->RelaxRounds << "\n";
 }
 
 std::string vtkHexTransfer::FailurePrefix(bool badInput) const
@@ -102,6 +105,7 @@ void vtkHexTransfer::Execute(vtkInformationVector** inputVector, vtkInformationV
     throw polycube::InputError("three inputs are needed: the hex mesh (HexGrid), the model, and the input polycube "
                                "surface (PolycubeExtract's second output)");
   polycube::CheckParameter("UntangleRounds", this->UntangleRounds, polycube::HexOnModelRange::untangleRounds);
+  polycube::CheckParameter("RelaxRounds", this->RelaxRounds, polycube::HexOnModelRange::relaxRounds);
   const char* hexWhat = "the hex mesh (input 0, HexGrid's first output)";
   const polycube::HexahedralMesh polycubeSpace = ReadHexahedra(hexData, hexWhat);
   const std::vector<int> pointFace =
@@ -140,6 +144,7 @@ void vtkHexTransfer::Execute(vtkInformationVector** inputVector, vtkInformationV
   options.padding = this->Padding;
   options.slideBoundary = this->SlideBoundary;
   options.untangleRounds = this->UntangleRounds;
+  options.relaxRounds = this->RelaxRounds;
   // Progress: the untangling's rounds, in [0.2, 0.9].
   const polycube::HexOnModel result = polycube::CarryHexMeshToModel(polycubeSpace, onModel, inputs.model, options,
     [this](double fraction, const std::string& text) { this->ReportProgress(0.2 + 0.7 * fraction, text); });
@@ -184,6 +189,9 @@ void vtkHexTransfer::Execute(vtkInformationVector** inputVector, vtkInformationV
   PolycubeVTK::AddFieldInts(fd, A::PaddingHexahedra, { result.paddingHexahedra });
   PolycubeVTK::AddFieldInts(fd, A::SlidingPoints, { result.slidingPoints });
   PolycubeVTK::AddFieldInts(fd, A::UntangleRounds, { result.untangleRounds });
+  PolycubeVTK::AddFieldInts(fd, A::RelaxRounds, { result.relaxRounds });
+  PolycubeVTK::AddFieldDouble(fd, A::RelaxLeastCornerBefore, result.relaxLeastBefore);
+  PolycubeVTK::AddFieldDouble(fd, A::RelaxLeastCornerAfter, result.relaxLeastAfter);
   PolycubeVTK::AddFieldDouble(fd, A::ModelVolume, result.modelVolume);
   PolycubeVTK::AddFieldDouble(fd, A::HexMeshVolume, result.hexVolume);
   PolycubeVTK::AddFieldInts(fd, A::ModelUnlocatedPoints, { placed.unlocated });

@@ -7,7 +7,8 @@
  * positions); port 2 the input polycube surface (vtkPolycubeExtract's second output). Each boundary point of
  * the hex mesh is placed on the model as vtkLayoutTransfer places the quad layout's points (the same points
  * land at the same places); with Padding, a layer of hexahedra is added between the boundary and the rest
- * (each of its hexahedra has one face on the surface); the inner points are solved for in the model (harmonic,
+ * (each of its hexahedra has one face on the surface); with SlideBoundary the boundary quads are evened out on
+ * the model (RelaxRounds); the inner points are solved for in the model (harmonic,
  * then untangled and shaped by the foldover-free energy against their polycube shapes:
  * polycube::CarryHexMeshToModel). A hexahedron that stays inverted is an error naming it.
  *
@@ -15,8 +16,9 @@
  * polycube's blocks; a padding hexahedron takes the block of the hexahedron it covers), ScaledJacobian,
  * PaddingLayer; field data the input's (NumberOfBlocks, ...) with NumberOfHexahedra recounted,
  * MinScaledJacobian, MeanScaledJacobian, InvertedHexahedra (0), the same three after the harmonic extension
- * (Harmonic...), PaddingHexahedra, SlidingPoints, UntangleRounds, ModelVolume, HexMeshVolume, ModelUnlocatedPoints and
- * ModelLocationDistance.
+ * (Harmonic...), PaddingHexahedra, SlidingPoints, UntangleRounds, RelaxRounds, RelaxLeastCornerBefore and
+ * RelaxLeastCornerAfter (the boundary quads' smallest corner det J, relative to its target, before and after
+ * they are evened out), ModelVolume, HexMeshVolume, ModelUnlocatedPoints and ModelLocationDistance.
  */
 #ifndef vtkHexTransfer_h
 #define vtkHexTransfer_h
@@ -46,9 +48,9 @@ public:
 
   ///@{
   /// Boundary points slide on the model while the inside is untangled (moved in the tangent plane, put back
-  /// at the closest point of the surface), except those on the model's sharp features (edges turning by more
-  /// than polycube::kFeatureAngleDegrees), which stay where the surface layout puts them. Off: every boundary
-  /// point stays where the surface map puts it. Default on.
+  /// at the closest point of the surface); those on the model's sharp features (edges turning by more than
+  /// polycube::kFeatureAngleDegrees) slide along them, and those at the features' corners stay where the
+  /// surface layout puts them. Off: every boundary point stays where the surface map puts it. Default on.
   vtkSetMacro(SlideBoundary, bool);
   vtkGetMacro(SlideBoundary, bool);
   vtkBooleanMacro(SlideBoundary, bool);
@@ -63,6 +65,17 @@ public:
   static double GetUntangleRoundsMaxValue();
   ///@}
 
+  ///@{
+  /// With SlideBoundary: rounds at most of evening out the boundary quads on the model before the inside is
+  /// solved for (the 2D foldover-free energy of the quads' corners against their polycube shapes, only the
+  /// boundary moving: polycube::RelaxBoundaryOnModel); where the surface map is distorted they arrive as
+  /// slivers or folded. 0 skips it. Default 100.
+  vtkSetMacro(RelaxRounds, int);
+  vtkGetMacro(RelaxRounds, int);
+  static double GetRelaxRoundsMinValue();
+  static double GetRelaxRoundsMaxValue();
+  ///@}
+
 protected:
   vtkHexTransfer();
   ~vtkHexTransfer() override = default;
@@ -75,6 +88,7 @@ protected:
   bool Padding = true;
   bool SlideBoundary = true;
   int UntangleRounds;
+  int RelaxRounds;
 
 private:
   vtkHexTransfer(const vtkHexTransfer&) = delete;

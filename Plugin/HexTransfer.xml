@@ -50,14 +50,20 @@
       </IntVectorProperty>
       <IntVectorProperty name="SlideBoundary" command="SetSlideBoundary" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
-        <Documentation>Boundary points slide on the model while the inside is untangled, except those on its sharp
-          features (edges turning by more than 30 degrees); off: every boundary point stays where the surface map
-          puts it.</Documentation>
+        <Documentation>Boundary points slide on the model while the inside is untangled; those on its sharp
+          features (edges turning by more than 30 degrees) slide along them, those at the features' corners stay;
+          off: every boundary point stays where the surface map puts it.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="UntangleRounds" command="SetUntangleRounds" number_of_elements="1" default_values="100">
         <IntRangeDomain name="range" min="0" max="10000"/>
         <Documentation>Rounds of the foldover-free untangling at most (it stops earlier once nothing is folded and
           the energy no longer falls).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="RelaxRounds" command="SetRelaxRounds" number_of_elements="1" default_values="100">
+        <IntRangeDomain name="range" min="0" max="10000"/>
+        <Documentation>With Slide Boundary: rounds at most of evening out the boundary quads on the model before the
+          inside is solved for (where the surface map is distorted they arrive as slivers or folded); 0 skips
+          it.</Documentation>
       </IntVectorProperty>
       <OutputPort name="Hex Mesh on Model" index="0"/>
       <Hints>

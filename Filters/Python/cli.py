@@ -133,7 +133,8 @@ def add_run_options(p, single_model=True):
                         "smooth part of the surface is then flattened)")
     p.add_argument("--fixed-hex-boundary", action="store_true",
                    help="the hex mesh of the model: every boundary point where the surface map puts it (by default "
-                        "those off the model's sharp features slide on it while the inside is untangled)")
+                        "they slide on it, and along its sharp features, while the boundary is evened out and the "
+                        "inside untangled)")
     if single_model:
         p.add_argument("--save-models", metavar="DIR",
                        help="(thesis) write each step's model as an LP file into DIR, with the solver's start "

@@ -2,6 +2,7 @@
 // hexahedron a box), a smoothly warped box (every element positive, blocks kept), a box carried onto a sphere
 // (the case padding exists for: without it the corner hexahedra cannot unfold), volumes, errors.
 #include "Common/Error.h"
+#include "Volume/BoundaryRelax.h"
 #include "Volume/HexMeshOnModel.h"
 #include "Volume/HexPadding.h"
 #include "Volume/HexQuality.h"
@@ -120,6 +121,21 @@ TEST(HexOnModel, BoxMappedToItselfWithPaddingStaysGood)
   EXPECT_GT(result.quality.mean, 0.8);
   EXPECT_EQ(result.paddingHexahedra, 6 * 16);
   EXPECT_NEAR(result.hexVolume, 64.0, 1e-9); // the boundary is the box's
+  // Points on the box's edges slide along them, never off: as many on its features as the box has, its
+  // eight corners where they were.
+  const ModelSurface surface(BoundarySurface(box, box.points));
+  const std::vector<char> boundary = BoundaryPoints(box);
+  int onFeatures = 0, stillOnFeatures = 0, corners = 0;
+  for (size_t p = 0; p < box.points.size(); ++p)
+    onFeatures += boundary[p] && surface.OnFeature(box.points[p]);
+  for (const Vec3& p : result.mesh.points)
+    if (Norm(surface.Closest(p) - p) < 1e-9)
+    {
+      stillOnFeatures += surface.OnFeature(p);
+      corners += surface.Feature(p) == ModelSurface::FeaturePlace::Corner;
+    }
+  EXPECT_EQ(stillOnFeatures, onFeatures);
+  EXPECT_EQ(corners, 8);
 }
 
 TEST(HexOnModel, WarpedBoxEveryElementPositiveBlocksKept)
@@ -248,6 +264,62 @@ TEST(HexOnModel, SquareRingOntoATorus)
   EXPECT_NEAR(result.hexVolume, result.modelVolume, 0.05 * result.modelVolume);
 }
 
+TEST(BoundaryRelax, TwistedQuadsOnASphereUnfold)
+{
+  // A cube's boundary quads on a sphere (pushed radially), then twisted about the z axis by an angle growing
+  // with height: the quads of the sides shear until some fold (a distorted surface map). Evened out on a fine
+  // sphere, every corner is positive again, every point still on the sphere, the fixed one where it was.
+  const int n = 6, fine = 24;
+  const double kTwist = 3.0; // radians per unit of height
+  const HexahedralMesh cube = BoxHexMesh(n, n, n);
+  const HexahedralMesh fineCube = BoxHexMesh(fine, fine, fine);
+  auto radial = [](Vec3 p, double half) {
+    const Vec3 d = p - Vec3{ half, half, half };
+    return (1.0 / Norm(d)) * d;
+  };
+  std::vector<Vec3> fineOnSphere = fineCube.points; // the boundary's; the inner points are no part of it
+  const std::vector<char> fineBoundary = BoundaryPoints(fineCube);
+  for (size_t p = 0; p < fineOnSphere.size(); ++p)
+    if (fineBoundary[p])
+      fineOnSphere[p] = radial(fineOnSphere[p], fine / 2.0);
+  const ModelSurface sphere(BoundarySurface(fineCube, fineOnSphere));
+  const std::vector<BoundaryQuad> quads = BoundaryQuads(cube);
+  const std::vector<char> boundary = BoundaryPoints(cube);
+  std::vector<Vec3> at = cube.points;
+  for (size_t p = 0; p < at.size(); ++p)
+    if (boundary[p])
+    {
+      const Vec3 d = radial(at[p], n / 2.0);
+      const double angle = kTwist * d[2];
+      at[p] = { std::cos(angle) * d[0] - std::sin(angle) * d[1], std::sin(angle) * d[0] + std::cos(angle) * d[1], d[2] };
+    }
+  std::vector<int> sliding;
+  int fixedPoint = -1;
+  for (size_t p = 0; p < boundary.size(); ++p)
+    if (boundary[p])
+    {
+      at[p] = sphere.Closest(at[p]); // on the faceted sphere
+      if (fixedPoint < 0)
+        fixedPoint = static_cast<int>(p);
+      else
+        sliding.push_back(static_cast<int>(p));
+    }
+  const Vec3 fixedAt = at[fixedPoint];
+  const BoundaryRelaxResult result = RelaxBoundaryOnModel(quads, cube.points, at, sphere, sliding, 200);
+  EXPECT_LT(result.leastBefore, 0.0); // folded
+  EXPECT_GT(result.leastAfter, 0.1); // 0.17: three quads share each cube corner, at 120 degrees on the sphere
+  EXPECT_GT(result.rounds, 1);
+  EXPECT_EQ(at[fixedPoint], fixedAt);
+  for (int p : sliding)
+    EXPECT_LT(Norm(at[p] - sphere.Closest(at[p])), 1e-9) << "point " << p;
+  // No rounds: nothing moves, and the measure is the same.
+  std::vector<Vec3> again = at;
+  const BoundaryRelaxResult none = RelaxBoundaryOnModel(quads, cube.points, again, sphere, sliding, 0);
+  EXPECT_EQ(none.rounds, 0);
+  EXPECT_EQ(again, at);
+  EXPECT_GT(none.leastBefore, 0.0); // (its targets are scaled to the area the quads have now)
+}
+
 TEST(ModelSurface, ClosestPointsAndSharpFeatures)
 {
   // A box's surface (quads, fanned): its edges turn by 90 degrees, sharp; a face's inside is not.
@@ -263,6 +335,26 @@ TEST(ModelSurface, ClosestPointsAndSharpFeatures)
   EXPECT_FALSE(surface.OnFeature({ 1.0, 1.0, 2.0 })); // a point of the quads, not of a feature
   EXPECT_TRUE(surface.OnFeature({ 2.0, 0.7, 2.0 }));  // on an edge of the box
   EXPECT_TRUE(surface.OnFeature({ 0.0, 0.0, 0.0 }));  // a corner
+  // Where a point may slide: along an edge of the box (inside a feature edge, or where two meet in line), not
+  // at a corner of it.
+  using Place = ModelSurface::FeaturePlace;
+  Vec3 direction{ 0, 0, 0 };
+  int edge = -1;
+  EXPECT_EQ(surface.Feature({ 1.2, 0.7, 2.0 }), Place::Smooth);
+  EXPECT_EQ(surface.Feature({ 2.0, 0.7, 2.0 }, &direction, &edge), Place::Curve);
+  EXPECT_NEAR(std::abs(direction[1]), 1.0, 1e-12); // along y
+  ASSERT_GE(edge, 0);
+  EXPECT_EQ(surface.Feature({ 2.0, 1.0, 2.0 }, &direction), Place::Curve); // two edges of the box's in line
+  EXPECT_NEAR(std::abs(direction[1]), 1.0, 1e-12);
+  EXPECT_EQ(surface.Feature({ 0.0, 0.0, 0.0 }), Place::Corner);
+  EXPECT_EQ(surface.Feature({ 2.0, 2.0, 2.0 }), Place::Corner);
+  // The closest point of the feature edges, from a place on them: on the edge x = z = 2.
+  int on = -1;
+  const Vec3 along = surface.ClosestOnFeature({ 2.3, 1.4, 2.2 }, { 2.0, 0.7, 2.0 }, edge, &on);
+  EXPECT_NEAR(along[0], 2.0, 1e-12);
+  EXPECT_NEAR(along[1], 1.4, 1e-12);
+  EXPECT_NEAR(along[2], 2.0, 1e-12);
+  EXPECT_NEAR(std::abs(surface.FeatureDirection(on)[1]), 1.0, 1e-12);
 }
 
 TEST(HexOnModel, BadInputIsNamed)

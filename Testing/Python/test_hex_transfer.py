@@ -121,6 +121,17 @@ class HexTransferTest(unittest.TestCase):
         self.assertGreater(field(self.out, names.MeanScaledJacobian), field(self.out, names.HarmonicMeanScaledJacobian))
         self.assertGreater(field(self.out, names.SlidingPoints), 0)
 
+    def test_the_boundary_is_evened_out_first(self):
+        # The boundary quads' worst corner (det J against its polycube shape) before and after evening them out:
+        # none folded either side (the energy evens out the sum: the worst may give a little, 0.64 -> 0.48 here).
+        self.assertGreater(field(self.out, names.RelaxRounds), 0)
+        self.assertGreater(field(self.out, names.RelaxLeastCornerBefore), 0)
+        self.assertGreater(field(self.out, names.RelaxLeastCornerAfter), 0)
+        skipped = self.chain.transfer(RelaxRounds=0).GetOutputDataObject(0)
+        self.assertEqual(field(skipped, names.RelaxRounds), 0)
+        self.assertEqual(field(skipped, names.InvertedHexahedra), 0)
+        self.assertEqual(field(skipped, names.RelaxLeastCornerBefore), field(skipped, names.RelaxLeastCornerAfter))
+
     def test_fixed_boundary_keeps_the_surface_layout_points(self):
         fixed = self.chain.transfer(SlideBoundary=False, Padding=False).GetOutputDataObject(0)
         self.assertEqual(field(fixed, names.SlidingPoints), 0)
@@ -163,6 +174,12 @@ class HexTransferTest(unittest.TestCase):
         rounds.SetPolycubeSurfaceConnection(self.chain.stages["PolycubeExtract"].GetOutputPort(1))
         rounds.SetUntangleRounds(-1)
         cases.append((rounds, "UntangleRounds"))
+        relax = F.vtkHexTransfer()
+        relax.SetInputConnection(self.chain.hexes.GetOutputPort(0))
+        relax.SetModelConnection(self.chain.model_reader.GetOutputPort())
+        relax.SetPolycubeSurfaceConnection(self.chain.stages["PolycubeExtract"].GetOutputPort(1))
+        relax.SetRelaxRounds(10001)
+        cases.append((relax, "RelaxRounds"))
         other = F.vtkHexTransfer()  # the model of another polycube
         other.SetInputConnection(self.chain.hexes.GetOutputPort(0))
         fandisk = surface_reader(pair("fandisk")[1])

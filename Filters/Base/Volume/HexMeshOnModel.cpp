@@ -1,6 +1,7 @@
 #include "Volume/HexMeshOnModel.h"
 
 #include "Common/Error.h"
+#include "Volume/BoundaryRelax.h"
 #include "Volume/HexPadding.h"
 #include "Volume/HexUntangle.h"
 #include "Volume/ModelSurface.h"
@@ -21,17 +22,6 @@ double EnclosedVolume(const std::vector<Vec3>& points, const std::vector<std::ve
   return six / 6.0;
 }
 
-namespace
-{
-std::vector<std::vector<int>> QuadPolygons(const HexahedralMesh& mesh)
-{
-  std::vector<std::vector<int>> polygons;
-  for (const auto& q : BoundaryQuads(mesh))
-    polygons.push_back({ q.points[0], q.points[1], q.points[2], q.points[3] });
-  return polygons;
-}
-} // namespace
-
 HexOnModel CarryHexMeshToModel(const HexahedralMesh& polycubeSpace, const std::vector<Vec3>& boundaryOnModel,
   const SurfaceMesh& model, const HexOnModelOptions& options,
   const std::function<void(double, const std::string&)>& progress)
@@ -42,6 +32,7 @@ HexOnModel CarryHexMeshToModel(const HexahedralMesh& polycubeSpace, const std::v
     throw InputError(Message("the hex mesh has ", polycubeSpace.points.size(), " points and ",
       boundaryOnModel.size(), " places on the model"));
   CheckParameter("UntangleRounds", options.untangleRounds, HexOnModelRange::untangleRounds);
+  CheckParameter("RelaxRounds", options.relaxRounds, HexOnModelRange::relaxRounds);
   // The polycube's own hex mesh must be positive (the padding layer is built from it).
   const HexQuality given = MeasureHexQuality(polycubeSpace);
   if (given.inverted > 0)
@@ -86,27 +77,44 @@ HexOnModel CarryHexMeshToModel(const HexahedralMesh& polycubeSpace, const std::v
       movable[p] = 0;
       result.mesh.points[p] = boundaryOnModel[static_cast<size_t>(originalOf[p])];
     }
+  // Every boundary point slides (along a sharp feature of the model when it is on one) but those at the
+  // features' corners.
+  std::unique_ptr<ModelSurface> surface;
+  std::vector<int> sliding;
+  if (options.slideBoundary)
+  {
+    surface = std::make_unique<ModelSurface>(model);
+    for (size_t p = 0; p < reference.points.size(); ++p)
+      if (originalOf[p] >= 0 && surface->Feature(result.mesh.points[p]) != ModelSurface::FeaturePlace::Corner)
+        sliding.push_back(static_cast<int>(p));
+  }
+  const auto boundaryQuads = BoundaryQuads(reference);
+  if (surface && options.relaxRounds > 0)
+  {
+    const int rounds = options.relaxRounds;
+    const BoundaryRelaxResult relaxed = RelaxBoundaryOnModel(boundaryQuads, reference.points, result.mesh.points,
+      *surface, sliding, rounds, [&](int round, double least) {
+        if (progress)
+          progress(0.0, Message("evening out the boundary on the model: round ", round, " of at most ", rounds,
+            ", smallest quad corner det J ", least));
+      });
+    result.relaxRounds = relaxed.rounds;
+    result.relaxLeastBefore = relaxed.leastBefore;
+    result.relaxLeastAfter = relaxed.leastAfter;
+  }
   HarmonicHexExtension(reference, movable, result.mesh.points);
   result.harmonic = MeasureHexQuality(result.mesh);
 
   // The reference's unit in the model: the two volumes the (same) boundary quads enclose.
-  const auto quads = QuadPolygons(reference);
+  std::vector<std::vector<int>> quads;
+  for (const auto& q : boundaryQuads)
+    quads.push_back({ q.points[0], q.points[1], q.points[2], q.points[3] });
   const double polycubeVolume = EnclosedVolume(reference.points, quads);
   const double mappedVolume = EnclosedVolume(result.mesh.points, quads);
   if (!(polycubeVolume > 0) || !(mappedVolume > 0))
     throw InputError(Message("the hex mesh's boundary encloses no positive volume (", polycubeVolume,
       " in the polycube, ", mappedVolume, " on the model): the surface map is turned over"));
   const double scale = std::cbrt(mappedVolume / polycubeVolume);
-  // Every boundary point slides but those on the model's sharp features.
-  std::unique_ptr<ModelSurface> surface;
-  std::vector<SlidingPoint> sliding;
-  if (options.slideBoundary)
-  {
-    surface = std::make_unique<ModelSurface>(model);
-    for (size_t p = 0; p < reference.points.size(); ++p)
-      if (originalOf[p] >= 0 && !surface->OnFeature(result.mesh.points[p]))
-        sliding.push_back({ static_cast<int>(p) });
-  }
   result.slidingPoints = static_cast<int>(sliding.size());
   const int rounds = options.untangleRounds;
   const UntangleResult untangled = UntangleHexMesh(reference, movable, scale, result.mesh.points, rounds,

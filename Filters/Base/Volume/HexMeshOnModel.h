@@ -1,6 +1,7 @@
 // The hex mesh of the model's own solid (issue 26): the polycube's hex mesh carried into the model. Its boundary
 // points are placed on the model's surface by the surface map (as the quad layout's are, Layout/LayoutTransfer),
-// an optional padding layer is added (Volume/HexPadding), and the inner points are solved for in the model:
+// an optional padding layer is added (Volume/HexPadding), the boundary quads are evened out on the model
+// (Volume/BoundaryRelax), and the inner points are solved for in the model:
 // harmonic, then untangled and shaped by the foldover-free energy against their polycube shapes
 // (Volume/HexUntangle). Blocks (the references) come along. A hexahedron still inverted at the end is an
 // InputError naming it: never a silent result.
@@ -20,9 +21,11 @@ namespace polycube
 {
 
 constexpr int kDefaultUntangleRounds = 100;
+constexpr int kDefaultRelaxRounds = 100;
 namespace HexOnModelRange
 {
 constexpr ParameterRange untangleRounds{ 0, 10000 };
+constexpr ParameterRange relaxRounds{ 0, 10000 };
 }
 
 struct HexOnModelOptions
@@ -32,6 +35,9 @@ struct HexOnModelOptions
   // features (Volume/ModelSurface), which stay where the surface map puts them.
   bool slideBoundary = true;
   int untangleRounds = kDefaultUntangleRounds;
+  // With slideBoundary: the most rounds of evening out the boundary quads on the model first
+  // (Volume/BoundaryRelax); 0 skips it.
+  int relaxRounds = kDefaultRelaxRounds;
 };
 
 struct HexOnModel
@@ -42,6 +48,9 @@ struct HexOnModel
   int paddingHexahedra = 0;
   int slidingPoints = 0;       // boundary points that slid on the model (the others are on sharp features)
   int untangleRounds = 0;
+  int relaxRounds = 0;          // rounds of evening out the boundary quads (Volume/BoundaryRelax)
+  double relaxLeastBefore = 0;  // their smallest corner det J (relative to its target) before and after
+  double relaxLeastAfter = 0;
   double modelVolume = 0;      // enclosed by the model's surface
   double hexVolume = 0;        // enclosed by the hex mesh's boundary quads (each as two triangles)
 };

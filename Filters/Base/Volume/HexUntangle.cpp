@@ -4,6 +4,7 @@
 #include "Common/Lbfgs.h"
 #include "Common/ParallelFor.h"
 #include "Volume/HexQuality.h"
+#include "Volume/SurfaceSliding.h"
 
 #include <Eigen/Dense>
 #include <Eigen/SparseCholesky>
@@ -11,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 
 namespace polycube
@@ -21,14 +23,14 @@ namespace
 constexpr double kAreaWeight = 1.0 / 128.0; // theta, as on triangles
 constexpr int kLbfgsIterations = 60;
 constexpr size_t kCornersPerJob = 4096;
-// Still folded and no better than its best for this many rounds: given up (on Polycube-eval's ghost the worst
-// corner went from -9.1 to -0.18 in 100 rounds, slowly but without a pause of 20).
-constexpr int kStallRounds = 20;
+// Still folded and no better than its best for this many rounds: given up. Half the default rounds: the worst
+// corner falls slowly and not steadily (polycube-eval's buste, its boundary evened out first: a stop after 20
+// rounds without a better worst left 150 hexahedra inverted at round 54; without the stop 25 at round 100;
+// amogus 27 and 4).
+constexpr int kStallRounds = 50;
 // Once nothing is folded, shaping stops when a round lowers the energy by less than this (relative): the
 // triangles' 1e-5 took 33 s on Data/maps fandisk for a worst scaled Jacobian of 0.25, this 24 s for 0.31.
 constexpr double kShapeSettled = 1e-4;
-constexpr double kSlideNormalCosine = 0.5; // a sliding point's surface turns by 60 degrees at most in a round
-constexpr double kSlideReach = 0.25;       // of its shortest edge: how far a sliding point moves in a round
 
 // One hexahedron corner: its point and three neighbours (right-handed), whether any of them moves, the
 // inverse of its target frame and its target volume.
@@ -46,12 +48,7 @@ struct CornerEnergy
   std::vector<Corner> corners;
   std::vector<Vec3> base;          // every point's position; free and sliding ones are overwritten from x
   std::vector<int> freePoint;      // unknown block k (3 values at 3k) moves this point
-  const std::vector<SlidingPoint>* sliding = nullptr;
-  const ModelSurface* surface = nullptr;
-  std::vector<std::array<Vec3, 3>> anchor; // per sliding point: its anchor and two tangent directions
-  std::vector<Vec3> anchorNormal;          // per sliding point: the surface's normal at its anchor
-  std::vector<double> reach;               // per sliding point: how far it may move this round
-  std::vector<std::vector<int>> neighbours; // per sliding point: the points it shares a hexahedron edge with
+  SurfaceSliding* sliding = nullptr; // the sliding points, or none
   size_t freeValues = 0;           // 3 * freePoint.size(); sliding unknowns follow, 2 each
   double eps = 1.0;
   // Per evaluation: positions, and per corner its energy and gradient on its four points, kept so the sums
@@ -61,38 +58,11 @@ struct CornerEnergy
   mutable std::vector<std::array<Eigen::Vector3d, 4>> cornerGradient;
   mutable std::vector<Eigen::Vector3d> pointGradient;
 
-  // Each sliding point's anchor is where it is now, its tangent plane the surface's there; its unknowns 0.
+  // Each sliding point's anchor is where it is now, its unknowns 0.
   void Anchor(std::vector<double>& x)
   {
-    if (!sliding)
-      return;
-    anchor.resize(sliding->size());
-    anchorNormal.resize(sliding->size());
-    reach.resize(sliding->size());
-    for (size_t s = 0; s < sliding->size(); ++s)
-    {
-      int triangle = 0;
-      const Vec3 p = surface->Closest(at[(*sliding)[s].point], &triangle);
-      const Vec3 n = surface->Normal(triangle);
-      // A tangent direction: the axis least along the normal, made orthogonal to it.
-      int least = 0;
-      for (int a = 1; a < 3; ++a)
-        if (std::abs(n[a]) < std::abs(n[least]))
-          least = a;
-      Vec3 e{ 0, 0, 0 };
-      e[least] = 1.0;
-      Vec3 t1 = e - Dot(e, n) * n;
-      t1 = (1.0 / Norm(t1)) * t1;
-      anchor[s] = { p, t1, Cross(n, t1) };
-      anchorNormal[s] = n;
-      // A quarter of its shortest edge a round: far enough to even out its quads, not so far as to reach
-      // another part of the surface (across a thin part of the model).
-      double shortest = INFINITY;
-      for (int q : neighbours[s])
-        shortest = std::min(shortest, Norm(at[q] - p));
-      reach[s] = kSlideReach * shortest;
-      x[freeValues + 2 * s] = x[freeValues + 2 * s + 1] = 0.0;
-    }
+    if (sliding)
+      sliding->Anchor(at, x.data() + freeValues);
   }
 
   void Positions(const std::vector<double>& x) const
@@ -100,27 +70,8 @@ struct CornerEnergy
     at = base;
     for (size_t k = 0; k < freePoint.size(); ++k)
       at[freePoint[k]] = { x[3 * k], x[3 * k + 1], x[3 * k + 2] };
-    if (!sliding || anchor.empty())
-      return;
-    ParallelFor((sliding->size() + kCornersPerJob - 1) / kCornersPerJob, [&](size_t job) {
-      const size_t end = std::min(sliding->size(), (job + 1) * kCornersPerJob);
-      for (size_t s = job * kCornersPerJob; s < end; ++s)
-      {
-        const auto& [p, t1, t2] = anchor[s];
-        double a = x[freeValues + 2 * s], b = x[freeValues + 2 * s + 1];
-        const double length = std::sqrt(a * a + b * b);
-        if (length > reach[s]) // no farther than its reach: the place there
-        {
-          a *= reach[s] / length;
-          b *= reach[s] / length;
-        }
-        int triangle = 0;
-        const Vec3 moved = surface->Closest(p + a * t1 + b * t2, &triangle);
-        // A place on a part of the surface turned away from the anchor's (the other side of a thin part, or
-        // past a sharp turn) is not taken: the point stays at its anchor.
-        at[(*sliding)[s].point] = Dot(surface->Normal(triangle), anchorNormal[s]) >= kSlideNormalCosine ? moved : p;
-      }
-    });
+    if (sliding)
+      sliding->Place(x.data() + freeValues, at);
   }
 
   Eigen::Matrix3d Jacobian(const Corner& c) const
@@ -166,17 +117,8 @@ struct CornerEnergy
     for (size_t k = 0; k < freePoint.size(); ++k)
       for (int a = 0; a < 3; ++a)
         (*g)[3 * k + a] = pointGradient[freePoint[k]][a];
-    // A sliding point's gradient: the tangent part of its position's (exact at its anchor).
     if (sliding)
-      for (size_t s = 0; s < sliding->size(); ++s)
-      {
-        const Eigen::Vector3d& gp = pointGradient[(*sliding)[s].point];
-        for (int d = 0; d < 2; ++d)
-        {
-          const Vec3& t = anchor[s][d + 1];
-          (*g)[freeValues + 2 * s + d] = gp[0] * t[0] + gp[1] * t[1] + gp[2] * t[2];
-        }
-      }
+      sliding->TangentGradient(pointGradient, g->data() + freeValues);
     return total;
   }
 
@@ -253,7 +195,7 @@ void HarmonicHexExtension(const HexahedralMesh& topology, const std::vector<char
 }
 
 UntangleResult UntangleHexMesh(const HexahedralMesh& reference, const std::vector<char>& movable, double scale,
-  std::vector<Vec3>& model, int rounds, const ModelSurface* surface, const std::vector<SlidingPoint>& sliding,
+  std::vector<Vec3>& model, int rounds, const ModelSurface* surface, const std::vector<int>& sliding,
   const std::function<void(int, double)>& progress)
 {
   UntangleResult result;
@@ -269,25 +211,26 @@ UntangleResult UntangleHexMesh(const HexahedralMesh& reference, const std::vecto
       moves[p] = 1;
     }
   energy.freeValues = x.size();
+  std::unique_ptr<SurfaceSliding> slide;
   if (surface && !sliding.empty())
   {
-    energy.surface = surface;
-    energy.sliding = &sliding;
     std::vector<int> slot(model.size(), -1);
     for (size_t k = 0; k < sliding.size(); ++k)
     {
-      if (moves[sliding[k].point])
+      if (moves[sliding[k]])
         throw std::logic_error("a sliding point is also free");
-      moves[sliding[k].point] = 1;
-      slot[sliding[k].point] = static_cast<int>(k);
+      moves[sliding[k]] = 1;
+      slot[sliding[k]] = static_cast<int>(k);
     }
     x.resize(x.size() + 2 * sliding.size(), 0.0);
-    energy.neighbours.resize(sliding.size());
+    std::vector<std::vector<int>> neighbours(sliding.size());
     for (const auto& hex : reference.hexahedra)
       for (int c = 0; c < 8; ++c)
         for (int n : kHexCornerNeighbours[c])
           if (slot[hex[c]] >= 0)
-            energy.neighbours[slot[hex[c]]].push_back(hex[n]);
+            neighbours[slot[hex[c]]].push_back(hex[n]);
+    slide = std::make_unique<SurfaceSliding>(*surface, sliding, std::move(neighbours));
+    energy.sliding = slide.get();
   }
   // Target edges no shorter than a hundredth of the mean edge: two planes of the polycube a rounding apart
   // (two charts of one plane, coordinates 1e-18 apart) make a lattice layer of no thickness, which the model

@@ -29,21 +29,14 @@ struct UntangleResult
   double smallestCorner = 0;  // the smallest corner det J at the end (> 0: nothing folded)
 };
 
-// A boundary point that slides on the model (Volume/ModelSurface): moved in the tangent plane at its place
-// at the start of each round, then put back on the surface at the closest point.
-struct SlidingPoint
-{
-  int point = -1;
-};
-
 // `reference`: the hex mesh in polycube space (its points give the corners' shapes); `model`: the same
 // points' model positions, moved in place for the movable ones (3 unknowns each) and the sliding ones (2
-// each, on `surface`; they must not be movable). `scale`: the reference's length unit in the model (cube
+// each, on `surface`, Volume/SurfaceSliding; they must not be movable). `scale`: the reference's length unit in the model (cube
 // root of the model's volume over the polycube's). `rounds`: the most foldover-free rounds; it stops earlier
 // once nothing is folded and the energy stops falling. `progress(round, least)`: before each round but the
 // first, with the smallest corner det J (relative to its target) so far.
 UntangleResult UntangleHexMesh(const HexahedralMesh& reference, const std::vector<char>& movable, double scale,
   std::vector<Vec3>& model, int rounds, const ModelSurface* surface = nullptr,
-  const std::vector<SlidingPoint>& sliding = {}, const std::function<void(int, double)>& progress = nullptr);
+  const std::vector<int>& sliding = {}, const std::function<void(int, double)>& progress = nullptr);
 
 } // namespace polycube

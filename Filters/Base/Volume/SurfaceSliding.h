@@ -1,0 +1,60 @@
+// Points that slide on the model's surface while an energy is minimised (the hex mesh's boundary points in
+// Volume/HexUntangle and Volume/BoundaryRelax): each has two unknowns, its move in the tangent plane at its
+// anchor (where the round started), and takes the surface's closest point to the moved place; a point on a
+// sharp feature of the model moves along it instead (the first unknown; the second stays 0) and takes the
+// closest point of the feature edges. A move is capped at a quarter of the point's shortest edge a round, and
+// a place on a part of the surface turned away from the anchor's (the other side of a thin part, past a sharp
+// turn; for a feature point, a feature edge turned by more than 60 degrees) is not taken: the point stays.
+// A point at a feature corner (ModelSurface::FeaturePlace::Corner) should not be given: it cannot slide.
+#pragma once
+
+#include "Common/Vec3.h"
+#include "Volume/ModelSurface.h"
+
+#include <array>
+#include <vector>
+
+namespace polycube
+{
+
+class SurfaceSliding
+{
+public:
+  // `points`: the sliding points; `neighbours[s]`: the points points[s] shares an edge with (its reach).
+  SurfaceSliding(const ModelSurface& surface, std::vector<int> points, std::vector<std::vector<int>> neighbours);
+
+  size_t size() const { return Points.size(); }
+
+  // Anchors every sliding point at the closest point of the surface (or, on a feature, of the feature
+  // edges) to where it is in `at`, its tangent directions and reach there, and zeroes its two unknowns (uv[2s],
+  // uv[2s + 1]). The first call decides which points are on features.
+  void Anchor(const std::vector<Vec3>& at, double* uv);
+  // Writes every sliding point's place for the unknowns `uv` into `at`.
+  void Place(const double* uv, std::vector<Vec3>& at) const;
+  // The unknowns' gradient (2 per sliding point, into g) from the points' position gradients: their tangent
+  // parts (exact at the anchor).
+  template <class Vector3>
+  void TangentGradient(const std::vector<Vector3>& pointGradient, double* g) const
+  {
+    for (size_t s = 0; s < Points.size(); ++s)
+      for (int d = 0; d < 2; ++d)
+      {
+        const Vec3& t = Anchors[s][d + 1]; // (0, 0, 0) for a feature point's second
+        const auto& gp = pointGradient[Points[s]];
+        g[2 * s + d] = gp[0] * t[0] + gp[1] * t[1] + gp[2] * t[2];
+      }
+  }
+
+private:
+  const ModelSurface& Surface;
+  std::vector<int> Points;
+  std::vector<std::vector<int>> Neighbours;
+  std::vector<std::array<Vec3, 3>> Anchors; // per sliding point: its anchor and two tangent directions
+  std::vector<Vec3> Normals;                // the surface's at the anchor (or the feature's direction)
+  std::vector<int> Triangles;  // per sliding point: its anchor's triangle, or feature edge (the search's hint)
+  std::vector<char> OnCurve;   // per sliding point: it slides along a feature
+  std::vector<double> Reach;
+  bool Anchored = false;
+};
+
+} // namespace polycube
