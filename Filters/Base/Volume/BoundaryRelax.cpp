@@ -1,7 +1,6 @@
 #include "Volume/BoundaryRelax.h"
 
 #include "Common/Error.h"
-#include "Common/Lbfgs.h"
 #include "Common/ParallelFor.h"
 #include "Volume/SurfaceSliding.h"
 
@@ -201,15 +200,8 @@ BoundaryRelaxResult RelaxBoundaryOnModel(const std::vector<BoundaryQuad>& quads,
     result.leastAfter = result.leastBefore;
     return result;
   }
-  const FoldoverRounds run =
-    RunFoldoverRounds(energy, x, rounds, kLbfgsIterations, kStallRounds, [&](int round, double least) {
-      if (progress)
-        progress(round, least);
-      energy.Positions(x);
-      energy.Anchor(x);
-    }, kShapeSettled);
-  result.rounds = run.rounds;
-  energy.Positions(x);
+  result.rounds =
+    RunSlidingFoldoverRounds(energy, x, rounds, kLbfgsIterations, kStallRounds, kShapeSettled, progress).rounds;
   model = energy.at;
   energy.Anchor(x); // the normals where the points ended
   result.leastAfter = energy.MinDet(x);

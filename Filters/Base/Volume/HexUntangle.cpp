@@ -1,7 +1,6 @@
 #include "Volume/HexUntangle.h"
 
 #include "Common/Error.h"
-#include "Common/Lbfgs.h"
 #include "Common/ParallelFor.h"
 #include "Volume/HexQuality.h"
 #include "Volume/SurfaceSliding.h"
@@ -273,15 +272,9 @@ UntangleResult UntangleHexMesh(const HexahedralMesh& reference, const std::vecto
   energy.Anchor(x);
   // Each round after the first starts the sliding points from where they are.
   const FoldoverRounds run =
-    RunFoldoverRounds(energy, x, rounds, kLbfgsIterations, kStallRounds, [&](int round, double least) {
-      if (progress)
-        progress(round, least);
-      energy.Positions(x);
-      energy.Anchor(x);
-    }, kShapeSettled);
+    RunSlidingFoldoverRounds(energy, x, rounds, kLbfgsIterations, kStallRounds, kShapeSettled, progress);
   result.rounds = run.rounds;
   result.smallestCorner = run.least;
-  energy.Positions(x);
   model = energy.at;
   return result;
 }

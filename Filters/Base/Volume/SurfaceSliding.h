@@ -8,10 +8,12 @@
 // A point at a feature corner (ModelSurface::FeaturePlace::Corner) should not be given: it cannot slide.
 #pragma once
 
+#include "Common/Lbfgs.h"
 #include "Common/Vec3.h"
 #include "Volume/ModelSurface.h"
 
 #include <array>
+#include <functional>
 #include <vector>
 
 namespace polycube
@@ -56,5 +58,22 @@ private:
   std::vector<double> Reach;
   bool Anchored = false;
 };
+
+// Garanzha et al.'s rounds (Common/Lbfgs.h) of an energy whose points slide: before each round but the first,
+// `progress(round, least)`, then the points take their places and are anchored there afresh
+// (energy.Positions(x), energy.Anchor(x)); at the end energy.at holds the places.
+template <class SlidingEnergy>
+FoldoverRounds RunSlidingFoldoverRounds(SlidingEnergy& energy, std::vector<double>& x, int rounds, int iterations,
+  int stallRounds, double settled, const std::function<void(int, double)>& progress)
+{
+  const FoldoverRounds run = RunFoldoverRounds(energy, x, rounds, iterations, stallRounds, [&](int round, double least) {
+    if (progress)
+      progress(round, least);
+    energy.Positions(x);
+    energy.Anchor(x);
+  }, settled);
+  energy.Positions(x);
+  return run;
+}
 
 } // namespace polycube
