@@ -86,7 +86,7 @@ def run_one(path, fidelity, compactness, hex_resolution):
 def main():
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("--timeout", type=float, default=300.0, help="seconds per mesh (default %(default)g)")
-    p.add_argument("--only", help="comma-separated mesh names")
+    p.add_argument("--only", help="comma-separated mesh file names, with or without the extension (ghost.stl or ghost)")
     p.add_argument("--json", help="also write every row to this file")
     p.add_argument("--fidelity", type=float, help="vtkPolycubeMap's Fidelity (default: the filter's)")
     p.add_argument("--compactness", type=float, help="vtkPolycubeMap's Compactness (default: the filter's)")
@@ -102,12 +102,18 @@ def main():
                for a in ("--" + name.replace("_", "-"), str(getattr(args, name)))] + (["--hex"] if args.hex else [])
     rows = []
     only = set(args.only.split(",")) if args.only else None
+    if only:  # a file name, with or without its extension (airplane1.stl or airplane1)
+        known = {n for _, name, _, _ in meshes() for n in (name, os.path.splitext(name)[0])}
+        unknown = sorted(only - known)
+        if unknown:
+            p.error("--only: no benchmark mesh is called %s (the names are polycube-eval's and CGAL's file names, "
+                    "e.g. airplane1.stl or airplane1)" % ", ".join(unknown))
     hex_header = " hexahedra | blocks | SJ min / mean | inverted | hex (s) |" if args.hex else ""
     print("| group | mesh | triangles | charts | corners | repairs | flipped | area mean/max | angle mean/max | "
           "patches on mesh |%s time (s) | peak MB | result |" % hex_header)
     print("|---|---|---|---|---|---|---|---|---|---|%s---|---|---|" % ("---|" * 5 if args.hex else ""))
     for group, name, path, genus in meshes():
-        if only and name not in only:
+        if only and name not in only and os.path.splitext(name)[0] not in only:
             continue
         try:
             child = subprocess.run([sys.executable, __file__, "--child", path] + weights, capture_output=True, text=True,
