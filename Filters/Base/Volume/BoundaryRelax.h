@@ -4,8 +4,8 @@
 // moves a boundary point by a quarter of its shortest hexahedron edge a round, cannot carry them far enough.
 // Here only the boundary moves, cheaply: the 2D foldover-free energy of Garanzha et al. (the map's, the hex
 // untangler's) over the four corners of every boundary quad, each against a right angle between sides of
-// their polycube lengths (scaled to the model's area), every non-feature boundary point sliding on the model
-// (Volume/SurfaceSliding, its reach a quarter of its shortest quad edge).
+// their polycube lengths (scaled to the model's area), the given boundary points sliding on the model (and
+// along its sharp features: Volume/SurfaceSliding, the reach a quarter of a point's shortest quad edge).
 #pragma once
 
 #include "Common/Vec3.h"

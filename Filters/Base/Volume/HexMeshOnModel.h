@@ -31,8 +31,9 @@ constexpr ParameterRange relaxRounds{ 0, 10000 };
 struct HexOnModelOptions
 {
   bool padding = true;
-  // Boundary points slide on the model while the inside is untangled, except those on the model's sharp
-  // features (Volume/ModelSurface), which stay where the surface map puts them.
+  // Boundary points slide on the model while the boundary is evened out and the inside untangled; those on
+  // the model's sharp features slide along them, those at the features' corners stay where the surface map
+  // puts them (Volume/ModelSurface, Volume/SurfaceSliding).
   bool slideBoundary = true;
   int untangleRounds = kDefaultUntangleRounds;
   // With slideBoundary: the most rounds of evening out the boundary quads on the model first
@@ -46,7 +47,7 @@ struct HexOnModel
   HexQuality harmonic;         // the quality after the harmonic extension (before untangling)
   HexQuality quality;          // at the end
   int paddingHexahedra = 0;
-  int slidingPoints = 0;       // boundary points that slid on the model (the others are on sharp features)
+  int slidingPoints = 0;       // boundary points that slid on the model (the others are at feature corners)
   int untangleRounds = 0;
   int relaxRounds = 0;          // rounds of evening out the boundary quads (Volume/BoundaryRelax)
   double relaxLeastBefore = 0;  // their smallest corner det J (relative to its target) before and after
