@@ -1,6 +1,6 @@
 #include "Map/Untangle.h"
 
-#include "Common/Lbfgs.h"
+#include "Common/FoldoverEnergy.h"
 #include "Map/PolycubeDeformation.h"
 
 #include <algorithm>
@@ -133,7 +133,6 @@ std::vector<int> UntangleCharts(SurfaceMesh& polycube, const std::vector<int>& l
 
 namespace
 {
-constexpr double kAreaWeight = 1.0 / 128.0; // theta: the paper's balance of shape against area
 constexpr int kFoldoverRounds = 100;
 constexpr int kLbfgsIterations = 60;
 
@@ -191,19 +190,18 @@ struct FoldoverProblem
       double j[2][2];
       Jacobian(t, x, j);
       const double det = j[0][0] * j[1][1] - j[0][1] * j[1][0];
-      const double root = std::sqrt(eps * eps + det * det);
-      const double chi = 0.5 * (det + root), chiPrime = 0.5 * (1.0 + det / root);
       const double frob = j[0][0] * j[0][0] + j[0][1] * j[0][1] + j[1][0] * j[1][0] + j[1][1] * j[1][1];
-      const double f = frob / chi, h = (det * det + 1.0) / chi;
-      total += t.weight * ((1.0 - kAreaWeight) * f + kAreaWeight * h);
+      const FoldoverTerm term = FoldoverEnergy<2>(frob, det, eps, t.weight);
+      total += term.energy;
       if (!g)
         continue;
       const double cof[2][2] = { { j[1][1], -j[1][0] }, { -j[0][1], j[0][0] } }; // d det / d J
       double dj[2][2];
       for (int r = 0; r < 2; ++r)
         for (int q = 0; q < 2; ++q)
-          dj[r][q] = t.weight * ((1.0 - kAreaWeight) * (2.0 * j[r][q] - f * chiPrime * cof[r][q]) / chi +
-                                  kAreaWeight * (2.0 * det - h * chiPrime) * cof[r][q] / chi);
+          dj[r][q] = t.weight * ((1.0 - kFoldoverAreaWeight) *
+                                      (2.0 * j[r][q] - term.shape * term.chiPrime * cof[r][q]) / term.chi +
+                                  kFoldoverAreaWeight * (2.0 * det - term.area * term.chiPrime) * cof[r][q] / term.chi);
       // J = E S^-1 with E's columns b - a and c - a: dE = dJ S^-T.
       double de[2][2];
       for (int r = 0; r < 2; ++r)

@@ -9,6 +9,15 @@
 namespace polycube
 {
 
+// VTK_HEXAHEDRON's twelve edges: each bottom edge, the top edge above it and the vertical edge at its start.
+constexpr int kHexEdges[12][2] = { { 0, 1 }, { 4, 5 }, { 0, 4 }, { 1, 2 }, { 5, 6 }, { 1, 5 }, { 2, 3 }, { 6, 7 },
+  { 2, 6 }, { 3, 0 }, { 7, 4 }, { 3, 7 } };
+
+// The three neighbours of each corner of a VTK_HEXAHEDRON, in the order whose edge vectors make a
+// right-handed frame on a positively oriented hexahedron.
+constexpr int kHexCornerNeighbours[8][3] = { { 1, 3, 4 }, { 2, 0, 5 }, { 3, 1, 6 }, { 0, 2, 7 }, { 7, 5, 0 },
+  { 4, 6, 1 }, { 5, 7, 2 }, { 6, 4, 3 } };
+
 struct HexahedralMesh
 {
   std::vector<Vec3> points;

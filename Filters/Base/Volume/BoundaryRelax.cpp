@@ -1,6 +1,7 @@
 #include "Volume/BoundaryRelax.h"
 
 #include "Common/Error.h"
+#include "Common/FoldoverEnergy.h"
 #include "Common/ParallelFor.h"
 #include "Volume/SurfaceSliding.h"
 
@@ -13,7 +14,6 @@ namespace polycube
 
 namespace
 {
-constexpr double kAreaWeight = 1.0 / 128.0; // theta, as on the map's triangles
 constexpr int kLbfgsIterations = 60;
 constexpr int kStallRounds = 20;
 constexpr double kShapeSettled = 1e-4;
@@ -76,21 +76,19 @@ struct QuadCornerEnergy
     const double l1 = c.length[0], l2 = c.length[1];
     const double det = Dot(n, Cross(e1, e2)) / (l1 * l2);
     const double frob = Dot(e1, e1) / (l1 * l1) + Dot(e2, e2) / (l2 * l2);
-    const double root = std::sqrt(eps * eps + det * det);
-    const double chi = 0.5 * (det + root), chiPrime = 0.5 * (1.0 + det / root);
-    const double f = frob / chi, h = (det * det + 1.0) / chi;
+    const FoldoverTerm term = FoldoverEnergy<2>(frob, det, eps, c.weight);
     if (grad)
     {
-      const double dFrob = c.weight * (1.0 - kAreaWeight) / chi;
-      const double dDet = c.weight * ((1.0 - kAreaWeight) * -f / chi * chiPrime +
-        kAreaWeight * (2.0 * det - h * chiPrime) / chi);
+      const double dFrob = c.weight * (1.0 - kFoldoverAreaWeight) / term.chi;
+      const double dDet = c.weight * ((1.0 - kFoldoverAreaWeight) * -term.shape / term.chi * term.chiPrime +
+        kFoldoverAreaWeight * (2.0 * det - term.area * term.chiPrime) / term.chi);
       const Vec3 g1 = (2.0 * dFrob / (l1 * l1)) * e1 + (dDet / (l1 * l2)) * Cross(e2, n);
       const Vec3 g2 = (2.0 * dFrob / (l2 * l2)) * e2 + (dDet / (l1 * l2)) * Cross(n, e1);
       (*grad)[0] = -1.0 * (g1 + g2);
       (*grad)[1] = g1;
       (*grad)[2] = g2;
     }
-    return c.weight * ((1.0 - kAreaWeight) * f + kAreaWeight * h);
+    return term.energy;
   }
 
   double Energy(const std::vector<double>& x, std::vector<double>* g) const

@@ -84,13 +84,12 @@ PaddedHexMesh PadBoundary(const HexahedralMesh& input)
   // Each old boundary point's shortest edge and the distinct axis normals of the quads around it.
   std::vector<double> shortest(input.points.size(), INFINITY);
   for (const auto& hex : input.hexahedra)
-    for (int c = 0; c < 8; ++c)
-      for (int n : { (c & 4) | ((c + 1) & 3), c ^ 4 })
-      {
-        const double length = Norm(input.points[hex[n]] - input.points[hex[c]]);
-        shortest[hex[c]] = std::min(shortest[hex[c]], length);
-        shortest[hex[n]] = std::min(shortest[hex[n]], length);
-      }
+    for (const auto& [a, b] : kHexEdges)
+    {
+      const double length = Norm(input.points[hex[b]] - input.points[hex[a]]);
+      shortest[hex[a]] = std::min(shortest[hex[a]], length);
+      shortest[hex[b]] = std::min(shortest[hex[b]], length);
+    }
   std::vector<std::array<char, 6>> normals(input.points.size(), std::array<char, 6>{ 0, 0, 0, 0, 0, 0 });
   for (const auto& q : quads)
   {

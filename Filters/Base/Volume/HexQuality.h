@@ -12,11 +12,6 @@
 namespace polycube
 {
 
-// The three neighbours of each corner of a VTK_HEXAHEDRON, in the order whose edge vectors make a
-// right-handed frame on a positively oriented hexahedron.
-constexpr int kHexCornerNeighbours[8][3] = { { 1, 3, 4 }, { 2, 0, 5 }, { 3, 1, 6 }, { 0, 2, 7 }, { 7, 5, 0 },
-  { 4, 6, 1 }, { 5, 7, 2 }, { 6, 4, 3 } };
-
 double HexScaledJacobian(const std::array<Vec3, 8>& corners);
 
 struct HexQuality

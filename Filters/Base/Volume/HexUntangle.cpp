@@ -1,6 +1,7 @@
 #include "Volume/HexUntangle.h"
 
 #include "Common/Error.h"
+#include "Common/FoldoverEnergy.h"
 #include "Common/ParallelFor.h"
 #include "Volume/HexQuality.h"
 #include "Volume/SurfaceSliding.h"
@@ -19,7 +20,6 @@ namespace polycube
 
 namespace
 {
-constexpr double kAreaWeight = 1.0 / 128.0; // theta, as on triangles
 constexpr int kLbfgsIterations = 60;
 constexpr size_t kCornersPerJob = 4096;
 // Still folded and no better than its best for this many rounds: given up. Half the default rounds: the worst
@@ -31,8 +31,8 @@ constexpr int kStallRounds = 50;
 // triangles' 1e-5 took 33 s on Data/maps fandisk for a worst scaled Jacobian of 0.25, this 24 s for 0.31.
 constexpr double kShapeSettled = 1e-4;
 
-// One hexahedron corner: its point and three neighbours (right-handed), whether any of them moves, the
-// inverse of its target frame and its target volume.
+// One hexahedron corner: its point and three neighbours (right-handed), the inverse of its target frame and
+// its target volume.
 struct Corner
 {
   std::array<int, 4> point;
@@ -125,10 +125,7 @@ struct CornerEnergy
   {
     const Eigen::Matrix3d j = Jacobian(c);
     const double det = j.determinant();
-    const double root = std::sqrt(eps * eps + det * det);
-    const double chi = 0.5 * (det + root), chiPrime = 0.5 * (1.0 + det / root);
-    const double frob = j.squaredNorm(), chi23 = std::cbrt(chi * chi);
-    const double f = frob / chi23, h = (det * det + 1.0) / chi;
+    const FoldoverTerm term = FoldoverEnergy<3>(j.squaredNorm(), det, eps, c.weight);
     if (grad)
     {
       Eigen::Matrix3d cof; // d det / d J
@@ -137,15 +134,16 @@ struct CornerEnergy
         j(0, 0) * j(2, 2) - j(0, 2) * j(2, 0), j(0, 1) * j(2, 0) - j(0, 0) * j(2, 1),
         j(0, 1) * j(1, 2) - j(0, 2) * j(1, 1), j(0, 2) * j(1, 0) - j(0, 0) * j(1, 2),
         j(0, 0) * j(1, 1) - j(0, 1) * j(1, 0);
+      const double chi = term.chi, chiPrime = term.chiPrime, f = term.shape, h = term.area;
       const Eigen::Matrix3d dj = c.weight *
-        ((1.0 - kAreaWeight) * (2.0 * j / chi23 - (2.0 / 3.0) * f / chi * chiPrime * cof) +
-          kAreaWeight * (2.0 * det - h * chiPrime) / chi * cof);
+        ((1.0 - kFoldoverAreaWeight) * (2.0 * j / term.shapeScale - (2.0 / 3.0) * f / chi * chiPrime * cof) +
+          kFoldoverAreaWeight * (2.0 * det - h * chiPrime) / chi * cof);
       const Eigen::Matrix3d de = dj * c.sInv.transpose(); // J = E S^-1: dE = dJ S^-T
       (*grad)[0] = -de.col(0) - de.col(1) - de.col(2);
       for (int k = 0; k < 3; ++k)
         (*grad)[k + 1] = de.col(k);
     }
-    return c.weight * ((1.0 - kAreaWeight) * f + kAreaWeight * h);
+    return term.energy;
   }
 };
 } // namespace
@@ -176,12 +174,8 @@ void HarmonicHexExtension(const HexahedralMesh& topology, const std::vector<char
     }
   };
   for (const auto& hex : topology.hexahedra)
-    for (int c = 0; c < 4; ++c)
-    {
-      edge(hex[c], hex[(c + 1) % 4]);
-      edge(hex[4 + c], hex[4 + (c + 1) % 4]);
-      edge(hex[c], hex[c + 4]);
-    }
+    for (const auto& [a, b] : kHexEdges)
+      edge(hex[a], hex[b]);
   Eigen::SparseMatrix<double> laplacian(n, n);
   laplacian.setFromTriplets(entries.begin(), entries.end());
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(laplacian);
@@ -231,7 +225,8 @@ UntangleResult UntangleHexMesh(const HexahedralMesh& reference, const std::vecto
     slide = std::make_unique<SurfaceSliding>(*surface, sliding, std::move(neighbours));
     energy.sliding = slide.get();
   }
-  // Target edges no shorter than a hundredth of the mean edge: two planes of the polycube a rounding apart
+  // Target edges no shorter than a hundredth of the mean edge (of the mean ring edge, 0-1-2-3 and 4-7-6-5 of
+  // each hexahedron, the verticals not counted): two planes of the polycube a rounding apart
   // (two charts of one plane, coordinates 1e-18 apart) make a lattice layer of no thickness, which the model
   // should give one, and a padding layer over it has edges of no length.
   double edgeSum = 0.0;

@@ -37,8 +37,7 @@ void SurfaceSliding::Anchor(const std::vector<Vec3>& at, double* uv)
     if (!Anchored) // where each point starts: on the surface, on a feature or (not given) at a corner
     {
       int edge = -1;
-      Vec3 direction;
-      OnCurve[s] = Surface.Feature(now, &direction, &edge) != ModelSurface::FeaturePlace::Smooth;
+      OnCurve[s] = Surface.Feature(now, nullptr, &edge) != ModelSurface::FeaturePlace::Smooth;
       if (OnCurve[s])
         Triangles[s] = edge;
     }

@@ -8,7 +8,7 @@
 // A point at a feature corner (ModelSurface::FeaturePlace::Corner) should not be given: it cannot slide.
 #pragma once
 
-#include "Common/Lbfgs.h"
+#include "Common/FoldoverEnergy.h"
 #include "Common/Vec3.h"
 #include "Volume/ModelSurface.h"
 
@@ -59,7 +59,7 @@ private:
   bool Anchored = false;
 };
 
-// Garanzha et al.'s rounds (Common/Lbfgs.h) of an energy whose points slide: before each round but the first,
+// Garanzha et al.'s rounds (Common/FoldoverEnergy.h) of an energy whose points slide: before each round but the first,
 // `progress(round, least)`, then the points take their places and are anchored there afresh
 // (energy.Positions(x), energy.Anchor(x)); at the end energy.at holds the places.
 template <class SlidingEnergy>
