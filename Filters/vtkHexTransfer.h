@@ -47,10 +47,11 @@ public:
   ///@}
 
   ///@{
-  /// Boundary points slide on the model while the inside is untangled (moved in the tangent plane, put back
-  /// at the closest point of the surface); those on the model's sharp features (edges turning by more than
-  /// polycube::kFeatureAngleDegrees) slide along them, and those at the features' corners stay where the
-  /// surface layout puts them. Off: every boundary point stays where the surface map puts it. Default on.
+  /// Boundary points slide on the model while the boundary is evened out and the inside untangled (a move in
+  /// the tangent plane, walked on the surface: polycube::SurfaceSliding); those on a polycube edge that runs
+  /// along a sharp feature of the model (edges turning by more than polycube::kFeatureAngleDegrees) walk
+  /// along it, and those at its corners stay where the surface layout puts them. Off: every boundary point
+  /// stays where the surface map puts it. Default on.
   vtkSetMacro(SlideBoundary, bool);
   vtkGetMacro(SlideBoundary, bool);
   vtkBooleanMacro(SlideBoundary, bool);

@@ -7,7 +7,7 @@
         Layout Transfer's volume twin. The hex mesh's boundary points are placed on the model through the polycube
         map (as the quad layout's), a padding layer is added (each hexahedron of it has one face on the surface),
         and the inner points are solved for in the model: harmonic, then untangled and shaped against their
-        polycube shapes, the boundary points sliding on the model (off its sharp features). Output: the hex mesh on
+        polycube shapes, the boundary points sliding on the model (along its sharp features where the polycube's edges run with them). Output: the hex mesh on
         the model with BlockId/BlockColor (the polycube's blocks), ScaledJacobian and PaddingLayer per cell; field
         data MinScaledJacobian, MeanScaledJacobian, InvertedHexahedra (0), the same after the harmonic extension,
         ModelVolume and HexMeshVolume. A hexahedron that stays inverted is an error naming it.
@@ -50,9 +50,10 @@
       </IntVectorProperty>
       <IntVectorProperty name="SlideBoundary" command="SetSlideBoundary" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
-        <Documentation>Boundary points slide on the model while the inside is untangled; those on its sharp
-          features (edges turning by more than 30 degrees) slide along them, those at the features' corners stay;
-          off: every boundary point stays where the surface map puts it.</Documentation>
+        <Documentation>Boundary points slide on the model (walking on its surface) while the boundary is evened
+          out and the inside untangled; those on a polycube edge running along a sharp feature of the model (edges
+          turning by more than 30 degrees) walk along it, those at its corners stay; off: every boundary point
+          stays where the surface map puts it.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="UntangleRounds" command="SetUntangleRounds" number_of_elements="1" default_values="100">
         <IntRangeDomain name="range" min="0" max="10000"/>

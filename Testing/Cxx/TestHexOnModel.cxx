@@ -138,6 +138,47 @@ TEST(HexOnModel, BoxMappedToItselfWithPaddingStaysGood)
   EXPECT_EQ(corners, 8);
 }
 
+TEST(HexOnModel, ACreaseInsideAPolycubeFaceIsWalkedOver)
+{
+  // A box whose top is a roof with its ridge along the hex points x = 2, inside the polycube's top face: a
+  // gentle slope to the left, a steep one to the right (they meet at 48 degrees, a sharp feature). The ridge's
+  // points are no edge of the layout, so they do not follow it: evening out the quads on the model moves them
+  // off it (towards the steep side, whose quads are longer). The box's own edges keep their points.
+  const HexahedralMesh box = BoxHexMesh(4, 4, 4);
+  std::vector<Vec3> roof = box.points;
+  for (Vec3& p : roof)
+    if (p[2] == 4.0)
+      p[2] += p[0] <= 2.0 ? 0.3 * p[0] : 0.6 - 0.6 * (p[0] - 2.0);
+  const SurfaceMesh model = BoundarySurface(box, roof);
+  const ModelSurface surface(model);
+  ASSERT_EQ(surface.Feature({ 2.0, 2.0, 4.6 }), ModelSurface::FeaturePlace::Curve);
+  const HexOnModel result = CarryHexMeshToModel(box, roof, model);
+  EXPECT_EQ(result.quality.inverted, 0);
+  const PaddedHexMesh padded = PadBoundary(box);
+  int ridge = 0, offRidge = 0, boxEdges = 0, onBoxEdges = 0;
+  for (size_t i = 0; i < padded.copyOf.size(); ++i)
+  {
+    const Vec3& from = roof[padded.copyOf[i]];
+    const Vec3& at = result.mesh.points[box.points.size() + i];
+    EXPECT_LT(Norm(surface.Closest(at) - at), 1e-9) << "point " << i;
+    const bool top = from[2] > 3.5, inside = from[1] > 0.5 && from[1] < 3.5;
+    if (top && from[0] == 2.0 && inside)
+    {
+      ++ridge;
+      offRidge += at[0] > 2.0 + 1e-6 && surface.Feature(at) == ModelSurface::FeaturePlace::Smooth;
+    }
+    if (top && from[0] == 0.0 && inside) // the box's edge x = 0 of the top: a feature and a polycube edge
+    {
+      ++boxEdges;
+      onBoxEdges += std::abs(at[0]) < 1e-9 && surface.OnFeature(at);
+    }
+  }
+  EXPECT_EQ(ridge, 3);
+  EXPECT_EQ(offRidge, 3);
+  EXPECT_EQ(boxEdges, 3);
+  EXPECT_EQ(onBoxEdges, 3);
+}
+
 TEST(HexOnModel, WarpedBoxEveryElementPositiveBlocksKept)
 {
   const HexahedralMesh box = BoxHexMesh(6, 4, 4);
@@ -305,7 +346,7 @@ TEST(BoundaryRelax, TwistedQuadsOnASphereUnfold)
         sliding.push_back(static_cast<int>(p));
     }
   const Vec3 fixedAt = at[fixedPoint];
-  const BoundaryRelaxResult result = RelaxBoundaryOnModel(quads, cube.points, at, sphere, sliding, 200);
+  const BoundaryRelaxResult result = RelaxBoundaryOnModel(quads, cube.points, at, sphere, sliding, {}, 200);
   EXPECT_LT(result.leastBefore, 0.0); // folded
   EXPECT_GT(result.leastAfter, 0.1); // 0.17: three quads share each cube corner, at 120 degrees on the sphere
   EXPECT_GT(result.rounds, 1);
@@ -314,7 +355,7 @@ TEST(BoundaryRelax, TwistedQuadsOnASphereUnfold)
     EXPECT_LT(Norm(at[p] - sphere.Closest(at[p])), 1e-9) << "point " << p;
   // No rounds: nothing moves, and the measure is the same.
   std::vector<Vec3> again = at;
-  const BoundaryRelaxResult none = RelaxBoundaryOnModel(quads, cube.points, again, sphere, sliding, 0);
+  const BoundaryRelaxResult none = RelaxBoundaryOnModel(quads, cube.points, again, sphere, sliding, {}, 0);
   EXPECT_EQ(none.rounds, 0);
   EXPECT_EQ(again, at);
   EXPECT_GT(none.leastBefore, 0.0); // (its targets are scaled to the area the quads have now)
@@ -355,6 +396,54 @@ TEST(ModelSurface, ClosestPointsAndSharpFeatures)
   EXPECT_NEAR(along[1], 1.4, 1e-12);
   EXPECT_NEAR(along[2], 2.0, 1e-12);
   EXPECT_NEAR(std::abs(surface.FeatureDirection(on)[1]), 1.0, 1e-12);
+}
+
+TEST(ModelSurface, WalksOnTheSurfaceAndAlongFeatures)
+{
+  const HexahedralMesh box = BoxHexMesh(2, 2, 2);
+  const ModelSurface surface(BoundarySurface(box, box.points));
+  // On the top face (z = 2) towards +x: 0.8 to the box's edge x = 2, then the rest down the side, turned
+  // about the edge (a closest point would have stopped on the edge: every place beyond it is closest there).
+  int triangle = -1, ended = -1;
+  const Vec3 start = surface.Closest({ 1.2, 0.7, 2.0 }, &triangle);
+  const Vec3 over = surface.WalkOnSurface(start, triangle, { 1.5, 0.0, 0.0 }, &ended);
+  EXPECT_NEAR(over[0], 2.0, 1e-12);
+  EXPECT_NEAR(over[1], 0.7, 1e-12);
+  EXPECT_NEAR(over[2], 1.3, 1e-12);
+  EXPECT_NEAR(surface.Normal(ended)[0], 1.0, 1e-12); // on the side x = 2
+  // Within the face, across the triangles its quads were fanned into: a straight line.
+  const Vec3 inside = surface.WalkOnSurface(start, triangle, { 0.5, 0.9, 0.0 }, &ended);
+  EXPECT_NEAR(inside[0], 1.7, 1e-12);
+  EXPECT_NEAR(inside[1], 1.6, 1e-12);
+  EXPECT_NEAR(inside[2], 2.0, 1e-12);
+  // Along the edge x = z = 2 (two feature edges in line at y = 1), stopping at the box's corners.
+  Vec3 direction{ 0, 0, 0 };
+  int edge = -1, on = -1;
+  ASSERT_EQ(surface.Feature({ 2.0, 0.7, 2.0 }, &direction, &edge), ModelSurface::FeaturePlace::Curve);
+  const Vec3 y{ 0.0, 1.0, 0.0 };
+  for (const auto& [length, expected] : { std::pair{ 0.8, 1.5 }, std::pair{ 2.0, 2.0 }, std::pair{ -1.0, 0.0 } })
+  {
+    const Vec3 along = surface.WalkOnFeature({ 2.0, 0.7, 2.0 }, edge, y, length, &on);
+    EXPECT_NEAR(along[0], 2.0, 1e-12) << length;
+    EXPECT_NEAR(along[1], expected, 1e-12) << length;
+    EXPECT_NEAR(along[2], 2.0, 1e-12) << length;
+    EXPECT_NEAR(std::abs(surface.FeatureDirection(on)[1]), 1.0, 1e-12) << length;
+  }
+  // The same walk told its direction the other way round goes the other way.
+  EXPECT_NEAR(surface.WalkOnFeature({ 2.0, 0.7, 2.0 }, edge, -1.0 * y, 0.5, &on)[1], 0.2, 1e-12);
+}
+
+TEST(ModelSurface, ShortFeatureCurvesAreNotFeatures)
+{
+  // The box's edges are feature curves of length 2 (each two feature edges in line): kept when the shortest
+  // feature asked for is shorter, smooth when it is longer.
+  const HexahedralMesh box = BoxHexMesh(2, 2, 2);
+  const SurfaceMesh model = BoundarySurface(box, box.points);
+  const ModelSurface kept(model, 1.9), dropped(model, 2.1);
+  EXPECT_EQ(kept.Feature({ 2.0, 0.7, 2.0 }), ModelSurface::FeaturePlace::Curve);
+  EXPECT_EQ(kept.Feature({ 2.0, 2.0, 2.0 }), ModelSurface::FeaturePlace::Corner);
+  EXPECT_EQ(dropped.Feature({ 2.0, 0.7, 2.0 }), ModelSurface::FeaturePlace::Smooth);
+  EXPECT_EQ(dropped.Feature({ 2.0, 2.0, 2.0 }), ModelSurface::FeaturePlace::Smooth);
 }
 
 TEST(HexOnModel, BadInputIsNamed)

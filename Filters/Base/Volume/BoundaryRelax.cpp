@@ -136,7 +136,8 @@ double QuadArea(const std::array<int, 4>& q, const std::vector<Vec3>& points)
 } // namespace
 
 BoundaryRelaxResult RelaxBoundaryOnModel(const std::vector<BoundaryQuad>& quads, const std::vector<Vec3>& reference,
-  std::vector<Vec3>& model, const ModelSurface& surface, const std::vector<int>& sliding, int rounds,
+  std::vector<Vec3>& model, const ModelSurface& surface, const std::vector<int>& sliding,
+  const std::vector<char>& followsFeature, int rounds,
   const std::function<void(int, double)>& progress)
 {
   BoundaryRelaxResult result;
@@ -185,7 +186,7 @@ BoundaryRelaxResult RelaxBoundaryOnModel(const std::vector<BoundaryQuad>& quads,
       if (slot[c.point[0]] >= 0 || slot[c.point[1]] >= 0 || slot[c.point[2]] >= 0)
         energy.corners.push_back(c);
     }
-  SurfaceSliding slide(surface, sliding, std::move(neighbours));
+  SurfaceSliding slide(surface, sliding, std::move(neighbours), followsFeature);
   energy.sliding = &slide;
   energy.surface = &surface;
   energy.quads = &quads;

@@ -27,9 +27,10 @@ struct BoundaryRelaxResult
 
 // `quads`: the hex mesh's boundary quads (outward, Volume/HexPadding); `reference`: its points in polycube
 // space; `model`: the same points on the model, moved in place for the `sliding` ones (which must be quad
-// points). `progress(round, least)`: before each round but the first.
+// points; `followsFeature`: Volume/SurfaceSliding's). `progress(round, least)`: before each round but the first.
 BoundaryRelaxResult RelaxBoundaryOnModel(const std::vector<BoundaryQuad>& quads, const std::vector<Vec3>& reference,
-  std::vector<Vec3>& model, const ModelSurface& surface, const std::vector<int>& sliding, int rounds,
+  std::vector<Vec3>& model, const ModelSurface& surface, const std::vector<int>& sliding,
+  const std::vector<char>& followsFeature, int rounds,
   const std::function<void(int, double)>& progress = nullptr);
 
 } // namespace polycube

@@ -22,6 +22,87 @@ double EnclosedVolume(const std::vector<Vec3>& points, const std::vector<std::ve
   return six / 6.0;
 }
 
+namespace
+{
+constexpr double kFollowCosine = 0.7071; // a polycube edge and a model feature agree within 45 degrees
+constexpr double kShortestFeatureInSides = 2.0; // the shortest feature curve, in mean boundary quad sides
+
+// Per point: it follows the model's sharp feature there. A boundary point does when it lies on an edge of the
+// polycube (a quad side there runs along it: its two points share two face directions), a side of it along
+// the edge runs along the feature on the model (within 45 degrees), and every such side ends on a feature
+// (not where the feature stops short of the next point); at a feature corner, when it lies on a polycube edge.
+std::vector<char> FeatureFollowers(const std::vector<BoundaryQuad>& quads, const std::vector<Vec3>& reference,
+  const std::vector<Vec3>& at, const ModelSurface& surface)
+{
+  const auto faces = BoundaryFaceDirections(quads, reference);
+  struct OnModel
+  {
+    ModelSurface::FeaturePlace place = ModelSurface::FeaturePlace::Smooth;
+    Vec3 direction{ 0, 0, 0 }; // along the feature, on a curve
+  };
+  std::vector<OnModel> feature(reference.size());
+  std::vector<char> aligned(reference.size(), 0), cut(reference.size(), 0), onEdge(reference.size(), 0);
+  std::vector<std::vector<int>> alongEdge(reference.size()); // the points a side along a polycube edge joins
+  for (const auto& q : quads)
+    for (int p : q.points)
+      feature[p].place = surface.Feature(at[p], &feature[p].direction);
+  for (const auto& q : quads)
+    for (int k = 0; k < 4; ++k)
+    {
+      const int a = q.points[k], b = q.points[(k + 1) % 4];
+      int shared = 0;
+      for (int d = 0; d < 6; ++d)
+        shared += faces[a][d] && faces[b][d];
+      if (shared < 2)
+        continue;
+      const Vec3 side = at[b] - at[a];
+      for (const auto& [p, other] : { std::pair{ a, b }, std::pair{ b, a } })
+      {
+        onEdge[p] = 1;
+        alongEdge[p].push_back(other);
+        if (feature[other].place == ModelSurface::FeaturePlace::Smooth)
+          cut[p] = 1;
+        else if (feature[p].place == ModelSurface::FeaturePlace::Curve && Norm(side) > 0 &&
+                 std::abs(Dot(side, feature[p].direction)) >= kFollowCosine * Norm(side))
+          aligned[p] = 1;
+      }
+    }
+  std::vector<char> follows(reference.size(), 0);
+  for (size_t p = 0; p < reference.size(); ++p)
+    follows[p] = feature[p].place == ModelSurface::FeaturePlace::Corner ? onEdge[p] : aligned[p] && !cut[p];
+  // A polycube edge's points (those inside it, two face directions each, joined by its sides) follow the
+  // feature all of them or none: a ridge along a part of the edge is no feature of the layout.
+  std::vector<int> edgeOf(reference.size(), -1);
+  std::vector<char> edgeFollows;
+  auto inside = [&](int p) { return std::count(faces[p].begin(), faces[p].end(), 1) == 2; };
+  for (size_t first = 0; first < reference.size(); ++first)
+  {
+    if (!onEdge[first] || !inside(static_cast<int>(first)) || edgeOf[first] >= 0)
+      continue;
+    const int id = static_cast<int>(edgeFollows.size());
+    edgeFollows.push_back(1);
+    std::vector<int> stack{ static_cast<int>(first) };
+    edgeOf[first] = id;
+    while (!stack.empty())
+    {
+      const int p = stack.back();
+      stack.pop_back();
+      edgeFollows[id] = edgeFollows[id] && follows[p];
+      for (int q : alongEdge[p])
+        if (inside(q) && faces[q] == faces[p] && edgeOf[q] < 0)
+        {
+          edgeOf[q] = id;
+          stack.push_back(q);
+        }
+    }
+  }
+  for (size_t p = 0; p < reference.size(); ++p)
+    if (edgeOf[p] >= 0)
+      follows[p] = edgeFollows[edgeOf[p]];
+  return follows;
+}
+} // namespace
+
 HexOnModel CarryHexMeshToModel(const HexahedralMesh& polycubeSpace, const std::vector<Vec3>& boundaryOnModel,
   const SurfaceMesh& model, const HexOnModelOptions& options,
   const std::function<void(double, const std::string&)>& progress)
@@ -77,23 +158,35 @@ HexOnModel CarryHexMeshToModel(const HexahedralMesh& polycubeSpace, const std::v
       movable[p] = 0;
       result.mesh.points[p] = boundaryOnModel[static_cast<size_t>(originalOf[p])];
     }
-  // Every boundary point slides (along a sharp feature of the model when it is on one) but those at the
-  // features' corners.
+  // Every boundary point slides. One on an edge of the polycube, where the layout bends, follows a sharp
+  // feature of the model it is on when the two run alike, and stays at a corner of them; any other slides
+  // over the model's features as over its smooth parts (a crease the layout does not bend along, a scanned
+  // model's ridge, holds no row of its points: two that followed one were drawn together and their edge
+  // collapsed).
+  const auto boundaryQuads = BoundaryQuads(reference);
   std::unique_ptr<ModelSurface> surface;
   std::vector<int> sliding;
+  std::vector<char> followsFeature(reference.points.size(), 0);
   if (options.slideBoundary)
   {
-    surface = std::make_unique<ModelSurface>(model);
+    // A feature curve shorter than four sides of the boundary quads holds no row of their points (koala's
+    // ridges: with none left out 4 hexahedra stay inverted; two sides: as four, the worsts a little lower).
+    double sides = 0.0;
+    for (const auto& q : boundaryQuads)
+      for (int k = 0; k < 4; ++k)
+        sides += Norm(result.mesh.points[q.points[(k + 1) % 4]] - result.mesh.points[q.points[k]]);
+    surface = std::make_unique<ModelSurface>(model, kShortestFeatureInSides * sides / (4.0 * boundaryQuads.size()));
+    followsFeature = FeatureFollowers(boundaryQuads, reference.points, result.mesh.points, *surface);
     for (size_t p = 0; p < reference.points.size(); ++p)
-      if (originalOf[p] >= 0 && surface->Feature(result.mesh.points[p]) != ModelSurface::FeaturePlace::Corner)
+      if (originalOf[p] >= 0 &&
+          (!followsFeature[p] || surface->Feature(result.mesh.points[p]) != ModelSurface::FeaturePlace::Corner))
         sliding.push_back(static_cast<int>(p));
   }
-  const auto boundaryQuads = BoundaryQuads(reference);
   if (surface && options.relaxRounds > 0)
   {
     const int rounds = options.relaxRounds;
     const BoundaryRelaxResult relaxed = RelaxBoundaryOnModel(boundaryQuads, reference.points, result.mesh.points,
-      *surface, sliding, rounds, [&](int round, double least) {
+      *surface, sliding, followsFeature, rounds, [&](int round, double least) {
         if (progress)
           progress(0.0, Message("evening out the boundary on the model: round ", round, " of at most ", rounds,
             ", smallest quad corner det J ", least));
@@ -118,7 +211,7 @@ HexOnModel CarryHexMeshToModel(const HexahedralMesh& polycubeSpace, const std::v
   result.slidingPoints = static_cast<int>(sliding.size());
   const int rounds = options.untangleRounds;
   const UntangleResult untangled = UntangleHexMesh(reference, movable, scale, result.mesh.points, rounds,
-    surface.get(), sliding, [&](int round, double least) {
+    surface.get(), sliding, followsFeature, [&](int round, double least) {
       if (progress)
         progress(static_cast<double>(round) / std::max(1, rounds), Message("untangling: round ", round, " of at most ",
           rounds, ", smallest corner det J ", least, least > 0 ? " (nothing folded: shaping)" : " (folded)"));

@@ -65,6 +65,24 @@ std::vector<char> BoundaryPoints(const HexahedralMesh& mesh)
   return boundary;
 }
 
+std::vector<std::array<char, 6>> BoundaryFaceDirections(
+  const std::vector<BoundaryQuad>& quads, const std::vector<Vec3>& points)
+{
+  std::vector<std::array<char, 6>> directions(points.size(), std::array<char, 6>{ 0, 0, 0, 0, 0, 0 });
+  for (const auto& q : quads)
+  {
+    const Vec3& a = points[q.points[0]];
+    const Vec3 n = Cross(points[q.points[1]] - a, points[q.points[3]] - a);
+    int axis = 0;
+    for (int k = 1; k < 3; ++k)
+      if (std::abs(n[k]) > std::abs(n[axis]))
+        axis = k;
+    for (int p : q.points)
+      directions[p][2 * axis + (n[axis] > 0 ? 0 : 1)] = 1;
+  }
+  return directions;
+}
+
 PaddedHexMesh PadBoundary(const HexahedralMesh& input)
 {
   PaddedHexMesh padded;
@@ -90,18 +108,7 @@ PaddedHexMesh PadBoundary(const HexahedralMesh& input)
       shortest[hex[a]] = std::min(shortest[hex[a]], length);
       shortest[hex[b]] = std::min(shortest[hex[b]], length);
     }
-  std::vector<std::array<char, 6>> normals(input.points.size(), std::array<char, 6>{ 0, 0, 0, 0, 0, 0 });
-  for (const auto& q : quads)
-  {
-    const Vec3& a = input.points[q.points[0]];
-    const Vec3 n = Cross(input.points[q.points[1]] - a, input.points[q.points[3]] - a);
-    int axis = 0;
-    for (int k = 1; k < 3; ++k)
-      if (std::abs(n[k]) > std::abs(n[axis]))
-        axis = k;
-    for (int p : q.points)
-      normals[p][2 * axis + (n[axis] > 0 ? 0 : 1)] = 1;
-  }
+  const std::vector<std::array<char, 6>> normals = BoundaryFaceDirections(quads, input.points);
   for (int p = 0; p < oldPoints; ++p)
   {
     if (copy[p] < 0)

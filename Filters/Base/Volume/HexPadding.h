@@ -23,6 +23,11 @@ std::vector<BoundaryQuad> BoundaryQuads(const HexahedralMesh& mesh);
 // Per point: 1 when it lies on a boundary quad.
 std::vector<char> BoundaryPoints(const HexahedralMesh& mesh);
 
+// Per point of `points` (a hex mesh in polycube space), which of the six axis directions (+x, -x, +y, -y, +z,
+// -z) the boundary quads at it face: one inside a face of the polycube, two or more on its edges and corners.
+std::vector<std::array<char, 6>> BoundaryFaceDirections(
+  const std::vector<BoundaryQuad>& quads, const std::vector<Vec3>& points);
+
 struct PaddedHexMesh
 {
   HexahedralMesh mesh;         // the old points and hexahedra first, then the copies and the new layer

@@ -189,7 +189,7 @@ void HarmonicHexExtension(const HexahedralMesh& topology, const std::vector<char
 
 UntangleResult UntangleHexMesh(const HexahedralMesh& reference, const std::vector<char>& movable, double scale,
   std::vector<Vec3>& model, int rounds, const ModelSurface* surface, const std::vector<int>& sliding,
-  const std::function<void(int, double)>& progress)
+  const std::vector<char>& followsFeature, const std::function<void(int, double)>& progress)
 {
   UntangleResult result;
   CornerEnergy energy;
@@ -222,7 +222,7 @@ UntangleResult UntangleHexMesh(const HexahedralMesh& reference, const std::vecto
         for (int n : kHexCornerNeighbours[c])
           if (slot[hex[c]] >= 0)
             neighbours[slot[hex[c]]].push_back(hex[n]);
-    slide = std::make_unique<SurfaceSliding>(*surface, sliding, std::move(neighbours));
+    slide = std::make_unique<SurfaceSliding>(*surface, sliding, std::move(neighbours), followsFeature);
     energy.sliding = slide.get();
   }
   // Target edges no shorter than a hundredth of the mean edge (of the mean ring edge, 0-1-2-3 and 4-7-6-5 of

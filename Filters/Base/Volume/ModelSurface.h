@@ -1,7 +1,8 @@
 // The model's surface as the hex mesh's boundary points slide on it: the closest point of the surface to a
-// point (an AABB tree of its triangles), each triangle's normal, and its sharp features (edges whose two
-// triangles meet at more than kFeatureAngleDegrees): a point on one slides along it (the closest point of the
-// feature edges, their own AABB tree), a point at a feature corner stays.
+// point (an AABB tree of its triangles), each triangle's normal, walks on the surface (straight across each
+// triangle, turned about each edge crossed), and its sharp features (edges whose two triangles meet at more
+// than kFeatureAngleDegrees, on curves long enough): a point may walk along one (through the curve's points,
+// stopping at its corners and ends; the closest point of the feature edges from their own AABB tree).
 #pragma once
 
 #include "Mesh/SurfaceMesh.h"
@@ -16,8 +17,10 @@ constexpr double kFeatureAngleDegrees = 30.0;
 class ModelSurface
 {
 public:
-  // `model`: closed, outward oriented; polygons are fanned. Throws InputError when it has no triangle.
-  explicit ModelSurface(const SurfaceMesh& model);
+  // `model`: closed, outward oriented; polygons are fanned. A feature curve (feature edges joined where a
+  // curve passes through: two meet turning by less than 60 degrees) shorter than `shortestFeature` is no
+  // feature: finer than the hex mesh, its points slide over it. Throws InputError when it has no triangle.
+  explicit ModelSurface(const SurfaceMesh& model, double shortestFeature = 0.0);
   ~ModelSurface();
   ModelSurface(const ModelSurface&) = delete;
   ModelSurface& operator=(const ModelSurface&) = delete;
@@ -46,6 +49,16 @@ public:
   Vec3 ClosestOnFeature(const Vec3& p, const Vec3& near, int nearEdge, int* edge) const;
   // A feature edge's unit direction.
   Vec3 FeatureDirection(int edge) const;
+  // Where a walk on the surface ends: from `from` on `triangle`, straight ahead for the length of `move` (in
+  // the triangle's plane), its direction turned about each edge it crosses into the next triangle's plane
+  // (a straightest path); it stops at an edge of one or more than two triangles. `endTriangle` gets the
+  // triangle it ends on. Unlike the closest point of a moved place, two walks end apart (no corner of the
+  // surface draws a region of places onto itself).
+  Vec3 WalkOnSurface(const Vec3& from, int triangle, const Vec3& move, int* endTriangle) const;
+  // Where a walk along the sharp features ends: from `from` on feature edge `edge`, `length` (signed, along
+  // `direction`) along the feature curve, through its points where two edges meet turning by less than 60
+  // degrees, stopping at a corner or a curve's end. `endEdge` gets the feature edge it ends on.
+  Vec3 WalkOnFeature(const Vec3& from, int edge, const Vec3& direction, double length, int* endEdge) const;
 
 private:
   struct Data;

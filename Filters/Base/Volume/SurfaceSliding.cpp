@@ -10,22 +10,24 @@ namespace polycube
 
 namespace
 {
-constexpr double kSlideTurnCosine = 0.5; // a sliding point's surface (or feature) turns by 60 degrees at most a round
 constexpr double kSlideReach = 0.25;     // of its shortest edge: how far a sliding point moves in a round
 constexpr size_t kPointsPerJob = 4096;
 } // namespace
 
-SurfaceSliding::SurfaceSliding(
-  const ModelSurface& surface, std::vector<int> points, std::vector<std::vector<int>> neighbours)
+SurfaceSliding::SurfaceSliding(const ModelSurface& surface, std::vector<int> points,
+  std::vector<std::vector<int>> neighbours, const std::vector<char>& followsFeature)
   : Surface(surface)
   , Points(std::move(points))
   , Neighbours(std::move(neighbours))
   , Anchors(Points.size())
-  , Normals(Points.size())
   , Triangles(Points.size(), -1)
   , OnCurve(Points.size(), 0)
+  , Follows(Points.size(), 1)
   , Reach(Points.size(), 0.0)
 {
+  if (!followsFeature.empty())
+    for (size_t s = 0; s < Points.size(); ++s)
+      Follows[s] = followsFeature[static_cast<size_t>(Points[s])];
 }
 
 void SurfaceSliding::Anchor(const std::vector<Vec3>& at, double* uv)
@@ -37,7 +39,7 @@ void SurfaceSliding::Anchor(const std::vector<Vec3>& at, double* uv)
     if (!Anchored) // where each point starts: on the surface, on a feature or (not given) at a corner
     {
       int edge = -1;
-      OnCurve[s] = Surface.Feature(now, nullptr, &edge) != ModelSurface::FeaturePlace::Smooth;
+      OnCurve[s] = Follows[s] && Surface.Feature(now, nullptr, &edge) != ModelSurface::FeaturePlace::Smooth;
       if (OnCurve[s])
         Triangles[s] = edge;
     }
@@ -46,11 +48,11 @@ void SurfaceSliding::Anchor(const std::vector<Vec3>& at, double* uv)
       int edge = Triangles[s];
       p = Anchored ? Surface.ClosestOnFeature(now, Anchors[s][0], Triangles[s], &edge) : now;
       Triangles[s] = edge;
+      // At a corner (or a feature's end) the point may go back along the edge it came by: one that stayed
+      // there for good would collapse its edge with the next point to arrive.
       Vec3 direction = Surface.FeatureDirection(edge);
-      if (Surface.Feature(p, &direction) == ModelSurface::FeaturePlace::Corner)
-        direction = { 0, 0, 0 }; // at a corner: it stays this round
+      Surface.Feature(p, &direction);
       Anchors[s] = { p, direction, Vec3{ 0, 0, 0 } };
-      Normals[s] = direction;
     }
     else
     {
@@ -68,10 +70,9 @@ void SurfaceSliding::Anchor(const std::vector<Vec3>& at, double* uv)
       Vec3 t1 = e - Dot(e, n) * n;
       t1 = (1.0 / Norm(t1)) * t1;
       Anchors[s] = { p, t1, Cross(n, t1) };
-      Normals[s] = n;
     }
-    // Far enough to even out its quads, not so far as to reach another part of the surface (across a thin
-    // part of the model).
+    // Far enough to even out its quads, not so far as to pass a neighbour (along a feature, where each is
+    // between two others) or to turn its quads over in a round.
     double shortest = INFINITY;
     for (int q : Neighbours[s])
       shortest = std::min(shortest, Norm(at[q] - p));
@@ -95,18 +96,9 @@ void SurfaceSliding::Place(const double* uv, std::vector<Vec3>& at) const
         a *= Reach[s] / length;
         b *= Reach[s] / length;
       }
-      if (OnCurve[s])
-      {
-        int edge = -1;
-        const Vec3 moved = Surface.ClosestOnFeature(p + a * t1, p, Triangles[s], &edge);
-        at[Points[s]] = std::abs(Dot(Surface.FeatureDirection(edge), Normals[s])) >= kSlideTurnCosine ? moved : p;
-      }
-      else
-      {
-        int triangle = 0;
-        const Vec3 moved = Surface.Closest(p + a * t1 + b * t2, p, Triangles[s], &triangle);
-        at[Points[s]] = Dot(Surface.Normal(triangle), Normals[s]) >= kSlideTurnCosine ? moved : p;
-      }
+      int on = -1;
+      at[Points[s]] = OnCurve[s] ? Surface.WalkOnFeature(p, Triangles[s], t1, a, &on)
+                                 : Surface.WalkOnSurface(p, Triangles[s], a * t1 + b * t2, &on);
     }
   });
 }

@@ -1,11 +1,12 @@
 // Points that slide on the model's surface while an energy is minimised (the hex mesh's boundary points in
 // Volume/HexUntangle and Volume/BoundaryRelax): each has two unknowns, its move in the tangent plane at its
-// anchor (where the round started), and takes the surface's closest point to the moved place; a point on a
-// sharp feature of the model moves along it instead (the first unknown; the second stays 0) and takes the
-// closest point of the feature edges. A move is capped at a quarter of the point's shortest edge a round, and
-// a place on a part of the surface turned away from the anchor's (the other side of a thin part, past a sharp
-// turn; for a feature point, a feature edge turned by more than 60 degrees) is not taken: the point stays.
-// A point at a feature corner (ModelSurface::FeaturePlace::Corner) should not be given: it cannot slide.
+// anchor (where the round started), and goes there by a straightest walk on the surface
+// (ModelSurface::WalkOnSurface); a point on a sharp feature of the model walks along the feature curve instead
+// (the first unknown; the second stays 0), stopping at a corner. A move is capped at a quarter of the point's
+// shortest edge a round. The walks make each place a continuous function of the unknowns that no two points
+// share unless the energy brings them together (the closest point of a moved place, used before, drew every
+// place in a region onto a convex vertex or feature bend: two points landed on one and their edge collapsed).
+// A point at a feature corner (ModelSurface::FeaturePlace::Corner) should not be given: it starts fixed.
 #pragma once
 
 #include "Common/FoldoverEnergy.h"
@@ -22,8 +23,11 @@ namespace polycube
 class SurfaceSliding
 {
 public:
-  // `points`: the sliding points; `neighbours[s]`: the points points[s] shares an edge with (its reach).
-  SurfaceSliding(const ModelSurface& surface, std::vector<int> points, std::vector<std::vector<int>> neighbours);
+  // `points`: the sliding points; `neighbours[s]`: the points points[s] shares an edge with (its reach);
+  // `followsFeature` (per point of the mesh; empty: all): a sliding point starting on a sharp feature of the
+  // model follows it (else it slides over it as over the smooth surface).
+  SurfaceSliding(const ModelSurface& surface, std::vector<int> points, std::vector<std::vector<int>> neighbours,
+    const std::vector<char>& followsFeature = {});
 
   size_t size() const { return Points.size(); }
 
@@ -52,9 +56,9 @@ private:
   std::vector<int> Points;
   std::vector<std::vector<int>> Neighbours;
   std::vector<std::array<Vec3, 3>> Anchors; // per sliding point: its anchor and two tangent directions
-  std::vector<Vec3> Normals;                // the surface's at the anchor (or the feature's direction)
   std::vector<int> Triangles;  // per sliding point: its anchor's triangle, or feature edge (the search's hint)
   std::vector<char> OnCurve;   // per sliding point: it slides along a feature
+  std::vector<char> Follows;   // per sliding point: it may (when it starts on one)
   std::vector<double> Reach;
   bool Anchored = false;
 };
