@@ -175,6 +175,20 @@ TEST(HexOnModel, ACreaseInsideAPolycubeFaceIsWalkedOver)
   }
   EXPECT_EQ(ridge, 3);
   EXPECT_EQ(offRidge, 3);
+  // Progress: the boundary's rounds first, in the first fifth, then the untangling's, never going back.
+  std::vector<std::pair<double, std::string>> steps;
+  CarryHexMeshToModel(box, roof, model, {}, [&](double f, const std::string& text) { steps.push_back({ f, text }); });
+  ASSERT_GT(steps.size(), 2u);
+  EXPECT_NE(steps.front().second.find("evening out"), std::string::npos);
+  EXPECT_LE(steps.front().first, 0.2);
+  EXPECT_NE(steps.back().second.find("untangling"), std::string::npos);
+  for (size_t k = 0; k < steps.size(); ++k)
+  {
+    EXPECT_GE(steps[k].first, k > 0 ? steps[k - 1].first : 0.0) << steps[k].second;
+    EXPECT_LE(steps[k].first, 1.0) << steps[k].second;
+    if (steps[k].second.find("untangling") != std::string::npos)
+      EXPECT_GE(steps[k].first, 0.2) << steps[k].second;
+  }
   EXPECT_EQ(boxEdges, 3);
   EXPECT_EQ(onBoxEdges, 3);
 }

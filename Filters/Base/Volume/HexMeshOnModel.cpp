@@ -25,6 +25,7 @@ double EnclosedVolume(const std::vector<Vec3>& points, const std::vector<std::ve
 namespace
 {
 constexpr double kFollowCosine = 0.7071; // a polycube edge and a model feature agree within 45 degrees
+constexpr double kRelaxProgressShare = 0.2;    // of the progress, for evening out the boundary
 constexpr double kShortestFeatureInSides = 2.0; // the shortest feature curve, in mean boundary quad sides
 
 // Per point: it follows the model's sharp feature there. A boundary point does when it lies on an edge of the
@@ -182,14 +183,18 @@ HexOnModel CarryHexMeshToModel(const HexahedralMesh& polycubeSpace, const std::v
           (!followsFeature[p] || surface->Feature(result.mesh.points[p]) != ModelSurface::FeaturePlace::Corner))
         sliding.push_back(static_cast<int>(p));
   }
-  if (surface && options.relaxRounds > 0)
+  // Progress: the boundary's rounds in the first part of [0, 1] (they cost a fraction of a volume round each),
+  // the untangling's in the rest.
+  const bool relax = surface && options.relaxRounds > 0;
+  const double relaxShare = relax ? kRelaxProgressShare : 0.0;
+  if (relax)
   {
     const int rounds = options.relaxRounds;
     const BoundaryRelaxResult relaxed = RelaxBoundaryOnModel(boundaryQuads, reference.points, result.mesh.points,
       *surface, sliding, followsFeature, rounds, [&](int round, double least) {
         if (progress)
-          progress(0.0, Message("evening out the boundary on the model: round ", round, " of at most ", rounds,
-            ", smallest quad corner det J ", least));
+          progress(relaxShare * round / rounds, Message("evening out the boundary on the model: round ", round,
+            " of at most ", rounds, ", smallest quad corner det J ", least));
       });
     result.relaxRounds = relaxed.rounds;
     result.relaxLeastBefore = relaxed.leastBefore;
@@ -213,8 +218,8 @@ HexOnModel CarryHexMeshToModel(const HexahedralMesh& polycubeSpace, const std::v
   const UntangleResult untangled = UntangleHexMesh(reference, movable, scale, result.mesh.points, rounds,
     surface.get(), sliding, followsFeature, [&](int round, double least) {
       if (progress)
-        progress(static_cast<double>(round) / std::max(1, rounds), Message("untangling: round ", round, " of at most ",
-          rounds, ", smallest corner det J ", least, least > 0 ? " (nothing folded: shaping)" : " (folded)"));
+        progress(relaxShare + (1.0 - relaxShare) * round / std::max(1, rounds), Message("untangling: round ", round,
+          " of at most ", rounds, ", smallest corner det J ", least, least > 0 ? " (nothing folded: shaping)" : " (folded)"));
     });
   result.untangleRounds = untangled.rounds;
   result.quality = MeasureHexQuality(result.mesh);

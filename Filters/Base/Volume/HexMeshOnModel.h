@@ -59,7 +59,8 @@ struct HexOnModel
 // `polycubeSpace`: a hex mesh of a polycube's volume (its boundary on the polycube's faces); `boundaryOnModel`:
 // per point of it, its place on the model (read for the boundary points only, which must be finite);
 // `model`: the model's closed, outward oriented surface (its volume; the boundary slides on it).
-// `progress(fraction, text)`: each untangling round, with the worst corner so far.
+// `progress(fraction, text)`: each round evening out the boundary (the first fifth of [0, 1]) and each
+// untangling round (the rest), with the worst corner so far.
 HexOnModel CarryHexMeshToModel(const HexahedralMesh& polycubeSpace, const std::vector<Vec3>& boundaryOnModel,
   const SurfaceMesh& model, const HexOnModelOptions& options = {},
   const std::function<void(double, const std::string&)>& progress = nullptr);
