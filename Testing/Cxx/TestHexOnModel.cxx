@@ -175,6 +175,8 @@ TEST(HexOnModel, ACreaseInsideAPolycubeFaceIsWalkedOver)
   }
   EXPECT_EQ(ridge, 3);
   EXPECT_EQ(offRidge, 3);
+  EXPECT_EQ(boxEdges, 3);
+  EXPECT_EQ(onBoxEdges, 3);
   // Progress: the boundary's rounds first, in the first fifth, then the untangling's, never going back.
   std::vector<std::pair<double, std::string>> steps;
   CarryHexMeshToModel(box, roof, model, {}, [&](double f, const std::string& text) { steps.push_back({ f, text }); });
@@ -189,8 +191,6 @@ TEST(HexOnModel, ACreaseInsideAPolycubeFaceIsWalkedOver)
     if (steps[k].second.find("untangling") != std::string::npos)
       EXPECT_GE(steps[k].first, 0.2) << steps[k].second;
   }
-  EXPECT_EQ(boxEdges, 3);
-  EXPECT_EQ(onBoxEdges, 3);
 }
 
 TEST(HexOnModel, WarpedBoxEveryElementPositiveBlocksKept)

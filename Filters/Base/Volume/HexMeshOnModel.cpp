@@ -28,11 +28,19 @@ constexpr double kFollowCosine = 0.7071; // a polycube edge and a model feature 
 constexpr double kRelaxProgressShare = 0.2;    // of the progress, for evening out the boundary
 constexpr double kShortestFeatureInSides = 2.0; // the shortest feature curve, in mean boundary quad sides
 
-// Per point: it follows the model's sharp feature there. A boundary point does when it lies on an edge of the
-// polycube (a quad side there runs along it: its two points share two face directions), a side of it along
-// the edge runs along the feature on the model (within 45 degrees), and every such side ends on a feature
-// (not where the feature stops short of the next point); at a feature corner, when it lies on a polycube edge.
-std::vector<char> FeatureFollowers(const std::vector<BoundaryQuad>& quads, const std::vector<Vec3>& reference,
+// Per point: whether it follows the model's sharp feature there, and whether it stays (follows it at a
+// feature corner).
+struct FeatureRoles
+{
+  std::vector<char> follows, stays;
+};
+
+// A boundary point follows the feature when it lies on an edge of the polycube (a quad side there runs along
+// it: its two points share two face directions), a side of it along the edge runs along the feature on the
+// model (within 45 degrees), and every such side ends on a feature (not where the feature stops short of the
+// next point), and so do all the other points inside that polycube edge; at a feature corner, when it lies
+// on a polycube edge.
+FeatureRoles FeatureFollowers(const std::vector<BoundaryQuad>& quads, const std::vector<Vec3>& reference,
   const std::vector<Vec3>& at, const ModelSurface& surface)
 {
   const auto faces = BoundaryFaceDirections(quads, reference);
@@ -68,7 +76,8 @@ std::vector<char> FeatureFollowers(const std::vector<BoundaryQuad>& quads, const
           aligned[p] = 1;
       }
     }
-  std::vector<char> follows(reference.size(), 0);
+  FeatureRoles roles{ std::vector<char>(reference.size(), 0), std::vector<char>(reference.size(), 0) };
+  std::vector<char>& follows = roles.follows;
   for (size_t p = 0; p < reference.size(); ++p)
     follows[p] = feature[p].place == ModelSurface::FeaturePlace::Corner ? onEdge[p] : aligned[p] && !cut[p];
   // A polycube edge's points (those inside it, two face directions each, joined by its sides) follow the
@@ -98,9 +107,12 @@ std::vector<char> FeatureFollowers(const std::vector<BoundaryQuad>& quads, const
     }
   }
   for (size_t p = 0; p < reference.size(); ++p)
+  {
     if (edgeOf[p] >= 0)
       follows[p] = edgeFollows[edgeOf[p]];
-  return follows;
+    roles.stays[p] = follows[p] && feature[p].place == ModelSurface::FeaturePlace::Corner;
+  }
+  return roles;
 }
 } // namespace
 
@@ -170,18 +182,18 @@ HexOnModel CarryHexMeshToModel(const HexahedralMesh& polycubeSpace, const std::v
   std::vector<char> followsFeature(reference.points.size(), 0);
   if (options.slideBoundary)
   {
-    // A feature curve shorter than four sides of the boundary quads holds no row of their points (koala's
-    // ridges: with none left out 4 hexahedra stay inverted; two sides: as four, the worsts a little lower).
+    // A feature curve shorter than two sides of the boundary quads holds no row of their points (koala's
+    // ridges: with none left out 4 hexahedra stay inverted; four sides drop a 4-cell box edge).
     double sides = 0.0;
     for (const auto& q : boundaryQuads)
       for (int k = 0; k < 4; ++k)
         sides += Norm(result.mesh.points[q.points[(k + 1) % 4]] - result.mesh.points[q.points[k]]);
     surface = std::make_unique<ModelSurface>(model, kShortestFeatureInSides * sides / (4.0 * boundaryQuads.size()));
-    followsFeature = FeatureFollowers(boundaryQuads, reference.points, result.mesh.points, *surface);
+    FeatureRoles roles = FeatureFollowers(boundaryQuads, reference.points, result.mesh.points, *surface);
     for (size_t p = 0; p < reference.points.size(); ++p)
-      if (originalOf[p] >= 0 &&
-          (!followsFeature[p] || surface->Feature(result.mesh.points[p]) != ModelSurface::FeaturePlace::Corner))
+      if (originalOf[p] >= 0 && !roles.stays[p])
         sliding.push_back(static_cast<int>(p));
+    followsFeature = std::move(roles.follows);
   }
   // Progress: the boundary's rounds in the first part of [0, 1] (they cost a fraction of a volume round each),
   // the untangling's in the rest.

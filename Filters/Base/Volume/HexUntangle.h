@@ -31,8 +31,9 @@ struct UntangleResult
 
 // `reference`: the hex mesh in polycube space (its points give the corners' shapes); `model`: the same
 // points' model positions, moved in place for the movable ones (3 unknowns each) and the sliding ones (2
-// each, on `surface`, Volume/SurfaceSliding; they must not be movable; `followsFeature` per point, empty: all). `scale`: the reference's length unit in the model (cube
-// root of the model's volume over the polycube's). `rounds`: the most foldover-free rounds; it stops earlier
+// each, on `surface`, Volume/SurfaceSliding; they must not be movable; `followsFeature` per point, empty:
+// all). `scale`: the reference's length unit in the model (cube root of the model's volume over the
+// polycube's). `rounds`: the most foldover-free rounds; it stops earlier
 // once nothing is folded and the energy stops falling. `progress(round, least)`: before each round but the
 // first, with the smallest corner det J (relative to its target) so far.
 UntangleResult UntangleHexMesh(const HexahedralMesh& reference, const std::vector<char>& movable, double scale,
