@@ -10,9 +10,12 @@
 #include "Map/Untangle.h"
 
 #include "Common/Error.h"
+#include "Mesh/CellSplitting.h"
 #include "Mesh/SurfaceMesh.h"
 #include "Mesh/SurfaceIO.h"
 #include "Polycube/PolycubeExtraction.h"
+
+#include "TestMeshes.h"
 
 #include <gtest/gtest.h>
 
@@ -345,6 +348,40 @@ TEST(PolycubeDeformation, FlippedTrianglesAreCounted)
   std::vector<int> bad = labels;
   bad[0] = 6;
   EXPECT_THROW(DeformToPolycube(box, bad), InputError);
+}
+
+TEST(PolycubeDeformation, CoplanarChartsARoundingApartShareOnePlane)
+{
+  // A U-shaped prism (x-z profile) whose two arm tops, z = 2, are separate +Z charts; the right arm's top is
+  // lifted by 1e-13 (a CAD export's rounding). In the polycube both tops are one z, bit for bit, while the
+  // floor between the arms (z = 1, also +Z) stays a plane of its own, a row's gap below.
+  SurfaceMesh u = polycube::testing::PrismFromProfile(
+    { { 0, 0 }, { 3, 0 }, { 3, 2 }, { 2, 2 }, { 2, 1 }, { 1, 1 }, { 1, 2 }, { 0, 2 } }, 1.0);
+  TriangulatePolygons(u);
+  Subdivide(u, 2);
+  for (Vec3& p : u.points)
+    if (p[0] > 1.5 && p[2] > 1.5)
+      p[2] += 1e-13;
+  std::vector<int> labels(u.polygons.size());
+  for (size_t t = 0; t < labels.size(); ++t)
+    labels[t] = NearestLabel(u, static_cast<int>(t));
+  const PolycubeDeformation map = DeformToPolycube(u, labels);
+  EXPECT_EQ(map.flipped, 0);
+  std::set<double> tops, floors;
+  for (size_t t = 0; t < map.polycube.polygons.size(); ++t)
+    if (map.label[t] == 4)
+      for (int p : map.polycube.polygons[t])
+        (map.model.points[p][2] > 1.5 ? tops : floors).insert(map.polycube.points[p][2]);
+  EXPECT_EQ(tops.size(), 1u);
+  EXPECT_EQ(floors.size(), 1u);
+  ASSERT_FALSE(tops.empty() || floors.empty());
+  EXPECT_GT(*tops.begin() - *floors.begin(), 0.5);
+  // The charts stay two: sharing a plane is not merging charts.
+  std::set<int> topCharts;
+  for (size_t t = 0; t < map.polycube.polygons.size(); ++t)
+    if (map.label[t] == 4 && map.model.points[map.model.polygons[t][0]][2] > 1.5)
+      topCharts.insert(map.charts.chartOf[t]);
+  EXPECT_EQ(topCharts.size(), 2u);
 }
 
 TEST(LabelingRepair, AnIslandIsGivenBackToItsFace)

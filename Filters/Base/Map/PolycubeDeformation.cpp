@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <tuple>
 #include <utility>
 
 namespace polycube
@@ -87,6 +88,12 @@ void SplitEdge(SurfaceMesh& mesh, std::vector<int>& labels, std::vector<Vec3>& m
   touched.push_back(1);
   touched.push_back(1);
 }
+
+// Planes of one label nearer than this share of the shortest polycube edge are one plane (ShareNearPlanes);
+// below 1, so no two planes a row holds apart are ever shared.
+constexpr double kCoplanarShareOfGap = 0.5;
+// Rounds of plane sharing at most (a shared plane pushed up by a row can come near another).
+constexpr int kShareRounds = 4;
 
 // Rounds of degenerate-triangle splits at most (each round splits every degenerate triangle once).
 constexpr int kSplitRounds = 8;
@@ -197,12 +204,86 @@ std::vector<int> SegmentDirections(const SurfaceMesh& mesh, const Charts& charts
   return direction;
 }
 
+// The label of each plane class of `axis` (its charts'), or -1 when its charts disagree (opposite labels
+// meeting at a point).
+std::vector<int> PlaneClassLabels(const SurfaceMesh& mesh, const std::vector<int>& chartOf,
+  const std::vector<int>& chartLabel, const std::vector<int>& classOf, int axis, int n)
+{
+  std::vector<int> label(n, -2);
+  for (size_t t = 0; t < mesh.polygons.size(); ++t)
+  {
+    const int l = chartLabel[chartOf[t]];
+    if (LabelAxis(l) != axis)
+      continue;
+    int& c = label[classOf[mesh.polygons[t][0]]];
+    c = c == -2 || c == l ? l : -1;
+  }
+  return label;
+}
+
+// Planes of one label closer than `tolerance` along their axis become one coordinate (one face plane, one
+// coordinate: two coplanar charts of a CAD part whose vertex means differ by a rounding would otherwise give
+// the hex lattice a layer of no thickness). `tolerance` < `gap`, so no row joins two planes of a group and
+// the merged rows make no cycle (a cycle would need each row's gap paid back by merges of less). Each group
+// takes its highest plane, then the rows are pushed again over the groups, so every row still holds.
+std::vector<double> ShareNearPlanes(const std::vector<double>& plane, const std::vector<std::vector<int>>& above,
+  const std::vector<int>& classLabel, double tolerance, double gap)
+{
+  const int n = static_cast<int>(plane.size());
+  std::vector<int> byPlace(n);
+  for (int k = 0; k < n; ++k)
+    byPlace[k] = k;
+  std::sort(byPlace.begin(), byPlace.end(), [&](int a, int b) {
+    return std::make_tuple(classLabel[a], plane[a], a) < std::make_tuple(classLabel[b], plane[b], b);
+  });
+  std::vector<int> group(n, -1);
+  std::vector<double> value;
+  for (int i = 0, first = -1; i < n; ++i)
+  {
+    const int k = byPlace[i];
+    if (first < 0 || classLabel[k] < 0 || classLabel[k] != classLabel[first] || plane[k] - plane[first] > tolerance)
+    {
+      first = k; // a group spans at most `tolerance`, from its lowest plane
+      value.push_back(plane[k]);
+    }
+    group[k] = static_cast<int>(value.size()) - 1;
+    value.back() = std::max(value.back(), plane[k]);
+  }
+  const int groups = static_cast<int>(value.size());
+  std::vector<std::vector<int>> groupAbove(groups);
+  std::vector<int> indegree(groups, 0);
+  for (int k = 0; k < n; ++k)
+    for (int next : above[k])
+    {
+      groupAbove[group[k]].push_back(group[next]);
+      ++indegree[group[next]];
+    }
+  std::vector<int> order;
+  for (int g = 0; g < groups; ++g)
+    if (indegree[g] == 0)
+      order.push_back(g);
+  for (size_t i = 0; i < order.size(); ++i)
+    for (int next : groupAbove[order[i]])
+      if (--indegree[next] == 0)
+        order.push_back(next);
+  if (static_cast<int>(order.size()) != groups)
+    return plane; // cannot happen while tolerance < gap; the planes as they were are valid
+  for (int g : order)
+    for (int next : groupAbove[g])
+      value[next] = std::max(value[next], value[g] + gap);
+  std::vector<double> shared(n);
+  for (int k = 0; k < n; ++k)
+    shared[k] = value[group[k]];
+  return shared;
+}
+
 // The plane values of one axis: started at their vertices' mean, then pushed apart in topological order of
 // the segments' rows (each corner-to-corner segment along `axis` asks its end's plane to lie `gap` beyond
 // its start's, in the mesh's direction). A cycle of rows is an InputError naming a chart on it.
 std::vector<double> OrderedPlanes(const SurfaceMesh& mesh, const Charts& charts, const std::vector<int> classOf[3],
   const std::vector<char> known[3], const std::vector<int>& direction, int axis, int n, double gap)
 {
+  const std::vector<int> classLabel = PlaneClassLabels(mesh, charts.chartOf, charts.label, classOf[axis], axis, n);
   std::vector<double> plane(n, 0.0), count(n, 0.0);
   for (size_t p = 0; p < mesh.points.size(); ++p)
     if (known[axis][p])
@@ -261,6 +342,14 @@ std::vector<double> OrderedPlanes(const SurfaceMesh& mesh, const Charts& charts,
   for (int k : order)
     for (int next : above[k])
       plane[next] = std::max(plane[next], plane[k] + gap);
+  // A shared plane pushed up can come near another: again until nothing more is shared.
+  for (int round = 0; round < kShareRounds; ++round)
+  {
+    std::vector<double> shared = ShareNearPlanes(plane, above, classLabel, kCoplanarShareOfGap * gap, gap);
+    if (shared == plane)
+      break;
+    plane = std::move(shared);
+  }
   return plane;
 }
 

@@ -7,7 +7,9 @@
 //     other way where concave) and is at least kMinimumPlaneGap of the diagonal long: a difference row
 //     between two planes. Where those rows make a cycle on an axis, the mesh's own corner-to-corner
 //     directions are tried on it; a cycle of both is a global contradiction, an error naming the charts.
-//     The planes are then pushed apart in topological order until every row holds.
+//     The planes are then pushed apart in topological order until every row holds, and planes of one
+//     label nearer than half that gap become one coordinate (coplanar charts, a rounding apart), the rows
+//     pushed again.
 //  2. Boundaries: a segment's inner vertices lie on its line, spread by their arc length on the mesh between
 //     the two corners: monotone whatever the mesh's boundary did.
 //  3. Insides: each chart is cut straight from its reflex corners (Map/ChartCuts.h), then its inner vertices
