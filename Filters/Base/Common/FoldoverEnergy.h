@@ -67,10 +67,11 @@ struct FoldoverRounds
 // (stallRounds > 0) the smallest det J, still folded, has not improved on its best since the first round for
 // `stallRounds` rounds (the first rounds may fold more on the way: the harmonic start is no measure). `problem`:
 // Energy(x, gradient), MinDet(x) and a member eps; `beforeRound(round, least)` runs before every round but the
-// first, with the smallest det J so far.
+// first, with the smallest det J so far. `shapingIterations` (> 0): the L-BFGS steps of a round that starts
+// with nothing folded, instead of `iterations`.
 template <class Problem, class BeforeRound>
 FoldoverRounds RunFoldoverRounds(Problem& problem, std::vector<double>& x, int rounds, int iterations,
-  int stallRounds, BeforeRound beforeRound, double settled = 1e-5)
+  int stallRounds, BeforeRound beforeRound, double settled = 1e-5, int shapingIterations = 0)
 {
   FoldoverRounds result;
   result.least = problem.MinDet(x);
@@ -83,7 +84,7 @@ FoldoverRounds RunFoldoverRounds(Problem& problem, std::vector<double>& x, int r
     if (round > 1)
       beforeRound(round, result.least);
     const double before = problem.Energy(x, nullptr);
-    MinimizeLbfgs(problem, x, iterations);
+    MinimizeLbfgs(problem, x, result.least > 0 && shapingIterations > 0 ? shapingIterations : iterations);
     const double after = problem.Energy(x, nullptr);
     result.least = problem.MinDet(x);
     problem.eps = NextFoldoverEps(problem.eps, before, after, result.least);

@@ -21,6 +21,11 @@ namespace polycube
 namespace
 {
 constexpr int kLbfgsIterations = 60;
+// Once nothing is folded, fewer a round: shaping is held back by how far the sliding points may move in a round
+// (Volume/SurfaceSliding), not by the minimization inside it, so more, shorter rounds reach the same shapes
+// sooner (polycube-eval's B12: 117 s for a worst scaled Jacobian of 0.32 with 60, 41 s for 0.35 with 20; 10
+// stopped at 100 rounds with 0.21; BENCHMARKS.md).
+constexpr int kShapingIterations = 20;
 constexpr size_t kCornersPerJob = 4096;
 // Still folded and no better than its best for this many rounds: given up. Half the default rounds: the worst
 // corner falls slowly and not steadily (polycube-eval's buste, its boundary evened out first: a stop after 20
@@ -267,7 +272,8 @@ UntangleResult UntangleHexMesh(const HexahedralMesh& reference, const std::vecto
   energy.Anchor(x);
   // Each round after the first starts the sliding points from where they are.
   const FoldoverRounds run =
-    RunSlidingFoldoverRounds(energy, x, rounds, kLbfgsIterations, kStallRounds, kShapeSettled, progress);
+    RunSlidingFoldoverRounds(energy, x, rounds, kLbfgsIterations, kStallRounds, kShapeSettled, progress,
+      kShapingIterations);
   result.rounds = run.rounds;
   result.smallestCorner = run.least;
   model = energy.at;
