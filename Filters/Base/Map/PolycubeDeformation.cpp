@@ -204,6 +204,33 @@ std::vector<int> SegmentDirections(const SurfaceMesh& mesh, const Charts& charts
   return direction;
 }
 
+// Kahn's order of a graph given as the nodes above each node; shorter than the graph when it has a cycle
+// (the nodes on or after one are left out).
+std::vector<int> TopologicalOrder(const std::vector<std::vector<int>>& above)
+{
+  std::vector<int> indegree(above.size(), 0), order;
+  for (const auto& next : above)
+    for (int k : next)
+      ++indegree[k];
+  for (size_t k = 0; k < above.size(); ++k)
+    if (indegree[k] == 0)
+      order.push_back(static_cast<int>(k));
+  for (size_t i = 0; i < order.size(); ++i)
+    for (int next : above[order[i]])
+      if (--indegree[next] == 0)
+        order.push_back(next);
+  return order;
+}
+
+// Each value raised, in `order`, to at least `gap` above every value below it.
+void PushApart(const std::vector<int>& order, const std::vector<std::vector<int>>& above, double gap,
+  std::vector<double>& value)
+{
+  for (int k : order)
+    for (int next : above[k])
+      value[next] = std::max(value[next], value[k] + gap);
+}
+
 // The label of each plane class of `axis` (its charts'), or -1 when its charts disagree (opposite labels
 // meeting at a point).
 std::vector<int> PlaneClassLabels(const SurfaceMesh& mesh, const std::vector<int>& chartOf,
@@ -251,26 +278,13 @@ std::vector<double> ShareNearPlanes(const std::vector<double>& plane, const std:
   }
   const int groups = static_cast<int>(value.size());
   std::vector<std::vector<int>> groupAbove(groups);
-  std::vector<int> indegree(groups, 0);
   for (int k = 0; k < n; ++k)
     for (int next : above[k])
-    {
       groupAbove[group[k]].push_back(group[next]);
-      ++indegree[group[next]];
-    }
-  std::vector<int> order;
-  for (int g = 0; g < groups; ++g)
-    if (indegree[g] == 0)
-      order.push_back(g);
-  for (size_t i = 0; i < order.size(); ++i)
-    for (int next : groupAbove[order[i]])
-      if (--indegree[next] == 0)
-        order.push_back(next);
+  const std::vector<int> order = TopologicalOrder(groupAbove);
   if (static_cast<int>(order.size()) != groups)
     return plane; // cannot happen while tolerance < gap; the planes as they were are valid
-  for (int g : order)
-    for (int next : groupAbove[g])
-      value[next] = std::max(value[next], value[g] + gap);
+  PushApart(order, groupAbove, gap, value);
   std::vector<double> shared(n);
   for (int k = 0; k < n; ++k)
     shared[k] = value[group[k]];
@@ -294,7 +308,6 @@ std::vector<double> OrderedPlanes(const SurfaceMesh& mesh, const Charts& charts,
   for (int k = 0; k < n; ++k)
     plane[k] = count[k] > 0 ? plane[k] / count[k] : 0.0;
   std::vector<std::vector<int>> above(n); // above[i]: the planes that must lie gap beyond plane i
-  std::vector<int> indegree(n, 0);
   for (size_t k = 0; k < charts.segments.size(); ++k)
   {
     const ChartSegment& s = charts.segments[k];
@@ -310,16 +323,8 @@ std::vector<double> OrderedPlanes(const SurfaceMesh& mesh, const Charts& charts,
       throw PlacementError(Message("the boundary of charts ", s.chart, " and ", s.other, " would have no length: its ",
         "two ends are on one ", AxisName(axis), " plane"), s.chart, s.other);
     above[low].push_back(high);
-    ++indegree[high];
   }
-  std::vector<int> order;
-  for (int k = 0; k < n; ++k)
-    if (indegree[k] == 0)
-      order.push_back(k);
-  for (size_t i = 0; i < order.size(); ++i)
-    for (int next : above[order[i]])
-      if (--indegree[next] == 0)
-        order.push_back(next);
+  const std::vector<int> order = TopologicalOrder(above);
   if (static_cast<int>(order.size()) != n)
   {
     // A segment both of whose planes are left over lies on a cycle or after one: name its charts.
@@ -339,9 +344,7 @@ std::vector<double> OrderedPlanes(const SurfaceMesh& mesh, const Charts& charts,
       "cycle (a global contradiction of the labeling), through the boundary of charts ", chart, " and ", other),
       chart, other);
   }
-  for (int k : order)
-    for (int next : above[k])
-      plane[next] = std::max(plane[next], plane[k] + gap);
+  PushApart(order, above, gap, plane);
   // A shared plane pushed up can come near another: again until nothing more is shared.
   for (int round = 0; round < kShareRounds; ++round)
   {
