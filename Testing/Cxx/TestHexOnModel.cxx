@@ -460,6 +460,33 @@ TEST(ModelSurface, ShortFeatureCurvesAreNotFeatures)
   EXPECT_EQ(dropped.Feature({ 2.0, 2.0, 2.0 }), ModelSurface::FeaturePlace::Smooth);
 }
 
+TEST(HexOnModel, AnInvertedHexahedronIsNamedWithWhereItLies)
+{
+  // A box mapped to itself but for the middle point of its top face, placed near the bottom: the quads at it
+  // fold on the model, and with the boundary held and no untangling the padding hexahedra on them stay
+  // inverted. The error says how many, how many of them have a face on the surface (these four), where the worst
+  // is and what its scaled Jacobian is.
+  const HexahedralMesh box = BoxHexMesh(4, 4, 4);
+  std::vector<Vec3> at = box.points;
+  auto id = [](int i, int j, int k) { return i + 5 * (j + 5 * k); };
+  at[id(2, 2, 4)] = { 2.0, 2.0, 0.5 };
+  HexOnModelOptions options;
+  options.slideBoundary = false;
+  options.untangleRounds = 0;
+  try
+  {
+    CarryHexMeshToModel(box, at, BoundarySurface(box, box.points), options);
+    ADD_FAILURE() << "a folded boundary gave a hex mesh";
+  }
+  catch (const InputError& e)
+  {
+    const std::string text = e.what();
+    EXPECT_EQ(text.rfind("4 of 160 hexahedra stay inverted in the model after 0 rounds of untangling (4 of them with "
+                "a face on the model's surface); the worst, hexahedron ", 0), 0u) << text;
+    EXPECT_NE(text.find("has scaled Jacobian -"), std::string::npos) << text;
+  }
+}
+
 TEST(HexOnModel, BadInputIsNamed)
 {
   const HexahedralMesh box = BoxHexMesh(2, 2, 2);

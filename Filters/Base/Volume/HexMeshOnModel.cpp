@@ -240,8 +240,17 @@ HexOnModel CarryHexMeshToModel(const HexahedralMesh& polycubeSpace, const std::v
     const int worst = result.quality.worstCell;
     const auto& hex = result.mesh.hexahedra[worst];
     const Vec3& at = result.mesh.points[hex[0]];
+    // Those with a face on the surface: where the boundary's places, not the inside, leave no room (polycube-eval's
+    // ghost, buste, blub: all of them; a detail of the model the polycube does not have, or a distorted map).
+    std::vector<char> onSurface(result.mesh.hexahedra.size(), 0);
+    for (const auto& q : boundaryQuads)
+      onSurface[static_cast<size_t>(q.hexahedron)] = 1;
+    int invertedOnSurface = 0;
+    for (size_t h = 0; h < onSurface.size(); ++h)
+      invertedOnSurface += onSurface[h] && !(result.quality.scaledJacobian[h] > 0);
     throw InputError(Message(result.quality.inverted, " of ", result.mesh.hexahedra.size(),
-      " hexahedra stay inverted in the model after ", result.untangleRounds, " rounds of untangling; the worst, "
+      " hexahedra stay inverted in the model after ", result.untangleRounds, " rounds of untangling (",
+      invertedOnSurface, " of them with a face on the model's surface); the worst, "
       "hexahedron ", worst, result.mesh.references.empty() ? "" : Message(" (block ",
       result.mesh.references[worst] - 1, ")"), " near (", at[0], ", ", at[1], ", ", at[2], "), has scaled Jacobian ",
       result.quality.minimum, options.padding ? "" : " (padding is off: a hexahedron with two faces on a smooth "
