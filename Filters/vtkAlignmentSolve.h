@@ -20,7 +20,7 @@
  * dummies, every alignment so far kept as an equality) until one makes no new alignment or MaxIterations;
  * Iterations > 0 runs exactly that many steps instead. Then the final optimisation (Alpha = 1, Beta = 0, all
  * alignments kept) brings the shape back as close to the input as it can. An infeasible step drops the
- * attempts whose half-space rows conflict (a deletion filter) and says so. MaxDistance does not apply (the
+ * attempts whose half-space rows conflict (a minimal conflicting set) and says so. MaxDistance does not apply (the
  * distance is reported).
  *
  * Every result is validated (closed, manifold, axis-aligned, the input's combinatorics and genus, TetGen

@@ -22,7 +22,8 @@ add_executable(PolycubeBaseTests
   TestCellSplitting.cxx
   TestLabelingRepairs.cxx
   TestParallelFor.cxx
-  TestHexOnModel.cxx)
+  TestHexOnModel.cxx
+  TestMinimalConflict.cxx)
 target_link_libraries(PolycubeBaseTests PRIVATE PolycubeBase GTest::gtest GTest::gtest_main)
 target_compile_definitions(PolycubeBaseTests PRIVATE
   POLYCUBE_DATA_DIR="${POLYCUBE_DATA_DIR}"

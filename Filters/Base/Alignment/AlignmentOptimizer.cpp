@@ -2,6 +2,8 @@
 
 #include "Common/Error.h"
 #include "Solver/Format/LPFormat.h"
+#include "Alignment/MinimalConflict.h"
+#include "Alignment/StepModelFiles.h"
 #include "Alignment/PolycubeValidation.h"
 #include "Layout/BaseComplex.h"
 #include "Polycube/PolycubeGeometry.h"
@@ -32,47 +34,6 @@ double ShapeDistance(const Polycube& pc, const std::vector<Vec3>& target)
 
 namespace
 {
-
-// The file (without extension) of a step's k-th model when it was solved more than once.
-std::string EarlierSolve(const std::string& file, int k)
-{
-  return file + ".solve" + std::to_string(k);
-}
-
-// Moves a saved model, <from>.lp and <from>.start, to <to>.lp and <to>.start, replacing those (a missing file
-// leaves none behind), or removes it when `to` is empty.
-void MoveModelFiles(const std::string& from, const std::string& to)
-{
-  std::error_code ignored;
-  for (const char* extension : { ".lp", ".start" })
-  {
-    if (!to.empty())
-    {
-      std::filesystem::remove(to + extension, ignored);
-      std::filesystem::rename(from + extension, to + extension, ignored);
-    }
-    std::filesystem::remove(from + extension, ignored);
-  }
-}
-
-// Removes <file>.solve1.lp, .start, <file>.solve2.lp, ... while there are such files.
-void RemoveEarlierSolves(const std::string& file)
-{
-  std::error_code ignored;
-  for (int k = 1; std::filesystem::exists(EarlierSolve(file, k) + ".lp", ignored); ++k)
-    MoveModelFiles(EarlierSolve(file, k), "");
-}
-
-// A step's saved model with its earlier solves moved to `to` (MoveModelFiles), or removed.
-void MoveModelWithEarlierSolves(const std::string& from, const std::string& to)
-{
-  std::error_code ignored;
-  if (!to.empty())
-    RemoveEarlierSolves(to); // more than `from` has
-  for (int k = 1; std::filesystem::exists(EarlierSolve(from, k) + ".lp", ignored); ++k)
-    MoveModelFiles(EarlierSolve(from, k), to.empty() ? "" : EarlierSolve(to, k));
-  MoveModelFiles(from, to);
-}
 
 // Solves; when the solver fails internally, the model is saved as an LP file and the error names it, so it
 // can be attached to a bug report.
@@ -133,8 +94,10 @@ public:
     this->SolverOptions.timeLimitSeconds = options.timeLimitSeconds;
   }
 
-  // Solves one step's model; on infeasibility drops a minimal conflicting set of attempts (deletion filter)
-  // and solves again. Throws InputError when even without any attempt the model is infeasible.
+  // Solves one step's model; on infeasibility drops attempts until it is feasible (those the solver names in
+  // its contradiction, else a minimal conflicting set, MinimalConflict.h) and solves again. Attempts an earlier solve of
+  // the step dropped stay dropped: the step's guards only add rows, so they would not fit again. Throws
+  // InputError when even without any attempt the model is infeasible.
   StepSolve Solve(const Polycube& current, double alpha, double beta, const std::vector<CandidatePair>& pairs,
     const std::vector<DummyVertex>& dummies, const std::string& name)
   {
@@ -149,6 +112,11 @@ public:
     in.guards = &this->Guards;
     in.attemptEnabled.assign(pairs.size(), 1);
     StepSolve s;
+    for (int p : this->DroppedThisStep)
+    {
+      in.attemptEnabled[p] = 0;
+      ++s.dropped;
+    }
     s.model = BuildAlignmentModel(in);
     this->Save(s.model, name);
     s.result = this->Run(s.model, this->SolverOptions);
@@ -157,9 +125,10 @@ public:
     // Which attempts? First: is the model feasible with none of them?
     std::vector<int> attempts;
     for (size_t p = 0; p < pairs.size(); ++p)
-      if (pairs[p].state == PairState::Attract)
+      if (pairs[p].state == PairState::Attract && in.attemptEnabled[p])
         attempts.push_back(static_cast<int>(p));
     qp::Options feasibility = this->SolverOptions;
+    feasibility.relativeGap = qp::kInfinity; // any integer point answers a check: the tree stops at the first
     // Feasibility only: the shape term anchors every variable (a zero objective leaves the solver's
     // artificial bounds as the only anchor) and keeps the LP well conditioned; no attraction.
     auto feasibilityModel = [&](const std::vector<char>& enabled) {
@@ -180,9 +149,9 @@ public:
         s.result.message, "); use a finer grid (GridResolution or GridSpacing; HoldPlanesApart, --hold-planes-apart, "
         "gives the grid at which every two planes are a cell apart)"));
     }
-    std::vector<char> enabled(pairs.size(), 1);
+    std::vector<char> enabled = in.attemptEnabled;
     // The solver names the rows of the contradiction (a cycle, or the LP's Farkas certificate): drop the
-    // attempts among them. When it names none (the LP is feasible, no integer point is), a deletion filter
+    // attempts among them. When it names none (the LP is feasible, no integer point is), FindMinimalConflict
     // finds a minimal set of attempts that cannot hold together with the rest.
     AlignmentModel lastModel = s.model;
     qp::Result last = s.result;
@@ -201,24 +170,18 @@ public:
       }
       if (removed == 0)
       {
-        std::vector<char> conflict = enabled;
+        std::vector<int> candidates;
         for (int p : attempts)
+          if (enabled[p])
+            candidates.push_back(p);
+        for (int p : FindMinimalConflict(enabled, candidates, feasibleWith))
         {
-          if (!conflict[p])
-            continue;
-          conflict[p] = 0;
-          if (feasibleWith(conflict))
-            conflict[p] = 1; // needed for the infeasibility
+          enabled[p] = 0;
+          ++removed;
+          ++s.dropped;
         }
-        for (int p : attempts)
-          if (conflict[p] && enabled[p])
-          {
-            enabled[p] = 0;
-            ++removed;
-            ++s.dropped;
-          }
         if (removed == 0)
-          throw std::logic_error("deletion filter found no conflicting attempt");
+          throw std::logic_error("no minimal set of conflicting attempts found");
       }
       lastModel = feasibilityModel(enabled);
       last = this->Run(lastModel, feasibility);
@@ -229,6 +192,7 @@ public:
     s.model = BuildAlignmentModel(in);
     this->Save(s.model, name);
     s.result = this->Run(s.model, this->SolverOptions);
+    this->DroppedThisStep.clear();
     for (size_t p = 0; p < pairs.size(); ++p)
       if (!enabled[p] && pairs[p].state == PairState::Attract)
         this->DroppedThisStep.push_back(static_cast<int>(p));
@@ -289,6 +253,7 @@ public:
   void StartStep()
   {
     this->Guards.clear();
+    this->DroppedThisStep.clear();
     this->StepNodes = 0;
     this->StepSeconds = 0;
     this->StepSolves = 0;
@@ -318,7 +283,7 @@ public:
   qp::Options SolverOptions;
   std::vector<KeptAlignment> Kept;
   std::set<KeptAlignment> KeptSet;
-  std::vector<int> DroppedThisStep;
+  std::vector<int> DroppedThisStep; // attempts the current step's solves dropped (cleared by StartStep)
   std::vector<std::pair<int, int>> Guards; // lazily added anti-collapse pairs of the current step
   std::map<std::string, int> SavedSolves;  // per model name: the models saved so far (Save)
   long StepNodes = 0;                       // the current step's solves so far
@@ -329,11 +294,13 @@ public:
 
 // Solves a step; while its solution makes corners coincide (a vertex collapse the thesis's rows do not
 // prevent: the two corners were not an attracting pair), guards those pairs with half-space rows and solves
-// again. Returns the last solve.
+// again. Returns the last solve. `droppedFirst`: attempts left out from the first solve on.
 StepSolve SolveGuarded(Optimizer& opt, const Polycube& current, double alpha, double beta,
-  const std::vector<CandidatePair>& pairs, const std::vector<DummyVertex>& dummies, const std::string& name, int& guards)
+  const std::vector<CandidatePair>& pairs, const std::vector<DummyVertex>& dummies, const std::string& name, int& guards,
+  const std::vector<int>& droppedFirst = {})
 {
   opt.StartStep();
+  opt.DroppedThisStep = droppedFirst;
   for (int round = 0;; ++round)
   {
     StepSolve s = opt.Solve(current, alpha, beta, pairs, dummies, name);
@@ -363,10 +330,10 @@ void MeasureStep(StepReport& report, const Polycube& input, const Polycube& resu
 // validates against `input`, fills `report`; `out` gets the result when it is accepted.
 StepReport ShapeOnlyStep(Optimizer& opt, const Polycube& from, const std::vector<CandidatePair>& pairs,
   const std::vector<DummyVertex>& dummies, const std::string& model, const std::string& step, const Polycube& input,
-  bool useTetGen, Polycube& out)
+  bool useTetGen, Polycube& out, const std::vector<int>& droppedFirst = {})
 {
   int guards = 0;
-  const StepSolve s = SolveGuarded(opt, from, 1.0, 0.0, pairs, dummies, model, guards);
+  const StepSolve s = SolveGuarded(opt, from, 1.0, 0.0, pairs, dummies, model, guards, droppedFirst);
   StepReport report = opt.Report(step, 1.0, 0.0, s);
   report.guards = guards;
   if (!s.result.hasSolution)
@@ -431,13 +398,14 @@ public:
         this->StepOneDummies = dummies;
       }
       this->Opt.KeepLevelPairs(pairs); // pairs level now stay level (the input's alignments are never lost)
-      this->Opt.DroppedThisStep.clear();
       this->WatchSolves(this->Opt, static_cast<double>(step - 1) / (this->Steps + 2), Message("step ", step));
       int guards = 0;
       const StepSolve s =
         SolveGuarded(this->Opt, this->Current, this->Options.alpha, this->Options.beta, pairs, dummies, name, guards);
       StepReport report = this->Opt.Report(std::to_string(step), this->Options.alpha, this->Options.beta, s);
       report.guards = guards;
+      if (step == 1)
+        this->StepOneDropped = this->Opt.DroppedThisStep;
       for (const auto& p : pairs)
         report.attempts += p.state == PairState::Attract ? 1 : 0;
       report.attempts -= s.dropped;
@@ -516,7 +484,8 @@ public:
   }
 
   // Same grid and constraints as step 1, alpha = 1 and beta = 0 from the start; when it has fewer layout
-  // patches than the steps' result (and KeepFewerPatches), it becomes the output.
+  // patches than the steps' result (and KeepFewerPatches), it becomes the output. It starts without the
+  // attempts step 1 dropped: the same rows, so (but for each one's guards) the same conflicts.
   void RunQuantizationReference()
   {
     Optimizer q(this->Input, this->Options);
@@ -524,7 +493,7 @@ public:
     try
     {
       const StepReport report = ShapeOnlyStep(q, this->Input, this->StepOnePairs, this->StepOneDummies, "quantized",
-        "q", this->Input, this->Options.useTetGen, this->Result.quantized);
+        "q", this->Input, this->Options.useTetGen, this->Result.quantized, this->StepOneDropped);
       this->Result.hasQuantized = report.accepted;
       this->Result.steps.push_back(report);
     }
@@ -621,7 +590,7 @@ private:
   }
 
   // A line at most every kSolveReportSeconds while the solves of `what` by `opt` run (qp::Options::progress):
-  // a step is often many solves (guards, the deletion filter's checks), each too short to report alone.
+  // a step is often many solves (guards, the checks of which attempts conflict), each too short to report alone.
   void WatchSolves(Optimizer& opt, double fraction, const std::string& what) const
   {
     if (!this->Progress)
@@ -662,6 +631,7 @@ private:
   std::vector<std::pair<Polycube, Optimizer>> BeforeConverged; // at most one
   std::vector<CandidatePair> StepOnePairs;
   std::vector<DummyVertex> StepOneDummies;
+  std::vector<int> StepOneDropped; // of StepOnePairs: the attempts step 1 dropped
 };
 
 } // namespace

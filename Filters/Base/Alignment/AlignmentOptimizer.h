@@ -9,8 +9,8 @@
 // positions) and the step is solved again, until no corners coincide.
 //
 // Infeasible steps (the half-space rows of different pairs can contradict each other, more often on coarse
-// grids): a deletion filter over the attempts finds a minimal set of pairs whose rows cannot hold together
-// with the rest; their attempts are dropped for that step, and the model solved again. A model without the
+// grids): a minimal set of pairs whose rows cannot hold together with the rest (MinimalConflict.h) has its
+// attempts dropped for that step, and the model is solved again. A model without the
 // anti-collapse rows is never used.
 #pragma once
 

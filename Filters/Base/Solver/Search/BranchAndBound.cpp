@@ -340,13 +340,21 @@ private:
       this->IncumbentValue, this->Heuristic);
   }
 
+  // The model rows of the root LP's Farkas certificate. None when it holds a cut (GomoryCuts.h): a cut is
+  // implied by rows the certificate does not name, so the rows it does name need not contradict each other.
   void ExplainRootInfeasibility()
   {
-    std::string rows;
-    for (int r : this->Engine->CertificateRows())
-    {
+    const std::vector<int> certificate = this->Engine->CertificateRows();
+    for (int r : certificate)
       if (r >= static_cast<int>(this->Red.rows.size()))
-        continue; // a cut (GomoryCuts.h): implied by the model's rows
+      {
+        this->Out.infeasibleWhy =
+          "no integer point satisfies the rows (the LP relaxation is feasible; with the root's cuts it is not)";
+        return;
+      }
+    std::string rows;
+    for (int r : certificate)
+    {
       rows += (rows.empty() ? "" : ", ") + this->Red.rows[r].name;
       this->Out.conflictRows.push_back(this->Red.rows[r].origin);
     }

@@ -1,0 +1,23 @@
+// The files of the thesis steps' saved models (AlignmentOptions::modelPrefix): a step solved more than once
+// keeps its earlier models as <name>.solve1.lp, <name>.solve2.lp, ... beside <name>.lp (and their .start).
+#pragma once
+
+#include <string>
+
+namespace polycube
+{
+
+// The file (without extension) of a step's k-th model when it was solved more than once.
+std::string EarlierSolve(const std::string& file, int k);
+
+// Moves a saved model, <from>.lp and <from>.start, to <to>.lp and <to>.start, replacing those (a missing file
+// leaves none behind), or removes it when `to` is empty.
+void MoveModelFiles(const std::string& from, const std::string& to);
+
+// Removes <file>.solve1.lp, .start, <file>.solve2.lp, ... while there are such files.
+void RemoveEarlierSolves(const std::string& file);
+
+// A step's saved model with its earlier solves moved to `to` (MoveModelFiles), or removed.
+void MoveModelWithEarlierSolves(const std::string& from, const std::string& to);
+
+} // namespace polycube

@@ -1,0 +1,127 @@
+// The minimal conflict search (QuickXplain) against a plain deletion filter on random monotone systems: the
+// same set, minimal, in far fewer checks.
+#include "Alignment/MinimalConflict.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+using namespace polycube;
+
+namespace
+{
+
+// Infeasible exactly when the items on contain one of the conflicts: monotone, as the alignment model is.
+struct ConflictSystem
+{
+  std::vector<std::vector<int>> conflicts;
+  mutable int checks = 0;
+  bool Feasible(const std::vector<char>& on) const
+  {
+    ++this->checks;
+    for (const auto& c : this->conflicts)
+    {
+      bool all = true;
+      for (int i : c)
+        all = all && on[i];
+      if (all)
+        return false;
+    }
+    return true;
+  }
+};
+
+// Each candidate in turn left out when the rest stays infeasible without it: the definition the search
+// must reproduce.
+std::vector<int> DeletionFilter(
+  std::vector<char> on, const std::vector<int>& candidates, const ConflictSystem& system)
+{
+  for (int p : candidates)
+    on[p] = 1;
+  for (int p : candidates)
+  {
+    on[p] = 0;
+    if (system.Feasible(on))
+      on[p] = 1;
+  }
+  std::vector<int> kept;
+  for (int p : candidates)
+    if (on[p])
+      kept.push_back(p);
+  return kept;
+}
+
+} // namespace
+
+TEST(MinimalConflict, FindsTheDeletionFiltersSetInFewerChecks)
+{
+  std::mt19937 random(29);
+  int compared = 0;
+  long searchChecks = 0, filterChecks = 0;
+  for (int trial = 0; trial < 400; ++trial)
+  {
+    const int n = 1 + static_cast<int>(random() % 200);
+    ConflictSystem system;
+    const int conflicts = 1 + static_cast<int>(random() % 4);
+    for (int c = 0; c < conflicts; ++c)
+    {
+      std::vector<int> members;
+      const int size = 1 + static_cast<int>(random() % 4);
+      for (int k = 0; k < size; ++k)
+        members.push_back(static_cast<int>(random() % n));
+      system.conflicts.push_back(members);
+    }
+    // Items outside the candidates stay on or off as the background says; candidates in a shuffled order.
+    std::vector<char> background(n, 0);
+    std::vector<int> candidates;
+    for (int i = 0; i < n; ++i)
+    {
+      if (random() % 5 == 0)
+        background[i] = 1;
+      else
+        candidates.push_back(i);
+    }
+    std::shuffle(candidates.begin(), candidates.end(), random);
+    std::vector<char> all = background;
+    for (int p : candidates)
+      all[p] = 1;
+    if (system.Feasible(all) || !system.Feasible(background))
+      continue; // the preconditions
+    ++compared;
+    system.checks = 0;
+    const std::vector<int> expected = DeletionFilter(background, candidates, system);
+    filterChecks += system.checks;
+    // The candidates' own entries of the background are ignored: pass them on.
+    system.checks = 0;
+    const std::vector<int> found = FindMinimalConflict(all, candidates, [&](const std::vector<char>& on) {
+      return system.Feasible(on);
+    });
+    searchChecks += system.checks;
+    ASSERT_EQ(found, expected) << "trial " << trial << ", " << n << " items";
+    // Minimal: infeasible with the background, feasible without any one of its members.
+    std::vector<char> on = background;
+    for (int p : found)
+      on[p] = 1;
+    EXPECT_FALSE(system.Feasible(on));
+    for (int p : found)
+    {
+      on[p] = 0;
+      EXPECT_TRUE(system.Feasible(on)) << "candidate " << p << " is not needed";
+      on[p] = 1;
+    }
+    const double k = static_cast<double>(found.size());
+    // QuickXplain's bound: each member found costs at most two checks per halving of the candidates.
+    EXPECT_LE(system.checks, 2.0 * k * (std::ceil(std::log2(static_cast<double>(candidates.size()))) + 1.0))
+      << "trial " << trial << ": " << system.checks << " checks for " << found.size() << " of "
+      << candidates.size();
+  }
+  EXPECT_GT(compared, 200);
+  EXPECT_LT(searchChecks * 4, filterChecks) << searchChecks << " checks against the filter's " << filterChecks;
+}
+
+TEST(MinimalConflict, NoCandidatesNoConflict)
+{
+  EXPECT_TRUE(FindMinimalConflict({ 1, 0 }, {}, [](const std::vector<char>&) { return false; }).empty());
+}
