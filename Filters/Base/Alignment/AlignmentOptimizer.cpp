@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <deque>
 #include <filesystem>
 #include <functional>
 #include <cmath>
@@ -34,6 +35,9 @@ double ShapeDistance(const Polycube& pc, const std::vector<Vec3>& target)
 
 namespace
 {
+
+// Feasible checks' integer points kept to answer later checks (Optimizer::Solve).
+constexpr size_t kCheckWitnesses = 8;
 
 // Solves; when the solver fails internally, the model is saved as an LP file and the error names it, so it
 // can be attached to a bug report.
@@ -96,7 +100,7 @@ public:
 
   // Solves one step's model; on infeasibility drops attempts until it is feasible (those the solver names in
   // its contradiction, else a minimal conflicting set, MinimalConflict.h) and solves again. Attempts an earlier solve of
-  // the step dropped stay dropped: the step's guards only add rows, so they would not fit again. Throws
+  // the step dropped stay dropped: the step's guards only add rows, so what conflicted still does. Throws
   // InputError when even without any attempt the model is infeasible.
   StepSolve Solve(const Polycube& current, double alpha, double beta, const std::vector<CandidatePair>& pairs,
     const std::vector<DummyVertex>& dummies, const std::string& name)
@@ -138,9 +142,23 @@ public:
       test.beta = 0.0;
       return BuildAlignmentModel(test);
     };
+    // The integer points of the latest feasible checks (the variables are the same in every check: corners
+    // and dummies): a check whose rows one of them satisfies needs no solve.
+    std::deque<std::vector<long long>> witnesses;
     auto feasibleWith = [&](const std::vector<char>& enabled) {
+      const AlignmentModel check = feasibilityModel(enabled);
+      for (const auto& x : witnesses)
+        if (check.model.FirstViolation(x).empty())
+          return true;
       ++this->StepChecks;
-      return this->Run(feasibilityModel(enabled), feasibility).status != qp::Status::Infeasible;
+      const qp::Result r = this->Run(check, feasibility);
+      if (r.hasSolution)
+      {
+        witnesses.push_front(r.x);
+        if (witnesses.size() > kCheckWitnesses)
+          witnesses.pop_back();
+      }
+      return r.status != qp::Status::Infeasible;
     };
     std::vector<char> none(pairs.size(), 0);
     if (!feasibleWith(none))
