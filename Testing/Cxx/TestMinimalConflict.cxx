@@ -1,10 +1,11 @@
 // The minimal conflict search (QuickXplain) against a plain deletion filter on random monotone systems: the
-// same set, minimal, in far fewer checks.
+// same set, minimal, in far fewer checks; the same side by side, in fewer rounds.
 #include "Alignment/MinimalConflict.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <random>
 
@@ -17,7 +18,7 @@ namespace
 struct ConflictSystem
 {
   std::vector<std::vector<int>> conflicts;
-  mutable int checks = 0;
+  mutable std::atomic<int> checks{ 0 }; // called from two threads side by side
   bool Feasible(const std::vector<char>& on) const
   {
     ++this->checks;
@@ -59,7 +60,7 @@ TEST(MinimalConflict, FindsTheDeletionFiltersSetInFewerChecks)
 {
   std::mt19937 random(29);
   int compared = 0;
-  long searchChecks = 0, filterChecks = 0;
+  long searchChecks = 0, filterChecks = 0, pairedRounds = 0;
   for (int trial = 0; trial < 400; ++trial)
   {
     const int n = 1 + static_cast<int>(random() % 200);
@@ -95,11 +96,31 @@ TEST(MinimalConflict, FindsTheDeletionFiltersSetInFewerChecks)
     filterChecks += system.checks;
     // The candidates' own entries of the background are ignored: pass them on.
     system.checks = 0;
-    const std::vector<int> found = FindMinimalConflict(all, candidates, [&](const std::vector<char>& on) {
-      return system.Feasible(on);
-    });
-    searchChecks += system.checks;
+    ConflictChecks checks;
+    checks.feasible = [&](const std::vector<char>& on) { return system.Feasible(on); };
+    const std::vector<int> found = FindMinimalConflict(all, candidates, checks);
+    const int used = system.checks;
+    searchChecks += used;
     ASSERT_EQ(found, expected) << "trial " << trial << ", " << n << " items";
+    // Side by side: the same set, and the checks come in pairs (one settle per pair or lone check).
+    int settles = 0;
+    checks.sideBySide = true;
+    checks.settled = [&]() { ++settles; };
+    const std::vector<int> paired = FindMinimalConflict(all, candidates, checks);
+    ASSERT_EQ(paired, expected) << "side by side, trial " << trial;
+    EXPECT_LE(settles, used);
+    pairedRounds += settles;
+    // Answers known without a solve (here: every third set's, by the count of its items) change nothing.
+    checks.known = [&](const std::vector<char>& on) -> std::optional<bool> {
+      if (std::count(on.begin(), on.end(), 1) % 3 != 0)
+        return std::nullopt;
+      return system.Feasible(on);
+    };
+    for (const bool sideBySide : { false, true })
+    {
+      checks.sideBySide = sideBySide;
+      ASSERT_EQ(FindMinimalConflict(all, candidates, checks), expected) << "with known answers, trial " << trial;
+    }
     // Minimal: infeasible with the background, feasible without any one of its members.
     std::vector<char> on = background;
     for (int p : found)
@@ -113,15 +134,18 @@ TEST(MinimalConflict, FindsTheDeletionFiltersSetInFewerChecks)
     }
     const double k = static_cast<double>(found.size());
     // QuickXplain's bound: each member found costs at most two checks per halving of the candidates.
-    EXPECT_LE(system.checks, 2.0 * k * (std::ceil(std::log2(static_cast<double>(candidates.size()))) + 1.0))
-      << "trial " << trial << ": " << system.checks << " checks for " << found.size() << " of "
+    EXPECT_LE(used, 2.0 * k * (std::ceil(std::log2(static_cast<double>(candidates.size()))) + 1.0))
+      << "trial " << trial << ": " << used << " checks for " << found.size() << " of "
       << candidates.size();
   }
   EXPECT_GT(compared, 200);
   EXPECT_LT(searchChecks * 4, filterChecks) << searchChecks << " checks against the filter's " << filterChecks;
+  EXPECT_LT(pairedRounds * 4, searchChecks * 3) << pairedRounds << " rounds side by side for " << searchChecks;
 }
 
 TEST(MinimalConflict, NoCandidatesNoConflict)
 {
-  EXPECT_TRUE(FindMinimalConflict({ 1, 0 }, {}, [](const std::vector<char>&) { return false; }).empty());
+  ConflictChecks checks;
+  checks.feasible = [](const std::vector<char>&) { return false; };
+  EXPECT_TRUE(FindMinimalConflict({ 1, 0 }, {}, checks).empty());
 }

@@ -1,7 +1,9 @@
 #include "Alignment/AlignmentOptimizer.h"
 
 #include "Common/Error.h"
+#include "Common/SharedCount.h"
 #include "Solver/Format/LPFormat.h"
+#include "Alignment/CheckWitnesses.h"
 #include "Alignment/MinimalConflict.h"
 #include "Alignment/StepModelFiles.h"
 #include "Alignment/PolycubeValidation.h"
@@ -11,13 +13,14 @@
 
 #include <algorithm>
 #include <chrono>
-#include <deque>
 #include <filesystem>
 #include <functional>
 #include <cmath>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <set>
+#include <thread>
 
 namespace polycube
 {
@@ -36,35 +39,8 @@ double ShapeDistance(const Polycube& pc, const std::vector<Vec3>& target)
 namespace
 {
 
-// Feasible checks' integer points kept to answer later checks (Optimizer::Solve).
-constexpr size_t kCheckWitnesses = 8;
-
-// Solves; when the solver fails internally, the model is saved as an LP file and the error names it, so it
-// can be attached to a bug report.
-qp::Result SolveOrReport(const AlignmentModel& m, const qp::Options& options)
-{
-  const qp::Model& model = m.model;
-  try
-  {
-    return qp::Solve(model, options, m.Start()); // the step's polycube on the grid (AlignmentModel::starts)
-  }
-  catch (const std::runtime_error& e)
-  {
-    if (dynamic_cast<const InputError*>(&e))
-      throw;
-    std::error_code ignored;
-    const std::filesystem::path file = std::filesystem::temp_directory_path(ignored) /
-      ("polycube-failed-model-" + std::to_string(std::hash<std::string>()(qp::WriteLP(model)) % 1000000007) + ".lp");
-    try
-    {
-      qp::WriteLPFile(model, file.string(), "model on which the solver failed");
-    }
-    catch (...)
-    {
-    }
-    throw std::runtime_error(std::string(e.what()) + " (model saved to " + file.string() + ")");
-  }
-}
+// Checks of which attempts conflict two at a time when the machine has a second core (MinimalConflict.h).
+const bool kChecksSideBySide = std::thread::hardware_concurrency() > 1;
 
 // The polycube with the solution's coordinates (faces follow their first corner).
 Polycube Apply(const Polycube& pc, const AlignmentModel& m, const qp::Result& r)
@@ -142,26 +118,33 @@ public:
       test.beta = 0.0;
       return BuildAlignmentModel(test);
     };
-    // The integer points of the latest feasible checks (the variables are the same in every check: corners
-    // and dummies): a check whose rows one of them satisfies needs no solve.
-    std::deque<std::vector<long long>> witnesses;
-    auto feasibleWith = [&](const std::vector<char>& enabled) {
-      const AlignmentModel check = feasibilityModel(enabled);
-      for (const auto& x : witnesses)
-        if (check.model.FirstViolation(x).empty())
-          return true;
-      ++this->StepChecks;
-      const qp::Result r = this->Run(check, feasibility);
+    // Checks may run two at a time (FindMinimalConflict side by side): the counts are shared, progress is
+    // reported from the caller's thread only; earlier feasible checks' points answer some without a solve.
+    CheckWitnesses witnesses;
+    std::mutex countLock;
+    const std::thread::id caller = std::this_thread::get_id();
+    ConflictChecks checks;
+    checks.sideBySide = kChecksSideBySide;
+    checks.feasible = [&](const std::vector<char>& enabled) {
+      qp::Options options = feasibility;
+      if (std::this_thread::get_id() != caller)
+        options.progress = nullptr;
+      const qp::Result r = SolveOrReport(feasibilityModel(enabled), options);
       if (r.hasSolution)
-      {
-        witnesses.push_front(r.x);
-        if (witnesses.size() > kCheckWitnesses)
-          witnesses.pop_back();
-      }
+        witnesses.Found(enabled, r.x);
+      const std::lock_guard<std::mutex> guard(countLock);
+      this->Count(r);
+      ++this->StepChecks;
       return r.status != qp::Status::Infeasible;
     };
+    checks.known = [&](const std::vector<char>& enabled) {
+      return witnesses.Answer(feasibilityModel(enabled).model) ? std::optional<bool>(true) : std::nullopt;
+    };
+    checks.settled = [&]() { witnesses.Settle(); };
     std::vector<char> none(pairs.size(), 0);
-    if (!feasibleWith(none))
+    const bool noneFeasible = checks.feasible(none);
+    checks.settled();
+    if (!noneFeasible)
     {
       throw InputError(Message("step ", name, ": the polycube cannot be put on this grid even without alignments (",
         s.result.message, "); use a finer grid (GridResolution or GridSpacing; HoldPlanesApart, --hold-planes-apart, "
@@ -192,7 +175,7 @@ public:
         for (int p : attempts)
           if (enabled[p])
             candidates.push_back(p);
-        for (int p : FindMinimalConflict(enabled, candidates, feasibleWith))
+        for (int p : FindMinimalConflict(enabled, candidates, checks))
         {
           enabled[p] = 0;
           ++removed;
@@ -263,10 +246,14 @@ public:
   qp::Result Run(const AlignmentModel& m, const qp::Options& options)
   {
     qp::Result r = SolveOrReport(m, options);
+    this->Count(r);
+    return r;
+  }
+  void Count(const qp::Result& r)
+  {
     this->StepNodes += r.nodes;
     this->StepSeconds += r.seconds;
     ++this->StepSolves;
-    return r;
   }
   void StartStep()
   {
@@ -306,8 +293,8 @@ public:
   std::map<std::string, int> SavedSolves;  // per model name: the models saved so far (Save)
   long StepNodes = 0;                       // the current step's solves so far
   double StepSeconds = 0;
-  int StepSolves = 0;
-  int StepChecks = 0; // of StepSolves: the feasibility checks of the infeasible step's attempts
+  SharedCount StepSolves; // read by the progress line while checks run side by side
+  SharedCount StepChecks; // of StepSolves: the feasibility checks of the infeasible step's attempts
 };
 
 // Solves a step; while its solution makes corners coincide (a vertex collapse the thesis's rows do not

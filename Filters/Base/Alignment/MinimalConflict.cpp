@@ -1,6 +1,10 @@
 #include "Alignment/MinimalConflict.h"
 
 #include <algorithm>
+#include <exception>
+#include <map>
+#include <optional>
+#include <thread>
 
 namespace polycube
 {
@@ -48,20 +52,135 @@ private:
   const FeasibleWith& Feasible;
 };
 
+// Thrown by a replay at the first check it has no answer for: the check the search needs next.
+struct Unanswered
+{
+  std::vector<char> on;
+};
+
+// The search replayed on the answers known so far (each check's answer depends on its set only, so a replay
+// asks the same checks in the same order); the conflict, or Unanswered at the first check not known.
+std::vector<int> Replay(const std::map<std::vector<char>, bool>& known, const std::vector<char>& cleared,
+  const std::vector<int>& order)
+{
+  const FeasibleWith lookup = [&](const std::vector<char>& on) {
+    const auto it = known.find(on);
+    if (it == known.end())
+      throw Unanswered{ on };
+    return it->second;
+  };
+  return QuickXplain(cleared, lookup).Run(false, order.data(), order.size());
+}
+
 } // namespace
 
 std::vector<int> FindMinimalConflict(
-  const std::vector<char>& background, const std::vector<int>& candidates, const FeasibleWith& feasible)
+  const std::vector<char>& background, const std::vector<int>& candidates, const ConflictChecks& checks)
 {
   if (candidates.empty())
     return {};
   std::vector<char> cleared = background;
   for (int p : candidates)
     cleared[p] = 0;
+  auto settle = [&]() {
+    if (checks.settled)
+      checks.settled();
+  };
   // A deletion filter in the given order leaves the earliest candidates out where it can: QuickXplain keeps
   // the earliest of its order in, so it runs on the reverse order to find the same set.
-  std::vector<int> reversed(candidates.rbegin(), candidates.rend());
-  std::vector<int> conflict = QuickXplain(cleared, feasible).Run(false, reversed.data(), reversed.size());
+  const std::vector<int> reversed(candidates.rbegin(), candidates.rend());
+  std::vector<int> conflict;
+  if (!checks.sideBySide)
+  {
+    const FeasibleWith one = [&](const std::vector<char>& on) {
+      if (checks.known)
+        if (const std::optional<bool> answer = checks.known(on))
+          return *answer;
+      const bool answer = checks.feasible(on);
+      settle();
+      return answer;
+    };
+    conflict = QuickXplain(cleared, one).Run(false, reversed.data(), reversed.size());
+  }
+  else
+  {
+    // Side by side: the check the search needs next, and the one it would need after it if that one were
+    // infeasible (found by replaying with that answer assumed), on a second thread. Every answer is a
+    // true one, so the conflict is the one-thread search's.
+    std::map<std::vector<char>, bool> known;
+    while (true)
+    {
+      std::vector<char> next;
+      try
+      {
+        conflict = Replay(known, cleared, reversed);
+        break;
+      }
+      catch (const Unanswered& u)
+      {
+        next = u.on;
+      }
+      if (checks.known)
+        if (const std::optional<bool> answer = checks.known(next))
+        {
+          known[next] = *answer;
+          continue;
+        }
+      std::optional<std::vector<char>> after;
+      known[next] = false;
+      try
+      {
+        Replay(known, cleared, reversed);
+      }
+      catch (const Unanswered& u)
+      {
+        after = u.on;
+      }
+      known.erase(next);
+      if (after && checks.known)
+        if (const std::optional<bool> answer = checks.known(*after))
+        {
+          known[*after] = *answer; // then the replay looks further ahead
+          continue;
+        }
+      if (!after)
+      {
+        known[next] = checks.feasible(next);
+        settle();
+        continue;
+      }
+      bool afterFeasible = false;
+      std::exception_ptr afterFailure;
+      std::thread second([&]() {
+        try
+        {
+          afterFeasible = checks.feasible(*after);
+        }
+        catch (...)
+        {
+          afterFailure = std::current_exception();
+        }
+      });
+      bool nextFeasible = false;
+      std::exception_ptr nextFailure;
+      try
+      {
+        nextFeasible = checks.feasible(next);
+      }
+      catch (...)
+      {
+        nextFailure = std::current_exception();
+      }
+      second.join();
+      if (nextFailure)
+        std::rethrow_exception(nextFailure);
+      if (afterFailure)
+        std::rethrow_exception(afterFailure);
+      settle();
+      known[next] = nextFeasible;
+      known[*after] = afterFeasible;
+    }
+  }
   // In the candidates' order.
   std::vector<int> ordered;
   for (int p : candidates)
