@@ -1,10 +1,13 @@
 // Extraction on the hand-made Data polycubes: counts worked out by hand (see Data/README.md).
 #include "Common/Error.h"
 #include "Polycube/PolycubeExtraction.h"
+#include "Polycube/PolycubeGeometry.h"
 #include "Mesh/SurfaceIO.h"
+#include "TestMeshes.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
 
 using namespace polycube;
@@ -166,4 +169,63 @@ TEST(Extraction, SmallOffAxisNoiseWithinToleranceIsSnapped)
   EXPECT_EQ(r.polycube.corners.size(), 8u);
   EXPECT_GT(r.maxSnapDistance, 0.0);
   EXPECT_LT(r.maxSnapDistance, 1e-4);
+}
+
+// The collapse the alignment's guards look for besides coincident corners: a corner pressed on to an edge it
+// does not end (jittered planes rounded together make collinear edges overlap; every corner stays apart).
+TEST(PolycubeGeometry, CornerOnAnEdgeItDoesNotEndIsFound)
+{
+  Polycube pc = ExtractPolycube(ReadOBJ(DataFile("l_prism.obj")), ExtractionOptions()).polycube;
+  EXPECT_TRUE(CornersOnEdges(pc).empty());
+  EXPECT_TRUE(CoincidentCorners(pc).empty());
+  // An edge along x and a corner it does not end; that corner moved to the edge's middle.
+  const PolycubeEdge* along = nullptr;
+  for (const PolycubeEdge& e : pc.edges)
+    if (e.axis == 0)
+    {
+      along = &e;
+      break;
+    }
+  ASSERT_NE(along, nullptr);
+  int moved = -1;
+  for (const PolycubeEdge& e : pc.edges) // a corner sharing no edge with the chosen edge's ends
+  {
+    for (int c : e.corners)
+    {
+      bool neighbour = c == along->corners[0] || c == along->corners[1];
+      for (const PolycubeEdge& f : pc.edges)
+        for (int end : along->corners)
+          neighbour = neighbour || (f.corners[0] == c && f.corners[1] == end) || (f.corners[1] == c && f.corners[0] == end);
+      if (!neighbour)
+        moved = c;
+    }
+    if (moved >= 0)
+      break;
+  }
+  ASSERT_GE(moved, 0);
+  const int a = along->corners[0], b = along->corners[1];
+  pc.corners[moved].position = 0.5 * (pc.corners[a].position + pc.corners[b].position);
+  std::vector<std::pair<int, int>> expected{ { std::min(moved, a), std::max(moved, a) },
+    { std::min(moved, b), std::max(moved, b) } };
+  std::sort(expected.begin(), expected.end());
+  EXPECT_TRUE(CoincidentCorners(pc).empty()); // every corner is still apart
+  EXPECT_EQ(CornersOnEdges(pc), expected);
+  // Stretched along x instead (the far x plane moved out: every edge stays on its line): nothing.
+  pc = ExtractPolycube(ReadOBJ(DataFile("l_prism.obj")), ExtractionOptions()).polycube;
+  double far = -1e300;
+  for (const PolycubeCorner& c : pc.corners)
+    far = std::max(far, c.position[0]);
+  for (PolycubeCorner& c : pc.corners)
+    if (c.position[0] == far)
+      c.position[0] += 2.0;
+  EXPECT_TRUE(CornersOnEdges(pc).empty());
+}
+
+TEST(PolycubeGeometry, NoCornerOnAnotherEdgeInTheDataPolycubes)
+{
+  const int files = polycube::testing::ForEachDataFile([](const std::string&, const std::string& path) {
+    const Polycube pc = ExtractPolycube(ReadOBJ(path), ExtractionOptions()).polycube;
+    EXPECT_TRUE(CornersOnEdges(pc).empty());
+  });
+  EXPECT_GT(files, 5);
 }

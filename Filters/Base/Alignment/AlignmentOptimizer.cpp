@@ -297,9 +297,11 @@ public:
   SharedCount StepChecks; // of StepSolves: the feasibility checks of the infeasible step's attempts
 };
 
-// Solves a step; while its solution makes corners coincide (a vertex collapse the thesis's rows do not
-// prevent: the two corners were not an attracting pair), guards those pairs with half-space rows and solves
-// again. Returns the last solve. `droppedFirst`: attempts left out from the first solve on.
+// Solves a step; while its solution makes corners coincide or puts a corner on an edge it does not end (a
+// collapse the thesis's rows do not prevent: the corners were not an attracting pair; the second leaves every
+// corner apart but the surface open: jittered voxel planes a fraction of a cell apart, rounded together, make
+// collinear edges overlap), guards those pairs with half-space rows and solves again. Returns the last solve.
+// `droppedFirst`: attempts left out from the first solve on.
 StepSolve SolveGuarded(Optimizer& opt, const Polycube& current, double alpha, double beta,
   const std::vector<CandidatePair>& pairs, const std::vector<DummyVertex>& dummies, const std::string& name, int& guards,
   const std::vector<int>& droppedFirst = {})
@@ -311,7 +313,10 @@ StepSolve SolveGuarded(Optimizer& opt, const Polycube& current, double alpha, do
     StepSolve s = opt.Solve(current, alpha, beta, pairs, dummies, name);
     if (!s.result.hasSolution || round >= 20)
       return s;
-    const std::vector<std::pair<int, int>> collapsed = CoincidentCorners(Apply(current, s.model, s.result));
+    const Polycube next = Apply(current, s.model, s.result);
+    std::vector<std::pair<int, int>> collapsed = CoincidentCorners(next);
+    if (collapsed.empty()) // then the subtler collapse (the rounds before it stay as they were)
+      collapsed = CornersOnEdges(next);
     if (collapsed.empty())
       return s;
     opt.Guards.insert(opt.Guards.end(), collapsed.begin(), collapsed.end());

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <tuple>
 
 namespace polycube
 {
@@ -75,6 +77,38 @@ std::vector<std::pair<int, int>> CoincidentCorners(const Polycube& pc)
     if (sorted[i].first == sorted[i - 1].first)
       same.push_back({ std::min(sorted[i].second, sorted[i - 1].second), std::max(sorted[i].second, sorted[i - 1].second) });
   return same;
+}
+
+std::vector<std::pair<int, int>> CornersOnEdges(const Polycube& pc)
+{
+  // Corners and edges by the line they lie on: the axis and the two other coordinates.
+  using Line = std::tuple<int, double, double>;
+  auto lineOf = [](const Vec3& p, int axis) { return Line{ axis, p[(axis + 1) % 3], p[(axis + 2) % 3] }; };
+  std::map<Line, std::vector<int>> cornersOn;
+  for (size_t c = 0; c < pc.corners.size(); ++c)
+    for (int axis = 0; axis < 3; ++axis)
+      cornersOn[lineOf(pc.corners[c].position, axis)].push_back(static_cast<int>(c));
+  std::vector<std::pair<int, int>> pairs;
+  for (const PolycubeEdge& e : pc.edges)
+  {
+    const Vec3& a = pc.corners[e.corners[0]].position;
+    const Vec3& b = pc.corners[e.corners[1]].position;
+    const auto on = cornersOn.find(lineOf(a, e.axis));
+    if (on == cornersOn.end())
+      continue;
+    const double low = std::min(a[e.axis], b[e.axis]), high = std::max(a[e.axis], b[e.axis]);
+    for (int c : on->second)
+    {
+      const double t = pc.corners[c].position[e.axis];
+      if (c == e.corners[0] || c == e.corners[1] || t < low || t > high)
+        continue;
+      for (int end : e.corners)
+        pairs.push_back({ std::min(c, end), std::max(c, end) });
+    }
+  }
+  std::sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  return pairs;
 }
 
 } // namespace polycube

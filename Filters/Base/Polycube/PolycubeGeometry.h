@@ -21,6 +21,11 @@ bool SolidContains(const Polycube& pc, const Vec3& p);
 // Pairs of corners (smaller id first) at exactly the same position: a collapse.
 std::vector<std::pair<int, int>> CoincidentCorners(const Polycube& pc);
 
+// Pairs of corners (smaller id first) where a corner lies on the closed segment of an edge it does not end:
+// the corner with each end of that edge. A collapse that leaves every corner apart (two collinear edges
+// made to overlap, a corner pressed into an edge) but no surface.
+std::vector<std::pair<int, int>> CornersOnEdges(const Polycube& pc);
+
 // Shortest polycube edge (in the structure's coordinates): the scale of local tests.
 double ShortestEdge(const Polycube& pc);
 
