@@ -70,6 +70,7 @@ constexpr const char* StepGap = "StepGap";                     // double per ste
 constexpr const char* StepStatus = "StepStatus";               // string per step ("... (not proven)")
 constexpr const char* StepNodes = "StepNodes";                 // int per step: branch-and-bound nodes (all its solves)
 constexpr const char* StepSeconds = "StepSeconds";             // double per step: solver time (all its solves)
+constexpr const char* StepWallSeconds = "StepWallSeconds";     // double per step: wall-clock time (checks side by side)
 constexpr const char* StepSolves = "StepSolves";               // int per step: solver runs (re-solves after guarding, feasibility checks)
 constexpr const char* StepPatches = "StepPatches";             // int per step: layout patches of its result (-1: none)
 constexpr const char* StepHausdorff = "StepHausdorff";         // double per step: its distance from the input (world; -1: none)

@@ -133,6 +133,7 @@ std::vector<vtkSmartPointer<vtkAbstractArray>> ResultsColumns(const std::vector<
     Column<vtkStringArray>(A::StepStatus, steps, [](const S& s) { return s.status + (s.proven ? "" : " (not proven)"); }),
     Column<vtkIntArray>(A::StepNodes, steps, [](const S& s) { return static_cast<int>(s.nodes); }),
     Column<vtkDoubleArray>(A::StepSeconds, steps, [](const S& s) { return s.seconds; }),
+    Column<vtkDoubleArray>(A::StepWallSeconds, steps, [](const S& s) { return s.wallSeconds; }),
     Column<vtkIntArray>(A::StepSolves, steps, [](const S& s) { return s.solves; }),
     Column<vtkDoubleArray>(A::StepDistance, steps, [](const S& s) { return s.distance; }),
     Column<vtkIntArray>(A::StepPatches, steps, [](const S& s) { return static_cast<int>(s.patches); }),

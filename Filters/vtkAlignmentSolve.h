@@ -31,7 +31,8 @@
  * same grid and constraints), for comparison. Port 3: the results table as a vtkTable, one row per step or
  * search trial (the thesis's chapter-6 table, shown by ParaView's spreadsheet view): StepName, StepAlpha,
  * StepBeta, StepAttempts, StepAlignments, StepDroppedAttempts, StepObjective, StepBound, StepGap, StepStatus,
- * StepNodes, StepSeconds, StepSolves (nodes and seconds over all of a step's solves), StepDistance, StepPatches,
+ * StepNodes, StepSeconds, StepSolves (nodes and seconds over all of a step's solves), StepWallSeconds (the
+ * step's wall-clock time: its conflict checks run two at a time, so StepSeconds can exceed it), StepDistance, StepPatches,
  * StepHausdorff, StepAccepted, StepValidation. The same columns are also field data of port 0 (for scripts),
  * with Method, TotalAlignments, TotalSeconds, InputPatches, QuantizedPatches, OptimizedPatches, OutputPatches,
  * OutputIsQuantized, Valid, HausdorffDistance and HausdorffDistancePercent (of the output from the input, every run), MaxDistance.

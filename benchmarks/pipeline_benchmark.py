@@ -70,13 +70,14 @@ def run_one(path, models_dir, time_limit, grid_resolution):
     grid.Update()
     end = time.perf_counter()
     steps = report["steps"]
-    solve_time = sum(s["time_s"] for s in steps)
+    solve_time = sum(s["wall_s"] for s in steps)  # wall-clock: a step's checks may run two at a time
     t = report["timings_s"]
     figures = {
         "corners": report["corners"], "faces": report["faces"], "pairs": report["pairs"],
         "dummies": report["dummies"], "read": t["read"], "extract": t["extract"], "adjacency": t["adjacency"],
         "dummies_s": t["dummies"], "input_layout": t["input_layout"],
-        "steps": [{k: s[k] for k in ("step", "time_s", "nodes", "solves", "status", "gap", "alignments")} for s in steps],
+        "steps": [{k: s[k] for k in ("step", "time_s", "wall_s", "nodes", "solves", "status", "gap", "alignments")}
+                  for s in steps],
         "alignment_other": t["alignment"] - solve_time, "solve": solve_time,
         "quad_mesh": marks.get(0.5, end) - start, "layout": marks.get(0.9, end) - marks.get(0.5, start),
         "total": report["total_time_s"],
@@ -226,8 +227,9 @@ def main():
     use_scip = not args.no_scip and os.path.exists(VENV_PYTHON)
     print("# pipeline benchmark: %d models, solve time limit %g s (SCIP: %g s), SCIP %s" % (
         len(models), args.time_limit, args.scip_time_limit, "on" if use_scip else "off (no build/venv or --no-scip)"))
-    print("# times in seconds; 'steps' lists each alignment step's solver time ([n]: over n solver runs, the "
-          "re-solves after guarding collapsed corners; * not proven: a limit reached, with the gap), 'align. rest' "
+    print("# times in seconds; 'steps' lists each alignment step's wall-clock time (W/S: wall W, solver time S "
+          "added up over its conflict checks run two at a time; [n]: over n solver runs, the re-solves after "
+          "guarding collapsed corners and the checks; * not proven: a limit reached, with the gap), 'align. rest' "
           "is model building and validation (TetGen)")
     print("| model | corners | read | extract | input layout | adjacency | dummies | steps | final | align. rest "
           "| quad grid | layout | total | peak MB | patches in → quant. → out | SCIP/ours per step |")
@@ -259,7 +261,9 @@ def main():
         final = [s for s in f["steps"] if s["step"] == "f"]
         def mark(s):
             proven = s["status"] in ("optimal", "infeasible")
-            return fmt(s["time_s"]) + ("[%d]" % s["solves"] if s["solves"] > 1 else "") + (
+            both = s["time_s"] > 1.1 * s["wall_s"]  # checks side by side: the solver time too
+            return fmt(s["wall_s"]) + ("/" + fmt(s["time_s"]) if both else "") + (
+                "[%d]" % s["solves"] if s["solves"] > 1 else "") + (
                 "" if proven else "* (gap %.1e)" % s["gap"] if s["gap"] < float("inf") else "* (no solution)")
         ratios = []
         if use_scip:

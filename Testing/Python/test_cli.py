@@ -108,8 +108,11 @@ class CommandLineTest(unittest.TestCase):
                 self.assertIn(key, report["parameters"])
             for step in report["steps"]:
                 for key in ("step", "alpha", "beta", "alignments", "objective", "status", "gap", "nodes", "time_s",
-                            "solves"):
+                            "wall_s", "solves"):
                     self.assertIn(key, step)
+                # Wall-clock: a thesis step takes some time and no more than the whole run.
+                self.assertGreater(step["wall_s"], 0.0)
+                self.assertLessEqual(step["wall_s"], report["total_time_s"])
             self.assertEqual(report["corners"], 16)
             # Each saved model with its start: polycube-solve repeats the filter's solve.
             step1 = os.path.join(models, "step1")

@@ -214,6 +214,7 @@ public:
     r.gap = s.result.gap;
     r.nodes = this->StepNodes;
     r.seconds = this->StepSeconds;
+    r.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - this->StepStart).count();
     r.solves = this->StepSolves;
     return r;
   }
@@ -261,6 +262,7 @@ public:
     this->DroppedThisStep.clear();
     this->StepNodes = 0;
     this->StepSeconds = 0;
+    this->StepStart = std::chrono::steady_clock::now();
     this->StepSolves = 0;
     this->StepChecks = 0;
   }
@@ -293,6 +295,7 @@ public:
   std::map<std::string, int> SavedSolves;  // per model name: the models saved so far (Save)
   long StepNodes = 0;                       // the current step's solves so far
   double StepSeconds = 0;
+  std::chrono::steady_clock::time_point StepStart = std::chrono::steady_clock::now();
   SharedCount StepSolves; // read by the progress line while checks run side by side
   SharedCount StepChecks; // of StepSolves: the feasibility checks of the infeasible step's attempts
 };

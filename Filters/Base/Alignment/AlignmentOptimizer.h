@@ -70,7 +70,8 @@ struct StepReport
   std::string status;        // the solver's status
   bool proven = false;
   long nodes = 0;            // branch-and-bound nodes over all the step's solves
-  double seconds = 0;        // solver time over all the step's solves
+  double seconds = 0;        // solver time over all the step's solves (checks side by side both count)
+  double wallSeconds = 0;    // the step's wall-clock time, from its first solve to its report (thesis)
   int solves = 0;            // solver runs: the step's model, re-solves after guarding, feasibility checks
   double distance = 0;       // sum over corners of |v - v_input|^2 after the step
   int64_t patches = -1;      // layout patches of the step's polycube (-1: none)
