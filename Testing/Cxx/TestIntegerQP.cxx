@@ -836,3 +836,49 @@ TEST(IntegerQP, ValuesBeyondTheIntegerRangeAreRefused)
   ASSERT_TRUE(r.hasSolution);
   EXPECT_EQ(r.x[0], 12);
 }
+
+// The rows an infeasible model's result names hold no integer point by themselves, with the equalities
+// (which merge variables) and the variables' own bounds: treeConflictRows (every leaf's certificate,
+// presolve's bounds traced to their rows), and conflictRows when presolve found the contradiction (a cycle,
+// two bounds). The root LP's conflictRows are its certificate's explicit rows only (BranchAndBound.cpp).
+TEST(IntegerQP, TheRowsAnInfeasibleResultNamesContradictByThemselves)
+{
+  std::mt19937 rng(20261224);
+  int named = 0, traced = 0;
+  auto restricted = [](const Model& m, const std::vector<int>& rows) {
+    Model only = m;
+    only.rows.clear();
+    for (size_t r = 0; r < m.rows.size(); ++r)
+      if (m.rows[r].sense == Sense::Equal || std::binary_search(rows.begin(), rows.end(), static_cast<int>(r)))
+        only.rows.push_back(m.rows[r]);
+    return only;
+  };
+  for (int trial = 0; trial < 3000; ++trial)
+  {
+    const int box = 3;
+    Model m = RandomModel(rng, 2 + trial % 3, box);
+    const Model extra = RandomModel(rng, static_cast<int>(m.variables.size()), box); // more rows, same variables
+    for (const Row& row : extra.rows)
+      m.rows.push_back(row);
+    for (size_t r = 0; r < m.rows.size(); ++r)
+      m.rows[r].name = "r" + std::to_string(r);
+    if (Enumerate(m, -box, box).feasible)
+      continue;
+    Options options;
+    options.cutRounds = 0; // cuts would leave the tree untraced
+    const Result r = Solve(m, options);
+    ASSERT_EQ(r.status, Status::Infeasible) << "trial " << trial;
+    EXPECT_TRUE(std::is_sorted(r.treeConflictRows.begin(), r.treeConflictRows.end()));
+    const bool rootLP = r.message.find("LP relaxation infeasible") != std::string::npos;
+    for (const std::vector<int>* rows : { &r.conflictRows, &r.treeConflictRows })
+    {
+      if (rows->empty() || (rows == &r.conflictRows && rootLP))
+        continue;
+      (rows == &r.conflictRows ? named : traced) += 1;
+      EXPECT_FALSE(Enumerate(restricted(m, *rows), -box, box).feasible)
+        << "trial " << trial << " " << r.message << "\n" << WriteLP(m);
+    }
+  }
+  EXPECT_GT(named, 50);
+  EXPECT_GT(traced, 50);
+}

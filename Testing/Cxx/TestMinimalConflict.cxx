@@ -149,3 +149,68 @@ TEST(MinimalConflict, NoCandidatesNoConflict)
   checks.feasible = [](const std::vector<char>&) { return false; };
   EXPECT_TRUE(FindMinimalConflict({ 1, 0 }, {}, checks).empty());
 }
+
+// Through a relaxation: conflicts of the relaxed system are the full system's with items added (so what it
+// finds infeasible the full system does too) or missing. The set found is a conflict of the full system,
+// minimal there, among the suspects, with at most one full check per member of the relaxation's set.
+TEST(MinimalConflict, ThroughARelaxationMinimalInTheFullModel)
+{
+  std::mt19937 random(7);
+  int found = 0;
+  for (int trial = 0; trial < 300; ++trial)
+  {
+    const int n = 20 + static_cast<int>(random() % 60);
+    ConflictSystem full, relaxed;
+    const int conflicts = 1 + static_cast<int>(random() % 4);
+    for (int c = 0; c < conflicts; ++c)
+    {
+      std::vector<int> members;
+      const int size = 1 + static_cast<int>(random() % 5);
+      for (int k = 0; k < size; ++k)
+        members.push_back(static_cast<int>(random() % n));
+      full.conflicts.push_back(members);
+      if (random() % 4 == 0)
+        continue; // the relaxation lacks this one
+      for (int extra = static_cast<int>(random() % 3); extra > 0; --extra)
+        members.push_back(static_cast<int>(random() % n));
+      relaxed.conflicts.push_back(members);
+    }
+    std::vector<int> suspects; // a third of the items; on even trials with a relaxed conflict among them
+    for (int i = 0; i < n; ++i)
+      if (random() % 3 == 0 ||
+        (trial % 2 == 0 && !relaxed.conflicts.empty() &&
+          std::find(relaxed.conflicts[0].begin(), relaxed.conflicts[0].end(), i) != relaxed.conflicts[0].end()))
+        suspects.push_back(i);
+    const std::vector<char> none(n, 0);
+    ConflictChecks fullChecks, relaxedChecks;
+    fullChecks.feasible = [&](const std::vector<char>& on) { return full.Feasible(on); };
+    relaxedChecks.feasible = [&](const std::vector<char>& on) { return relaxed.Feasible(on); };
+    if (!full.Feasible(none))
+      continue; // an empty conflict (a member drawn twice does not make one): the precondition fails
+    full.checks = 0;
+    const std::vector<int> conflict = FindMinimalConflictThrough(none, suspects, relaxedChecks, fullChecks);
+    std::vector<char> withSuspects = none;
+    for (int p : suspects)
+      withSuspects[p] = 1;
+    if (conflict.empty())
+    {
+      EXPECT_TRUE(relaxed.Feasible(withSuspects)) << "trial " << trial;
+      continue;
+    }
+    ++found;
+    std::vector<char> on = none;
+    for (int p : conflict)
+    {
+      EXPECT_TRUE(std::find(suspects.begin(), suspects.end(), p) != suspects.end()) << "trial " << trial;
+      on[p] = 1;
+    }
+    EXPECT_FALSE(full.Feasible(on)) << "trial " << trial;
+    for (int p : conflict)
+    {
+      on[p] = 0;
+      EXPECT_TRUE(full.Feasible(on)) << "not minimal, trial " << trial;
+      on[p] = 1;
+    }
+  }
+  EXPECT_GT(found, 100);
+}

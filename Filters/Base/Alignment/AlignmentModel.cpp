@@ -212,4 +212,26 @@ AlignmentModel BuildAlignmentModel(const AlignmentModelInput& in)
   return m;
 }
 
+AlignmentModel RelaxToRows(AlignmentModel m, const std::vector<std::string>& named)
+{
+  std::vector<qp::Row> rows;
+  std::vector<int> pairOfRow;
+  for (std::vector<int>& ofPair : m.pairRows)
+    ofPair.clear();
+  for (size_t r = 0; r < m.model.rows.size(); ++r)
+  {
+    qp::Row& row = m.model.rows[r];
+    const int pair = m.pairOfRow[r];
+    if (row.sense != qp::Sense::Equal && pair < 0 && !std::binary_search(named.begin(), named.end(), row.name))
+      continue;
+    if (pair >= 0)
+      m.pairRows[pair].push_back(static_cast<int>(rows.size()));
+    pairOfRow.push_back(pair);
+    rows.push_back(std::move(row));
+  }
+  m.model.rows = std::move(rows);
+  m.pairOfRow = std::move(pairOfRow);
+  return m;
+}
+
 } // namespace polycube

@@ -14,6 +14,7 @@
 #include "Polycube/Polycube.h"
 
 #include <array>
+#include <string>
 
 #include <vector>
 
@@ -63,6 +64,10 @@ struct AlignmentModel
 };
 
 AlignmentModel BuildAlignmentModel(const AlignmentModelInput& input);
+
+// A relaxation of `m`: its equalities (collinear, plane, level and kept rows), the half-space rows of its
+// attempts and the rows named in `named` (sorted), no other row. Whatever it cannot hold, `m` cannot either.
+AlignmentModel RelaxToRows(AlignmentModel m, const std::vector<std::string>& named);
 
 // The corners of `pc` rounded to the grid in order: on each axis the distinct corner coordinates, in
 // increasing order, go to the nearest integer at least one above the previous one's. Per corner and axis.

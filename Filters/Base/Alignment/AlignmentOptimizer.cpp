@@ -3,7 +3,7 @@
 #include "Common/Error.h"
 #include "Common/SharedCount.h"
 #include "Solver/Format/LPFormat.h"
-#include "Alignment/CheckWitnesses.h"
+#include "Alignment/CheaperChecks.h"
 #include "Alignment/MinimalConflict.h"
 #include "Alignment/StepModelFiles.h"
 #include "Alignment/PolycubeValidation.h"
@@ -74,10 +74,9 @@ public:
     this->SolverOptions.timeLimitSeconds = options.timeLimitSeconds;
   }
 
-  // Solves one step's model; on infeasibility drops attempts until it is feasible (those the solver names in
-  // its contradiction, else a minimal conflicting set, MinimalConflict.h) and solves again. Attempts an earlier solve of
-  // the step dropped stay dropped: the step's guards only add rows, so what conflicted still does. Throws
-  // InputError when even without any attempt the model is infeasible.
+  // Solves one step's model; when infeasible, drops conflicting attempts until it is not and solves again.
+  // What an earlier solve of the step dropped stays dropped (its guards only add rows, so what conflicted
+  // still does). Throws InputError when even without any attempt the model is infeasible.
   StepSolve Solve(const Polycube& current, double alpha, double beta, const std::vector<CandidatePair>& pairs,
     const std::vector<DummyVertex>& dummies, const std::string& name)
   {
@@ -151,11 +150,28 @@ public:
         "gives the grid at which every two planes are a cell apart)"));
     }
     std::vector<char> enabled = in.attemptEnabled;
-    // The solver names the rows of the contradiction (a cycle, or the LP's Farkas certificate): drop the
-    // attempts among them. When it names none (the LP is feasible, no integer point is), FindMinimalConflict
-    // finds a minimal set of attempts that cannot hold together with the rest.
+    // The solver names the rows of the contradiction (a cycle, presolve's two bounds, or the LP's Farkas
+    // certificate): drop the attempts among them. When it names none (the LP is feasible, no integer point
+    // is), a minimal set of attempts that cannot hold together: where the tree's proof says (TreeConflict.h),
+    // else FindMinimalConflict over them all.
     AlignmentModel lastModel = s.model;
     qp::Result last = s.result;
+    // Without cut rounds a tree's leaves name only rows of the model, so an infeasible one says where its
+    // contradiction is (ConflictFromTree); the step's own solve had cuts.
+    qp::Options traced = feasibility;
+    traced.cutRounds = 0;
+    TreeConflictSearch tree;
+    tree.build = feasibilityModel;
+    tree.solve = [&](const AlignmentModel& check) {
+      ++this->StepChecks;
+      return this->Run(check, feasibility);
+    };
+    if (last.conflictRows.empty()) // the same rows (the objective aside), solved to be traced
+    {
+      lastModel = feasibilityModel(enabled);
+      if (qp::Result r = this->Run(lastModel, traced); r.status == qp::Status::Infeasible)
+        last = std::move(r);
+    }
     while (true)
     {
       int removed = 0;
@@ -175,7 +191,11 @@ public:
         for (int p : attempts)
           if (enabled[p])
             candidates.push_back(p);
-        for (int p : FindMinimalConflict(enabled, candidates, checks))
+        std::vector<int> conflict =
+          ConflictFromTree(lastModel, last.treeConflictRows, enabled, candidates, checks, witnesses, tree);
+        if (conflict.empty())
+          conflict = FindMinimalConflict(enabled, candidates, checks);
+        for (int p : conflict)
         {
           enabled[p] = 0;
           ++removed;
@@ -185,7 +205,7 @@ public:
           throw std::logic_error("no minimal set of conflicting attempts found");
       }
       lastModel = feasibilityModel(enabled);
-      last = this->Run(lastModel, feasibility);
+      last = this->Run(lastModel, traced);
       if (last.status != qp::Status::Infeasible)
         break;
     }
@@ -219,11 +239,9 @@ public:
     return r;
   }
 
-  // With a model prefix: the step's model as <prefix><name>.lp, and its start (when it has one) as
-  // <prefix><name>.start, so `polycube-solve MODEL.lp --start MODEL.start` repeats the filter's solve (the
-  // same optimum; the tree can differ: the file has the targets expanded, README). A step solved again
-  // (after guarding collapsed corners, or without conflicting attempts) keeps its earlier models as
-  // <name>.solve1.lp, <name>.solve2.lp, ...; <name>.lp is always the last.
+  // With a model prefix: the step's model as <prefix><name>.lp and its start as .start, which
+  // `polycube-solve MODEL.lp --start MODEL.start` solves again (README); a step solved again keeps its
+  // earlier models as <name>.solve1.lp, ... (StepModelFiles.h); <name>.lp is always the last.
   void Save(const AlignmentModel& m, const std::string& name)
   {
     if (this->Options.modelPrefix.empty())

@@ -1,6 +1,7 @@
 #include "Alignment/MinimalConflict.h"
 
 #include <algorithm>
+#include <cstddef>
 #include <exception>
 #include <map>
 #include <optional>
@@ -187,6 +188,45 @@ std::vector<int> FindMinimalConflict(
     if (std::find(conflict.begin(), conflict.end(), p) != conflict.end())
       ordered.push_back(p);
   return ordered;
+}
+
+std::vector<int> FindMinimalConflictThrough(const std::vector<char>& background, const std::vector<int>& suspects,
+  const ConflictChecks& relaxed, const ConflictChecks& checks)
+{
+  if (suspects.empty())
+    return {};
+  std::vector<char> cleared = background;
+  for (int p : suspects)
+    cleared[p] = 0;
+  std::vector<char> on = cleared;
+  for (int p : suspects)
+    on[p] = 1;
+  const std::optional<bool> known = relaxed.known ? relaxed.known(on) : std::nullopt;
+  const bool allFeasible = known ? *known : relaxed.feasible(on);
+  if (!known && relaxed.settled)
+    relaxed.settled();
+  if (allFeasible)
+    return {};
+  std::vector<int> conflict = FindMinimalConflict(background, suspects, relaxed);
+  // Infeasible in the relaxation, so in the full model; each member the full model does without goes.
+  for (size_t i = 0; i < conflict.size() && conflict.size() > 1;)
+  {
+    std::vector<char> without = cleared;
+    for (size_t j = 0; j < conflict.size(); ++j)
+      without[conflict[j]] = j != i ? 1 : 0;
+    std::optional<bool> answer = checks.known ? checks.known(without) : std::nullopt;
+    if (!answer)
+    {
+      answer = checks.feasible(without);
+      if (checks.settled)
+        checks.settled();
+    }
+    if (*answer)
+      ++i; // needed
+    else
+      conflict.erase(conflict.begin() + static_cast<std::ptrdiff_t>(i));
+  }
+  return conflict;
 }
 
 } // namespace polycube

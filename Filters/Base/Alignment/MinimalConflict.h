@@ -37,4 +37,14 @@ struct ConflictChecks
 std::vector<int> FindMinimalConflict(
   const std::vector<char>& background, const std::vector<int>& candidates, const ConflictChecks& checks);
 
+// A minimal conflict among `suspects` (item indices, together with `background` as above) found through a
+// relaxation first: the `relaxed` checks solve a model with fewer constraints (so a set they find infeasible
+// is infeasible for `checks` too), much faster. QuickXplain on the relaxation finds a set that conflicts
+// there; a deletion filter with `checks` then leaves out what the full model does not need, so the set is
+// minimal for `checks`. Not necessarily the set FindMinimalConflict would find among more candidates (any
+// minimal conflict among the suspects). Empty when the relaxation with every suspect is feasible: the
+// suspects were a wrong guess, search otherwise.
+std::vector<int> FindMinimalConflictThrough(const std::vector<char>& background, const std::vector<int>& suspects,
+  const ConflictChecks& relaxed, const ConflictChecks& checks);
+
 } // namespace polycube

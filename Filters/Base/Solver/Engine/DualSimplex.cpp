@@ -550,13 +550,19 @@ LPStatus DualSimplex::Solve(long maxIterations, const std::function<bool()>& sto
     {
       // g = sum w_i g_Bi with all w_i <= 0: the entering row contradicts the active rows (Farkas).
       this->InfeasibleRows.clear();
-      if (entering.kind == RowRef::Explicit)
-        this->InfeasibleRows.push_back(entering.index);
+      this->InfeasibleBounds.clear();
+      auto name = [&](const RowRef& row) {
+        if (row.kind == RowRef::Explicit)
+          this->InfeasibleRows.push_back(row.index);
+        else if (row.kind == RowRef::Lower || row.kind == RowRef::Upper)
+          this->InfeasibleBounds.push_back(row);
+      };
+      name(entering);
       std::vector<int> active(w.pattern);
       std::sort(active.begin(), active.end());
       for (const int i : active)
-        if (w.values[i] < -kPivotTolerance && this->BasisRows[i].kind == RowRef::Explicit)
-          this->InfeasibleRows.push_back(this->BasisRows[i].index);
+        if (w.values[i] < -kPivotTolerance)
+          name(this->BasisRows[i]);
       return LPStatus::Infeasible;
     }
     ++this->TotalIterations;

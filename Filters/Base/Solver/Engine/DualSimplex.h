@@ -30,6 +30,7 @@ public:
   double Objective() const override;
   long Iterations() const override { return this->TotalIterations; }
   const std::vector<int>& CertificateRows() const override { return this->InfeasibleRows; }
+  const std::vector<RowRef>& CertificateBounds() const override { return this->InfeasibleBounds; }
   Eigen::VectorXd InverseRow(int column) const override;
   void ActiveRow(int position, std::vector<int>& cols, std::vector<double>& vals, double& rhs) const override
   {
@@ -66,6 +67,7 @@ private:
   int Repairs = 0;
   long Restarts = 0; // restarts from the bound basis after a singular refactorization (RefactorOrRestart)
   std::vector<int> InfeasibleRows;
+  std::vector<RowRef> InfeasibleBounds;
   size_t PricingCursor = 0; // partial pricing: where the next search starts
   // Incremental pricing: the violated candidates at PricedPrimal and the bounds Priced*, and per column the
   // candidates whose violation depends on it (compressed: column j's are [DependentStart[j], ...[j+1])).

@@ -107,6 +107,8 @@ public:
   virtual long Iterations() const = 0;
   // After Infeasible: the explicit rows (indices into the problem's rows) of the Farkas certificate.
   virtual const std::vector<int>& CertificateRows() const = 0;
+  // And its coordinate bounds (RowRef Lower or Upper, index: the column).
+  virtual const std::vector<RowRef>& CertificateBounds() const = 0;
 
   // The basis's tableau, for cuts: at the basis's point x, every point holding the rows has
   // x = X() + B^-1 s, where s_r >= 0 is the slack of basis row r (ActiveRow). InverseRow(j): row j of B^-1

@@ -287,6 +287,7 @@ private:
     {
       if (this->Nodes == 1)
         this->ExplainRootInfeasibility();
+      this->TraceLeafCertificate();
       return;
     }
     const double value = this->Engine->Objective() + this->Red.constant;
@@ -307,6 +308,7 @@ private:
     if (branch < 0)
     {
       this->Out.closedBound = std::min(this->Out.closedBound, value);
+      this->Out.treeRowsTraced = this->Out.treeRowsTraced && this->Out.haveIncumbent; // closed without a proof
       return;
     }
     this->Branch(branch, x[branch], value);
@@ -340,29 +342,71 @@ private:
       this->IncumbentValue, this->Heuristic);
   }
 
+  // Appends the model rows of the engine's Farkas certificate: its explicit rows' origins and, with
+  // `bounds`, the rows behind its bounds that the branching did not tighten (presolve's bounds from
+  // single-variable rows; the variables' own bounds and the artificial box have none; a branching bound
+  // needs none, its sibling covers the rest). False when it holds a cut (implied by rows it does not name)
+  // or, with `bounds`, the problem keeps no rows behind its bounds (the heuristics' sub-problems).
+  bool CertificateOrigins(std::vector<int>& origins, bool bounds) const
+  {
+    if (bounds && this->Red.lowerRow.size() != static_cast<size_t>(this->Red.n))
+      return false;
+    for (int r : this->Engine->CertificateRows())
+    {
+      if (r >= static_cast<int>(this->Red.rows.size()))
+        return false;
+      origins.push_back(this->Red.rows[r].origin);
+    }
+    if (bounds)
+      for (const RowRef& bound : this->Engine->CertificateBounds())
+      {
+        const int k = bound.index;
+        const bool lower = bound.kind == RowRef::Lower;
+        if (k >= this->Red.n ||
+          (lower ? this->CurrentLower[k] != this->SearchLower[k] : this->CurrentUpper[k] != this->SearchUpper[k]))
+          continue;
+        const int row = lower ? this->Red.lowerRow[k] : this->Red.upperRow[k];
+        if (row >= 0)
+          origins.push_back(row);
+      }
+    std::sort(origins.begin(), origins.end());
+    origins.erase(std::unique(origins.begin(), origins.end()), origins.end());
+    return true;
+  }
+
   // The model rows of the root LP's Farkas certificate. None when it holds a cut (GomoryCuts.h): a cut is
   // implied by rows the certificate does not name, so the rows it does name need not contradict each other.
+  // Its explicit rows only: presolve's bounds are not traced here (the alignment drops the attempts named,
+  // and naming those behind the bounds too dropped more of them and left the handle's quantized reference
+  // no grid).
   void ExplainRootInfeasibility()
   {
-    const std::vector<int> certificate = this->Engine->CertificateRows();
-    for (int r : certificate)
-      if (r >= static_cast<int>(this->Red.rows.size()))
-      {
-        this->Out.infeasibleWhy =
-          "no integer point satisfies the rows (the LP relaxation is feasible; with the root's cuts it is not)";
-        return;
-      }
-    std::string rows;
-    for (int r : certificate)
+    std::vector<int> origins;
+    if (!this->CertificateOrigins(origins, false))
     {
-      rows += (rows.empty() ? "" : ", ") + this->Red.rows[r].name;
-      this->Out.conflictRows.push_back(this->Red.rows[r].origin);
+      this->Out.infeasibleWhy =
+        "no integer point satisfies the rows (the LP relaxation is feasible; with the root's cuts it is not)";
+      return;
     }
-    std::sort(this->Out.conflictRows.begin(), this->Out.conflictRows.end());
-    this->Out.conflictRows.erase(
-      std::unique(this->Out.conflictRows.begin(), this->Out.conflictRows.end()), this->Out.conflictRows.end());
+    std::string rows;
+    for (int r : this->Engine->CertificateRows())
+      rows += (rows.empty() ? "" : ", ") + this->Red.rows[r].name;
+    this->Out.conflictRows = std::move(origins);
     this->Out.infeasibleWhy = "the rows " + (rows.empty() ? std::string("and bounds") : rows) +
       " cannot hold together (LP relaxation infeasible)";
+  }
+
+  // An infeasible node's certificate rows join the tree's (SearchOutcome::treeConflictRows); a cut among
+  // them leaves the tree's set untraced.
+  void TraceLeafCertificate()
+  {
+    if (!this->Out.treeRowsTraced)
+      return;
+    if (!this->CertificateOrigins(this->Out.treeConflictRows, true))
+    {
+      this->Out.treeRowsTraced = false;
+      this->Out.treeConflictRows.clear();
+    }
   }
 
   double ReducedObjective(const std::vector<double>& x) const { return qp::ReducedObjective(this->Red, x); }

@@ -133,6 +133,8 @@ Result Solve(const Model& model, const Options& options, const std::vector<long 
         ? "no integer point satisfies the rows (the LP relaxation is feasible, every branch is not)"
         : out.infeasibleWhy;
       result.conflictRows = out.conflictRows;
+      if (out.treeRowsTraced)
+        result.treeConflictRows = out.treeConflictRows;
     }
     else
     {

@@ -120,6 +120,11 @@ struct Result
   std::string message;      // for Infeasible/Unbounded: the reason; for limits: what stopped it
   // Infeasible: the rows that cannot hold together, when known (indices into the model's rows, ascending).
   std::vector<int> conflictRows;
+  // Infeasible with the LP relaxation feasible: the rows of every leaf's Farkas certificate together (with
+  // the branching they leave no integer point), when each leaf had one of explicit rows only (no cut, no
+  // point closed otherwise); empty else. Presolve's bounds are not traced: the set is a good guess at a
+  // contradiction, to be checked (ascending model rows).
+  std::vector<int> treeConflictRows;
   bool startUsed = false;   // the starting point satisfied the model and was the first incumbent
 
   bool Proven() const { return this->status == Status::Optimal || this->status == Status::Infeasible; }

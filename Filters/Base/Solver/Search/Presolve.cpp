@@ -352,8 +352,15 @@ ReducedProblem Presolve(const Model& model)
   {
     if (red.lower[k] > red.upper[k])
     {
+      // The two rows behind the bounds (a variable's own bound has none), with the equalities that merged
+      // their variables.
+      std::vector<int> rows;
+      for (int r : { lowerRow[k], upperRow[k] })
+        if (r >= 0 && std::find(rows.begin(), rows.end(), r) == rows.end())
+          rows.push_back(r);
+      std::sort(rows.begin(), rows.end());
       throw PresolveInfeasible(Message("no integer value fits ", lowerWhy[k], " (>= ", red.lower[k], ") and ", upperWhy[k],
-        " (<= ", red.upper[k], ")"));
+        " (<= ", red.upper[k], ")"), rows);
     }
   }
 
@@ -436,6 +443,8 @@ ReducedProblem Presolve(const Model& model)
       row.rhs -= row.vals[c] * red.centre[row.cols[c]];
   for (auto& p : red.pairs)
     p.offset += red.centre[p.i] - red.centre[p.j];
+  red.lowerRow = std::move(lowerRow);
+  red.upperRow = std::move(upperRow);
   return red;
 }
 

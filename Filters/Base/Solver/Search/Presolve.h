@@ -25,6 +25,7 @@ struct ReducedProblem
   std::vector<double> offsetOf;   // original variable -> offset
   std::vector<double> lower, upper;
   std::vector<bool> artificialLower, artificialUpper;
+  std::vector<int> lowerRow, upperRow; // the model row a bound comes from (-1: the variable's own bound, or none)
   std::vector<double> W, b;       // per reduced variable
   std::vector<double> centre;     // reduced variable = X' + centre (X' is what the LP sees)
   struct Pair

@@ -51,6 +51,8 @@ struct SearchOutcome
   bool touchedBox = false;         // the incumbent sits on the artificial box (after the widest box: unbounded)
   std::string infeasibleWhy;       // the root LP's contradiction, when it had one
   std::vector<int> conflictRows;   // its model rows
+  std::vector<int> treeConflictRows; // the model rows of every infeasible node's certificate (Result's)
+  bool treeRowsTraced = true;        // false once a node closed without a certificate of explicit rows
   bool seeded = false;             // the search started from the given solution
   SearchCounts counts; // over all boxes, the heuristics' included (solves: the neighbourhood searches)
   int lpColumns = 0;
