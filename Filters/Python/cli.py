@@ -78,7 +78,8 @@ def add_run_options(p, single_model=True):
                    help="world units per grid cell (the thesis's integer grid; the quad mesh's cells): 0 uses "
                         "--grid-resolution (default %g)" % d.grid_spacing)
     p.add_argument("--grid-resolution", type=int,
-                   help="grid cells along the longest side when --grid-spacing is 0 (default %d)" % d.grid_resolution)
+                   help="grid cells along the longest side when --grid-spacing is 0 (default %d; with --voxelize N, "
+                        "N)" % d.grid_resolution)
     p.add_argument("--hold-planes-apart", action="store_true",
                    help="(thesis) with --grid-spacing 0: raise --grid-resolution, when needed, to the smallest at which "
                         "every two planes of the input are a cell apart (said so), so rounding merges none of them; "
@@ -209,10 +210,13 @@ def parameters_of(args):
     else:
         max_distance, unit = d.max_distance, d.max_distance_unit
     given = lambda value, default: default if value is None else value  # noqa: E731
+    # A voxelized input is on the voxels' grid: N cells, so its planes stay a cell apart but for the jitter
+    # (a coarser default grid crowds them: bunny00 at 40 voxels has no grid point at 32 cells).
+    resolution = d.grid_resolution if not args.voxelize or args.grid_spacing is not None else args.voxelize
     return pipeline.Parameters(method=pipeline.METHODS[args.method], max_distance=max_distance,
                                max_distance_unit=unit, alpha=given(args.alpha, d.alpha), beta=given(args.beta, d.beta),
                                grid_spacing=given(args.grid_spacing, d.grid_spacing),
-                               grid_resolution=given(args.grid_resolution, d.grid_resolution),
+                               grid_resolution=given(args.grid_resolution, resolution),
                                hold_planes_apart=args.hold_planes_apart,
                                max_iterations=given(args.max_iterations, d.max_iterations),
                                angle_tolerance=args.angle_tolerance, time_limit=args.time_limit,
