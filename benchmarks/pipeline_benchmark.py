@@ -12,7 +12,8 @@ read, extract, adjacency, dummies, each alignment step's solve, the final step's
 alignment filter (model building, validation with TetGen), quad grid and layout (timed apart by the
 filter's progress events), peak resident memory. Then SCIP (pyscipopt, build/venv) solves each step's
 LP file (with its own time limit, default 20 s); the ratio is SCIP's time over ours (">": SCIP stopped at
-its limit). Last, how the total grows with the
+its limit); when both prove an optimum and they differ, both objectives follow it. Last, how the total
+grows with the
 number of corners (a power law fitted to the generated models). Not a test: it prints figures
 (BENCHMARKS.md has a run and the machine).
 
@@ -76,8 +77,8 @@ def run_one(path, models_dir, time_limit, grid_resolution):
         "corners": report["corners"], "faces": report["faces"], "pairs": report["pairs"],
         "dummies": report["dummies"], "read": t["read"], "extract": t["extract"], "adjacency": t["adjacency"],
         "dummies_s": t["dummies"], "input_layout": t["input_layout"],
-        "steps": [{k: s[k] for k in ("step", "time_s", "wall_s", "nodes", "solves", "status", "gap", "alignments")}
-                  for s in steps],
+        "steps": [{k: s[k] for k in ("step", "time_s", "wall_s", "nodes", "solves", "status", "gap", "alignments",
+                                     "objective")} for s in steps],
         "alignment_other": t["alignment"] - solve_time, "solve": solve_time,
         "quad_mesh": marks.get(0.5, end) - start, "layout": marks.get(0.9, end) - marks.get(0.5, start),
         "total": report["total_time_s"],
@@ -228,8 +229,9 @@ def main():
     print("# pipeline benchmark: %d models, solve time limit %g s (SCIP: %g s), SCIP %s" % (
         len(models), args.time_limit, args.scip_time_limit, "on" if use_scip else "off (no build/venv or --no-scip)"))
     print("# times in seconds; 'steps' lists each alignment step's wall-clock time (W/S: wall W, solver time S "
-          "added up over its conflict checks run two at a time; [n]: over n solver runs, the re-solves after "
-          "guarding collapsed corners and the checks; * not proven: a limit reached, with the gap), 'align. rest' "
+          "added up over its conflict checks run two at a time; [n, m nodes]: over n solver runs, the re-solves "
+          "after guarding collapsed corners and the checks, m branch-and-bound nodes in all; * not proven: a "
+          "limit reached, with the gap; no mark: proven), 'align. rest' "
           "is model building and validation (TetGen)")
     print("| model | corners | read | extract | input layout | adjacency | dummies | steps | final | align. rest "
           "| quad grid | layout | total | peak MB | patches in → quant. → out | SCIP/ours per step |")
@@ -263,7 +265,7 @@ def main():
             proven = s["status"] in ("optimal", "infeasible")
             both = s["time_s"] > 1.1 * s["wall_s"]  # checks side by side: the solver time too
             return fmt(s["wall_s"]) + ("/" + fmt(s["time_s"]) if both else "") + (
-                "[%d]" % s["solves"] if s["solves"] > 1 else "") + (
+                "[%d, %d nodes]" % (s["solves"], s["nodes"]) if s["solves"] > 1 else "[%d nodes]" % s["nodes"]) + (
                 "" if proven else "* (gap %.1e)" % s["gap"] if s["gap"] < float("inf") else "* (no solution)")
         ratios = []
         if use_scip:
@@ -278,7 +280,11 @@ def main():
                     ratios.append("err")
                     continue
                 ratio = r["seconds"] / max(s["time_s"], 1e-6)
-                ratios.append(("%s%.1f" % (">" if not r["proven"] else "", ratio)))
+                # Both proven: the same optimum, or the row says which step differs.
+                differs = r["proven"] and s["status"] == "optimal" and r["objective"] is not None and abs(
+                    r["objective"] - s["objective"]) > 1e-6 * max(1.0, abs(s["objective"]))
+                ratios.append(("%s%.1f" % (">" if not r["proven"] else "", ratio)) + (
+                    " (SCIP %.9g, ours %.9g)" % (r["objective"], s["objective"]) if differs else ""))
         f["name"] = name
         rows.append(f)
         print("| %s | %d | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %.0f | %d → %s → %d | %s |" % (

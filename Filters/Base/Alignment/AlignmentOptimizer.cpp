@@ -152,7 +152,7 @@ public:
     std::vector<char> enabled = in.attemptEnabled;
     // The solver names the rows of the contradiction (a cycle, presolve's two bounds, or the LP's Farkas
     // certificate): drop the attempts among them. When it names none (the LP is feasible, no integer point
-    // is), a minimal set of attempts that cannot hold together: where the tree's proof says (TreeConflict.h),
+    // is), a minimal set of attempts that cannot hold together: where the tree's proof says (CheaperChecks.h),
     // else FindMinimalConflict over them all.
     AlignmentModel lastModel = s.model;
     qp::Result last = s.result;
