@@ -34,6 +34,16 @@ struct ConflictSystem
   }
 };
 
+// A conflict of 1 to `largest` members among n items (a member may be drawn twice).
+std::vector<int> RandomConflict(std::mt19937& random, int n, int largest)
+{
+  std::vector<int> members;
+  const int size = 1 + static_cast<int>(random() % largest);
+  for (int k = 0; k < size; ++k)
+    members.push_back(static_cast<int>(random() % n));
+  return members;
+}
+
 // Each candidate in turn left out when the rest stays infeasible without it: the definition the search
 // must reproduce.
 std::vector<int> DeletionFilter(
@@ -67,13 +77,7 @@ TEST(MinimalConflict, FindsTheDeletionFiltersSetInFewerChecks)
     ConflictSystem system;
     const int conflicts = 1 + static_cast<int>(random() % 4);
     for (int c = 0; c < conflicts; ++c)
-    {
-      std::vector<int> members;
-      const int size = 1 + static_cast<int>(random() % 4);
-      for (int k = 0; k < size; ++k)
-        members.push_back(static_cast<int>(random() % n));
-      system.conflicts.push_back(members);
-    }
+      system.conflicts.push_back(RandomConflict(random, n, 4));
     // Items outside the candidates stay on or off as the background says; candidates in a shuffled order.
     std::vector<char> background(n, 0);
     std::vector<int> candidates;
@@ -164,10 +168,7 @@ TEST(MinimalConflict, ThroughARelaxationMinimalInTheFullModel)
     const int conflicts = 1 + static_cast<int>(random() % 4);
     for (int c = 0; c < conflicts; ++c)
     {
-      std::vector<int> members;
-      const int size = 1 + static_cast<int>(random() % 5);
-      for (int k = 0; k < size; ++k)
-        members.push_back(static_cast<int>(random() % n));
+      std::vector<int> members = RandomConflict(random, n, 5);
       full.conflicts.push_back(members);
       if (random() % 4 == 0)
         continue; // the relaxation lacks this one

@@ -57,15 +57,27 @@ std::vector<int> ConflictFromTree(const AlignmentModel& infeasible, const std::v
   for (int p : candidates)
     none[p] = 0;
   CheckWitnesses relaxedWitnesses; // points of the relaxation: they answer its checks, never the full ones
+  // The search asks `known` and then, without an answer, `feasible` of the same set (one thread: the
+  // relaxation's checks never run side by side): the relaxation is built once for both.
+  std::vector<char> builtFor;
+  AlignmentModel built;
+  const auto relaxation = [&](const std::vector<char>& on) -> const AlignmentModel& {
+    if (on != builtFor)
+    {
+      built = RelaxToRows(search.build(on), named);
+      builtFor = on;
+    }
+    return built;
+  };
   ConflictChecks relaxed;
   relaxed.feasible = [&](const std::vector<char>& on) {
-    const qp::Result r = search.solve(RelaxToRows(search.build(on), named));
+    const qp::Result r = search.solve(relaxation(on));
     if (r.hasSolution)
       relaxedWitnesses.Found(on, r.x);
     return r.status != qp::Status::Infeasible;
   };
   relaxed.known = [&](const std::vector<char>& on) {
-    const AlignmentModel m = RelaxToRows(search.build(on), named);
+    const AlignmentModel& m = relaxation(on);
     // A point of the full model holds the relaxation too.
     return relaxedWitnesses.Answer(m.model) || witnesses.Answer(m.model) ? std::optional<bool>(true) : std::nullopt;
   };

@@ -53,6 +53,18 @@ private:
   const FeasibleWith& Feasible;
 };
 
+// A check's answer: the one known without a solve, else the solve's (and then the checks settle).
+bool Ask(const ConflictChecks& checks, const std::vector<char>& on)
+{
+  if (checks.known)
+    if (const std::optional<bool> answer = checks.known(on))
+      return *answer;
+  const bool answer = checks.feasible(on);
+  if (checks.settled)
+    checks.settled();
+  return answer;
+}
+
 // Thrown by a replay at the first check it has no answer for: the check the search needs next.
 struct Unanswered
 {
@@ -93,14 +105,7 @@ std::vector<int> FindMinimalConflict(
   std::vector<int> conflict;
   if (!checks.sideBySide)
   {
-    const FeasibleWith one = [&](const std::vector<char>& on) {
-      if (checks.known)
-        if (const std::optional<bool> answer = checks.known(on))
-          return *answer;
-      const bool answer = checks.feasible(on);
-      settle();
-      return answer;
-    };
+    const FeasibleWith one = [&](const std::vector<char>& on) { return Ask(checks, on); };
     conflict = QuickXplain(cleared, one).Run(false, reversed.data(), reversed.size());
   }
   else
@@ -201,11 +206,7 @@ std::vector<int> FindMinimalConflictThrough(const std::vector<char>& background,
   std::vector<char> on = cleared;
   for (int p : suspects)
     on[p] = 1;
-  const std::optional<bool> known = relaxed.known ? relaxed.known(on) : std::nullopt;
-  const bool allFeasible = known ? *known : relaxed.feasible(on);
-  if (!known && relaxed.settled)
-    relaxed.settled();
-  if (allFeasible)
+  if (Ask(relaxed, on))
     return {};
   std::vector<int> conflict = FindMinimalConflict(background, suspects, relaxed);
   // Infeasible in the relaxation, so in the full model; each member the full model does without goes.
@@ -214,14 +215,7 @@ std::vector<int> FindMinimalConflictThrough(const std::vector<char>& background,
     std::vector<char> without = cleared;
     for (size_t j = 0; j < conflict.size(); ++j)
       without[conflict[j]] = j != i ? 1 : 0;
-    std::optional<bool> answer = checks.known ? checks.known(without) : std::nullopt;
-    if (!answer)
-    {
-      answer = checks.feasible(without);
-      if (checks.settled)
-        checks.settled();
-    }
-    if (*answer)
+    if (Ask(checks, without))
       ++i; // needed
     else
       conflict.erase(conflict.begin() + static_cast<std::ptrdiff_t>(i));
