@@ -143,12 +143,16 @@ constexpr const char* InvertedHexahedra = "InvertedHexahedra"; // int (field): s
 constexpr const char* HarmonicMinScaledJacobian = "HarmonicMinScaledJacobian"; // double (field): before untangling
 constexpr const char* HarmonicMeanScaledJacobian = "HarmonicMeanScaledJacobian"; // double (field)
 constexpr const char* HarmonicInvertedHexahedra = "HarmonicInvertedHexahedra"; // int (field)
+constexpr const char* UntangledMinScaledJacobian = "UntangledMinScaledJacobian"; // double (field): before the worst are improved
+constexpr const char* UntangledMeanScaledJacobian = "UntangledMeanScaledJacobian"; // double (field)
 constexpr const char* PaddingHexahedra = "PaddingHexahedra";   // int (field)
 constexpr const char* SlidingPoints = "SlidingPoints";         // int (field): boundary points that slid (not at feature corners)
 constexpr const char* UntangleRounds = "UntangleRounds";       // int (field): foldover-free rounds run
 constexpr const char* RelaxRounds = "RelaxRounds";             // int (field): rounds evening out the boundary quads
 constexpr const char* RelaxLeastCornerBefore = "RelaxLeastCornerBefore"; // double (field): their smallest corner det J
 constexpr const char* RelaxLeastCornerAfter = "RelaxLeastCornerAfter";   // double (field): the same after
+constexpr const char* ImproveSweeps = "ImproveSweeps";         // int (field): sweeps improving the worst hexahedra
+constexpr const char* ImproveMoves = "ImproveMoves";           // int (field): their points' moves kept
 constexpr const char* ModelVolume = "ModelVolume";             // double (field): the model's enclosed volume
 constexpr const char* HexMeshVolume = "HexMeshVolume";         // double (field): the hex mesh's
 

@@ -29,6 +29,7 @@ vtkStandardNewMacro(vtkHexTransfer);
 vtkHexTransfer::vtkHexTransfer()
   : UntangleRounds(polycube::kDefaultUntangleRounds)
   , RelaxRounds(polycube::kDefaultRelaxRounds)
+  , ImproveSweeps(polycube::kDefaultImproveSweeps)
 {
   this->SetNumberOfInputPorts(3);
   this->SetNumberOfOutputPorts(1);
@@ -36,6 +37,7 @@ vtkHexTransfer::vtkHexTransfer()
 
 polycubeDefineRangeMacro(vtkHexTransfer, UntangleRounds, polycube::HexOnModelRange::untangleRounds);
 polycubeDefineRangeMacro(vtkHexTransfer, RelaxRounds, polycube::HexOnModelRange::relaxRounds);
+polycubeDefineRangeMacro(vtkHexTransfer, ImproveSweeps, polycube::HexOnModelRange::improveSweeps);
 
 void vtkHexTransfer::PrintSelf(ostream& os, vtkIndent indent)
 {
@@ -44,6 +46,7 @@ void vtkHexTransfer::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SlideBoundary: " << this->SlideBoundary << "\n";
   os << indent << "UntangleRounds: " << this->UntangleRounds << "\n";
   os << indent << "RelaxRounds: " << this->RelaxRounds << "\n";
+  os << indent << "ImproveSweeps: " << this->ImproveSweeps << "\n";
 }
 
 std::string vtkHexTransfer::FailurePrefix(bool badInput) const
@@ -106,6 +109,7 @@ void vtkHexTransfer::Execute(vtkInformationVector** inputVector, vtkInformationV
                                "surface (PolycubeExtract's second output)");
   polycube::CheckParameter("UntangleRounds", this->UntangleRounds, polycube::HexOnModelRange::untangleRounds);
   polycube::CheckParameter("RelaxRounds", this->RelaxRounds, polycube::HexOnModelRange::relaxRounds);
+  polycube::CheckParameter("ImproveSweeps", this->ImproveSweeps, polycube::HexOnModelRange::improveSweeps);
   const char* hexWhat = "the hex mesh (input 0, HexGrid's first output)";
   const polycube::HexahedralMesh polycubeSpace = ReadHexahedra(hexData, hexWhat);
   const std::vector<int> pointFace =
@@ -145,6 +149,7 @@ void vtkHexTransfer::Execute(vtkInformationVector** inputVector, vtkInformationV
   options.slideBoundary = this->SlideBoundary;
   options.untangleRounds = this->UntangleRounds;
   options.relaxRounds = this->RelaxRounds;
+  options.improveSweeps = this->ImproveSweeps;
   // Progress: the boundary's rounds, then the untangling's, in [0.2, 0.9].
   const polycube::HexOnModel result = polycube::CarryHexMeshToModel(polycubeSpace, onModel, inputs.model, options,
     [this](double fraction, const std::string& text) { this->ReportProgress(0.2 + 0.7 * fraction, text); });
@@ -186,12 +191,16 @@ void vtkHexTransfer::Execute(vtkInformationVector** inputVector, vtkInformationV
   PolycubeVTK::AddFieldDouble(fd, A::HarmonicMinScaledJacobian, result.harmonic.minimum);
   PolycubeVTK::AddFieldDouble(fd, A::HarmonicMeanScaledJacobian, result.harmonic.mean);
   PolycubeVTK::AddFieldInts(fd, A::HarmonicInvertedHexahedra, { result.harmonic.inverted });
+  PolycubeVTK::AddFieldDouble(fd, A::UntangledMinScaledJacobian, result.untangled.minimum);
+  PolycubeVTK::AddFieldDouble(fd, A::UntangledMeanScaledJacobian, result.untangled.mean);
   PolycubeVTK::AddFieldInts(fd, A::PaddingHexahedra, { result.paddingHexahedra });
   PolycubeVTK::AddFieldInts(fd, A::SlidingPoints, { result.slidingPoints });
   PolycubeVTK::AddFieldInts(fd, A::UntangleRounds, { result.untangleRounds });
   PolycubeVTK::AddFieldInts(fd, A::RelaxRounds, { result.relaxRounds });
   PolycubeVTK::AddFieldDouble(fd, A::RelaxLeastCornerBefore, result.relaxLeastBefore);
   PolycubeVTK::AddFieldDouble(fd, A::RelaxLeastCornerAfter, result.relaxLeastAfter);
+  PolycubeVTK::AddFieldInts(fd, A::ImproveSweeps, { result.improveSweeps });
+  PolycubeVTK::AddFieldInts(fd, A::ImproveMoves, { result.improveMoves });
   PolycubeVTK::AddFieldDouble(fd, A::ModelVolume, result.modelVolume);
   PolycubeVTK::AddFieldDouble(fd, A::HexMeshVolume, result.hexVolume);
   PolycubeVTK::AddFieldInts(fd, A::ModelUnlocatedPoints, { placed.unlocated });

@@ -9,16 +9,17 @@
  * land at the same places); with Padding, a layer of hexahedra is added between the boundary and the rest
  * (each of its hexahedra has one face on the surface); with SlideBoundary the boundary quads are evened out on
  * the model (RelaxRounds); the inner points are solved for in the model (harmonic,
- * then untangled and shaped by the foldover-free energy against their polycube shapes:
+ * then untangled and shaped by the foldover-free energy against their polycube shapes), then the points of the
+ * poorest hexahedra are moved one at a time where the worst around them is better (ImproveSweeps;
  * polycube::CarryHexMeshToModel). A hexahedron that stays inverted is an error naming it.
  *
  * Output port 0: vtkUnstructuredGrid of VTK_HEXAHEDRON cells on the model; cell data BlockId, BlockColor (the
  * polycube's blocks; a padding hexahedron takes the block of the hexahedron it covers), ScaledJacobian,
  * PaddingLayer; field data the input's (NumberOfBlocks, ...) with NumberOfHexahedra recounted,
  * MinScaledJacobian, MeanScaledJacobian, InvertedHexahedra (0), the same three after the harmonic extension
- * (Harmonic...), PaddingHexahedra, SlidingPoints, UntangleRounds, RelaxRounds, RelaxLeastCornerBefore and
- * RelaxLeastCornerAfter (the boundary quads' smallest corner det J, relative to its target, before and after
- * they are evened out), ModelVolume, HexMeshVolume, ModelUnlocatedPoints and ModelLocationDistance.
+ * (Harmonic...) and after the untangling (Untangled...), PaddingHexahedra, SlidingPoints, UntangleRounds,
+ * RelaxRounds, RelaxLeastCornerBefore and RelaxLeastCornerAfter (the boundary quads' smallest corner det J,
+ * relative to its target, before and after they are evened out), ImproveSweeps, ImproveMoves, ModelVolume, HexMeshVolume, ModelUnlocatedPoints and ModelLocationDistance.
  */
 #ifndef vtkHexTransfer_h
 #define vtkHexTransfer_h
@@ -77,6 +78,17 @@ public:
   static double GetRelaxRoundsMaxValue();
   ///@}
 
+  ///@{
+  /// Sweeps at most of improving the worst hexahedra after the untangling: each point of a hexahedron whose
+  /// scaled Jacobian is below 0.5 moves (inside, on the model's surface, or along the feature it follows)
+  /// where the smallest scaled Jacobian around it is larger, never smaller (polycube::ImproveWorstHexahedra).
+  /// 0 skips it. Default 20.
+  vtkSetMacro(ImproveSweeps, int);
+  vtkGetMacro(ImproveSweeps, int);
+  static double GetImproveSweepsMinValue();
+  static double GetImproveSweepsMaxValue();
+  ///@}
+
 protected:
   vtkHexTransfer();
   ~vtkHexTransfer() override = default;
@@ -90,6 +102,7 @@ protected:
   bool SlideBoundary = true;
   int UntangleRounds;
   int RelaxRounds;
+  int ImproveSweeps;
 
 private:
   vtkHexTransfer(const vtkHexTransfer&) = delete;

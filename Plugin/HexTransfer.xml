@@ -66,6 +66,12 @@
           inside is solved for (where the surface map is distorted they arrive as slivers or folded); 0 skips
           it.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="ImproveSweeps" command="SetImproveSweeps" number_of_elements="1" default_values="20">
+        <IntRangeDomain name="range" min="0" max="10000"/>
+        <Documentation>Sweeps at most of improving the worst hexahedra after the untangling: each point of a
+          hexahedron whose scaled Jacobian is below 0.5 moves (inside, on the model's surface, or along the feature
+          it follows) where the worst scaled Jacobian around it is larger, never smaller; 0 skips it.</Documentation>
+      </IntVectorProperty>
       <OutputPort name="Hex Mesh on Model" index="0"/>
       <Hints>
         <ShowInMenu category="Polycube Layout"/>

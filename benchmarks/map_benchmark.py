@@ -4,8 +4,9 @@
 chain, the layout carried onto the mesh) in a child process of its own: triangles, charts, corners, repairs,
 valid or the error, flipped triangles, distortion, layout patches on the mesh, time, peak memory. Then the
 share of valid maps per group. With --hex, the hex mesh of each mapped mesh too (vtkHexTransfer, as the
-command line makes it): hexahedra, blocks, scaled Jacobian worst and mean, inverted, its time, or its error;
-and per group the share of meshes with a hex mesh. Not a test: it prints figures (BENCHMARKS.md has a run and
+command line makes it): hexahedra, blocks, scaled Jacobian worst and mean after the untangling and at the
+end (the worst improved), inverted, its time, or its error; and per group the share of meshes with a hex
+mesh. Not a test: it prints figures (BENCHMARKS.md has a run and
 the machine).
 
     ./benchmarks/map_benchmark.py [--timeout 300] [--only NAME[,NAME...]] [--json FILE]
@@ -76,6 +77,9 @@ def run_one(path, fidelity, compactness, hex_resolution):
                               "mean": report["original_hex_mean_scaled_jacobian"],
                               "inverted": report["original_hex_inverted"], "error": hexes["error"],
                               "time_s": hexes["time_s"]}
+            if hexes["error"] is None:  # before the worst were improved
+                figures["hex"]["untangled"] = [hexes["improve_worst"]["min_scaled_jacobian_before"],
+                                               hexes["improve_worst"]["mean_scaled_jacobian_before"]]
     except pipeline.PipelineError as e:
         figures.update({"valid": False, "error": str(e)})
     figures["total_s"] = time.perf_counter() - start
@@ -108,10 +112,11 @@ def main():
         if unknown:
             p.error("--only: no benchmark mesh is called %s (the names are polycube-eval's and CGAL's file names, "
                     "e.g. airplane1.stl or airplane1)" % ", ".join(unknown))
-    hex_header = " hexahedra | blocks | SJ min / mean | inverted | hex (s) |" if args.hex else ""
+    hex_header = " hexahedra | blocks | untangled SJ min / mean | SJ min / mean | inverted | hex (s) |" \
+        if args.hex else ""
     print("| group | mesh | triangles | charts | corners | repairs | flipped | area mean/max | angle mean/max | "
           "patches on mesh |%s time (s) | peak MB | result |" % hex_header)
-    print("|---|---|---|---|---|---|---|---|---|---|%s---|---|---|" % ("---|" * 5 if args.hex else ""))
+    print("|---|---|---|---|---|---|---|---|---|---|%s---|---|---|" % ("---|" * 6 if args.hex else ""))
     for group, name, path, genus in meshes():
         if only and name not in only and os.path.splitext(name)[0] not in only:
             continue
@@ -132,8 +137,9 @@ def main():
             h = f.get("hex") or {}
             if h.get("error"):
                 result += "; hex: " + h["error"].split("model: ")[-1][:90].replace("|", "/")
-            hex_cells = " %s | %s | %s | %s | %s |" % (
+            hex_cells = " %s | %s | %s | %s | %s | %s |" % (
                 h.get("cells") or "-", h.get("blocks") or "-",
+                "%.3f / %.3f" % tuple(h["untangled"]) if h.get("untangled") else "-",
                 "%.3f / %.3f" % (h["min"], h["mean"]) if h.get("min") is not None else "-",
                 "-" if h.get("inverted") is None else h["inverted"],
                 "%.1f" % h["time_s"] if "time_s" in h else "-")

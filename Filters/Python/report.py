@@ -169,6 +169,11 @@ def original_hex_report(hexes, seconds, error=None):
                              "boundary_relax": {"rounds": value(names.RelaxRounds),
                                                 "least_corner_before": value(names.RelaxLeastCornerBefore),
                                                 "least_corner_after": value(names.RelaxLeastCornerAfter)},
+                             "improve_worst": {"sweeps": value(names.ImproveSweeps),
+                                               "moves": value(names.ImproveMoves),
+                                               "min_scaled_jacobian_before": value(names.UntangledMinScaledJacobian),
+                                               "mean_scaled_jacobian_before":
+                                                   value(names.UntangledMeanScaledJacobian)},
                              "harmonic": {"min_scaled_jacobian": value(names.HarmonicMinScaledJacobian),
                                           "mean_scaled_jacobian": value(names.HarmonicMeanScaledJacobian),
                                           "inverted": value(names.HarmonicInvertedHexahedra)},
@@ -180,10 +185,12 @@ def original_hex_summary(report):
     """The hex mesh on the model in one line (the command line prints it)."""
     h = report["original_hex"]
     return ("hex on the original: %d hexahedra (%d padding), %d blocks; scaled Jacobian min %.3f, mean %.3f, %d "
-            "inverted (after the harmonic extension: min %.3f, %d inverted); volume %.4g of the model's %.4g (%.3f s)"
+            "inverted (after the harmonic extension: min %.3f, %d inverted; untangled: min %.3f, mean %.3f); volume "
+            "%.4g of the model's %.4g (%.3f s)"
             % (report["original_hex_cells"], h["padding_hexahedra"], report["original_hex_blocks"],
                report["original_hex_min_scaled_jacobian"], report["original_hex_mean_scaled_jacobian"],
                report["original_hex_inverted"], h["harmonic"]["min_scaled_jacobian"], h["harmonic"]["inverted"],
+               h["improve_worst"]["min_scaled_jacobian_before"], h["improve_worst"]["mean_scaled_jacobian_before"],
                h["hex_volume"], h["model_volume"], h["time_s"]))
 
 
@@ -325,13 +332,16 @@ def _original_hex_markdown(report):
         return ["", "No hex mesh of the model: %s" % hexes["error"]]
     return ["", "Hex mesh of the model (`hexmesh_on_original.vtu`, `hexmesh_on_original.mesh`): %d hexahedra (%d in "
             "the padding layer), %d blocks; scaled Jacobian min %.3f, mean %.3f, %d inverted (after the harmonic "
-            "extension, before untangling: min %.3f, mean %.3f, %d inverted; %d rounds, %d boundary points slid); "
-            "volume %.6g, the model's %.6g." % (
+            "extension, before untangling: min %.3f, mean %.3f, %d inverted; %d rounds, %d boundary points slid; "
+            "untangled, before the worst were improved: min %.3f, mean %.3f, then %d sweeps, %d moves); volume "
+            "%.6g, the model's %.6g." % (
                 report["original_hex_cells"], hexes["padding_hexahedra"], report["original_hex_blocks"],
                 report["original_hex_min_scaled_jacobian"], report["original_hex_mean_scaled_jacobian"],
                 report["original_hex_inverted"], hexes["harmonic"]["min_scaled_jacobian"],
                 hexes["harmonic"]["mean_scaled_jacobian"], hexes["harmonic"]["inverted"], hexes["untangle_rounds"],
-                hexes["sliding_points"], hexes["hex_volume"], hexes["model_volume"])]
+                hexes["sliding_points"], hexes["improve_worst"]["min_scaled_jacobian_before"],
+                hexes["improve_worst"]["mean_scaled_jacobian_before"], hexes["improve_worst"]["sweeps"],
+                hexes["improve_worst"]["moves"], hexes["hex_volume"], hexes["model_volume"])]
 
 
 def _hex_markdown(report):

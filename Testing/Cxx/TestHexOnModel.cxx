@@ -2,15 +2,19 @@
 // hexahedron a box), a smoothly warped box (every element positive, blocks kept), a box carried onto a sphere
 // (the case padding exists for: without it the corner hexahedra cannot unfold), volumes, errors.
 #include "Common/Error.h"
+#include "Common/FoldoverEnergy.h"
 #include "Volume/BoundaryRelax.h"
 #include "Volume/HexMeshOnModel.h"
 #include "Volume/HexPadding.h"
 #include "Volume/HexQuality.h"
+#include "Volume/HexUntangle.h"
 #include "Volume/ModelSurface.h"
+#include "Volume/WorstHexahedra.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <set>
 
 using namespace polycube;
@@ -91,6 +95,89 @@ TEST(HexPadding, OneLayerOneBoundaryFaceEach)
   const HexQuality quality = MeasureHexQuality(padded.mesh);
   EXPECT_EQ(quality.inverted, 0);
   EXPECT_EQ(padded.mesh.references.size(), padded.mesh.hexahedra.size());
+}
+
+// The graph Laplacian of a regular grid keeps affine functions: an affinely moved boundary puts every inner
+// point where the same map does, to the solver's tolerance (conjugate gradients, not a factorization).
+TEST(HexOnModel, HarmonicExtensionOfAnAffineBoundaryIsAffine)
+{
+  const HexahedralMesh box = BoxHexMesh(9, 7, 8);
+  auto affine = [](const Vec3& p) {
+    return Vec3{ 2.0 * p[0] + 0.5 * p[1] - 3.0, -0.25 * p[0] + 1.5 * p[1] + 0.75 * p[2], 0.5 * p[2] + 0.1 * p[0] + 7.0 };
+  };
+  std::vector<char> movable(box.points.size(), 0);
+  std::vector<Vec3> model = box.points; // inner points start where the polycube has them
+  for (size_t p = 0; p < box.points.size(); ++p)
+  {
+    const Vec3& q = box.points[p];
+    movable[p] = q[0] > 0 && q[0] < 9 && q[1] > 0 && q[1] < 7 && q[2] > 0 && q[2] < 8;
+    if (!movable[p])
+      model[p] = affine(q);
+  }
+  HarmonicHexExtension(box, movable, model);
+  for (size_t p = 0; p < box.points.size(); ++p)
+    EXPECT_LT(Norm(model[p] - affine(box.points[p])), 1e-9) << "point " << p;
+}
+
+TEST(FoldoverEnergy, CubeRootWithinAFewUnitsOfTheLibrary)
+{
+  for (double x = 1e-99; x < 1e99; x *= 1.0371)
+    EXPECT_NEAR(CubeRoot(x) / std::cbrt(x), 1.0, 4 * std::numeric_limits<double>::epsilon()) << x;
+  for (double x : { 0.0, 1e-300, 1e300, -8.0 })
+    EXPECT_EQ(CubeRoot(x), std::cbrt(x)) << x;
+}
+
+// Two inner points of a box pushed towards one another and a point of its top face slid towards a corner:
+// the pattern search lifts every poor hexahedron above kImproveBelow, moves nothing fixed, keeps the face
+// point on the face (walking on it), never lowers the worst, shortens no edge below half its length, and
+// gives the same points twice.
+TEST(WorstHexahedra, PoorHexahedraImproveAndNothingFalls)
+{
+  const HexahedralMesh box = BoxHexMesh(4, 4, 4);
+  auto id = [](int i, int j, int k) { return i + 5 * (j + 5 * k); };
+  std::vector<Vec3> start = box.points;
+  start[id(1, 1, 1)] = { 1.32, 1.32, 1.32 };
+  start[id(2, 1, 1)] = { 2.0, 1.1, 1.15 };
+  start[id(2, 2, 4)] = { 2.4, 2.4, 4.0 };
+  std::vector<char> movable(box.points.size(), 0);
+  for (int k = 1; k < 4; ++k)
+    for (int j = 1; j < 4; ++j)
+      for (int i = 1; i < 4; ++i)
+        movable[id(i, j, k)] = 1;
+  const ModelSurface surface(BoundarySurface(box, box.points));
+  const std::vector<int> sliding{ id(2, 2, 4) };
+  const HexQuality before = MeasureHexQuality(HexahedralMesh{ start, box.hexahedra, {} });
+  ASSERT_GT(before.minimum, 0.0);
+  ASSERT_LT(before.minimum, 0.3);
+  std::vector<Vec3> at = start;
+  int sweepsReported = 0;
+  const WorstImproveResult result = ImproveWorstHexahedra(box, movable, at, 20, &surface, sliding, {},
+    [&](int sweep, double worst) {
+      EXPECT_EQ(sweep, ++sweepsReported);
+      EXPECT_GE(worst, before.minimum);
+    });
+  const HexQuality after = MeasureHexQuality(HexahedralMesh{ at, box.hexahedra, {} });
+  EXPECT_EQ(result.before, before.minimum);
+  EXPECT_EQ(result.after, after.minimum);
+  EXPECT_GE(after.minimum, kImproveBelow) << "the worst was " << before.minimum;
+  EXPECT_GT(after.mean, before.mean);
+  EXPECT_GT(result.moves, 0);
+  EXPECT_EQ(result.sweeps, sweepsReported + 1);
+  for (size_t p = 0; p < at.size(); ++p)
+    if (!movable[p] && static_cast<int>(p) != sliding[0])
+      EXPECT_EQ(at[p], start[p]) << "fixed point " << p << " moved";
+  for (const auto& hex : box.hexahedra) // the scaled Jacobian does not see lengths: the search keeps them
+    for (int c = 0; c < 8; ++c)
+      for (int n : kHexCornerNeighbours[c])
+        EXPECT_GE(Norm(at[hex[n]] - at[hex[c]]), 0.5 * Norm(start[hex[n]] - start[hex[c]]));
+  EXPECT_NEAR(at[sliding[0]][2], 4.0, 1e-12) << "the face point left the top face";
+  EXPECT_LT(Norm(at[sliding[0]] - Vec3{ 2, 2, 4 }), Norm(start[sliding[0]] - Vec3{ 2, 2, 4 }));
+  std::vector<Vec3> again = start;
+  ImproveWorstHexahedra(box, movable, again, 20, &surface, sliding);
+  EXPECT_EQ(again, at);
+  std::vector<Vec3> skipped = start;
+  EXPECT_EQ(ImproveWorstHexahedra(box, movable, skipped, 0).sweeps, 0);
+  EXPECT_EQ(skipped, start);
 }
 
 TEST(HexOnModel, BoxMappedToItselfWithoutPaddingIsUnchanged)
@@ -473,6 +560,7 @@ TEST(HexOnModel, AnInvertedHexahedronIsNamedWithWhereItLies)
   HexOnModelOptions options;
   options.slideBoundary = false;
   options.untangleRounds = 0;
+  options.improveSweeps = 0;
   try
   {
     CarryHexMeshToModel(box, at, BoundarySurface(box, box.points), options);
@@ -481,8 +569,8 @@ TEST(HexOnModel, AnInvertedHexahedronIsNamedWithWhereItLies)
   catch (const InputError& e)
   {
     const std::string text = e.what();
-    EXPECT_EQ(text.rfind("4 of 160 hexahedra stay inverted in the model after 0 rounds of untangling (4 of them with "
-                "a face on the model's surface); the worst, hexahedron ", 0), 0u) << text;
+    EXPECT_EQ(text.rfind("4 of 160 hexahedra stay inverted in the model after 0 rounds of untangling and 0 sweeps "
+                "improving the worst (4 of them with a face on the model's surface); the worst, hexahedron ", 0), 0u) << text;
     EXPECT_NE(text.find("has scaled Jacobian -"), std::string::npos) << text;
   }
 }

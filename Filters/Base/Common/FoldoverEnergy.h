@@ -7,6 +7,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <vector>
 
 namespace polycube
@@ -26,6 +28,26 @@ struct FoldoverTerm
   double energy;
 };
 
+// The cube root by three Halley steps from the exponent divided by three (within 4 units in the last place of
+// std::cbrt, twice as fast: the hex untangling spent a sixth of its time in std::cbrt; BENCHMARKS.md);
+// std::cbrt outside [1e-100, 1e100], where the steps' cubes would leave the doubles.
+inline double CubeRoot(double x)
+{
+  if (!(x >= 1e-100 && x <= 1e100))
+    return std::cbrt(x);
+  std::uint64_t bits;
+  std::memcpy(&bits, &x, sizeof bits);
+  bits = bits / 3 + 0x2A9F7893782DA1CEull;
+  double y;
+  std::memcpy(&y, &bits, sizeof y);
+  for (int step = 0; step < 3; ++step)
+  {
+    const double cube = y * y * y;
+    y *= (cube + 2.0 * x) / (2.0 * cube + x);
+  }
+  return y;
+}
+
 template <int Dimension>
 FoldoverTerm FoldoverEnergy(double frob, double det, double eps, double weight)
 {
@@ -34,7 +56,7 @@ FoldoverTerm FoldoverEnergy(double frob, double det, double eps, double weight)
   const double root = std::sqrt(eps * eps + det * det);
   t.chi = 0.5 * (det + root);
   t.chiPrime = 0.5 * (1.0 + det / root);
-  t.shapeScale = Dimension == 2 ? t.chi : std::cbrt(t.chi * t.chi);
+  t.shapeScale = Dimension == 2 ? t.chi : CubeRoot(t.chi * t.chi);
   t.shape = frob / t.shapeScale;
   t.area = (det * det + 1.0) / t.chi;
   t.energy = weight * ((1.0 - kFoldoverAreaWeight) * t.shape + kFoldoverAreaWeight * t.area);

@@ -5,6 +5,7 @@
 #include "Volume/HexPadding.h"
 #include "Volume/HexUntangle.h"
 #include "Volume/ModelSurface.h"
+#include "Volume/WorstHexahedra.h"
 
 #include <algorithm>
 #include <cmath>
@@ -26,6 +27,7 @@ namespace
 {
 constexpr double kFollowCosine = 0.7071; // a polycube edge and a model feature agree within 45 degrees
 constexpr double kRelaxProgressShare = 0.2;    // of the progress, for evening out the boundary
+constexpr double kImproveProgressShare = 0.1;  // for improving the worst hexahedra
 constexpr double kShortestFeatureInSides = 2.0; // the shortest feature curve, in mean boundary quad sides
 
 // Per point: whether it follows the model's sharp feature there, and whether it stays (follows it at a
@@ -127,6 +129,7 @@ HexOnModel CarryHexMeshToModel(const HexahedralMesh& polycubeSpace, const std::v
       boundaryOnModel.size(), " places on the model"));
   CheckParameter("UntangleRounds", options.untangleRounds, HexOnModelRange::untangleRounds);
   CheckParameter("RelaxRounds", options.relaxRounds, HexOnModelRange::relaxRounds);
+  CheckParameter("ImproveSweeps", options.improveSweeps, HexOnModelRange::improveSweeps);
   // The polycube's own hex mesh must be positive (the padding layer is built from it).
   const HexQuality given = MeasureHexQuality(polycubeSpace);
   if (given.inverted > 0)
@@ -196,9 +199,11 @@ HexOnModel CarryHexMeshToModel(const HexahedralMesh& polycubeSpace, const std::v
     followsFeature = std::move(roles.follows);
   }
   // Progress: the boundary's rounds in the first part of [0, 1] (they cost a fraction of a volume round each),
-  // the untangling's in the rest.
+  // the improvement's sweeps in the last, the untangling's in between.
   const bool relax = surface && options.relaxRounds > 0;
   const double relaxShare = relax ? kRelaxProgressShare : 0.0;
+  const double improveShare = options.improveSweeps > 0 ? kImproveProgressShare : 0.0;
+  const double untangleShare = 1.0 - relaxShare - improveShare;
   if (relax)
   {
     const int rounds = options.relaxRounds;
@@ -230,10 +235,23 @@ HexOnModel CarryHexMeshToModel(const HexahedralMesh& polycubeSpace, const std::v
   const UntangleResult untangled = UntangleHexMesh(reference, movable, scale, result.mesh.points, rounds,
     surface.get(), sliding, followsFeature, [&](int round, double least) {
       if (progress)
-        progress(relaxShare + (1.0 - relaxShare) * round / std::max(1, rounds), Message("untangling: round ", round,
+        progress(relaxShare + untangleShare * round / std::max(1, rounds), Message("untangling: round ", round,
           " of at most ", rounds, ", smallest corner det J ", least, least > 0 ? " (nothing folded: shaping)" : " (folded)"));
     });
   result.untangleRounds = untangled.rounds;
+  result.untangled = MeasureHexQuality(result.mesh);
+  if (options.improveSweeps > 0)
+  {
+    const int sweeps = options.improveSweeps;
+    const WorstImproveResult improved = ImproveWorstHexahedra(reference, movable, result.mesh.points, sweeps,
+      surface.get(), sliding, followsFeature, [&](int sweep, double worst) {
+        if (progress)
+          progress(1.0 - improveShare + improveShare * sweep / sweeps, Message("improving the worst hexahedra: "
+            "sweep ", sweep, " of at most ", sweeps, ", worst scaled Jacobian ", worst));
+      });
+    result.improveSweeps = improved.sweeps;
+    result.improveMoves = improved.moves;
+  }
   result.quality = MeasureHexQuality(result.mesh);
   if (result.quality.inverted > 0)
   {
@@ -249,7 +267,8 @@ HexOnModel CarryHexMeshToModel(const HexahedralMesh& polycubeSpace, const std::v
     for (size_t h = 0; h < onSurface.size(); ++h)
       invertedOnSurface += onSurface[h] && !(result.quality.scaledJacobian[h] > 0);
     throw InputError(Message(result.quality.inverted, " of ", result.mesh.hexahedra.size(),
-      " hexahedra stay inverted in the model after ", result.untangleRounds, " rounds of untangling (",
+      " hexahedra stay inverted in the model after ", result.untangleRounds, " rounds of untangling and ",
+      result.improveSweeps, " sweeps improving the worst (",
       invertedOnSurface, " of them with a face on the model's surface); the worst, "
       "hexahedron ", worst, result.mesh.references.empty() ? "" : Message(" (block ",
       result.mesh.references[worst] - 1, ")"), " near (", at[0], ", ", at[1], ", ", at[2], "), has scaled Jacobian ",

@@ -7,7 +7,7 @@
 #include "Volume/SurfaceSliding.h"
 
 #include <Eigen/Dense>
-#include <Eigen/SparseCholesky>
+#include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCore>
 
 #include <algorithm>
@@ -27,6 +27,8 @@ constexpr int kLbfgsIterations = 60;
 // stopped at 100 rounds with 0.21; BENCHMARKS.md).
 constexpr int kShapingIterations = 20;
 constexpr size_t kCornersPerJob = 4096;
+// The harmonic extension's relative residual: its points a rounding of the model's size from the exact solve's.
+constexpr double kHarmonicTolerance = 1e-12;
 // Still folded and no better than its best for this many rounds: given up. Half the default rounds: the worst
 // corner falls slowly and not steadily (polycube-eval's buste, its boundary evened out first: a stop after 20
 // rounds without a better worst left 150 hexahedra inverted at round 54; without the stop 25 at round 100;
@@ -183,10 +185,15 @@ void HarmonicHexExtension(const HexahedralMesh& topology, const std::vector<char
       edge(hex[a], hex[b]);
   Eigen::SparseMatrix<double> laplacian(n, n);
   laplacian.setFromTriplets(entries.begin(), entries.end());
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(laplacian);
-  if (solver.info() != Eigen::Success)
-    throw InputError("the hex mesh's harmonic extension could not be factored (an inner part without boundary?)");
+  // Conjugate gradients, not a factorization: the Cholesky factor of a 3D grid's Laplacian fills in (a box of
+  // 34^3 points: 13.9 s factored, 0.29 s here, the points 1e-8 apart; BENCHMARKS.md).
+  Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper> solver;
+  solver.setTolerance(kHarmonicTolerance);
+  solver.compute(laplacian);
   const Eigen::MatrixXd x = solver.solve(rhs);
+  if (solver.info() != Eigen::Success)
+    throw InputError(Message("the hex mesh's harmonic extension did not converge (residual ", solver.error(),
+      " after ", solver.iterations(), " iterations; an inner part without boundary?)"));
   for (size_t p = 0; p < model.size(); ++p)
     if (unknown[p] >= 0)
       model[p] = { x(unknown[p], 0), x(unknown[p], 1), x(unknown[p], 2) };

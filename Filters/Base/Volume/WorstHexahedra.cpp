@@ -1,0 +1,337 @@
+#include "Volume/WorstHexahedra.h"
+
+#include "Volume/HexQuality.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <utility>
+
+namespace polycube
+{
+
+namespace
+{
+constexpr double kFirstStep = 0.25;  // of the point's shortest edge: a quarter, as a sliding point's reach
+constexpr int kHalvings = 6;         // the last step a 256th of the shortest edge
+constexpr int kMovesPerStep = 8;     // moves kept at one step before it is halved
+// No edge shorter than this share of its length after the untangling: the scaled Jacobian does not see an
+// edge's length, and sweep after sweep of a quarter of the shortest edge drew two points onto one another (an
+// edge of 1e-16, Verdict's 1e30, on the Python tests' model).
+constexpr double kShortestEdgeShare = 0.5;
+constexpr double kShortfallGain = 0.01; // a sweep that takes less of the poor hexahedra's shortfall
+constexpr double kWorstGain = 1e-3;     // and raises the worst by less ends it
+
+enum class Role
+{
+  Fixed,   // at a feature corner, or not moved by anything
+  Inner,   // in space
+  Surface, // on the model's surface
+  Feature  // along a sharp feature of the model
+};
+
+// Unit directions of a pattern search in a plane (t1, t2) or in space: ahead and back along each, and the
+// diagonals between them.
+std::vector<Vec3> PlaneDirections(const Vec3& t1, const Vec3& t2)
+{
+  const double d = 1.0 / std::sqrt(2.0);
+  return { t1, -1.0 * t1, t2, -1.0 * t2, d * (t1 + t2), d * (t1 - t2), d * (t2 - t1), -d * (t1 + t2) };
+}
+
+std::vector<Vec3> SpaceDirections()
+{
+  std::vector<Vec3> directions;
+  for (int a = 0; a < 3; ++a)
+    for (double sign : { 1.0, -1.0 })
+    {
+      Vec3 e{ 0, 0, 0 };
+      e[a] = sign;
+      directions.push_back(e);
+    }
+  const double d = 1.0 / std::sqrt(3.0);
+  for (double x : { d, -d })
+    for (double y : { d, -d })
+      for (double z : { d, -d })
+        directions.push_back(Vec3{ x, y, z });
+  return directions;
+}
+
+class WorstFirst
+{
+public:
+  WorstFirst(const HexahedralMesh& topology, std::vector<Vec3>& model, const ModelSurface* surface)
+    : Topology(topology)
+    , Model(model)
+    , Start(model)
+    , Surface(surface)
+    , Roles(model.size(), Role::Fixed)
+    , Elements(model.size(), -1)
+    , FirstHex(model.size() + 1, 0)
+  {
+    // The hexahedra around each point, in order (CSR).
+    for (const auto& hex : topology.hexahedra)
+      for (int p : hex)
+        ++FirstHex[static_cast<size_t>(p) + 1];
+    for (size_t p = 0; p < model.size(); ++p)
+      FirstHex[p + 1] += FirstHex[p];
+    HexOfPoint.resize(FirstHex.back());
+    std::vector<int> filled(FirstHex.begin(), FirstHex.end() - 1);
+    for (size_t h = 0; h < topology.hexahedra.size(); ++h)
+      for (int p : topology.hexahedra[h])
+        HexOfPoint[static_cast<size_t>(filled[p]++)] = static_cast<int>(h);
+    ScaledJacobian = MeasureHexQuality(HexahedralMesh{ model, topology.hexahedra, {} }).scaledJacobian;
+  }
+
+  void SetRole(int p, Role role) { Roles[static_cast<size_t>(p)] = role; }
+
+  double Worst() const
+  {
+    return ScaledJacobian.empty() ? 0.0 : *std::min_element(ScaledJacobian.begin(), ScaledJacobian.end());
+  }
+
+  // How far the poor hexahedra fall short of kImproveBelow, summed.
+  double Shortfall() const
+  {
+    double sum = 0.0;
+    for (double sj : ScaledJacobian)
+      sum += std::max(0.0, kImproveBelow - sj);
+    return sum;
+  }
+
+  // One sweep over the points of the hexahedra below kImproveBelow, the worst first; the moves kept.
+  int Sweep()
+  {
+    std::vector<std::pair<double, int>> order;
+    std::vector<char> listed(Model.size(), 0);
+    for (size_t h = 0; h < Topology.hexahedra.size(); ++h)
+      if (ScaledJacobian[h] < kImproveBelow)
+        for (int p : Topology.hexahedra[h])
+          if (Roles[static_cast<size_t>(p)] != Role::Fixed && !listed[static_cast<size_t>(p)])
+          {
+            listed[static_cast<size_t>(p)] = 1;
+            order.emplace_back(Around(p), p);
+          }
+    std::sort(order.begin(), order.end());
+    int moves = 0;
+    for (const auto& entry : order)
+      moves += Improve(entry.second);
+    return moves;
+  }
+
+private:
+  // The smallest scaled Jacobian of the hexahedra around p, as they are.
+  double Around(int p) const
+  {
+    double least = INFINITY;
+    for (int k = FirstHex[p]; k < FirstHex[p + 1]; ++k)
+      least = std::min(least, ScaledJacobian[static_cast<size_t>(HexOfPoint[k])]);
+    return least;
+  }
+
+  // What a place of p is worth: the smallest scaled Jacobian of the hexahedra around it up to kImproveBelow
+  // first, then their mean (so a point whose hexahedra are all above it moves to even them out, and one
+  // below gives its good hexahedra no more than its poor ones need).
+  struct Worth
+  {
+    double least = INFINITY, mean = 0.0;
+    bool operator>(const Worth& o) const
+    {
+      const double a = std::min(least, kImproveBelow), b = std::min(o.least, kImproveBelow);
+      return a > b || (a == b && mean > o.mean);
+    }
+  };
+
+  // Worth nothing (never kept) when an edge at p would be shorter than kShortestEdgeShare of its start.
+  Worth WorthAt(int p, const Vec3& at) const
+  {
+    Worth worth;
+    for (int k = FirstHex[p]; k < FirstHex[p + 1]; ++k)
+    {
+      const auto& hex = Topology.hexahedra[static_cast<size_t>(HexOfPoint[k])];
+      const int corner = static_cast<int>(std::find(hex.begin(), hex.end(), p) - hex.begin());
+      for (int n : kHexCornerNeighbours[corner])
+      {
+        const size_t q = static_cast<size_t>(hex[n]);
+        if (Norm(at - Model[q]) < kShortestEdgeShare * Norm(Start[static_cast<size_t>(p)] - Start[q]))
+          return Worth{ -INFINITY, -INFINITY };
+      }
+      std::array<Vec3, 8> corners;
+      for (int c = 0; c < 8; ++c)
+        corners[c] = hex[c] == p ? at : Model[static_cast<size_t>(hex[c])];
+      const double sj = HexScaledJacobian(corners);
+      worth.least = std::min(worth.least, sj);
+      worth.mean += sj;
+    }
+    worth.mean /= std::max(1, FirstHex[p + 1] - FirstHex[p]);
+    return worth;
+  }
+
+  double ShortestEdge(int p) const
+  {
+    double shortest = INFINITY;
+    for (int k = FirstHex[p]; k < FirstHex[p + 1]; ++k)
+    {
+      const auto& hex = Topology.hexahedra[static_cast<size_t>(HexOfPoint[k])];
+      const int c = static_cast<int>(std::find(hex.begin(), hex.end(), p) - hex.begin());
+      for (int n : kHexCornerNeighbours[c])
+        shortest = std::min(shortest, Norm(Model[static_cast<size_t>(hex[n])] - Model[static_cast<size_t>(p)]));
+    }
+    return shortest;
+  }
+
+  // Where p goes for a move of `length` along `direction` (unit), and the triangle or feature edge it ends on.
+  Vec3 Moved(int p, const Vec3& direction, double length, int* element) const
+  {
+    const Vec3& from = Model[static_cast<size_t>(p)];
+    switch (Roles[static_cast<size_t>(p)])
+    {
+      case Role::Surface:
+      {
+        // In the plane of the triangle it is on now (a move kept may have walked it onto another).
+        const int triangle = Elements[static_cast<size_t>(p)];
+        const Vec3 n = Surface->Normal(triangle);
+        const Vec3 tangent = direction - Dot(direction, n) * n;
+        const double size = Norm(tangent);
+        if (!(size > 1e-3))
+        {
+          *element = triangle;
+          return from;
+        }
+        return Surface->WalkOnSurface(from, triangle, (length / size) * tangent, element);
+      }
+      case Role::Feature:
+        return Surface->WalkOnFeature(from, Elements[static_cast<size_t>(p)], direction, length, element);
+      default:
+        *element = -1;
+        return from + length * direction;
+    }
+  }
+
+  // The search's directions at p where it is now.
+  std::vector<Vec3> Directions(int p)
+  {
+    const Vec3& at = Model[static_cast<size_t>(p)];
+    switch (Roles[static_cast<size_t>(p)])
+    {
+      case Role::Surface:
+      {
+        int triangle = 0;
+        Surface->Closest(at, &triangle);
+        Elements[static_cast<size_t>(p)] = triangle;
+        const Vec3 n = Surface->Normal(triangle);
+        int least = 0; // the axis least along the normal, made orthogonal to it
+        for (int a = 1; a < 3; ++a)
+          if (std::abs(n[a]) < std::abs(n[least]))
+            least = a;
+        Vec3 e{ 0, 0, 0 };
+        e[least] = 1.0;
+        Vec3 t1 = e - Dot(e, n) * n;
+        t1 = (1.0 / Norm(t1)) * t1;
+        return PlaneDirections(t1, Cross(n, t1));
+      }
+      case Role::Feature:
+      {
+        Vec3 direction{ 0, 0, 0 };
+        int edge = -1;
+        if (Surface->Feature(at, &direction, &edge) != ModelSurface::FeaturePlace::Curve)
+          return {}; // at a corner of the features, or no longer on one: it stays
+        Elements[static_cast<size_t>(p)] = edge;
+        return { direction, -1.0 * direction };
+      }
+      default:
+        return SpaceDirections();
+    }
+  }
+
+  // The pattern search at p; the moves kept.
+  int Improve(int p)
+  {
+    const std::vector<Vec3> directions = Directions(p);
+    if (directions.empty())
+      return 0;
+    Worth current = WorthAt(p, Model[static_cast<size_t>(p)]);
+    double step = kFirstStep * ShortestEdge(p);
+    int moves = 0;
+    for (int halving = 0; halving <= kHalvings && step > 0; ++halving, step *= 0.5)
+      for (int move = 0; move < kMovesPerStep; ++move)
+      {
+        Worth best = current;
+        Vec3 bestAt{ 0, 0, 0 };
+        int bestElement = -1;
+        for (const Vec3& d : directions)
+        {
+          int element = -1;
+          const Vec3 at = Moved(p, d, step, &element);
+          const Worth worth = WorthAt(p, at);
+          if (worth > best)
+          {
+            best = worth;
+            bestAt = at;
+            bestElement = element;
+          }
+        }
+        if (!(best > current))
+          break;
+        Model[static_cast<size_t>(p)] = bestAt;
+        Elements[static_cast<size_t>(p)] = bestElement;
+        for (int k = FirstHex[p]; k < FirstHex[p + 1]; ++k)
+        {
+          const int h = HexOfPoint[k];
+          std::array<Vec3, 8> corners;
+          for (int c = 0; c < 8; ++c)
+            corners[c] = Model[static_cast<size_t>(Topology.hexahedra[h][c])];
+          ScaledJacobian[static_cast<size_t>(h)] = HexScaledJacobian(corners);
+        }
+        current = best;
+        ++moves;
+      }
+    return moves;
+  }
+
+  const HexahedralMesh& Topology;
+  std::vector<Vec3>& Model;
+  const std::vector<Vec3> Start; // where the points were after the untangling
+  const ModelSurface* Surface;
+  std::vector<Role> Roles;
+  std::vector<int> Elements; // per point on the surface or a feature: its triangle or feature edge
+  std::vector<int> FirstHex, HexOfPoint;
+  std::vector<double> ScaledJacobian;
+};
+} // namespace
+
+WorstImproveResult ImproveWorstHexahedra(const HexahedralMesh& topology, const std::vector<char>& movable,
+  std::vector<Vec3>& model, int sweeps, const ModelSurface* surface, const std::vector<int>& sliding,
+  const std::vector<char>& followsFeature, const std::function<void(int, double)>& progress)
+{
+  WorstFirst search(topology, model, surface);
+  for (size_t p = 0; p < movable.size(); ++p)
+    if (movable[p])
+      search.SetRole(static_cast<int>(p), Role::Inner);
+  if (surface)
+    for (int p : sliding)
+    {
+      const bool follows = followsFeature.empty() || followsFeature[static_cast<size_t>(p)];
+      search.SetRole(p, follows && surface->OnFeature(model[static_cast<size_t>(p)]) ? Role::Feature : Role::Surface);
+    }
+  WorstImproveResult result;
+  result.before = result.after = search.Worst();
+  double shortfall = search.Shortfall();
+  for (int sweep = 0; sweep < sweeps && shortfall > 0; ++sweep)
+  {
+    if (sweep > 0 && progress)
+      progress(sweep, result.after);
+    const int moves = search.Sweep();
+    const double left = search.Shortfall();
+    result.moves += moves;
+    ++result.sweeps;
+    const double worst = search.Worst();
+    const bool gained = left < (1.0 - kShortfallGain) * shortfall || worst >= result.after + kWorstGain;
+    result.after = worst;
+    shortfall = left;
+    if (moves == 0 || !gained)
+      break;
+  }
+  return result;
+}
+
+} // namespace polycube
