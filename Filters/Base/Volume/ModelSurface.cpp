@@ -296,6 +296,18 @@ Vec3 ModelSurface::FeatureDirection(int edge) const
   return D->featureDirections[static_cast<size_t>(edge)];
 }
 
+Vec3 TangentDirection(const Vec3& n)
+{
+  int least = 0;
+  for (int a = 1; a < 3; ++a)
+    if (std::abs(n[a]) < std::abs(n[least]))
+      least = a;
+  Vec3 e{ 0, 0, 0 };
+  e[least] = 1.0;
+  const Vec3 t = e - Dot(e, n) * n;
+  return (1.0 / Norm(t)) * t;
+}
+
 Vec3 ModelSurface::WalkOnSurface(const Vec3& from, int triangle, const Vec3& move, int* endTriangle) const
 {
   Vec3 p = from;

@@ -14,6 +14,10 @@ namespace polycube
 
 constexpr double kFeatureAngleDegrees = 30.0;
 
+// A unit direction in the plane of the unit normal `n`: the axis least along it, made orthogonal to it (with
+// Cross(n, t), a tangent frame that depends on n alone).
+Vec3 TangentDirection(const Vec3& n);
+
 class ModelSurface
 {
 public:

@@ -60,15 +60,7 @@ void SurfaceSliding::Anchor(const std::vector<Vec3>& at, double* uv)
       p = Triangles[s] < 0 ? Surface.Closest(now, &triangle) : Surface.Closest(now, Anchors[s][0], Triangles[s], &triangle);
       const Vec3 n = Surface.Normal(triangle);
       Triangles[s] = triangle;
-      // A tangent direction: the axis least along the normal, made orthogonal to it.
-      int least = 0;
-      for (int a = 1; a < 3; ++a)
-        if (std::abs(n[a]) < std::abs(n[least]))
-          least = a;
-      Vec3 e{ 0, 0, 0 };
-      e[least] = 1.0;
-      Vec3 t1 = e - Dot(e, n) * n;
-      t1 = (1.0 / Norm(t1)) * t1;
+      const Vec3 t1 = TangentDirection(n);
       Anchors[s] = { p, t1, Cross(n, t1) };
     }
     // Far enough to even out its quads, not so far as to pass a neighbour (along a feature, where each is

@@ -219,15 +219,8 @@ private:
         Surface->Closest(at, &triangle);
         Elements[static_cast<size_t>(p)] = triangle;
         const Vec3 n = Surface->Normal(triangle);
-        int least = 0; // the axis least along the normal, made orthogonal to it
-        for (int a = 1; a < 3; ++a)
-          if (std::abs(n[a]) < std::abs(n[least]))
-            least = a;
-        Vec3 e{ 0, 0, 0 };
-        e[least] = 1.0;
-        Vec3 t1 = e - Dot(e, n) * n;
-        t1 = (1.0 / Norm(t1)) * t1;
-        return PlaneDirections(t1, Cross(n, t1));
+        const Vec3 t = TangentDirection(n);
+        return PlaneDirections(t, Cross(n, t));
       }
       case Role::Feature:
       {
