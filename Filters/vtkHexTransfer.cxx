@@ -150,7 +150,7 @@ void vtkHexTransfer::Execute(vtkInformationVector** inputVector, vtkInformationV
   options.untangleRounds = this->UntangleRounds;
   options.relaxRounds = this->RelaxRounds;
   options.improveSweeps = this->ImproveSweeps;
-  // Progress: the boundary's rounds, then the untangling's, in [0.2, 0.9].
+  // Progress: the boundary's rounds, the untangling's, then the improvement's sweeps, in [0.2, 0.9].
   const polycube::HexOnModel result = polycube::CarryHexMeshToModel(polycubeSpace, onModel, inputs.model, options,
     [this](double fraction, const std::string& text) { this->ReportProgress(0.2 + 0.7 * fraction, text); });
   this->ReportProgress(0.9, polycube::Message("hex mesh on the model: ", result.mesh.hexahedra.size(),

@@ -6,8 +6,7 @@ valid or the error, flipped triangles, distortion, layout patches on the mesh, t
 share of valid maps per group. With --hex, the hex mesh of each mapped mesh too (vtkHexTransfer, as the
 command line makes it): hexahedra, blocks, scaled Jacobian worst and mean after the untangling and at the
 end (the worst improved), inverted, its time, or its error; and per group the share of meshes with a hex
-mesh. Not a test: it prints figures (BENCHMARKS.md has a run and
-the machine).
+mesh. Not a test: it prints figures (BENCHMARKS.md has a run and the machine).
 
     ./benchmarks/map_benchmark.py [--timeout 300] [--only NAME[,NAME...]] [--json FILE]
         [--fidelity F] [--compactness C] [--hex [--hex-resolution N]]

@@ -251,8 +251,10 @@ HexOnModel CarryHexMeshToModel(const HexahedralMesh& polycubeSpace, const std::v
       });
     result.improveSweeps = improved.sweeps;
     result.improveMoves = improved.moves;
+    result.quality = MeasureHexQuality(result.mesh);
   }
-  result.quality = MeasureHexQuality(result.mesh);
+  else
+    result.quality = result.untangled;
   if (result.quality.inverted > 0)
   {
     const int worst = result.quality.worstCell;

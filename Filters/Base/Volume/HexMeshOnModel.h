@@ -3,8 +3,9 @@
 // an optional padding layer is added (Volume/HexPadding), the boundary quads are evened out on the model
 // (Volume/BoundaryRelax), and the inner points are solved for in the model:
 // harmonic, then untangled and shaped by the foldover-free energy against their polycube shapes
-// (Volume/HexUntangle), then the worst hexahedra improved point by point (Volume/WorstHexahedra). Blocks (the references) come along. A hexahedron still inverted at the end is an
-// InputError naming it: never a silent result.
+// (Volume/HexUntangle), then the worst hexahedra improved point by point (Volume/WorstHexahedra). Blocks (the
+// references) come along. A hexahedron still inverted at the end is an InputError naming it: never a silent
+// result.
 #pragma once
 
 #include "Common/ParameterRange.h"

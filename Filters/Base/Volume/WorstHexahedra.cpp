@@ -68,18 +68,25 @@ public:
     , Elements(model.size(), -1)
     , FirstHex(model.size() + 1, 0)
   {
-    // The hexahedra around each point, in order (CSR).
+    // The hexahedra around each point, in order, and the point's corner in each (CSR).
     for (const auto& hex : topology.hexahedra)
       for (int p : hex)
         ++FirstHex[static_cast<size_t>(p) + 1];
     for (size_t p = 0; p < model.size(); ++p)
       FirstHex[p + 1] += FirstHex[p];
     HexOfPoint.resize(FirstHex.back());
+    CornerOfPoint.resize(FirstHex.back());
     std::vector<int> filled(FirstHex.begin(), FirstHex.end() - 1);
     for (size_t h = 0; h < topology.hexahedra.size(); ++h)
-      for (int p : topology.hexahedra[h])
-        HexOfPoint[static_cast<size_t>(filled[p]++)] = static_cast<int>(h);
-    ScaledJacobian = MeasureHexQuality(HexahedralMesh{ model, topology.hexahedra, {} }).scaledJacobian;
+      for (int c = 0; c < 8; ++c)
+      {
+        const int k = filled[topology.hexahedra[h][c]]++;
+        HexOfPoint[static_cast<size_t>(k)] = static_cast<int>(h);
+        CornerOfPoint[static_cast<size_t>(k)] = c;
+      }
+    ScaledJacobian.resize(topology.hexahedra.size());
+    for (size_t h = 0; h < topology.hexahedra.size(); ++h)
+      ScaledJacobian[h] = ScaledJacobianOf(static_cast<int>(h));
   }
 
   void SetRole(int p, Role role) { Roles[static_cast<size_t>(p)] = role; }
@@ -119,6 +126,16 @@ public:
   }
 
 private:
+  // Hexahedron h's scaled Jacobian, its point at `corner` (-1: none) moved to `at`.
+  double ScaledJacobianOf(int h, int corner = -1, const Vec3& at = Vec3{ 0, 0, 0 }) const
+  {
+    const auto& hex = Topology.hexahedra[static_cast<size_t>(h)];
+    std::array<Vec3, 8> corners;
+    for (int c = 0; c < 8; ++c)
+      corners[c] = c == corner ? at : Model[static_cast<size_t>(hex[c])];
+    return HexScaledJacobian(corners);
+  }
+
   // The smallest scaled Jacobian of the hexahedra around p, as they are.
   double Around(int p) const
   {
@@ -148,17 +165,13 @@ private:
     for (int k = FirstHex[p]; k < FirstHex[p + 1]; ++k)
     {
       const auto& hex = Topology.hexahedra[static_cast<size_t>(HexOfPoint[k])];
-      const int corner = static_cast<int>(std::find(hex.begin(), hex.end(), p) - hex.begin());
-      for (int n : kHexCornerNeighbours[corner])
+      for (int n : kHexCornerNeighbours[CornerOfPoint[k]])
       {
         const size_t q = static_cast<size_t>(hex[n]);
         if (Norm(at - Model[q]) < kShortestEdgeShare * Norm(Start[static_cast<size_t>(p)] - Start[q]))
           return Worth{ -INFINITY, -INFINITY };
       }
-      std::array<Vec3, 8> corners;
-      for (int c = 0; c < 8; ++c)
-        corners[c] = hex[c] == p ? at : Model[static_cast<size_t>(hex[c])];
-      const double sj = HexScaledJacobian(corners);
+      const double sj = ScaledJacobianOf(HexOfPoint[k], CornerOfPoint[k], at);
       worth.least = std::min(worth.least, sj);
       worth.mean += sj;
     }
@@ -172,8 +185,7 @@ private:
     for (int k = FirstHex[p]; k < FirstHex[p + 1]; ++k)
     {
       const auto& hex = Topology.hexahedra[static_cast<size_t>(HexOfPoint[k])];
-      const int c = static_cast<int>(std::find(hex.begin(), hex.end(), p) - hex.begin());
-      for (int n : kHexCornerNeighbours[c])
+      for (int n : kHexCornerNeighbours[CornerOfPoint[k]])
         shortest = std::min(shortest, Norm(Model[static_cast<size_t>(hex[n])] - Model[static_cast<size_t>(p)]));
     }
     return shortest;
@@ -268,13 +280,7 @@ private:
         Model[static_cast<size_t>(p)] = bestAt;
         Elements[static_cast<size_t>(p)] = bestElement;
         for (int k = FirstHex[p]; k < FirstHex[p + 1]; ++k)
-        {
-          const int h = HexOfPoint[k];
-          std::array<Vec3, 8> corners;
-          for (int c = 0; c < 8; ++c)
-            corners[c] = Model[static_cast<size_t>(Topology.hexahedra[h][c])];
-          ScaledJacobian[static_cast<size_t>(h)] = HexScaledJacobian(corners);
-        }
+          ScaledJacobian[static_cast<size_t>(HexOfPoint[k])] = ScaledJacobianOf(HexOfPoint[k]);
         current = best;
         ++moves;
       }
@@ -287,7 +293,7 @@ private:
   const ModelSurface* Surface;
   std::vector<Role> Roles;
   std::vector<int> Elements; // per point on the surface or a feature: its triangle or feature edge
-  std::vector<int> FirstHex, HexOfPoint;
+  std::vector<int> FirstHex, HexOfPoint, CornerOfPoint;
   std::vector<double> ScaledJacobian;
 };
 } // namespace
