@@ -38,12 +38,14 @@ constexpr int kStallRounds = 50;
 // triangles' 1e-5 took 33 s on Data/maps fandisk for a worst scaled Jacobian of 0.25, this 24 s for 0.31.
 constexpr double kShapeSettled = 1e-4;
 
-// One hexahedron corner: its point and three neighbours (right-handed), the inverse of its target frame and
-// its target volume.
+// One hexahedron corner: its point and three neighbours (right-handed), the inverse of its target frame (three
+// edges at right angles: a diagonal, kept as its three entries; as a full 3 x 3 matrix its products cost a
+// fifth of the hex mesh's time, polycube-eval's B12 36.8 s against 29.8 s, the same points) and its target
+// volume.
 struct Corner
 {
   std::array<int, 4> point;
-  Eigen::Matrix3d sInv;
+  std::array<double, 3> inverseLength;
   double weight;
 };
 
@@ -82,11 +84,11 @@ struct CornerEnergy
 
   Eigen::Matrix3d Jacobian(const Corner& c) const
   {
-    Eigen::Matrix3d e;
+    Eigen::Matrix3d j; // E S^-1
     for (int k = 0; k < 3; ++k)
       for (int a = 0; a < 3; ++a)
-        e(a, k) = at[c.point[k + 1]][a] - at[c.point[0]][a];
-    return e * c.sInv;
+        j(a, k) = (at[c.point[k + 1]][a] - at[c.point[0]][a]) * c.inverseLength[k];
+    return j;
   }
 
   double MinDet(const std::vector<double>& x) const
@@ -145,10 +147,10 @@ struct CornerEnergy
       const Eigen::Matrix3d dj = c.weight *
         ((1.0 - kFoldoverAreaWeight) * (2.0 * j / term.shapeScale - (2.0 / 3.0) * f / chi * chiPrime * cof) +
           kFoldoverAreaWeight * (2.0 * det - h * chiPrime) / chi * cof);
-      const Eigen::Matrix3d de = dj * c.sInv.transpose(); // J = E S^-1: dE = dJ S^-T
-      (*grad)[0] = -de.col(0) - de.col(1) - de.col(2);
+      // J = E S^-1: dE = dJ S^-T, column k of dJ times the k-th inverse length.
       for (int k = 0; k < 3; ++k)
-        (*grad)[k + 1] = de.col(k);
+        (*grad)[k + 1] = dj.col(k) * c.inverseLength[k];
+      (*grad)[0] = -(*grad)[1] - (*grad)[2] - (*grad)[3];
     }
     return term.energy;
   }
@@ -265,7 +267,8 @@ UntangleResult UntangleHexMesh(const HexahedralMesh& reference, const std::vecto
       // hexahedra are not boxes in polycube space, but should be in the model).
       const Eigen::Vector3d lengths(scale * std::max(Norm(edge[0]), shortestTarget),
         scale * std::max(Norm(edge[1]), shortestTarget), scale * std::max(Norm(edge[2]), shortestTarget));
-      corner.sInv = lengths.cwiseInverse().asDiagonal();
+      for (int k = 0; k < 3; ++k)
+        corner.inverseLength[k] = 1.0 / lengths[k];
       corner.weight = lengths.prod() / 8.0;
       energy.corners.push_back(corner);
     }
