@@ -238,6 +238,65 @@ TEST(ChartLabeling, AWarmStartAtTheSolutionStaysThere)
   EXPECT_EQ(warm.energy, cold.energy);
 }
 
+TEST(ChartLabeling, ARepairsRecutNearItsBannedLabelsIsTheWholeMeshsCut)
+{
+  // A repair round re-cuts where its labels are banned (RelabelNearForbidden): the same labels as the whole
+  // mesh's cut from the same start, on a patch of a chart and on a whole chart (the change then fills the
+  // chart: the region grows until the change stays inside), no banned label chosen, the rest untouched.
+  const SurfaceMesh sphere = Icosphere(4);
+  const EdgeAdjacency adjacency = CheckClosedManifold(sphere);
+  const LabelingOptions options;
+  const LabelingCosts costs = ComputeLabelingCosts(sphere, adjacency, options);
+  const ChartLabeling cut = LabelCharts(sphere, adjacency, options);
+  const Charts charts = ComputeCharts(sphere, adjacency, cut.label);
+  for (const bool wholeChart : { false, true })
+  {
+    std::vector<std::array<bool, kChartLabels>> forbidden(sphere.polygons.size());
+    for (auto& f : forbidden)
+      f.fill(false);
+    int banned = 0;
+    for (size_t t = 0; t < sphere.polygons.size(); ++t)
+    {
+      const Vec3 centre = (1.0 / 3.0) * (sphere.points[sphere.polygons[t][0]] + sphere.points[sphere.polygons[t][1]] +
+        sphere.points[sphere.polygons[t][2]]);
+      if (cut.label[t] == 0 && (wholeChart || centre[0] > 0.95))
+      {
+        forbidden[t][0] = true;
+        ++banned;
+      }
+    }
+    ASSERT_GT(banned, 10);
+    const ChartLabeling whole = LabelCharts(sphere, adjacency, options, &forbidden, &cut.label);
+    const ChartLabeling near = RelabelNearForbidden(sphere, adjacency, options, forbidden, cut.label);
+    EXPECT_EQ(near.label, whole.label) << (wholeChart ? "whole chart" : "patch");
+    EXPECT_NEAR(near.energy, LabelingEnergy(costs, near.label), 1e-9);
+    std::vector<int> start = cut.label; // where both cuts start: a banned label replaced by the cheapest other
+    for (size_t t = 0; t < start.size(); ++t)
+      if (forbidden[t][start[t]])
+        for (int l = 0; l < kChartLabels; ++l)
+          if (!forbidden[t][l] && (forbidden[t][start[t]] || costs.data[t][l] < costs.data[t][start[t]]))
+            start[t] = l;
+    EXPECT_LE(near.energy, LabelingEnergy(costs, start) + 1e-9);
+    int changed = 0, farChanged = 0;
+    for (size_t t = 0; t < sphere.polygons.size(); ++t)
+    {
+      EXPECT_FALSE(forbidden[t][near.label[t]]) << t;
+      if (near.label[t] != cut.label[t])
+      {
+        ++changed;
+        farChanged += sphere.points[sphere.polygons[t][0]][0] < 0; // the -X half: away from any ban
+      }
+    }
+    EXPECT_GE(changed, banned);
+    EXPECT_EQ(farChanged, 0);
+  }
+  // Nothing banned: the labels stay as they are.
+  std::vector<std::array<bool, kChartLabels>> none(sphere.polygons.size());
+  for (auto& f : none)
+    f.fill(false);
+  EXPECT_EQ(RelabelNearForbidden(sphere, adjacency, options, none, cut.label).label, cut.label);
+}
+
 TEST(ChartLayout, InvalidLabelingsNameTheirDefects)
 {
   const SurfaceMesh box = SubdividedBox(4);

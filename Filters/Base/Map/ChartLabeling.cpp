@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <stdexcept>
 
 namespace polycube
 {
@@ -20,6 +21,25 @@ namespace
 {
 // The cost of a forbidden label: more than any labeling's whole energy can gain by it.
 constexpr double kForbiddenCost = 1e12;
+
+// Column `column` of CGAL's cost matrix (per label, then per vertex of the cut) for triangle `t`: its data
+// costs, a label `banned` forbids at kForbiddenCost. Returns the cheapest label it may take (the start where
+// no other is given); a triangle with every label forbidden is an InputError.
+int FillCostColumn(const LabelingCosts& costs, size_t t, const std::array<bool, kChartLabels>* banned,
+  std::vector<std::vector<double>>& matrix, size_t column)
+{
+  int best = -1;
+  for (int l = 0; l < kChartLabels; ++l)
+  {
+    const bool no = banned && (*banned)[l];
+    matrix[l][column] = no ? kForbiddenCost : costs.data[t][l];
+    if (!no && (best < 0 || costs.data[t][l] < costs.data[t][best]))
+      best = l;
+  }
+  if (best < 0)
+    throw InputError(Message("triangle ", t, ": every chart label is forbidden"));
+  return best;
+}
 
 Vec3 UnitNormal(const SurfaceMesh& mesh, int t, double& area)
 {
@@ -107,16 +127,7 @@ ChartLabeling LabelCharts(const SurfaceMesh& mesh, const EdgeAdjacency& adjacenc
   std::vector<std::size_t> labels(n);
   for (size_t t = 0; t < n; ++t)
   {
-    int best = -1;
-    for (int l = 0; l < kChartLabels; ++l)
-    {
-      const bool banned = forbidden && (*forbidden)[t][l];
-      matrix[l][t] = banned ? kForbiddenCost : costs.data[t][l];
-      if (!banned && (best < 0 || costs.data[t][l] < costs.data[t][best]))
-        best = l;
-    }
-    if (best < 0)
-      throw InputError(Message("triangle ", t, ": every chart label is forbidden"));
+    const int best = FillCostColumn(costs, t, forbidden ? &(*forbidden)[t] : nullptr, matrix, t);
     const int warm = warmStart ? (*warmStart)[t] : -1;
     labels[t] = static_cast<std::size_t>(warm >= 0 && !(forbidden && (*forbidden)[t][warm]) ? warm : best);
   }
@@ -128,6 +139,93 @@ ChartLabeling LabelCharts(const SurfaceMesh& mesh, const EdgeAdjacency& adjacenc
   result.label.assign(labels.begin(), labels.end());
   result.energy = LabelingEnergy(costs, result.label);
   return result;
+}
+
+ChartLabeling RelabelNearForbidden(const SurfaceMesh& mesh, const EdgeAdjacency& adjacency,
+  const LabelingOptions& options, const std::vector<std::array<bool, kChartLabels>>& forbidden,
+  const std::vector<int>& previous)
+{
+  const LabelingCosts costs = ComputeLabelingCosts(mesh, adjacency, options);
+  const size_t n = costs.data.size();
+  if (forbidden.size() != n || previous.size() != n)
+    throw std::logic_error("RelabelNearForbidden: one label and one set of forbidden labels per triangle");
+  // Per triangle, its edges: the neighbour and the edge's weight.
+  std::vector<std::vector<std::pair<int, double>>> around(n);
+  for (size_t e = 0; e < costs.edges.size(); ++e)
+  {
+    around[costs.edges[e].first].push_back({ costs.edges[e].second, costs.weight[e] });
+    around[costs.edges[e].second].push_back({ costs.edges[e].first, costs.weight[e] });
+  }
+  // The banned triangles and the rest by their rings from them.
+  std::vector<int> byRing, ringOf(n, -1);
+  for (size_t t = 0; t < n; ++t)
+    if (forbidden[t][previous[t]])
+    {
+      ringOf[t] = 0;
+      byRing.push_back(static_cast<int>(t));
+    }
+  ChartLabeling result;
+  result.label = previous;
+  if (byRing.empty())
+  {
+    result.energy = LabelingEnergy(costs, result.label);
+    return result;
+  }
+  for (size_t i = 0; i < byRing.size(); ++i)
+    for (const auto& [u, w] : around[byRing[i]])
+      if (ringOf[u] < 0)
+      {
+        ringOf[u] = ringOf[byRing[i]] + 1;
+        byRing.push_back(u);
+      }
+  std::vector<int> local(n, -1); // the region's index of a triangle, -1 outside
+  for (int rings = kRelabelRings;; rings *= 2)
+  {
+    const size_t m = static_cast<size_t>(
+      std::upper_bound(byRing.begin(), byRing.end(), rings, [&](int r, int t) { return r < ringOf[t]; }) -
+      byRing.begin());
+    if (2 * m > n) // most of the mesh: its own cut costs little more, and the doubling would pay twice
+      return LabelCharts(mesh, adjacency, options, &forbidden, &result.label);
+    for (size_t i = 0; i < m; ++i)
+      local[byRing[i]] = static_cast<int>(i);
+    // The region's own cut: its data terms, plus each edge to a triangle outside as the cost of differing from
+    // that triangle's label; the start as LabelCharts' warm start.
+    std::vector<std::vector<double>> matrix(kChartLabels, std::vector<double>(m));
+    std::vector<std::pair<std::size_t, std::size_t>> edges;
+    std::vector<double> weights;
+    std::vector<std::size_t> labels(m);
+    for (size_t i = 0; i < m; ++i)
+    {
+      const int t = byRing[i];
+      const int best = FillCostColumn(costs, static_cast<size_t>(t), &forbidden[t], matrix, i);
+      labels[i] = static_cast<std::size_t>(forbidden[t][result.label[t]] ? best : result.label[t]);
+      for (const auto& [u, w] : around[t])
+        if (local[u] < 0)
+        {
+          for (int l = 0; l < kChartLabels; ++l)
+            if (l != result.label[u])
+              matrix[l][i] += w;
+        }
+        else if (static_cast<int>(i) < local[u])
+        {
+          edges.push_back({ i, static_cast<std::size_t>(local[u]) });
+          weights.push_back(w);
+        }
+    }
+    CGAL::alpha_expansion_graphcut(edges, weights, matrix, labels);
+    bool changed = false;
+    for (size_t i = 0; i < m; ++i)
+    {
+      changed = changed || static_cast<int>(labels[i]) != result.label[byRing[i]];
+      result.label[byRing[i]] = static_cast<int>(labels[i]);
+    }
+    // Settled: a cut of twice the rings, from the last one's labels, changed none.
+    if (!changed && rings > kRelabelRings)
+    {
+      result.energy = LabelingEnergy(costs, result.label);
+      return result;
+    }
+  }
 }
 
 } // namespace polycube

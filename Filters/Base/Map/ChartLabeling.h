@@ -70,4 +70,18 @@ ChartLabeling LabelCharts(const SurfaceMesh& triangles, const EdgeAdjacency& adj
   const std::vector<std::array<bool, kChartLabels>>* forbidden = nullptr,
   const std::vector<int>* warmStart = nullptr);
 
+// A repair round's re-solve: `previous` (a cut's labels) re-cut where `forbidden` now bans its label, with
+// the triangles around them, the rest keeping theirs (their edges into the region become its data terms).
+// Only a change that reaches the banned triangles can lower E from a cut's labels, but it may reach far: the
+// region starts at kRelabelRings rings of triangles around them and doubles, each cut from the last one's
+// labels, until a cut of the doubled region changes nothing (or the region is more than half the mesh:
+// LabelCharts from the labels so far). Every map of the benchmark is the one the whole mesh's re-solve gives but
+// 7connected's (a hard shape; with the region grown only while a change touched its border, four smooth
+// meshes' were not), and it is cheap: the whole mesh's cut cost a second a round on a 30,000-triangle mesh,
+// most of it building the graph (BENCHMARKS.md).
+constexpr int kRelabelRings = 8;
+ChartLabeling RelabelNearForbidden(const SurfaceMesh& triangles, const EdgeAdjacency& adjacency,
+  const LabelingOptions& options, const std::vector<std::array<bool, kChartLabels>>& forbidden,
+  const std::vector<int>& previous);
+
 } // namespace polycube

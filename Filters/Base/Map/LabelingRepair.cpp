@@ -265,7 +265,7 @@ RepairedLabeling RepairLabeling(const SurfaceMesh& mesh, const EdgeAdjacency& ad
     if (exhausted)
       return result; // some triangle has no label left: what remains cannot be repaired this way
     const std::vector<int> previous = std::move(result.labeling.label);
-    result.labeling = LabelCharts(mesh, adjacency, options, &forbidden, &previous);
+    result.labeling = RelabelNearForbidden(mesh, adjacency, options, forbidden, previous);
   }
 }
 
