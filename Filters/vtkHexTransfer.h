@@ -60,7 +60,8 @@ public:
 
   ///@{
   /// Rounds of the foldover-free untangling at most (each up to 60 quasi-Newton steps); it stops earlier
-  /// once nothing is folded and the energy no longer falls. Default 100.
+  /// once nothing is folded and the energy no longer falls. While something is still folded and the most
+  /// folded corner keeps improving, rounds go on past it, up to four times as many. Default 100.
   vtkSetMacro(UntangleRounds, int);
   vtkGetMacro(UntangleRounds, int);
   static double GetUntangleRoundsMinValue();

@@ -58,7 +58,8 @@
       <IntVectorProperty name="UntangleRounds" command="SetUntangleRounds" number_of_elements="1" default_values="100">
         <IntRangeDomain name="range" min="0" max="10000"/>
         <Documentation>Rounds of the foldover-free untangling at most (it stops earlier once nothing is folded and
-          the energy no longer falls).</Documentation>
+          the energy no longer falls; while something is still folded and the most folded corner keeps
+          improving, it goes on past them, up to four times as many).</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="RelaxRounds" command="SetRelaxRounds" number_of_elements="1" default_values="100">
         <IntRangeDomain name="range" min="0" max="10000"/>

@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <set>
 
@@ -117,6 +118,47 @@ TEST(HexOnModel, HarmonicExtensionOfAnAffineBoundaryIsAffine)
   HarmonicHexExtension(box, movable, model);
   for (size_t p = 0; p < box.points.size(); ++p)
     EXPECT_LT(Norm(model[p] - affine(box.points[p])), 1e-9) << "point " << p;
+}
+
+namespace
+{
+// A stand-in for an untangler: no energy to minimise (each round's L-BFGS stops at once), its smallest det J
+// the next of a given sequence each time it is asked (once at the start, once a round).
+struct ScriptedRounds
+{
+  std::function<double(int)> least;
+  mutable int asked = 0;
+  double eps = 1.0;
+  double Energy(const std::vector<double>& x, std::vector<double>* g) const
+  {
+    if (g)
+      g->assign(x.size(), 0.0);
+    return 1.0;
+  }
+  double MinDet(const std::vector<double>&) const { return least(asked++); }
+};
+
+int RoundsRun(const std::function<double(int)>& least, int rounds, int foldedRounds)
+{
+  ScriptedRounds problem{ least };
+  std::vector<double> x{ 0.0 };
+  return RunFoldoverRounds(problem, x, rounds, 60, 50, [](int, double) {}, 1e-4, 20, foldedRounds).rounds;
+}
+} // namespace
+
+TEST(FoldoverEnergy, RoundsGoOnPastTheirNumberWhileFoldedAndImproving)
+{
+  // Unfolds at the 150th round, improving all the way: 100 rounds alone stop folded; with 400 while folded,
+  // the first unfolded round is the last.
+  const auto unfoldsAt150 = [](int asked) { return -1.0 + asked / 150.0 + (asked >= 150 ? 0.01 : 0.0); };
+  EXPECT_EQ(RoundsRun(unfoldsAt150, 100, 0), 100);
+  EXPECT_EQ(RoundsRun(unfoldsAt150, 100, 400), 150);
+  // Improving but never unfolding: up to the folded rounds' cap.
+  EXPECT_EQ(RoundsRun([](int asked) { return -1.0 + asked * 1e-4; }, 100, 400), 400);
+  // Stalled (no better than round 1 for 50 rounds): the stall rule stops it, cap or none.
+  EXPECT_EQ(RoundsRun([](int) { return -0.5; }, 100, 400), 51);
+  // Unfolded early: settled at once (nothing changes the energy), the folded rounds never used.
+  EXPECT_EQ(RoundsRun([](int asked) { return asked == 0 ? -1.0 : 0.5; }, 100, 400), 1);
 }
 
 TEST(FoldoverEnergy, CubeRootWithinAFewUnitsOfTheLibrary)

@@ -90,17 +90,21 @@ struct FoldoverRounds
 // `stallRounds` rounds (the first rounds may fold more on the way: the harmonic start is no measure). `problem`:
 // Energy(x, gradient), MinDet(x) and a member eps; `beforeRound(round, least)` runs before every round but the
 // first, with the smallest det J so far. `shapingIterations` (> 0): the L-BFGS steps of a round that starts
-// with nothing folded, instead of `iterations`.
+// with nothing folded, instead of `iterations`. `foldedRounds` (> rounds): past `rounds`, rounds go on while
+// something is still folded and the stall rule has not stopped them, up to `foldedRounds` in all; the first
+// round past `rounds` that leaves nothing folded is the last.
 template <class Problem, class BeforeRound>
 FoldoverRounds RunFoldoverRounds(Problem& problem, std::vector<double>& x, int rounds, int iterations,
-  int stallRounds, BeforeRound beforeRound, double settled = 1e-5, int shapingIterations = 0)
+  int stallRounds, BeforeRound beforeRound, double settled = 1e-5, int shapingIterations = 0,
+  int foldedRounds = 0)
 {
   FoldoverRounds result;
   result.least = problem.MinDet(x);
   problem.eps = FirstFoldoverEps(result.least);
   double best = 0.0;
   int bestRound = 1;
-  for (int round = 1; round <= rounds; ++round)
+  const int most = std::max(rounds, foldedRounds);
+  for (int round = 1; round <= most && (round <= rounds || result.least <= 0); ++round)
   {
     result.rounds = round;
     if (round > 1)

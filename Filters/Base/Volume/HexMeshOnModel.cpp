@@ -235,8 +235,10 @@ HexOnModel CarryHexMeshToModel(const HexahedralMesh& polycubeSpace, const std::v
   const UntangleResult untangled = UntangleHexMesh(reference, movable, scale, result.mesh.points, rounds,
     surface.get(), sliding, followsFeature, [&](int round, double least) {
       if (progress)
-        progress(relaxShare + untangleShare * round / std::max(1, rounds), Message("untangling: round ", round,
-          " of at most ", rounds, ", smallest corner det J ", least, least > 0 ? " (nothing folded: shaping)" : " (folded)"));
+        progress(relaxShare + untangleShare * std::min(1.0, static_cast<double>(round) / std::max(1, rounds)),
+          Message("untangling: round ", round, round <= rounds ? Message(" of at most ", rounds) :
+            Message(" (past ", rounds, ": still folded, the worst improving)"), ", smallest corner det J ", least,
+            least > 0 ? " (nothing folded: shaping)" : " (folded)"));
     });
   result.untangleRounds = untangled.rounds;
   result.untangled = MeasureHexQuality(result.mesh);

@@ -34,6 +34,10 @@ constexpr double kHarmonicTolerance = 1e-12;
 // rounds without a better worst left 150 hexahedra inverted at round 54; without the stop 25 at round 100;
 // amogus 27 and 4).
 constexpr int kStallRounds = 50;
+// Still folded after the rounds asked for, and the worst corner still improving (the stall rule): rounds go on,
+// up to this many times as many (polycube-eval's buste: 2 hexahedra still inverted after 100 rounds, none at
+// round 160; the rounds' cap is the shaping's, which settles slowly: B20 shapes for all of its 100).
+constexpr int kFoldedRoundsFactor = 4;
 // Once nothing is folded, shaping stops when a round lowers the energy by less than this (relative): the
 // triangles' 1e-5 took 33 s on Data/maps fandisk for a worst scaled Jacobian of 0.25, this 24 s for 0.31.
 constexpr double kShapeSettled = 1e-4;
@@ -283,7 +287,7 @@ UntangleResult UntangleHexMesh(const HexahedralMesh& reference, const std::vecto
   // Each round after the first starts the sliding points from where they are.
   const FoldoverRounds run =
     RunSlidingFoldoverRounds(energy, x, rounds, kLbfgsIterations, kStallRounds, kShapeSettled, progress,
-      kShapingIterations);
+      kShapingIterations, kFoldedRoundsFactor * rounds);
   result.rounds = run.rounds;
   result.smallestCorner = run.least;
   model = energy.at;

@@ -68,14 +68,15 @@ private:
 // (energy.Positions(x), energy.Anchor(x)); at the end energy.at holds the places.
 template <class SlidingEnergy>
 FoldoverRounds RunSlidingFoldoverRounds(SlidingEnergy& energy, std::vector<double>& x, int rounds, int iterations,
-  int stallRounds, double settled, const std::function<void(int, double)>& progress, int shapingIterations = 0)
+  int stallRounds, double settled, const std::function<void(int, double)>& progress, int shapingIterations = 0,
+  int foldedRounds = 0)
 {
   const FoldoverRounds run = RunFoldoverRounds(energy, x, rounds, iterations, stallRounds, [&](int round, double least) {
     if (progress)
       progress(round, least);
     energy.Positions(x);
     energy.Anchor(x);
-  }, settled, shapingIterations);
+  }, settled, shapingIterations, foldedRounds);
   energy.Positions(x);
   return run;
 }
