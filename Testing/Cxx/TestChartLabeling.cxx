@@ -248,7 +248,6 @@ TEST(ChartLabeling, ARepairsRecutNearItsBannedLabelsIsTheWholeMeshsCut)
   const LabelingOptions options;
   const LabelingCosts costs = ComputeLabelingCosts(sphere, adjacency, options);
   const ChartLabeling cut = LabelCharts(sphere, adjacency, options);
-  const Charts charts = ComputeCharts(sphere, adjacency, cut.label);
   for (const bool wholeChart : { false, true })
   {
     std::vector<std::array<bool, kChartLabels>> forbidden(sphere.polygons.size());
