@@ -75,3 +75,48 @@ TEST(LabelingRepair, BlubsFinsLoseTheirLabelsNearTheirRimsOnly)
   ExpectAPolycubeAtTheDefaultCompactness(mesh, "; near it only");
 }
 #endif
+
+#ifndef POLYCUBE_SANITIZED_BUILD // 18,944 triangles and a map at five Compactness values
+TEST(LabelingRepair, B38sRibsAreCappedAtTheirTopsNotRelabelledWhole)
+{
+  // A MAMBO part: a cylinder on a base with four triangular ribs. The two sides of each rib along one axis have
+  // two segments: the base, and one chart that runs along the rib's slanted edge and back down its root (the
+  // slanted face and the cylinder have one label). The first rule takes the sides' label away and the part
+  // becomes a box; a turn cap at each rib's top, where that segment turns, gives the sides four segments.
+  const SurfaceMesh mesh = TestMesh("B38.off");
+  const EdgeAdjacency adjacency = CheckClosedManifold(mesh);
+  const ChartLabeling start = LabelCharts(mesh, adjacency, LabelingOptions());
+  int fewSegments = 0;
+  for (const LabelingDefect& d : CheckCharts(mesh, ComputeCharts(mesh, adjacency, start.label)))
+  {
+    EXPECT_NE(d.kind, LabelingDefectKind::OppositeNeighbours) << d.what;
+    EXPECT_NE(d.kind, LabelingDefectKind::BadCorner) << d.what;
+    fewSegments += d.kind == LabelingDefectKind::TooFewSegments;
+  }
+  EXPECT_EQ(fewSegments, 4); // the four sides (turning boundaries are the deformation's to straighten)
+
+  const RepairedLabeling whole = RepairLabeling(mesh, adjacency, LabelingOptions(), start);
+  EXPECT_TRUE(whole.remaining.empty());
+  EXPECT_EQ(whole.charts.label.size(), 6u); // a box
+  EXPECT_EQ(whole.turnCaps, 0);
+
+  const RepairedLabeling capped = RepairLabeling(mesh, adjacency, LabelingOptions(), start, kDefaultRepairRounds,
+    RepairStrategy{ false, false, false, true });
+  EXPECT_TRUE(capped.remaining.empty()) << capped.remaining.front().what;
+  EXPECT_EQ(capped.turnCaps, 4);
+  EXPECT_EQ(capped.charts.label.size(), 18u); // the box's 10 charts, 4 rib sides and 4 caps
+  // Every repair was a cap: no chart lost its label.
+  for (const LabelingRepair& r : capped.repairs)
+    EXPECT_TRUE(r.cap) << r.why;
+
+  // The map takes the caps (at a Compactness where they deform) over the box, and it is far less distorted.
+  PolycubeMapResult map;
+  ASSERT_NO_THROW(map = MapToPolycube(mesh, PolycubeMapOptions()));
+  EXPECT_GT(map.charts, 6);
+  EXPECT_TRUE(std::any_of(map.repairs.begin(), map.repairs.end(),
+    [](const std::string& r) { return r.find("capped where a segment turns") != std::string::npos; }));
+  EXPECT_LT(map.distortion.areaMean, 5.0); // the box's: 368
+  EXPECT_EQ(FlippedTriangles(map.polycube, map.label).size(), 0u);
+  EXPECT_EQ(ExtractPolycube(map.polycube, ExtractionOptions()).polycube.genus, 0);
+}
+#endif

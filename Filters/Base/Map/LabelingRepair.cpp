@@ -182,6 +182,97 @@ bool CapCorner(const SurfaceMesh& mesh, int corner, int axes,
   return left;
 }
 
+namespace
+{
+// The vertex where a segment of `chart` turns most (by kCapTurn at least) and the label of the cap there (the
+// third axis's, towards that point from the chart's middle); false when none turns that much.
+bool SharpestTurn(const SurfaceMesh& mesh, const Charts& charts, int chart, int& vertex, int& label)
+{
+  const int axis = LabelAxis(charts.label[chart]);
+  Vec3 middle{ 0, 0, 0 };
+  double points = 0.0;
+  for (size_t t = 0; t < charts.chartOf.size(); ++t)
+    if (charts.chartOf[t] == chart)
+      for (int p : mesh.polygons[t])
+      {
+        middle = middle + mesh.points[p];
+        points += 1.0;
+      }
+  middle = (1.0 / points) * middle;
+  const auto inPlane = [axis](Vec3 v) {
+    v[axis] = 0.0;
+    return v;
+  };
+  double sharpest = kCapTurn;
+  vertex = -1;
+  for (const ChartSegment& segment : charts.segments)
+  {
+    if (segment.chart != chart && segment.other != chart)
+      continue;
+    const int otherAxis = LabelAxis(charts.label[segment.chart == chart ? segment.other : segment.chart]);
+    if (otherAxis == axis)
+      continue; // opposite neighbours: another rule's defect
+    const int third = 3 - axis - otherAxis;
+    const std::vector<int>& v = segment.vertices;
+    const size_t m = v.size();
+    std::vector<double> arc(m, 0.0);
+    for (size_t i = 1; i < m; ++i)
+      arc[i] = arc[i - 1] + Norm(inPlane(mesh.points[v[i]] - mesh.points[v[i - 1]]));
+    // Its direction a quarter of its length before and after a point: the shape's corner, not the
+    // tessellation's noise.
+    const double reach = 0.25 * arc.back();
+    if (!(reach > 0))
+      continue;
+    size_t before = 0, after = 0;
+    for (size_t i = 1; i + 1 < m; ++i)
+    {
+      if (arc[i] < reach)
+        continue;
+      while (arc[i] - arc[before + 1] >= reach)
+        ++before;
+      after = std::max(after, i);
+      while (after < m && arc[after] - arc[i] < reach)
+        ++after;
+      if (after == m)
+        break;
+      const Vec3& p = mesh.points[v[i]];
+      const Vec3 in = inPlane(p - mesh.points[v[before]]), out = inPlane(mesh.points[v[after]] - p);
+      const double lengths = Norm(in) * Norm(out);
+      if (!(lengths > 0))
+        continue;
+      const double turn = std::acos(std::clamp(Dot(in, out) / lengths, -1.0, 1.0));
+      if (turn > sharpest)
+      {
+        sharpest = turn;
+        vertex = v[i];
+        label = 2 * third + (p[third] >= middle[third] ? 0 : 1);
+      }
+    }
+  }
+  return vertex >= 0;
+}
+
+// RepairStrategy::turnCaps at `chart`: true when it forbade a label it had not (a cap already there that
+// made no chart is left to the other rules).
+bool CapSharpestTurn(const SurfaceMesh& mesh, const Charts& charts, int chart,
+  const std::vector<std::vector<int>>& trianglesAt, ForbiddenLabels& forbidden)
+{
+  int vertex = -1, label = -1;
+  if (!SharpestTurn(mesh, charts, chart, vertex, label))
+    return false;
+  bool changed = false;
+  for (int t : TrianglesNear(mesh, trianglesAt, { vertex }, kStripRings - 1, [](int) { return true; }))
+    if (!forbidden[t][label]) // a triangle another cap keeps for the other label keeps it
+      for (int l = 0; l < kChartLabels; ++l)
+        if (l != label && !forbidden[t][l])
+        {
+          forbidden[t][l] = true;
+          changed = true;
+        }
+  return changed;
+}
+} // namespace
+
 RepairedLabeling RepairLabeling(const SurfaceMesh& mesh, const EdgeAdjacency& adjacency,
   const LabelingOptions& options, const ChartLabeling& start, int maxRounds, RepairStrategy strategy)
 {
@@ -221,7 +312,7 @@ RepairedLabeling RepairLabeling(const SurfaceMesh& mesh, const EdgeAdjacency& ad
         for (int c : chartsAtVertex[defect.vertex])
           blamed[c] = 1; // capped, not relabelled
         result.repairs.push_back({ round, defect.chart, charts.label[defect.chart], size[defect.chart],
-          defect.what + "; capped by a chart of the third axis" });
+          defect.what + "; capped by a chart of the third axis", true });
         exhausted = !CapCorner(mesh, defect.vertex, axes, trianglesAt, forbidden) || exhausted;
       }
     std::vector<char> capped = blamed;
@@ -240,6 +331,14 @@ RepairedLabeling RepairLabeling(const SurfaceMesh& mesh, const EdgeAdjacency& ad
         continue;
       }
       const int chart = ChartAtFault(defect, size, chartsAtVertex);
+      if (strategy.turnCaps && defect.kind == LabelingDefectKind::TooFewSegments &&
+        charts.segmentsOfChart[chart] >= 2 && CapSharpestTurn(mesh, charts, chart, trianglesAt, forbidden))
+      {
+        result.repairs.push_back(
+          { round, chart, charts.label[chart], size[chart], defect.what + "; capped where a segment turns", true });
+        ++result.turnCaps;
+        continue;
+      }
       if (strategy.nearDefects && defect.kind != LabelingDefectKind::TooFewSegments)
       {
         std::vector<int> seeds; // the corner, or the two charts' common boundary

@@ -4,7 +4,8 @@
 // with too few segments; the smaller of two opposite neighbours; the smallest chart at a bad corner. Turning
 // boundaries are left to the deformation, which straightens them. Forbidding only ever grows, so the rounds
 // end: when a triangle has no label left, or after `maxRounds`, the defects that remain are returned (the
-// caller's error names the first). RepairStrategy adds two other rules, for what this one leaves invalid.
+// caller's error names the first). RepairStrategy adds other rules, for what this one leaves invalid or maps
+// badly (turn caps: a small chart where the whole chart would lose its label).
 #pragma once
 
 #include "Map/ChartLabeling.h"
@@ -28,13 +29,18 @@ constexpr int kStripRings = 3;
 // about ten rings of its triangles; a twentieth left its fins' defects).
 constexpr double kNearDefectRadius = 0.1;
 
+// A turn cap (RepairStrategy::turnCaps) goes where a segment's direction turns by at least this (radians):
+// half a polycube face's right-angled corner.
+constexpr double kCapTurn = 0.7853981633974483;
+
 struct LabelingRepair
 {
   int round = 0;        // 1, 2, ...
   int chart = -1;       // in that round's charts
-  int label = -1;       // the label forbidden on its triangles
+  int label = -1;       // the label forbidden on its triangles (a cap: the chart's label, which it keeps)
   int triangles = 0;
   std::string why;      // the defect it answers
+  bool cap = false;     // a small chart put there (a corner or turn cap), the chart keeping its label
 };
 
 struct RepairedLabeling
@@ -44,6 +50,7 @@ struct RepairedLabeling
   std::vector<LabelingRepair> repairs;
   std::vector<LabelingDefect> remaining; // the local rules still broken (turning boundaries excepted); empty
                                          // when the labeling is valid
+  int turnCaps = 0;                      // the repairs that were turn caps (RepairStrategy::turnCaps)
 };
 
 // The labels forbidden per triangle so far (LabelCharts' `forbidden`).
@@ -64,6 +71,13 @@ struct RepairStrategy
   // kNearDefectRadius (of the bounding-box diagonal, along its edges) of their common boundary or of the
   // corner, not on all of them — a fin's rim blames the whole side of a body, which must keep its label.
   bool nearDefects = false;
+  // A chart with two or three segments, where one of them turns (by kCapTurn at least, its direction over a
+  // quarter of its length each side, in the chart's plane): the triangles within kStripRings rings of that
+  // point may take only the label of the third axis on the chart's side of it, so a small chart of that label
+  // splits the segment in two, instead of the whole chart losing its label. A CAD part's triangular rib
+  // (polycube-eval's B38): its side's one segment with the body runs along the rib's slanted edge and back
+  // down its root; a cap at the rib's top gives it four, where relabelling the side made the part a box.
+  bool turnCaps = false;
 };
 
 // From `start` (usually LabelCharts' result for the same mesh and options).

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <optional>
 
 namespace polycube
@@ -125,7 +126,8 @@ bool Deform(const SurfaceMesh& mesh, const std::vector<int>& labels,
 // no valid deformation: the first labeling's deformation error.
 bool MapWithLabeling(const SurfaceMesh& mesh, const EdgeAdjacency& oriented, const LabelingOptions& labeling,
   const ChartLabeling& start, int repairRounds, const std::vector<RepairStrategy>& strategies,
-  const std::function<void(double, const std::string&)>& report, PolycubeMapResult& result, std::string& error)
+  const std::function<void(double, const std::string&)>& report, PolycubeMapResult& result, std::string& error,
+  int& turnCaps)
 {
   // The first rule's labeling alone (it maps most meshes); the others' only when it does not, side by side
   // (each depends on `start` alone), then deformed in order, as one by one.
@@ -141,6 +143,7 @@ bool MapWithLabeling(const SurfaceMesh& mesh, const EdgeAdjacency& oriented, con
         repaired[i + 1] = RepairLabeling(mesh, oriented, labeling, start, repairRounds, strategies[i + 1]);
       });
     const RepairedLabeling& r = repaired[k];
+    turnCaps += r.turnCaps;
     if (k == 0 && !r.remaining.empty())
       labelingError = Message("the charts cannot be made a polycube's after ", r.repairs.size(), " repairs: ",
         r.remaining.front().what);
@@ -153,7 +156,8 @@ bool MapWithLabeling(const SurfaceMesh& mesh, const EdgeAdjacency& oriented, con
     {
       for (const LabelingRepair& repair : r.repairs)
         result.repairs.push_back(Message("round ", repair.round, ": chart ", repair.chart, " (",
-          LabelName(repair.label), ", ", repair.triangles, " triangles) may not keep its label: ", repair.why));
+          LabelName(repair.label), ", ", repair.triangles, " triangles) ",
+          repair.cap ? "keeps its label: " : "may not keep its label: ", repair.why));
       return true;
     }
     if (deformationError.empty())
@@ -166,9 +170,13 @@ bool MapWithLabeling(const SurfaceMesh& mesh, const EdgeAdjacency& oriented, con
 // The map at the user's Compactness first; when it gives none and SearchCompactness is on, at the others of
 // the ladder (kCompactnessLadder) in turn: how dear boundaries should be depends on the shape (a plane's worth
 // of noise wants them dear, a thin limb cheap), and each rung is the whole map, repairs and checks included.
-// The rungs run with the first four repair rules, then, when none maps, again with the repairs near the
-// defects only: the last resort, after every Compactness with the others (a mesh that maps with those
-// does not pay for it). The repair that says which mapped goes at `inputRepairs` (after the input's own).
+// The rungs run with the first four repair rules and turn caps, then, when none maps, with the same rules
+// relabelling those charts whole (only at a Compactness where a turn cap was made: elsewhere the labelings
+// are the same), then with the repairs near the defects only: the last resort, after every Compactness with
+// the others (a mesh that maps with those does not pay for it). Caps first at every Compactness: a rib's caps
+// may map only at another Compactness than the user's, where relabelling its side whole maps at the user's
+// (B38: a box, area distortion 368 mean; capped, at Compactness 8, 1.6). The repair that says which mapped
+// goes at `inputRepairs` (after the input's own).
 bool MapWithCompactnessLadder(const SurfaceMesh& mesh, const EdgeAdjacency& oriented,
   const PolycubeMapOptions& options, const std::function<void(double, const std::string&)>& report,
   size_t inputRepairs, PolycubeMapResult& result, std::string& error)
@@ -181,29 +189,42 @@ bool MapWithCompactnessLadder(const SurfaceMesh& mesh, const EdgeAdjacency& orie
       std::find(ladder.begin(), ladder.end(), c) == ladder.end())
       ladder.push_back(c);
   }
-  const std::vector<RepairStrategy> rules[] = { { {}, { true, false }, { false, true }, { true, true } },
-    { { false, false, true } } };
+  // RepairStrategy{ sideStrips, cornerCaps, nearDefects, turnCaps }.
+  const std::vector<RepairStrategy> rules[] = {
+    { { false, false, false, true }, { true, false, false, true }, { false, true, false, true },
+      { true, true, false, true } },
+    { {}, { true, false }, { false, true }, { true, true } }, { { false, false, true } }
+  };
+  constexpr size_t kWithoutTurnCaps = 1; // the same rules, charts relabelled whole instead of capped
   std::string firstError;
   std::vector<std::optional<ChartLabeling>> starts(ladder.size()); // each Compactness's cut, made once
-  const size_t steps = 2 * ladder.size();
+  std::vector<int> turnCaps(ladder.size(), 0);                    // made at each Compactness by rules[0]
+  const size_t steps = std::size(rules) * ladder.size();
   for (size_t step = 0; step < steps; ++step)
   {
     // Each step's own stages (0..1) as a slice of [0.1, 0.9], so the progress only goes forwards.
     const auto stepReport = [&](double fraction, const std::string& text) {
       report(0.1 + 0.8 * (static_cast<double>(step) + fraction) / static_cast<double>(steps), text);
     };
-    const size_t rung = step % ladder.size();
-    const std::vector<RepairStrategy>& strategies = rules[step / ladder.size()];
+    const size_t rung = step % ladder.size(), group = step / ladder.size();
+    if (group == kWithoutTurnCaps && turnCaps[rung] == 0)
+      continue; // no turn cap made: these rules' labelings are the ones already tried
+    const std::vector<RepairStrategy>& strategies = rules[group];
     LabelingOptions labeling = options.labeling;
     labeling.compactness = ladder[rung];
+    const char* rule[] = { "", ", charts relabelled whole, not capped", ", repairs near the defects only" };
     stepReport(0.0, step == 0 ? std::string("polycube map: labelling the charts")
                               : Message("polycube map: no map yet; labelling the charts at Compactness ", ladder[rung],
-                                  step < ladder.size() ? "" : ", repairs near the defects only"));
+                                  rule[group]));
     if (!starts[rung])
       starts[rung] = LabelCharts(mesh, oriented, labeling);
     std::string error;
-    if (MapWithLabeling(mesh, oriented, labeling, *starts[rung], options.repairRounds, strategies, stepReport,
-          result, error))
+    int caps = 0;
+    const bool mapped = MapWithLabeling(mesh, oriented, labeling, *starts[rung], options.repairRounds, strategies,
+      stepReport, result, error, caps);
+    if (group == 0)
+      turnCaps[rung] = caps;
+    if (mapped)
     {
       result.compactness = ladder[rung];
       if (rung > 0)
