@@ -9,6 +9,7 @@
 #include "Volume/HexQuality.h"
 #include "Volume/HexUntangle.h"
 #include "Volume/ModelSurface.h"
+#include "Volume/SurfaceSliding.h"
 #include "Volume/WorstHexahedra.h"
 
 #include <gtest/gtest.h>
@@ -574,6 +575,43 @@ TEST(ModelSurface, WalksOnTheSurfaceAndAlongFeatures)
   }
   // The same walk told its direction the other way round goes the other way.
   EXPECT_NEAR(surface.WalkOnFeature({ 2.0, 0.7, 2.0 }, edge, -1.0 * y, 0.5, &on)[1], 0.2, 1e-12);
+}
+
+TEST(SurfaceSliding, APointAtAFeatureCornerStays)
+{
+  // Three sliding points following the box's features: one inside a face, one on an edge, one at a corner.
+  // The corner has no edge to walk along: it stays, whatever its unknowns, and its unknowns get no gradient
+  // (reading a feature edge for it read before the edges' array: a garbage tangent, results that differed
+  // from run to run).
+  const HexahedralMesh box = BoxHexMesh(2, 2, 2);
+  const ModelSurface surface(BoundarySurface(box, box.points));
+  std::vector<Vec3> at = { { 1.2, 0.7, 2.0 }, { 2.0, 0.7, 2.0 }, { 2.0, 2.0, 2.0 }, { 1.0, 1.0, 1.0 } };
+  ASSERT_EQ(surface.Feature(at[2]), ModelSurface::FeaturePlace::Corner);
+  SurfaceSliding sliding(surface, { 0, 1, 2 }, { { 3 }, { 3 }, { 3 } });
+  std::vector<double> uv(6, 1.0);
+  sliding.Anchor(at, uv.data());
+  for (double u : uv)
+    EXPECT_EQ(u, 0.0);
+  for (int round = 0; round < 2; ++round) // the first anchoring decides the roles; a second keeps them
+  {
+    const std::vector<double> moves = { 0.1, 0.05, 0.1, 0.0, 0.3, -0.2 };
+    std::vector<Vec3> placed = at;
+    sliding.Place(moves.data(), placed);
+    EXPECT_GT(Norm(placed[0] - at[0]), 0.05) << round;      // slides on the face
+    EXPECT_NEAR(placed[1][0], 2.0, 1e-12) << round;          // along the edge x = z = 2
+    EXPECT_NEAR(placed[1][2], 2.0, 1e-12) << round;
+    EXPECT_NE(placed[1][1], at[1][1]) << round;
+    EXPECT_EQ(placed[2][0], 2.0) << round;                   // the corner stays
+    EXPECT_EQ(placed[2][1], 2.0) << round;
+    EXPECT_EQ(placed[2][2], 2.0) << round;
+    std::vector<Vec3> gradient(4, Vec3{ 1.0, 1.0, 1.0 });
+    std::vector<double> g(6, -1.0);
+    sliding.TangentGradient(gradient, g.data());
+    EXPECT_EQ(g[4], 0.0) << round;
+    EXPECT_EQ(g[5], 0.0) << round;
+    sliding.Anchor(placed, uv.data());
+    at = placed;
+  }
 }
 
 TEST(ModelSurface, ShortFeatureCurvesAreNotFeatures)

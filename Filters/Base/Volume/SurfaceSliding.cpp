@@ -22,6 +22,7 @@ SurfaceSliding::SurfaceSliding(const ModelSurface& surface, std::vector<int> poi
   , Anchors(Points.size())
   , Triangles(Points.size(), -1)
   , OnCurve(Points.size(), 0)
+  , Stays(Points.size(), 0)
   , Follows(Points.size(), 1)
   , Reach(Points.size(), 0.0)
 {
@@ -36,14 +37,25 @@ void SurfaceSliding::Anchor(const std::vector<Vec3>& at, double* uv)
   {
     const Vec3& now = at[Points[s]];
     Vec3 p;
-    if (!Anchored) // where each point starts: on the surface, on a feature or (not given) at a corner
+    if (!Anchored) // where each point starts: on the surface, on a feature or at a corner of the features
     {
       int edge = -1;
-      OnCurve[s] = Follows[s] && Surface.Feature(now, nullptr, &edge) != ModelSurface::FeaturePlace::Smooth;
+      const ModelSurface::FeaturePlace place = Follows[s] ? Surface.Feature(now, nullptr, &edge)
+                                                          : ModelSurface::FeaturePlace::Smooth;
+      OnCurve[s] = place == ModelSurface::FeaturePlace::Curve;
+      Stays[s] = place == ModelSurface::FeaturePlace::Corner;
       if (OnCurve[s])
         Triangles[s] = edge;
     }
-    if (OnCurve[s])
+    if (Stays[s])
+    {
+      // A corner has no edge to walk along (the caller's tolerance may have missed it): it stays, its
+      // unknowns without effect. Reading a feature edge for it read before the edges' array, garbage that
+      // made the hex untangling differ from run to run (polycube-eval's buste: 0 or 7 inverted).
+      p = Anchored ? Anchors[s][0] : now;
+      Anchors[s] = { p, Vec3{ 0, 0, 0 }, Vec3{ 0, 0, 0 } };
+    }
+    else if (OnCurve[s])
     {
       int edge = Triangles[s];
       p = Anchored ? Surface.ClosestOnFeature(now, Anchors[s][0], Triangles[s], &edge) : now;
@@ -89,8 +101,9 @@ void SurfaceSliding::Place(const double* uv, std::vector<Vec3>& at) const
         b *= Reach[s] / length;
       }
       int on = -1;
-      at[Points[s]] = OnCurve[s] ? Surface.WalkOnFeature(p, Triangles[s], t1, a, &on)
-                                 : Surface.WalkOnSurface(p, Triangles[s], a * t1 + b * t2, &on);
+      at[Points[s]] = Stays[s]     ? p
+        : OnCurve[s] ? Surface.WalkOnFeature(p, Triangles[s], t1, a, &on)
+                     : Surface.WalkOnSurface(p, Triangles[s], a * t1 + b * t2, &on);
     }
   });
 }

@@ -6,7 +6,7 @@
 // shortest edge a round. The walks make each place a continuous function of the unknowns that no two points
 // share unless the energy brings them together (the closest point of a moved place, used before, drew every
 // place in a region onto a convex vertex or feature bend: two points landed on one and their edge collapsed).
-// A point at a feature corner (ModelSurface::FeaturePlace::Corner) should not be given: it starts fixed.
+// A point given at a feature corner (ModelSurface::FeaturePlace::Corner) stays where it is.
 #pragma once
 
 #include "Common/FoldoverEnergy.h"
@@ -58,6 +58,7 @@ private:
   std::vector<std::array<Vec3, 3>> Anchors; // per sliding point: its anchor and two tangent directions
   std::vector<int> Triangles;  // per sliding point: its anchor's triangle, or feature edge (the search's hint)
   std::vector<char> OnCurve;   // per sliding point: it slides along a feature
+  std::vector<char> Stays;     // per sliding point: it started at a corner of the features and stays there
   std::vector<char> Follows;   // per sliding point: it may (when it starts on one)
   std::vector<double> Reach;
   bool Anchored = false;
