@@ -104,7 +104,9 @@ TEST(LabelingRepair, B38sRibsAreCappedAtTheirTopsNotRelabelledWhole)
     RepairStrategy{ false, false, false, true });
   EXPECT_TRUE(capped.remaining.empty()) << capped.remaining.front().what;
   EXPECT_EQ(capped.turnCaps, 4);
-  EXPECT_EQ(capped.charts.label.size(), 18u); // the box's 10 charts, 4 rib sides and 4 caps
+  // The first cut's 10 charts, 4 caps, and 4 more: the caps part each of the two charts that ran round the
+  // ribs (slanted faces and cylinder in one) into three.
+  EXPECT_EQ(capped.charts.label.size(), 18u);
   // Every repair was a cap: no chart lost its label.
   for (const LabelingRepair& r : capped.repairs)
     EXPECT_TRUE(r.cap) << r.why;
