@@ -23,9 +23,9 @@ namespace
 constexpr double kForbiddenCost = 1e12;
 
 // Column `column` of CGAL's cost matrix (per label, then per vertex of the cut) for triangle `t`: its data
-// costs, a label `banned` forbids at kForbiddenCost. Returns the cheapest label it may take (the start where
-// no other is given); a triangle with every label forbidden is an InputError.
-int FillCostColumn(const LabelingCosts& costs, size_t t, const std::array<bool, kChartLabels>* banned,
+// costs, a label `banned` forbids at kForbiddenCost. Returns where the cut starts it: `start` (-1: none) when
+// it is allowed, else the cheapest label it may take; a triangle with every label forbidden is an InputError.
+int FillCostColumn(const LabelingCosts& costs, size_t t, const std::array<bool, kChartLabels>* banned, int start,
   std::vector<std::vector<double>>& matrix, size_t column)
 {
   int best = -1;
@@ -38,7 +38,7 @@ int FillCostColumn(const LabelingCosts& costs, size_t t, const std::array<bool, 
   }
   if (best < 0)
     throw InputError(Message("triangle ", t, ": every chart label is forbidden"));
-  return best;
+  return start >= 0 && !(banned && (*banned)[start]) ? start : best;
 }
 
 Vec3 UnitNormal(const SurfaceMesh& mesh, int t, double& area)
@@ -127,9 +127,8 @@ ChartLabeling LabelCharts(const SurfaceMesh& mesh, const EdgeAdjacency& adjacenc
   std::vector<std::size_t> labels(n);
   for (size_t t = 0; t < n; ++t)
   {
-    const int best = FillCostColumn(costs, t, forbidden ? &(*forbidden)[t] : nullptr, matrix, t);
-    const int warm = warmStart ? (*warmStart)[t] : -1;
-    labels[t] = static_cast<std::size_t>(warm >= 0 && !(forbidden && (*forbidden)[t][warm]) ? warm : best);
+    labels[t] = static_cast<std::size_t>(FillCostColumn(costs, t, forbidden ? &(*forbidden)[t] : nullptr,
+      warmStart ? (*warmStart)[t] : -1, matrix, t));
   }
   if (n > 0)
     CGAL::alpha_expansion_graphcut(costs.edges.empty() ? std::vector<std::pair<std::size_t, std::size_t>>() :
@@ -197,8 +196,8 @@ ChartLabeling RelabelNearForbidden(const SurfaceMesh& mesh, const EdgeAdjacency&
     for (size_t i = 0; i < m; ++i)
     {
       const int t = byRing[i];
-      const int best = FillCostColumn(costs, static_cast<size_t>(t), &forbidden[t], matrix, i);
-      labels[i] = static_cast<std::size_t>(forbidden[t][result.label[t]] ? best : result.label[t]);
+      labels[i] = static_cast<std::size_t>(
+        FillCostColumn(costs, static_cast<size_t>(t), &forbidden[t], result.label[t], matrix, i));
       for (const auto& [u, w] : around[t])
         if (local[u] < 0)
         {
