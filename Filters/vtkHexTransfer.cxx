@@ -29,6 +29,7 @@ vtkStandardNewMacro(vtkHexTransfer);
 vtkHexTransfer::vtkHexTransfer()
   : UntangleRounds(polycube::kDefaultUntangleRounds)
   , RelaxRounds(polycube::kDefaultRelaxRounds)
+  , ReshapePasses(polycube::kDefaultReshapePasses)
   , ImproveSweeps(polycube::kDefaultImproveSweeps)
 {
   this->SetNumberOfInputPorts(3);
@@ -37,6 +38,7 @@ vtkHexTransfer::vtkHexTransfer()
 
 polycubeDefineRangeMacro(vtkHexTransfer, UntangleRounds, polycube::HexOnModelRange::untangleRounds);
 polycubeDefineRangeMacro(vtkHexTransfer, RelaxRounds, polycube::HexOnModelRange::relaxRounds);
+polycubeDefineRangeMacro(vtkHexTransfer, ReshapePasses, polycube::HexOnModelRange::reshapePasses);
 polycubeDefineRangeMacro(vtkHexTransfer, ImproveSweeps, polycube::HexOnModelRange::improveSweeps);
 
 void vtkHexTransfer::PrintSelf(ostream& os, vtkIndent indent)
@@ -46,6 +48,7 @@ void vtkHexTransfer::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SlideBoundary: " << this->SlideBoundary << "\n";
   os << indent << "UntangleRounds: " << this->UntangleRounds << "\n";
   os << indent << "RelaxRounds: " << this->RelaxRounds << "\n";
+  os << indent << "ReshapePasses: " << this->ReshapePasses << "\n";
   os << indent << "ImproveSweeps: " << this->ImproveSweeps << "\n";
 }
 
@@ -109,6 +112,7 @@ void vtkHexTransfer::Execute(vtkInformationVector** inputVector, vtkInformationV
                                "surface (PolycubeExtract's second output)");
   polycube::CheckParameter("UntangleRounds", this->UntangleRounds, polycube::HexOnModelRange::untangleRounds);
   polycube::CheckParameter("RelaxRounds", this->RelaxRounds, polycube::HexOnModelRange::relaxRounds);
+  polycube::CheckParameter("ReshapePasses", this->ReshapePasses, polycube::HexOnModelRange::reshapePasses);
   polycube::CheckParameter("ImproveSweeps", this->ImproveSweeps, polycube::HexOnModelRange::improveSweeps);
   const char* hexWhat = "the hex mesh (input 0, HexGrid's first output)";
   const polycube::HexahedralMesh polycubeSpace = ReadHexahedra(hexData, hexWhat);
@@ -149,8 +153,10 @@ void vtkHexTransfer::Execute(vtkInformationVector** inputVector, vtkInformationV
   options.slideBoundary = this->SlideBoundary;
   options.untangleRounds = this->UntangleRounds;
   options.relaxRounds = this->RelaxRounds;
+  options.reshapePasses = this->ReshapePasses;
   options.improveSweeps = this->ImproveSweeps;
-  // Progress: the boundary's rounds, the untangling's, then the improvement's sweeps, in [0.2, 0.9].
+  // Progress: the boundary's rounds, the untangling's, the reshaping's passes, then the improvement's sweeps,
+  // in [0.2, 0.9].
   const polycube::HexOnModel result = polycube::CarryHexMeshToModel(polycubeSpace, onModel, inputs.model, options,
     [this](double fraction, const std::string& text) { this->ReportProgress(0.2 + 0.7 * fraction, text); });
   this->ReportProgress(0.9, polycube::Message("hex mesh on the model: ", result.mesh.hexahedra.size(),
@@ -193,12 +199,15 @@ void vtkHexTransfer::Execute(vtkInformationVector** inputVector, vtkInformationV
   PolycubeVTK::AddFieldInts(fd, A::HarmonicInvertedHexahedra, { result.harmonic.inverted });
   PolycubeVTK::AddFieldDouble(fd, A::UntangledMinScaledJacobian, result.untangled.minimum);
   PolycubeVTK::AddFieldDouble(fd, A::UntangledMeanScaledJacobian, result.untangled.mean);
+  PolycubeVTK::AddFieldDouble(fd, A::ReshapedMinScaledJacobian, result.reshaped.minimum);
+  PolycubeVTK::AddFieldDouble(fd, A::ReshapedMeanScaledJacobian, result.reshaped.mean);
   PolycubeVTK::AddFieldInts(fd, A::PaddingHexahedra, { result.paddingHexahedra });
   PolycubeVTK::AddFieldInts(fd, A::SlidingPoints, { result.slidingPoints });
   PolycubeVTK::AddFieldInts(fd, A::UntangleRounds, { result.untangleRounds });
   PolycubeVTK::AddFieldInts(fd, A::RelaxRounds, { result.relaxRounds });
   PolycubeVTK::AddFieldDouble(fd, A::RelaxLeastCornerBefore, result.relaxLeastBefore);
   PolycubeVTK::AddFieldDouble(fd, A::RelaxLeastCornerAfter, result.relaxLeastAfter);
+  PolycubeVTK::AddFieldInts(fd, A::ReshapePasses, { result.reshapePasses });
   PolycubeVTK::AddFieldInts(fd, A::ImproveSweeps, { result.improveSweeps });
   PolycubeVTK::AddFieldInts(fd, A::ImproveMoves, { result.improveMoves });
   PolycubeVTK::AddFieldDouble(fd, A::ModelVolume, result.modelVolume);

@@ -9,17 +9,17 @@
  * land at the same places); with Padding, a layer of hexahedra is added between the boundary and the rest
  * (each of its hexahedra has one face on the surface); with SlideBoundary the boundary quads are evened out on
  * the model (RelaxRounds); the inner points are solved for in the model (harmonic,
- * then untangled and shaped by the foldover-free energy against their polycube shapes), then the points of the
- * poorest hexahedra are moved one at a time where the worst around them is better (ImproveSweeps;
- * polycube::CarryHexMeshToModel). A hexahedron that stays inverted is an error naming it.
+ * then untangled and shaped by the foldover-free energy against their polycube shapes), the poorest hexahedra's
+ * neighbourhood is shaped again with them weighing more (ReshapePasses), then their points are moved one at a
+ * time where the worst around them is better (ImproveSweeps; polycube::CarryHexMeshToModel). A hexahedron that stays inverted is an error naming it.
  *
  * Output port 0: vtkUnstructuredGrid of VTK_HEXAHEDRON cells on the model; cell data BlockId, BlockColor (the
  * polycube's blocks; a padding hexahedron takes the block of the hexahedron it covers), ScaledJacobian,
  * PaddingLayer; field data the input's (NumberOfBlocks, ...) with NumberOfHexahedra recounted,
  * MinScaledJacobian, MeanScaledJacobian, InvertedHexahedra (0), the same three after the harmonic extension
- * (Harmonic...) and after the untangling (Untangled...), PaddingHexahedra, SlidingPoints, UntangleRounds,
+ * (Harmonic...), after the untangling (Untangled...) and after the reshaping (Reshaped...), PaddingHexahedra, SlidingPoints, UntangleRounds,
  * RelaxRounds, RelaxLeastCornerBefore and RelaxLeastCornerAfter (the boundary quads' smallest corner det J,
- * relative to its target, before and after they are evened out), ImproveSweeps, ImproveMoves, ModelVolume, HexMeshVolume, ModelUnlocatedPoints and ModelLocationDistance.
+ * relative to its target, before and after they are evened out), ReshapePasses, ImproveSweeps, ImproveMoves, ModelVolume, HexMeshVolume, ModelUnlocatedPoints and ModelLocationDistance.
  */
 #ifndef vtkHexTransfer_h
 #define vtkHexTransfer_h
@@ -80,7 +80,18 @@ public:
   ///@}
 
   ///@{
-  /// Sweeps at most of improving the worst hexahedra after the untangling: each point of a hexahedron whose
+  /// Passes at most of reshaping the neighbourhood of the hexahedra whose scaled Jacobian is below 0.5 after the
+  /// untangling: the untangling's energy again, over the hexahedra within three rings of them, theirs weighing
+  /// more each pass; a pass is kept only when the worst rises and nothing inverts
+  /// (polycube::ReshapeAroundWorstHexahedra). 0 skips it. Default 5.
+  vtkSetMacro(ReshapePasses, int);
+  vtkGetMacro(ReshapePasses, int);
+  static double GetReshapePassesMinValue();
+  static double GetReshapePassesMaxValue();
+  ///@}
+
+  ///@{
+  /// Sweeps at most of improving the worst hexahedra after the reshaping: each point of a hexahedron whose
   /// scaled Jacobian is below 0.5 moves (inside, on the model's surface, or along the feature it follows)
   /// where the smallest scaled Jacobian around it is larger, never smaller (polycube::ImproveWorstHexahedra).
   /// 0 skips it. Default 20.
@@ -103,6 +114,7 @@ protected:
   bool SlideBoundary = true;
   int UntangleRounds;
   int RelaxRounds;
+  int ReshapePasses;
   int ImproveSweeps;
 
 private:

@@ -67,9 +67,16 @@
           inside is solved for (where the surface map is distorted they arrive as slivers or folded); 0 skips
           it.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="ReshapePasses" command="SetReshapePasses" number_of_elements="1" default_values="5">
+        <IntRangeDomain name="range" min="0" max="1000"/>
+        <Documentation>Passes at most of reshaping the neighbourhood of the hexahedra whose scaled Jacobian is below
+          0.5 after the untangling: the untangling's energy again, over the hexahedra within three rings of them,
+          theirs weighing more each pass; a pass is kept only when the worst rises and nothing inverts; 0 skips
+          it.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="ImproveSweeps" command="SetImproveSweeps" number_of_elements="1" default_values="20">
         <IntRangeDomain name="range" min="0" max="10000"/>
-        <Documentation>Sweeps at most of improving the worst hexahedra after the untangling: each point of a
+        <Documentation>Sweeps at most of improving the worst hexahedra after the reshaping: each point of a
           hexahedron whose scaled Jacobian is below 0.5 moves (inside, on the model's surface, or along the feature
           it follows) where the worst scaled Jacobian around it is larger, never smaller; 0 skips it.</Documentation>
       </IntVectorProperty>

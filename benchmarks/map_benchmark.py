@@ -76,9 +76,9 @@ def run_one(path, fidelity, compactness, hex_resolution):
                               "mean": report["original_hex_mean_scaled_jacobian"],
                               "inverted": report["original_hex_inverted"], "error": hexes["error"],
                               "time_s": hexes["time_s"]}
-            if hexes["error"] is None:  # before the worst were improved
-                figures["hex"]["untangled"] = [hexes["improve_worst"]["min_scaled_jacobian_before"],
-                                               hexes["improve_worst"]["mean_scaled_jacobian_before"]]
+            if hexes["error"] is None:  # before the worst were reshaped and improved
+                figures["hex"]["untangled"] = [hexes["reshape_worst"]["min_scaled_jacobian_before"],
+                                               hexes["reshape_worst"]["mean_scaled_jacobian_before"]]
     except pipeline.PipelineError as e:
         figures.update({"valid": False, "error": str(e)})
     figures["total_s"] = time.perf_counter() - start

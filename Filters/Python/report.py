@@ -169,11 +169,15 @@ def original_hex_report(hexes, seconds, error=None):
                              "boundary_relax": {"rounds": value(names.RelaxRounds),
                                                 "least_corner_before": value(names.RelaxLeastCornerBefore),
                                                 "least_corner_after": value(names.RelaxLeastCornerAfter)},
-                             "improve_worst": {"sweeps": value(names.ImproveSweeps),
-                                               "moves": value(names.ImproveMoves),
+                             "reshape_worst": {"passes": value(names.ReshapePasses),
                                                "min_scaled_jacobian_before": value(names.UntangledMinScaledJacobian),
                                                "mean_scaled_jacobian_before":
                                                    value(names.UntangledMeanScaledJacobian)},
+                             "improve_worst": {"sweeps": value(names.ImproveSweeps),
+                                               "moves": value(names.ImproveMoves),
+                                               "min_scaled_jacobian_before": value(names.ReshapedMinScaledJacobian),
+                                               "mean_scaled_jacobian_before":
+                                                   value(names.ReshapedMeanScaledJacobian)},
                              "harmonic": {"min_scaled_jacobian": value(names.HarmonicMinScaledJacobian),
                                           "mean_scaled_jacobian": value(names.HarmonicMeanScaledJacobian),
                                           "inverted": value(names.HarmonicInvertedHexahedra)},
@@ -185,13 +189,14 @@ def original_hex_summary(report):
     """The hex mesh on the model in one line (the command line prints it)."""
     h = report["original_hex"]
     return ("hex on the original: %d hexahedra (%d padding), %d blocks; scaled Jacobian min %.3f, mean %.3f, %d "
-            "inverted (after the harmonic extension: min %.3f, %d inverted; untangled: min %.3f, mean %.3f); volume "
-            "%.4g of the model's %.4g (%.3f s)"
+            "inverted (after the harmonic extension: min %.3f, %d inverted; untangled: min %.3f, mean %.3f; reshaped "
+            "around the worst, %d passes: min %.3f); volume %.4g of the model's %.4g (%.3f s)"
             % (report["original_hex_cells"], h["padding_hexahedra"], report["original_hex_blocks"],
                report["original_hex_min_scaled_jacobian"], report["original_hex_mean_scaled_jacobian"],
                report["original_hex_inverted"], h["harmonic"]["min_scaled_jacobian"], h["harmonic"]["inverted"],
-               h["improve_worst"]["min_scaled_jacobian_before"], h["improve_worst"]["mean_scaled_jacobian_before"],
-               h["hex_volume"], h["model_volume"], h["time_s"]))
+               h["reshape_worst"]["min_scaled_jacobian_before"], h["reshape_worst"]["mean_scaled_jacobian_before"],
+               h["reshape_worst"]["passes"], h["improve_worst"]["min_scaled_jacobian_before"], h["hex_volume"],
+               h["model_volume"], h["time_s"]))
 
 
 def _distance(report):
@@ -333,13 +338,15 @@ def _original_hex_markdown(report):
     return ["", "Hex mesh of the model (`hexmesh_on_original.vtu`, `hexmesh_on_original.mesh`): %d hexahedra (%d in "
             "the padding layer), %d blocks; scaled Jacobian min %.3f, mean %.3f, %d inverted (after the harmonic "
             "extension, before untangling: min %.3f, mean %.3f, %d inverted; %d rounds, %d boundary points slid; "
-            "untangled, before the worst were improved: min %.3f, mean %.3f, then %d sweeps, %d moves); volume "
-            "%.6g, the model's %.6g." % (
+            "untangled: min %.3f, mean %.3f; reshaped around the worst, %d passes: min %.3f, mean %.3f; then %d "
+            "sweeps improving the worst, %d moves); volume %.6g, the model's %.6g." % (
                 report["original_hex_cells"], hexes["padding_hexahedra"], report["original_hex_blocks"],
                 report["original_hex_min_scaled_jacobian"], report["original_hex_mean_scaled_jacobian"],
                 report["original_hex_inverted"], hexes["harmonic"]["min_scaled_jacobian"],
                 hexes["harmonic"]["mean_scaled_jacobian"], hexes["harmonic"]["inverted"], hexes["untangle_rounds"],
-                hexes["sliding_points"], hexes["improve_worst"]["min_scaled_jacobian_before"],
+                hexes["sliding_points"], hexes["reshape_worst"]["min_scaled_jacobian_before"],
+                hexes["reshape_worst"]["mean_scaled_jacobian_before"], hexes["reshape_worst"]["passes"],
+                hexes["improve_worst"]["min_scaled_jacobian_before"],
                 hexes["improve_worst"]["mean_scaled_jacobian_before"], hexes["improve_worst"]["sweeps"],
                 hexes["improve_worst"]["moves"], hexes["hex_volume"], hexes["model_volume"])]
 

@@ -23,6 +23,7 @@ add_executable(PolycubeBaseTests
   TestLabelingRepairs.cxx
   TestParallelFor.cxx
   TestHexOnModel.cxx
+  TestWorstHexahedra.cxx
   TestMinimalConflict.cxx)
 target_link_libraries(PolycubeBaseTests PRIVATE PolycubeBase GTest::gtest GTest::gtest_main)
 target_compile_definitions(PolycubeBaseTests PRIVATE

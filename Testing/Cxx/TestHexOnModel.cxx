@@ -11,6 +11,7 @@
 #include "Volume/ModelSurface.h"
 #include "Volume/SurfaceSliding.h"
 #include "Volume/WorstHexahedra.h"
+#include "TestHexMeshes.h"
 
 #include <gtest/gtest.h>
 
@@ -20,39 +21,9 @@
 #include <set>
 
 using namespace polycube;
+using polycube::testing::BoundarySurface;
+using polycube::testing::BoxHexMesh;
 
-namespace
-{
-// An nx x ny x nz block of unit cubes, references 1 + (the cube's x half: 0 or 1).
-HexahedralMesh BoxHexMesh(int nx, int ny, int nz)
-{
-  HexahedralMesh mesh;
-  auto id = [&](int i, int j, int k) { return i + (nx + 1) * (j + (ny + 1) * k); };
-  for (int k = 0; k <= nz; ++k)
-    for (int j = 0; j <= ny; ++j)
-      for (int i = 0; i <= nx; ++i)
-        mesh.points.push_back({ double(i), double(j), double(k) });
-  for (int k = 0; k < nz; ++k)
-    for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i)
-      {
-        mesh.hexahedra.push_back({ id(i, j, k), id(i + 1, j, k), id(i + 1, j + 1, k), id(i, j + 1, k),
-          id(i, j, k + 1), id(i + 1, j, k + 1), id(i + 1, j + 1, k + 1), id(i, j + 1, k + 1) });
-        mesh.references.push_back(1 + (2 * i >= nx));
-      }
-  return mesh;
-}
-
-// The boundary quads as a surface (the model's for volume checks).
-SurfaceMesh BoundarySurface(const HexahedralMesh& mesh, const std::vector<Vec3>& at)
-{
-  SurfaceMesh s;
-  s.points = at;
-  for (const auto& q : BoundaryQuads(mesh))
-    s.polygons.push_back({ q.points[0], q.points[1], q.points[2], q.points[3] });
-  return s;
-}
-} // namespace
 
 TEST(HexQuality, ScaledJacobianByHand)
 {
@@ -174,55 +145,6 @@ TEST(FoldoverEnergy, CubeRootWithinAFewUnitsOfTheLibrary)
 // the pattern search lifts every poor hexahedron above kImproveBelow, moves nothing fixed, keeps the face
 // point on the face (walking on it), never lowers the worst, shortens no edge below half its length, and
 // gives the same points twice.
-TEST(WorstHexahedra, PoorHexahedraImproveAndNothingFalls)
-{
-  const HexahedralMesh box = BoxHexMesh(4, 4, 4);
-  auto id = [](int i, int j, int k) { return i + 5 * (j + 5 * k); };
-  std::vector<Vec3> start = box.points;
-  start[id(1, 1, 1)] = { 1.32, 1.32, 1.32 };
-  start[id(2, 1, 1)] = { 2.0, 1.1, 1.15 };
-  start[id(2, 2, 4)] = { 2.4, 2.4, 4.0 };
-  std::vector<char> movable(box.points.size(), 0);
-  for (int k = 1; k < 4; ++k)
-    for (int j = 1; j < 4; ++j)
-      for (int i = 1; i < 4; ++i)
-        movable[id(i, j, k)] = 1;
-  const ModelSurface surface(BoundarySurface(box, box.points));
-  const std::vector<int> sliding{ id(2, 2, 4) };
-  const HexQuality before = MeasureHexQuality(HexahedralMesh{ start, box.hexahedra, {} });
-  ASSERT_GT(before.minimum, 0.0);
-  ASSERT_LT(before.minimum, 0.3);
-  std::vector<Vec3> at = start;
-  int sweepsReported = 0;
-  const WorstImproveResult result = ImproveWorstHexahedra(box, movable, at, 20, &surface, sliding, {},
-    [&](int sweep, double worst) {
-      EXPECT_EQ(sweep, ++sweepsReported);
-      EXPECT_GE(worst, before.minimum);
-    });
-  const HexQuality after = MeasureHexQuality(HexahedralMesh{ at, box.hexahedra, {} });
-  EXPECT_EQ(result.before, before.minimum);
-  EXPECT_EQ(result.after, after.minimum);
-  EXPECT_GE(after.minimum, kImproveBelow) << "the worst was " << before.minimum;
-  EXPECT_GT(after.mean, before.mean);
-  EXPECT_GT(result.moves, 0);
-  EXPECT_EQ(result.sweeps, sweepsReported + 1);
-  for (size_t p = 0; p < at.size(); ++p)
-    if (!movable[p] && static_cast<int>(p) != sliding[0])
-      EXPECT_EQ(at[p], start[p]) << "fixed point " << p << " moved";
-  for (const auto& hex : box.hexahedra) // the scaled Jacobian does not see lengths: the search keeps them
-    for (int c = 0; c < 8; ++c)
-      for (int n : kHexCornerNeighbours[c])
-        EXPECT_GE(Norm(at[hex[n]] - at[hex[c]]), 0.5 * Norm(start[hex[n]] - start[hex[c]]));
-  EXPECT_NEAR(at[sliding[0]][2], 4.0, 1e-12) << "the face point left the top face";
-  EXPECT_LT(Norm(at[sliding[0]] - Vec3{ 2, 2, 4 }), Norm(start[sliding[0]] - Vec3{ 2, 2, 4 }));
-  std::vector<Vec3> again = start;
-  ImproveWorstHexahedra(box, movable, again, 20, &surface, sliding);
-  EXPECT_EQ(again, at);
-  std::vector<Vec3> skipped = start;
-  EXPECT_EQ(ImproveWorstHexahedra(box, movable, skipped, 0).sweeps, 0);
-  EXPECT_EQ(skipped, start);
-}
-
 TEST(HexOnModel, BoxMappedToItselfWithoutPaddingIsUnchanged)
 {
   const HexahedralMesh box = BoxHexMesh(4, 3, 2);
@@ -307,13 +229,26 @@ TEST(HexOnModel, ACreaseInsideAPolycubeFaceIsWalkedOver)
   EXPECT_EQ(offRidge, 3);
   EXPECT_EQ(boxEdges, 3);
   EXPECT_EQ(onBoxEdges, 3);
-  // Progress: the boundary's rounds first, in the first fifth, then the untangling's, never going back.
+  // Progress: the boundary's rounds first, in the first fifth, then the untangling's, then the reshaping's
+  // passes around the worst, never going back.
   std::vector<std::pair<double, std::string>> steps;
   CarryHexMeshToModel(box, roof, model, {}, [&](double f, const std::string& text) { steps.push_back({ f, text }); });
   ASSERT_GT(steps.size(), 2u);
   EXPECT_NE(steps.front().second.find("evening out"), std::string::npos);
   EXPECT_LE(steps.front().first, 0.2);
-  EXPECT_NE(steps.back().second.find("untangling"), std::string::npos);
+  const auto isStage = [&](size_t k, const char* stage) { return steps[k].second.find(stage) != std::string::npos; };
+  size_t lastUntangling = 0, firstReshaping = steps.size();
+  for (size_t k = 0; k < steps.size(); ++k)
+  {
+    if (isStage(k, "untangling"))
+      lastUntangling = k;
+    if (isStage(k, "reshaping") && firstReshaping == steps.size())
+      firstReshaping = k;
+  }
+  EXPECT_GT(lastUntangling, 0u);
+  EXPECT_TRUE(isStage(steps.size() - 1, "untangling") || isStage(steps.size() - 1, "reshaping"))
+    << steps.back().second;
+  EXPECT_GT(firstReshaping, lastUntangling);
   for (size_t k = 0; k < steps.size(); ++k)
   {
     EXPECT_GE(steps[k].first, k > 0 ? steps[k - 1].first : 0.0) << steps[k].second;

@@ -132,6 +132,23 @@ class HexTransferTest(unittest.TestCase):
         self.assertEqual(field(skipped, names.InvertedHexahedra), 0)
         self.assertEqual(field(skipped, names.RelaxLeastCornerBefore), field(skipped, names.RelaxLeastCornerAfter))
 
+    def test_the_worst_are_reshaped_then_improved(self):
+        # The field data's stages in order: untangled, reshaped around the worst, improved; the worst never falls.
+        untangled = field(self.out, names.UntangledMinScaledJacobian)
+        reshaped = field(self.out, names.ReshapedMinScaledJacobian)
+        self.assertGreaterEqual(reshaped, untangled)
+        self.assertGreaterEqual(field(self.out, names.MinScaledJacobian), reshaped)
+        self.assertEqual(self.transfer.GetReshapePasses(), 5)
+        self.assertEqual((F.vtkHexTransfer.GetReshapePassesMinValue(), F.vtkHexTransfer.GetReshapePassesMaxValue()),
+                         (0, 1000))
+        if untangled < 0.5:  # something poor: a pass is kept only when it raised the worst
+            self.assertEqual(field(self.out, names.ReshapePasses) > 0, reshaped > untangled)
+        skipped = self.chain.transfer(ReshapePasses=0).GetOutputDataObject(0)
+        self.assertEqual(field(skipped, names.ReshapePasses), 0)
+        self.assertEqual(field(skipped, names.ReshapedMinScaledJacobian),
+                         field(skipped, names.UntangledMinScaledJacobian))
+        self.assertEqual(field(skipped, names.InvertedHexahedra), 0)
+
     def test_fixed_boundary_keeps_the_surface_layout_points(self):
         fixed = self.chain.transfer(SlideBoundary=False, Padding=False).GetOutputDataObject(0)
         self.assertEqual(field(fixed, names.SlidingPoints), 0)
@@ -180,6 +197,12 @@ class HexTransferTest(unittest.TestCase):
         relax.SetPolycubeSurfaceConnection(self.chain.stages["PolycubeExtract"].GetOutputPort(1))
         relax.SetRelaxRounds(10001)
         cases.append((relax, "RelaxRounds"))
+        reshape = F.vtkHexTransfer()
+        reshape.SetInputConnection(self.chain.hexes.GetOutputPort(0))
+        reshape.SetModelConnection(self.chain.model_reader.GetOutputPort())
+        reshape.SetPolycubeSurfaceConnection(self.chain.stages["PolycubeExtract"].GetOutputPort(1))
+        reshape.SetReshapePasses(-1)
+        cases.append((reshape, "ReshapePasses"))
         other = F.vtkHexTransfer()  # the model of another polycube
         other.SetInputConnection(self.chain.hexes.GetOutputPort(0))
         fandisk = surface_reader(pair("fandisk")[1])

@@ -27,6 +27,7 @@ namespace
 {
 constexpr double kFollowCosine = 0.7071; // a polycube edge and a model feature agree within 45 degrees
 constexpr double kRelaxProgressShare = 0.2;    // of the progress, for evening out the boundary
+constexpr double kReshapeProgressShare = 0.1;  // for reshaping around the worst hexahedra
 constexpr double kImproveProgressShare = 0.1;  // for improving the worst hexahedra
 constexpr double kShortestFeatureInSides = 2.0; // the shortest feature curve, in mean boundary quad sides
 
@@ -129,6 +130,7 @@ HexOnModel CarryHexMeshToModel(const HexahedralMesh& polycubeSpace, const std::v
       boundaryOnModel.size(), " places on the model"));
   CheckParameter("UntangleRounds", options.untangleRounds, HexOnModelRange::untangleRounds);
   CheckParameter("RelaxRounds", options.relaxRounds, HexOnModelRange::relaxRounds);
+  CheckParameter("ReshapePasses", options.reshapePasses, HexOnModelRange::reshapePasses);
   CheckParameter("ImproveSweeps", options.improveSweeps, HexOnModelRange::improveSweeps);
   // The polycube's own hex mesh must be positive (the padding layer is built from it).
   const HexQuality given = MeasureHexQuality(polycubeSpace);
@@ -203,7 +205,8 @@ HexOnModel CarryHexMeshToModel(const HexahedralMesh& polycubeSpace, const std::v
   const bool relax = surface && options.relaxRounds > 0;
   const double relaxShare = relax ? kRelaxProgressShare : 0.0;
   const double improveShare = options.improveSweeps > 0 ? kImproveProgressShare : 0.0;
-  const double untangleShare = 1.0 - relaxShare - improveShare;
+  const double reshapeShare = options.reshapePasses > 0 ? kReshapeProgressShare : 0.0;
+  const double untangleShare = 1.0 - relaxShare - reshapeShare - improveShare;
   if (relax)
   {
     const int rounds = options.relaxRounds;
@@ -242,6 +245,20 @@ HexOnModel CarryHexMeshToModel(const HexahedralMesh& polycubeSpace, const std::v
     });
   result.untangleRounds = untangled.rounds;
   result.untangled = MeasureHexQuality(result.mesh);
+  result.reshaped = result.untangled;
+  if (options.reshapePasses > 0)
+  {
+    const int passes = options.reshapePasses;
+    const double start = 1.0 - improveShare - reshapeShare;
+    WorstReshapeResult reshaped = ReshapeAroundWorstHexahedra(reference, movable, scale, result.mesh.points, passes,
+      surface.get(), sliding, followsFeature, [&](int pass, double worst) {
+        if (progress)
+          progress(start + reshapeShare * pass / passes, Message("reshaping around the worst hexahedra: pass ",
+            pass + 1, " of at most ", passes, ", worst scaled Jacobian ", worst));
+      });
+    result.reshapePasses = reshaped.passes;
+    result.reshaped = std::move(reshaped.quality);
+  }
   if (options.improveSweeps > 0)
   {
     const int sweeps = options.improveSweeps;
@@ -256,7 +273,7 @@ HexOnModel CarryHexMeshToModel(const HexahedralMesh& polycubeSpace, const std::v
     result.quality = MeasureHexQuality(result.mesh);
   }
   else
-    result.quality = result.untangled;
+    result.quality = result.reshaped;
   if (result.quality.inverted > 0)
   {
     const int worst = result.quality.worstCell;

@@ -3,7 +3,8 @@
 // an optional padding layer is added (Volume/HexPadding), the boundary quads are evened out on the model
 // (Volume/BoundaryRelax), and the inner points are solved for in the model:
 // harmonic, then untangled and shaped by the foldover-free energy against their polycube shapes
-// (Volume/HexUntangle), then the worst hexahedra improved point by point (Volume/WorstHexahedra). Blocks (the
+// (Volume/HexUntangle), then the neighbourhood of the worst hexahedra reshaped with them weighing more and
+// the worst improved point by point (Volume/WorstHexahedra). Blocks (the
 // references) come along. A hexahedron still inverted at the end is an InputError naming it: never a silent
 // result.
 #pragma once
@@ -23,11 +24,13 @@ namespace polycube
 
 constexpr int kDefaultUntangleRounds = 100;
 constexpr int kDefaultRelaxRounds = 100;
+constexpr int kDefaultReshapePasses = 5;
 constexpr int kDefaultImproveSweeps = 20;
 namespace HexOnModelRange
 {
 constexpr ParameterRange untangleRounds{ 0, 10000 };
 constexpr ParameterRange relaxRounds{ 0, 10000 };
+constexpr ParameterRange reshapePasses{ 0, 1000 };
 constexpr ParameterRange improveSweeps{ 0, 10000 };
 }
 
@@ -42,7 +45,10 @@ struct HexOnModelOptions
   // With slideBoundary: the most rounds of evening out the boundary quads on the model first
   // (Volume/BoundaryRelax); 0 skips it.
   int relaxRounds = kDefaultRelaxRounds;
-  // The most sweeps of moving the poor hexahedra's points after the untangling (Volume/WorstHexahedra); 0
+  // The most passes of reshaping the poor hexahedra's neighbourhood after the untangling
+  // (Volume/WorstHexahedra); 0 skips it.
+  int reshapePasses = kDefaultReshapePasses;
+  // The most sweeps of moving the poor hexahedra's points after the reshaping (Volume/WorstHexahedra); 0
   // skips it.
   int improveSweeps = kDefaultImproveSweeps;
 };
@@ -51,7 +57,8 @@ struct HexOnModel
 {
   HexahedralMesh mesh;         // in the model; references as given (padding hexahedra: their neighbour's)
   HexQuality harmonic;         // the quality after the harmonic extension (before untangling)
-  HexQuality untangled;        // after untangling (before the worst hexahedra are improved)
+  HexQuality untangled;        // after untangling (before the worst hexahedra are reshaped)
+  HexQuality reshaped;         // after reshaping around the worst (before they are improved point by point)
   HexQuality quality;          // at the end
   int paddingHexahedra = 0;
   int slidingPoints = 0;       // boundary points that slid on the model (the others are at feature corners)
@@ -59,6 +66,7 @@ struct HexOnModel
   int relaxRounds = 0;          // rounds of evening out the boundary quads (Volume/BoundaryRelax)
   double relaxLeastBefore = 0;  // their smallest corner det J (relative to its target) before and after
   double relaxLeastAfter = 0;
+  int reshapePasses = 0;       // passes reshaping around the worst hexahedra kept (Volume/WorstHexahedra)
   int improveSweeps = 0;       // sweeps improving the worst hexahedra (Volume/WorstHexahedra)
   int improveMoves = 0;        // their points' moves kept
   double modelVolume = 0;      // enclosed by the model's surface
@@ -69,7 +77,8 @@ struct HexOnModel
 // per point of it, its place on the model (read for the boundary points only, which must be finite);
 // `model`: the model's closed, outward oriented surface (its volume; the boundary slides on it).
 // `progress(fraction, text)`: each round evening out the boundary (the first fifth of [0, 1]), each
-// untangling round and each sweep improving the worst hexahedra (the last tenth), with the worst so far.
+// untangling round, each pass reshaping around the worst hexahedra and each sweep improving them (a tenth
+// each, at the end), with the worst so far.
 HexOnModel CarryHexMeshToModel(const HexahedralMesh& polycubeSpace, const std::vector<Vec3>& boundaryOnModel,
   const SurfaceMesh& model, const HexOnModelOptions& options = {},
   const std::function<void(double, const std::string&)>& progress = nullptr);

@@ -207,7 +207,8 @@ void HarmonicHexExtension(const HexahedralMesh& topology, const std::vector<char
 
 UntangleResult UntangleHexMesh(const HexahedralMesh& reference, const std::vector<char>& movable, double scale,
   std::vector<Vec3>& model, int rounds, const ModelSurface* surface, const std::vector<int>& sliding,
-  const std::vector<char>& followsFeature, const std::function<void(int, double)>& progress)
+  const std::vector<char>& followsFeature, const std::function<void(int, double)>& progress,
+  const std::vector<double>* hexWeight)
 {
   UntangleResult result;
   CornerEnergy energy;
@@ -273,7 +274,7 @@ UntangleResult UntangleHexMesh(const HexahedralMesh& reference, const std::vecto
         scale * std::max(Norm(edge[1]), shortestTarget), scale * std::max(Norm(edge[2]), shortestTarget));
       for (int k = 0; k < 3; ++k)
         corner.inverseLength[k] = 1.0 / lengths[k];
-      corner.weight = lengths.prod() / 8.0;
+      corner.weight = lengths.prod() / 8.0 * (hexWeight ? (*hexWeight)[h] : 1.0);
       energy.corners.push_back(corner);
     }
   }

@@ -35,10 +35,11 @@ struct UntangleResult
 // all). `scale`: the reference's length unit in the model (cube root of the model's volume over the
 // polycube's). `rounds`: the most foldover-free rounds; it stops earlier
 // once nothing is folded and the energy stops falling. `progress(round, least)`: before each round but the
-// first, with the smallest corner det J (relative to its target) so far.
+// first, with the smallest corner det J (relative to its target) so far. `hexWeight`: per hexahedron, a factor
+// of its corners' weights (null: 1; Volume/WorstHexahedra weighs the poor ones more).
 UntangleResult UntangleHexMesh(const HexahedralMesh& reference, const std::vector<char>& movable, double scale,
   std::vector<Vec3>& model, int rounds, const ModelSurface* surface = nullptr,
   const std::vector<int>& sliding = {}, const std::vector<char>& followsFeature = {},
-  const std::function<void(int, double)>& progress = nullptr);
+  const std::function<void(int, double)>& progress = nullptr, const std::vector<double>* hexWeight = nullptr);
 
 } // namespace polycube

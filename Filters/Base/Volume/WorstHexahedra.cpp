@@ -1,6 +1,7 @@
 #include "Volume/WorstHexahedra.h"
 
 #include "Volume/HexQuality.h"
+#include "Volume/HexUntangle.h"
 
 #include <algorithm>
 #include <array>
@@ -12,6 +13,16 @@ namespace polycube
 
 namespace
 {
+// Rings of hexahedra around the poor ones whose points a reshaping pass moves, and its foldover-free rounds
+// (the region starts untangled and settles in a few): on polycube-eval, 3 rings and 20 rounds gave B40 a worst
+// of 0.336 and koala 0.208 at the end; 6 rings and 40 rounds 0.336 and 0.175, in more time.
+constexpr int kReshapeRings = 3;
+constexpr int kReshapeRounds = 20;
+// A poor hexahedron's weight is multiplied by kImproveBelow over its scaled Jacobian, counted as no smaller than
+// this (one near 0 would weigh without bound and the pass would shape nothing else). The factor's first power:
+// squared it gave koala 0.156, cubed no pass was kept on B40 or koala (the region shaped for its worst alone).
+constexpr double kSmallestCounted = 0.02;
+
 constexpr double kFirstStep = 0.25;  // of the point's shortest edge: a quarter, as a sliding point's reach
 constexpr int kHalvings = 6;         // the last step a 256th of the shortest edge
 constexpr int kMovesPerStep = 8;     // moves kept at one step before it is halved
@@ -329,6 +340,74 @@ WorstImproveResult ImproveWorstHexahedra(const HexahedralMesh& topology, const s
     shortfall = left;
     if (moves == 0 || !gained)
       break;
+  }
+  return result;
+}
+
+WorstReshapeResult ReshapeAroundWorstHexahedra(const HexahedralMesh& reference, const std::vector<char>& movable,
+  double scale, std::vector<Vec3>& model, int passes, const ModelSurface* surface, const std::vector<int>& sliding,
+  const std::vector<char>& followsFeature, const std::function<void(int, double)>& progress)
+{
+  HexahedralMesh mesh = reference; // the topology, with the model's points
+  mesh.points = model;
+  WorstReshapeResult result;
+  result.quality = MeasureHexQuality(mesh);
+  const size_t hexahedra = mesh.hexahedra.size();
+  std::vector<std::vector<int>> hexahedraAt(model.size());
+  for (size_t h = 0; h < hexahedra; ++h)
+    for (int p : mesh.hexahedra[h])
+      hexahedraAt[p].push_back(static_cast<int>(h));
+  std::vector<char> isSliding(model.size(), 0);
+  for (int p : sliding)
+    isSliding[p] = 1;
+  std::vector<double> weight(hexahedra, 1.0);
+  for (int pass = 0; pass < passes; ++pass)
+  {
+    if (pass > 0 && progress)
+      progress(pass, result.quality.minimum);
+    const HexQuality& now = result.quality;
+    if (!(now.minimum < kImproveBelow) || now.inverted > 0)
+      break; // nothing poor; or folded, which is the untangling's to say
+    std::vector<char> near(hexahedra, 0);
+    for (size_t h = 0; h < hexahedra; ++h)
+      if (now.scaledJacobian[h] < kImproveBelow)
+      {
+        weight[h] *= kImproveBelow / std::max(now.scaledJacobian[h], kSmallestCounted);
+        near[h] = 1;
+      }
+    for (int ring = 0; ring < kReshapeRings; ++ring)
+    {
+      std::vector<char> grown = near;
+      for (size_t h = 0; h < hexahedra; ++h)
+        if (near[h])
+          for (int p : mesh.hexahedra[h])
+            for (int k : hexahedraAt[p])
+              grown[k] = 1;
+      near.swap(grown);
+    }
+    // A point moves when every hexahedron at it is near: the region's rim stays, so the far mesh is untouched.
+    std::vector<char> moves(model.size(), 0);
+    std::vector<int> slides;
+    for (size_t p = 0; p < model.size(); ++p)
+    {
+      if (hexahedraAt[p].empty() || !(movable[p] || isSliding[p]))
+        continue;
+      if (!std::all_of(hexahedraAt[p].begin(), hexahedraAt[p].end(), [&](int h) { return near[h] != 0; }))
+        continue;
+      if (movable[p])
+        moves[p] = 1;
+      else
+        slides.push_back(static_cast<int>(p));
+    }
+    std::vector<Vec3> trial = model;
+    UntangleHexMesh(reference, moves, scale, trial, kReshapeRounds, surface, slides, followsFeature, nullptr, &weight);
+    mesh.points = trial;
+    HexQuality reshaped = MeasureHexQuality(mesh);
+    if (reshaped.inverted > 0 || !(reshaped.minimum > now.minimum))
+      break;
+    model = std::move(trial);
+    result.quality = std::move(reshaped);
+    ++result.passes;
   }
   return result;
 }

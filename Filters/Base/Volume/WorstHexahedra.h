@@ -1,17 +1,30 @@
-// The worst hexahedra made better, one point at a time, after the untangling: the untangling's energy is a sum
-// over all corners, so it settles where a few hexahedra stay poor (a padding hexahedron whose inner point is
-// nearly in its surface quad's plane, a surface quad whose corner opens to 166 degrees; BENCHMARKS.md). Each
-// point of a hexahedron whose scaled Jacobian is below kImproveBelow is moved by a pattern search (ahead and
-// back along three directions and their diagonals, then half the step; from a quarter of its shortest edge):
-// an inner point in space, a boundary point on the model's surface (a straightest walk in two tangent
-// directions) or along the sharp feature it follows; a point at a feature corner stays. A move is kept when
-// it raises the smallest scaled Jacobian of the hexahedra around the point (counted up to kImproveBelow), or
-// keeps it and raises their mean: so no hexahedron falls below the worst around it before (the mesh's worst
-// never falls, nothing inverts), and a point's good hexahedra give no more than its poor ones need. The worst
-// points go first, in a fixed order (the same input, the same result).
+// The worst hexahedra made better after the untangling, in two steps; each keeps a change only when it
+// raises the worst and inverts nothing.
+//
+// First their neighbourhood is reshaped (ReshapeAroundWorstHexahedra). The untangling's energy is a sum over
+// every corner, so where a few hexahedra are poor it settles with them poor: their corners are few against the
+// thousands around them. The same energy (Volume/HexUntangle) runs again over the hexahedra near the poor ones
+// only, the poor ones weighing more: each pass multiplies the weight of every hexahedron below kImproveBelow
+// by kImproveBelow over its scaled Jacobian (one that stays poor weighs more pass after pass), and moves the
+// points whose hexahedra are all within kReshapeRings rings of a poor one (the far mesh stays as the
+// untangling left it). A pass is kept only when it raises the worst scaled Jacobian and inverts nothing; the
+// first that does not ends it. Unlike the pattern search below, which moves one point while its neighbours
+// stay, a pass moves a neighbourhood at once (polycube-eval's B17: 0.068 -> 0.47 in four passes; BENCHMARKS.md).
+//
+// Then their points are moved one at a time (ImproveWorstHexahedra): a few hexahedra can stay poor (a padding
+// hexahedron whose inner point is nearly in its surface quad's plane, a surface quad whose corner opens to 166
+// degrees; BENCHMARKS.md). Each point of a hexahedron whose scaled Jacobian is below kImproveBelow is moved by
+// a pattern search (ahead and back along three directions and their diagonals, then half the step; from a
+// quarter of its shortest edge): an inner point in space, a boundary point on the model's surface (a
+// straightest walk in two tangent directions) or along the sharp feature it follows; a point at a feature
+// corner stays. A move is kept when it raises the smallest scaled Jacobian of the hexahedra around the point
+// (counted up to kImproveBelow), or keeps it and raises their mean: so no hexahedron falls below the worst
+// around it before (the mesh's worst never falls, nothing inverts), and a point's good hexahedra give no more
+// than its poor ones need. The worst points go first, in a fixed order (the same input, the same result).
 #pragma once
 
 #include "Mesh/HexahedralMesh.h"
+#include "Volume/HexQuality.h"
 #include "Volume/ModelSurface.h"
 
 #include <functional>
@@ -20,9 +33,25 @@
 namespace polycube
 {
 
-// Hexahedra with a scaled Jacobian below this have their points moved. Half: the targets ask for a worst of
-// 0.3 and a mean of 0.9; the hexahedra above it are left as the untangling shaped them.
+// Hexahedra with a scaled Jacobian below this are reshaped around and have their points moved. Half: the
+// targets ask for a worst of 0.3 and a mean of 0.9; the hexahedra above it are left as the untangling shaped
+// them.
 constexpr double kImproveBelow = 0.5;
+
+struct WorstReshapeResult
+{
+  int passes = 0;       // passes kept
+  HexQuality quality;   // at the end (as given when none was kept)
+};
+
+// `reference`: the hex mesh in polycube space (its corners' targets, Volume/HexUntangle); `model`: its points in
+// the model, moved in place; `movable`, `scale`, `surface`, `sliding`, `followsFeature`: as UntangleHexMesh's
+// (the points a pass moves are those of them near the poor hexahedra). `passes`: the most passes.
+// `progress(pass, worst)`: before each pass but the first.
+WorstReshapeResult ReshapeAroundWorstHexahedra(const HexahedralMesh& reference, const std::vector<char>& movable,
+  double scale, std::vector<Vec3>& model, int passes, const ModelSurface* surface = nullptr,
+  const std::vector<int>& sliding = {}, const std::vector<char>& followsFeature = {},
+  const std::function<void(int, double)>& progress = nullptr);
 
 struct WorstImproveResult
 {
