@@ -30,13 +30,18 @@ class Chain:
                                                {"hex_resolution": resolution})
         self.hexes = self.stages["HexGrid"]
 
-    def transfer(self, **properties):
+    def connected(self, **properties):
+        """A HexTransfer on this chain's three inputs with `properties` set, not updated."""
         transfer = F.vtkHexTransfer()
         transfer.SetInputConnection(self.hexes.GetOutputPort(0))
         transfer.SetModelConnection(self.model_reader.GetOutputPort())
         transfer.SetPolycubeSurfaceConnection(self.stages["PolycubeExtract"].GetOutputPort(1))
         for prop, value in properties.items():
             getattr(transfer, "Set" + prop)(value)
+        return transfer
+
+    def transfer(self, **properties):
+        transfer = self.connected(**properties)
         transfer.Update()
         return transfer
 
@@ -185,24 +190,9 @@ class HexTransferTest(unittest.TestCase):
         cases = []
         no_inputs = F.vtkHexTransfer()
         cases.append((no_inputs, "has 0 connections"))  # the pipeline names each missing input
-        rounds = F.vtkHexTransfer()
-        rounds.SetInputConnection(self.chain.hexes.GetOutputPort(0))
-        rounds.SetModelConnection(self.chain.model_reader.GetOutputPort())
-        rounds.SetPolycubeSurfaceConnection(self.chain.stages["PolycubeExtract"].GetOutputPort(1))
-        rounds.SetUntangleRounds(-1)
-        cases.append((rounds, "UntangleRounds"))
-        relax = F.vtkHexTransfer()
-        relax.SetInputConnection(self.chain.hexes.GetOutputPort(0))
-        relax.SetModelConnection(self.chain.model_reader.GetOutputPort())
-        relax.SetPolycubeSurfaceConnection(self.chain.stages["PolycubeExtract"].GetOutputPort(1))
-        relax.SetRelaxRounds(10001)
-        cases.append((relax, "RelaxRounds"))
-        reshape = F.vtkHexTransfer()
-        reshape.SetInputConnection(self.chain.hexes.GetOutputPort(0))
-        reshape.SetModelConnection(self.chain.model_reader.GetOutputPort())
-        reshape.SetPolycubeSurfaceConnection(self.chain.stages["PolycubeExtract"].GetOutputPort(1))
-        reshape.SetReshapePasses(-1)
-        cases.append((reshape, "ReshapePasses"))
+        cases.append((self.chain.connected(UntangleRounds=-1), "UntangleRounds"))
+        cases.append((self.chain.connected(RelaxRounds=10001), "RelaxRounds"))
+        cases.append((self.chain.connected(ReshapePasses=-1), "ReshapePasses"))
         other = F.vtkHexTransfer()  # the model of another polycube
         other.SetInputConnection(self.chain.hexes.GetOutputPort(0))
         fandisk = surface_reader(pair("fandisk")[1])

@@ -19,8 +19,10 @@ namespace
 constexpr int kReshapeRings = 3;
 constexpr int kReshapeRounds = 20;
 // A poor hexahedron's weight is multiplied by kImproveBelow over its scaled Jacobian, counted as no smaller than
-// this (one near 0 would weigh without bound and the pass would shape nothing else). The factor's first power:
-// squared it gave koala 0.156, cubed no pass was kept on B40 or koala (the region shaped for its worst alone).
+// this (one near 0 would weigh without bound and the pass would shape nothing else). The factor's first power;
+// squared was better on one mesh and worse on another (polycube-eval's worst at the end: koala 0.208 against
+// 0.146, B17 0.397 against 0.495; B40 0.336 both, its mean 0.899 against 0.895); cubed, no pass was kept on B40
+// or koala (the region shaped for its worst alone).
 constexpr double kSmallestCounted = 0.02;
 
 constexpr double kFirstStep = 0.25;  // of the point's shortest edge: a quarter, as a sliding point's reach

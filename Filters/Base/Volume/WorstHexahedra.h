@@ -9,7 +9,7 @@
 // points whose hexahedra are all within kReshapeRings rings of a poor one (the far mesh stays as the
 // untangling left it). A pass is kept only when it raises the worst scaled Jacobian and inverts nothing; the
 // first that does not ends it. Unlike the pattern search below, which moves one point while its neighbours
-// stay, a pass moves a neighbourhood at once (polycube-eval's B17: 0.068 -> 0.47 in four passes; BENCHMARKS.md).
+// stay, a pass moves a neighbourhood at once (polycube-eval's B17: 0.068 -> 0.366 in three passes; BENCHMARKS.md).
 //
 // Then their points are moved one at a time (ImproveWorstHexahedra): a few hexahedra can stay poor (a padding
 // hexahedron whose inner point is nearly in its surface quad's plane, a surface quad whose corner opens to 166
