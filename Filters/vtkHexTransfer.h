@@ -11,15 +11,17 @@
  * the model (RelaxRounds); the inner points are solved for in the model (harmonic,
  * then untangled and shaped by the foldover-free energy against their polycube shapes), the poorest hexahedra's
  * neighbourhood is shaped again with them weighing more (ReshapePasses), then their points are moved one at a
- * time where the worst around them is better (ImproveSweeps; polycube::CarryHexMeshToModel). A hexahedron that stays inverted is an error naming it.
+ * time where the worst around them is better (ImproveSweeps; polycube::CarryHexMeshToModel). A hexahedron
+ * that stays inverted is an error naming it.
  *
  * Output port 0: vtkUnstructuredGrid of VTK_HEXAHEDRON cells on the model; cell data BlockId, BlockColor (the
  * polycube's blocks; a padding hexahedron takes the block of the hexahedron it covers), ScaledJacobian,
  * PaddingLayer; field data the input's (NumberOfBlocks, ...) with NumberOfHexahedra recounted,
  * MinScaledJacobian, MeanScaledJacobian, InvertedHexahedra (0), the same three after the harmonic extension
- * (Harmonic...), after the untangling (Untangled...) and after the reshaping (Reshaped...), PaddingHexahedra, SlidingPoints, UntangleRounds,
- * RelaxRounds, RelaxLeastCornerBefore and RelaxLeastCornerAfter (the boundary quads' smallest corner det J,
- * relative to its target, before and after they are evened out), ReshapePasses, ImproveSweeps, ImproveMoves, ModelVolume, HexMeshVolume, ModelUnlocatedPoints and ModelLocationDistance.
+ * (Harmonic...), after the untangling (Untangled...) and after the reshaping (Reshaped...), PaddingHexahedra,
+ * SlidingPoints, UntangleRounds, RelaxRounds, RelaxLeastCornerBefore and RelaxLeastCornerAfter (the boundary
+ * quads' smallest corner det J, relative to its target, before and after they are evened out), ReshapePasses,
+ * ImproveSweeps, ImproveMoves, ModelVolume, HexMeshVolume, ModelUnlocatedPoints and ModelLocationDistance.
  */
 #ifndef vtkHexTransfer_h
 #define vtkHexTransfer_h

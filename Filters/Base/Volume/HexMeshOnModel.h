@@ -4,9 +4,8 @@
 // (Volume/BoundaryRelax), and the inner points are solved for in the model:
 // harmonic, then untangled and shaped by the foldover-free energy against their polycube shapes
 // (Volume/HexUntangle), then the neighbourhood of the worst hexahedra reshaped with them weighing more and
-// the worst improved point by point (Volume/WorstHexahedra). Blocks (the
-// references) come along. A hexahedron still inverted at the end is an InputError naming it: never a silent
-// result.
+// the worst improved point by point (Volume/WorstHexahedra). Blocks (the references) come along. A hexahedron
+// still inverted at the end is an InputError naming it: never a silent result.
 #pragma once
 
 #include "Common/ParameterRange.h"
