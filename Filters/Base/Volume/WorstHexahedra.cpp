@@ -69,6 +69,32 @@ std::vector<Vec3> SpaceDirections()
   return directions;
 }
 
+// The hexahedra around each point of a hex mesh, in order, and the point's corner in each (CSR: point p's at
+// [first[p], first[p + 1])).
+struct HexahedraAround
+{
+  std::vector<int> first, hexahedron, corner;
+
+  HexahedraAround(const HexahedralMesh& mesh, size_t points) : first(points + 1, 0)
+  {
+    for (const auto& hex : mesh.hexahedra)
+      for (int p : hex)
+        ++first[static_cast<size_t>(p) + 1];
+    for (size_t p = 0; p < points; ++p)
+      first[p + 1] += first[p];
+    hexahedron.resize(first.back());
+    corner.resize(first.back());
+    std::vector<int> filled(first.begin(), first.end() - 1);
+    for (size_t h = 0; h < mesh.hexahedra.size(); ++h)
+      for (int c = 0; c < 8; ++c)
+      {
+        const int k = filled[mesh.hexahedra[h][c]]++;
+        hexahedron[static_cast<size_t>(k)] = static_cast<int>(h);
+        corner[static_cast<size_t>(k)] = c;
+      }
+  }
+};
+
 class WorstFirst
 {
 public:
@@ -79,24 +105,8 @@ public:
     , Surface(surface)
     , Roles(model.size(), Role::Fixed)
     , Elements(model.size(), -1)
-    , FirstHex(model.size() + 1, 0)
+    , AtPoint(topology, model.size())
   {
-    // The hexahedra around each point, in order, and the point's corner in each (CSR).
-    for (const auto& hex : topology.hexahedra)
-      for (int p : hex)
-        ++FirstHex[static_cast<size_t>(p) + 1];
-    for (size_t p = 0; p < model.size(); ++p)
-      FirstHex[p + 1] += FirstHex[p];
-    HexOfPoint.resize(FirstHex.back());
-    CornerOfPoint.resize(FirstHex.back());
-    std::vector<int> filled(FirstHex.begin(), FirstHex.end() - 1);
-    for (size_t h = 0; h < topology.hexahedra.size(); ++h)
-      for (int c = 0; c < 8; ++c)
-      {
-        const int k = filled[topology.hexahedra[h][c]]++;
-        HexOfPoint[static_cast<size_t>(k)] = static_cast<int>(h);
-        CornerOfPoint[static_cast<size_t>(k)] = c;
-      }
     ScaledJacobian.resize(topology.hexahedra.size());
     for (size_t h = 0; h < topology.hexahedra.size(); ++h)
       ScaledJacobian[h] = ScaledJacobianOf(static_cast<int>(h));
@@ -153,8 +163,8 @@ private:
   double Around(int p) const
   {
     double least = INFINITY;
-    for (int k = FirstHex[p]; k < FirstHex[p + 1]; ++k)
-      least = std::min(least, ScaledJacobian[static_cast<size_t>(HexOfPoint[k])]);
+    for (int k = AtPoint.first[p]; k < AtPoint.first[p + 1]; ++k)
+      least = std::min(least, ScaledJacobian[static_cast<size_t>(AtPoint.hexahedron[k])]);
     return least;
   }
 
@@ -175,30 +185,30 @@ private:
   Worth WorthAt(int p, const Vec3& at) const
   {
     Worth worth;
-    for (int k = FirstHex[p]; k < FirstHex[p + 1]; ++k)
+    for (int k = AtPoint.first[p]; k < AtPoint.first[p + 1]; ++k)
     {
-      const auto& hex = Topology.hexahedra[static_cast<size_t>(HexOfPoint[k])];
-      for (int n : kHexCornerNeighbours[CornerOfPoint[k]])
+      const auto& hex = Topology.hexahedra[static_cast<size_t>(AtPoint.hexahedron[k])];
+      for (int n : kHexCornerNeighbours[AtPoint.corner[k]])
       {
         const size_t q = static_cast<size_t>(hex[n]);
         if (Norm(at - Model[q]) < kShortestEdgeShare * Norm(Start[static_cast<size_t>(p)] - Start[q]))
           return Worth{ -INFINITY, -INFINITY };
       }
-      const double sj = ScaledJacobianOf(HexOfPoint[k], CornerOfPoint[k], at);
+      const double sj = ScaledJacobianOf(AtPoint.hexahedron[k], AtPoint.corner[k], at);
       worth.least = std::min(worth.least, sj);
       worth.mean += sj;
     }
-    worth.mean /= std::max(1, FirstHex[p + 1] - FirstHex[p]);
+    worth.mean /= std::max(1, AtPoint.first[p + 1] - AtPoint.first[p]);
     return worth;
   }
 
   double ShortestEdge(int p) const
   {
     double shortest = INFINITY;
-    for (int k = FirstHex[p]; k < FirstHex[p + 1]; ++k)
+    for (int k = AtPoint.first[p]; k < AtPoint.first[p + 1]; ++k)
     {
-      const auto& hex = Topology.hexahedra[static_cast<size_t>(HexOfPoint[k])];
-      for (int n : kHexCornerNeighbours[CornerOfPoint[k]])
+      const auto& hex = Topology.hexahedra[static_cast<size_t>(AtPoint.hexahedron[k])];
+      for (int n : kHexCornerNeighbours[AtPoint.corner[k]])
         shortest = std::min(shortest, Norm(Model[static_cast<size_t>(hex[n])] - Model[static_cast<size_t>(p)]));
     }
     return shortest;
@@ -292,8 +302,8 @@ private:
           break;
         Model[static_cast<size_t>(p)] = bestAt;
         Elements[static_cast<size_t>(p)] = bestElement;
-        for (int k = FirstHex[p]; k < FirstHex[p + 1]; ++k)
-          ScaledJacobian[static_cast<size_t>(HexOfPoint[k])] = ScaledJacobianOf(HexOfPoint[k]);
+        for (int k = AtPoint.first[p]; k < AtPoint.first[p + 1]; ++k)
+          ScaledJacobian[static_cast<size_t>(AtPoint.hexahedron[k])] = ScaledJacobianOf(AtPoint.hexahedron[k]);
         current = best;
         ++moves;
       }
@@ -306,7 +316,7 @@ private:
   const ModelSurface* Surface;
   std::vector<Role> Roles;
   std::vector<int> Elements; // per point on the surface or a feature: its triangle or feature edge
-  std::vector<int> FirstHex, HexOfPoint, CornerOfPoint;
+  const HexahedraAround AtPoint; // the hexahedra at each point
   std::vector<double> ScaledJacobian;
 };
 } // namespace
@@ -355,10 +365,7 @@ WorstReshapeResult ReshapeAroundWorstHexahedra(const HexahedralMesh& reference, 
   WorstReshapeResult result;
   result.quality = MeasureHexQuality(mesh);
   const size_t hexahedra = mesh.hexahedra.size();
-  std::vector<std::vector<int>> hexahedraAt(model.size());
-  for (size_t h = 0; h < hexahedra; ++h)
-    for (int p : mesh.hexahedra[h])
-      hexahedraAt[p].push_back(static_cast<int>(h));
+  const HexahedraAround around(mesh, model.size());
   std::vector<char> isSliding(model.size(), 0);
   for (int p : sliding)
     isSliding[p] = 1;
@@ -383,8 +390,8 @@ WorstReshapeResult ReshapeAroundWorstHexahedra(const HexahedralMesh& reference, 
       for (size_t h = 0; h < hexahedra; ++h)
         if (near[h])
           for (int p : mesh.hexahedra[h])
-            for (int k : hexahedraAt[p])
-              grown[k] = 1;
+            for (int k = around.first[p]; k < around.first[p + 1]; ++k)
+              grown[around.hexahedron[k]] = 1;
       near.swap(grown);
     }
     // A point moves when every hexahedron at it is near: the region's rim stays, so the far mesh is untouched.
@@ -392,9 +399,11 @@ WorstReshapeResult ReshapeAroundWorstHexahedra(const HexahedralMesh& reference, 
     std::vector<int> slides;
     for (size_t p = 0; p < model.size(); ++p)
     {
-      if (hexahedraAt[p].empty() || !(movable[p] || isSliding[p]))
+      const auto begin = around.hexahedron.begin() + around.first[p];
+      const auto end = around.hexahedron.begin() + around.first[p + 1];
+      if (begin == end || !(movable[p] || isSliding[p]))
         continue;
-      if (!std::all_of(hexahedraAt[p].begin(), hexahedraAt[p].end(), [&](int h) { return near[h] != 0; }))
+      if (!std::all_of(begin, end, [&](int h) { return near[h] != 0; }))
         continue;
       if (movable[p])
         moves[p] = 1;
