@@ -21,8 +21,7 @@ SurfaceSliding::SurfaceSliding(const ModelSurface& surface, std::vector<int> poi
   , Neighbours(std::move(neighbours))
   , Anchors(Points.size())
   , Triangles(Points.size(), -1)
-  , OnCurve(Points.size(), 0)
-  , Stays(Points.size(), 0)
+  , Places(Points.size(), ModelSurface::FeaturePlace::Smooth)
   , Follows(Points.size(), 1)
   , Reach(Points.size(), 0.0)
 {
@@ -40,14 +39,12 @@ void SurfaceSliding::Anchor(const std::vector<Vec3>& at, double* uv)
     if (!Anchored) // where each point starts: on the surface, on a feature or at a corner of the features
     {
       int edge = -1;
-      const ModelSurface::FeaturePlace place = Follows[s] ? Surface.Feature(now, nullptr, &edge)
-                                                          : ModelSurface::FeaturePlace::Smooth;
-      OnCurve[s] = place == ModelSurface::FeaturePlace::Curve;
-      Stays[s] = place == ModelSurface::FeaturePlace::Corner;
-      if (OnCurve[s])
+      if (Follows[s])
+        Places[s] = Surface.Feature(now, nullptr, &edge);
+      if (Places[s] == ModelSurface::FeaturePlace::Curve)
         Triangles[s] = edge;
     }
-    if (Stays[s])
+    if (Places[s] == ModelSurface::FeaturePlace::Corner)
     {
       // A corner has no edge to walk along (the caller's tolerance may have missed it): it stays, its
       // unknowns without effect. Reading a feature edge for it read before the edges' array, garbage that
@@ -55,7 +52,7 @@ void SurfaceSliding::Anchor(const std::vector<Vec3>& at, double* uv)
       p = Anchored ? Anchors[s][0] : now;
       Anchors[s] = { p, Vec3{ 0, 0, 0 }, Vec3{ 0, 0, 0 } };
     }
-    else if (OnCurve[s])
+    else if (Places[s] == ModelSurface::FeaturePlace::Curve)
     {
       int edge = Triangles[s];
       p = Anchored ? Surface.ClosestOnFeature(now, Anchors[s][0], Triangles[s], &edge) : now;
@@ -93,7 +90,8 @@ void SurfaceSliding::Place(const double* uv, std::vector<Vec3>& at) const
     for (size_t s = job * kPointsPerJob; s < end; ++s)
     {
       const auto& [p, t1, t2] = Anchors[s];
-      double a = uv[2 * s], b = OnCurve[s] ? 0.0 : uv[2 * s + 1];
+      const ModelSurface::FeaturePlace place = Places[s];
+      double a = uv[2 * s], b = place == ModelSurface::FeaturePlace::Curve ? 0.0 : uv[2 * s + 1];
       const double length = std::sqrt(a * a + b * b);
       if (length > Reach[s])
       {
@@ -101,9 +99,12 @@ void SurfaceSliding::Place(const double* uv, std::vector<Vec3>& at) const
         b *= Reach[s] / length;
       }
       int on = -1;
-      at[Points[s]] = Stays[s]     ? p
-        : OnCurve[s] ? Surface.WalkOnFeature(p, Triangles[s], t1, a, &on)
-                     : Surface.WalkOnSurface(p, Triangles[s], a * t1 + b * t2, &on);
+      if (place == ModelSurface::FeaturePlace::Corner)
+        at[Points[s]] = p;
+      else if (place == ModelSurface::FeaturePlace::Curve)
+        at[Points[s]] = Surface.WalkOnFeature(p, Triangles[s], t1, a, &on);
+      else
+        at[Points[s]] = Surface.WalkOnSurface(p, Triangles[s], a * t1 + b * t2, &on);
     }
   });
 }

@@ -57,8 +57,9 @@ private:
   std::vector<std::vector<int>> Neighbours;
   std::vector<std::array<Vec3, 3>> Anchors; // per sliding point: its anchor and two tangent directions
   std::vector<int> Triangles;  // per sliding point: its anchor's triangle, or feature edge (the search's hint)
-  std::vector<char> OnCurve;   // per sliding point: it slides along a feature
-  std::vector<char> Stays;     // per sliding point: it started at a corner of the features and stays there
+  // Per sliding point, where it started among the features it may follow (Smooth when it may not): on a Curve
+  // it slides along it, at a Corner it stays.
+  std::vector<ModelSurface::FeaturePlace> Places;
   std::vector<char> Follows;   // per sliding point: it may (when it starts on one)
   std::vector<double> Reach;
   bool Anchored = false;
