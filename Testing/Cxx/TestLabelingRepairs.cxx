@@ -52,8 +52,43 @@ TEST(LabelingRepair, B30sPlatesArePartedByStripsThreeRingsWide)
   const RepairedLabeling strips =
     RepairLabeling(mesh, adjacency, LabelingOptions(), start, kDefaultRepairRounds, RepairStrategy{ true, false });
   EXPECT_TRUE(strips.remaining.empty()) << strips.remaining.front().what;
-  ExpectAPolycubeAtTheDefaultCompactness(mesh, "a strip of a side label");
+  EXPECT_TRUE(std::any_of(strips.repairs.begin(), strips.repairs.end(),
+    [](const LabelingRepair& r) { return r.why.find("a strip of a side label") != std::string::npos; }));
 }
+
+#ifndef POLYCUBE_SANITIZED_BUILD // four repair rules' labelings and a map: the main suite's
+TEST(LabelingRepair, B30MapsWithTheValidLabelingOfLeastEnergy)
+{
+  // With turn caps (the map's first rules), B30's side strips are valid only once most of the part is labelled
+  // against its normals (6 charts: a box, area distortion 88.9 mean); its corner caps' labeling is valid too,
+  // and near the cut (14 charts). The map deforms the valid labelings by their energy, the least first.
+  const SurfaceMesh mesh = TestMesh("B30.off");
+  const EdgeAdjacency adjacency = CheckClosedManifold(mesh);
+  const ChartLabeling start = LabelCharts(mesh, adjacency, LabelingOptions());
+  const RepairedLabeling strips = RepairLabeling(mesh, adjacency, LabelingOptions(), start, kDefaultRepairRounds,
+    RepairStrategy{ true, false, false, true });
+  const RepairedLabeling caps = RepairLabeling(mesh, adjacency, LabelingOptions(), start, kDefaultRepairRounds,
+    RepairStrategy{ false, true, false, true });
+  ASSERT_TRUE(strips.remaining.empty()) << strips.remaining.front().what;
+  ASSERT_TRUE(caps.remaining.empty()) << caps.remaining.front().what;
+  EXPECT_LT(caps.labeling.energy, 0.5 * strips.labeling.energy);
+  EXPECT_GT(caps.charts.label.size(), strips.charts.label.size());
+
+  PolycubeMapResult map;
+  ASSERT_NO_THROW(map = MapToPolycube(mesh, PolycubeMapOptions()));
+  EXPECT_EQ(map.compactness, LabelingOptions().compactness);
+  EXPECT_EQ(map.charts, static_cast<int>(caps.charts.label.size()));
+  const auto says = [&](const std::string& what) {
+    return std::any_of(map.repairs.begin(), map.repairs.end(),
+      [&](const std::string& r) { return r.find(what) != std::string::npos; });
+  };
+  EXPECT_TRUE(says("capped by a chart of the third axis"));
+  EXPECT_FALSE(says("a strip of a side label"));
+  EXPECT_LT(map.distortion.areaMean, 2.0); // the strips': 88.9
+  EXPECT_EQ(FlippedTriangles(map.polycube, map.label).size(), 0u);
+  EXPECT_EQ(ExtractPolycube(map.polycube, ExtractionOptions()).polycube.genus, 0);
+}
+#endif
 
 #ifndef POLYCUBE_SANITIZED_BUILD // 14,208 triangles, every repair rule at least once: the main suite's
 TEST(LabelingRepair, BlubsFinsLoseTheirLabelsNearTheirRimsOnly)

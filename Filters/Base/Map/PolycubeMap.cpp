@@ -121,9 +121,12 @@ bool Deform(const SurfaceMesh& mesh, const std::vector<int>& labels,
 // The map with the charts of one labeling's options (MapToPolycube's steps after the checks of the input):
 // true with `result` filled (its repairs appended), else false with `error`. The labelings, one per repair
 // rule of `strategies` (LabelingRepair.h) from `start` (the cut at these options), each deformed in turn
-// until one gives a valid polycube: the first
-// rule's first, so what it maps is mapped as it was. No valid labeling: the first rule's defect is the error;
-// no valid deformation: the first labeling's deformation error.
+// until one gives a valid polycube: the first rule's first, so what it maps is mapped as it was; then the
+// others' valid ones by their energy E, the least first. E is the cut's own measure at these options (how far
+// the labels are from the normals, and the boundaries), so the least is the labeling the repairs bent least:
+// polycube-eval's B30, whose side strips made it valid by labelling most of it against its normals (area
+// distortion 88.9 mean), maps with the corner caps' labeling (1.39). No valid labeling: the first rule's
+// defect is the error; no valid deformation: the first labeling's deformation error.
 bool MapWithLabeling(const SurfaceMesh& mesh, const EdgeAdjacency& oriented, const LabelingOptions& labeling,
   const ChartLabeling& start, int repairRounds, const std::vector<RepairStrategy>& strategies,
   const std::function<void(double, const std::string&)>& report, PolycubeMapResult& result, std::string& error,
@@ -133,36 +136,50 @@ bool MapWithLabeling(const SurfaceMesh& mesh, const EdgeAdjacency& oriented, con
   // (each depends on `start` alone), then deformed in order, as one by one.
   std::vector<RepairedLabeling> repaired(strategies.size());
   repaired[0] = RepairLabeling(mesh, oriented, labeling, start, repairRounds, strategies[0]);
+  turnCaps += repaired[0].turnCaps;
   std::string labelingError; // the first rule's, when its labeling stays invalid
+  if (!repaired[0].remaining.empty())
+    labelingError = Message("the charts cannot be made a polycube's after ", repaired[0].repairs.size(),
+      " repairs: ", repaired[0].remaining.front().what);
   std::vector<std::vector<int>> tried;
   std::string deformationError;
-  for (size_t k = 0; k < strategies.size(); ++k)
-  {
-    if (k == 1)
-      ParallelFor(strategies.size() - 1, [&](size_t i) {
-        repaired[i + 1] = RepairLabeling(mesh, oriented, labeling, start, repairRounds, strategies[i + 1]);
-      });
-    const RepairedLabeling& r = repaired[k];
-    turnCaps += r.turnCaps;
-    if (k == 0 && !r.remaining.empty())
-      labelingError = Message("the charts cannot be made a polycube's after ", r.repairs.size(), " repairs: ",
-        r.remaining.front().what);
+  const auto mapWith = [&](const RepairedLabeling& r) {
     if (!r.remaining.empty() || std::find(tried.begin(), tried.end(), r.labeling.label) != tried.end())
-      continue;
+      return false;
     tried.push_back(r.labeling.label);
     report(0.5, Message("polycube map: ", r.charts.label.size(), " charts, ", r.repairs.size(), " repairs; deforming"));
     std::string failure;
-    if (Deform(mesh, r.labeling.label, report, result, failure))
+    if (!Deform(mesh, r.labeling.label, report, result, failure))
     {
-      for (const LabelingRepair& repair : r.repairs)
-        result.repairs.push_back(Message("round ", repair.round, ": chart ", repair.chart, " (",
-          LabelName(repair.label), ", ", repair.triangles, " triangles) ",
-          repair.cap ? "keeps its label: " : "may not keep its label: ", repair.why));
-      return true;
+      if (deformationError.empty())
+        deformationError = failure;
+      return false;
     }
-    if (deformationError.empty())
-      deformationError = failure;
+    for (const LabelingRepair& repair : r.repairs)
+      result.repairs.push_back(Message("round ", repair.round, ": chart ", repair.chart, " (",
+        LabelName(repair.label), ", ", repair.triangles, " triangles) ",
+        repair.cap ? "keeps its label: " : "may not keep its label: ", repair.why));
+    return true;
+  };
+  if (mapWith(repaired[0]))
+    return true;
+  ParallelFor(strategies.size() - 1, [&](size_t j) {
+    repaired[j + 1] = RepairLabeling(mesh, oriented, labeling, start, repairRounds, strategies[j + 1]);
+  });
+  // The valid ones by their energy, the least first (ties in the rules' order: the same on any number of
+  // threads).
+  std::vector<size_t> order;
+  for (size_t k = 1; k < strategies.size(); ++k)
+  {
+    turnCaps += repaired[k].turnCaps;
+    if (repaired[k].remaining.empty())
+      order.push_back(k);
   }
+  std::stable_sort(order.begin(), order.end(),
+    [&](size_t a, size_t b) { return repaired[a].labeling.energy < repaired[b].labeling.energy; });
+  for (size_t k : order)
+    if (mapWith(repaired[k]))
+      return true;
   error = tried.empty() ? labelingError : deformationError;
   return false;
 }
