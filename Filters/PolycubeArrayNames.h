@@ -147,6 +147,8 @@ constexpr const char* UntangledMinScaledJacobian = "UntangledMinScaledJacobian";
 constexpr const char* UntangledMeanScaledJacobian = "UntangledMeanScaledJacobian"; // double (field)
 constexpr const char* ReshapedMinScaledJacobian = "ReshapedMinScaledJacobian"; // double (field): before the worst are improved
 constexpr const char* ReshapedMeanScaledJacobian = "ReshapedMeanScaledJacobian"; // double (field)
+constexpr const char* ImprovedMinScaledJacobian = "ImprovedMinScaledJacobian"; // double (field): before the mean is raised
+constexpr const char* ImprovedMeanScaledJacobian = "ImprovedMeanScaledJacobian"; // double (field)
 constexpr const char* PaddingHexahedra = "PaddingHexahedra";   // int (field)
 constexpr const char* SlidingPoints = "SlidingPoints";         // int (field): boundary points that slid (not at feature corners)
 constexpr const char* UntangleRounds = "UntangleRounds";       // int (field): foldover-free rounds run
@@ -156,6 +158,8 @@ constexpr const char* RelaxLeastCornerAfter = "RelaxLeastCornerAfter";   // doub
 constexpr const char* ReshapePasses = "ReshapePasses";         // int (field): passes reshaping around the worst kept
 constexpr const char* ImproveSweeps = "ImproveSweeps";         // int (field): sweeps improving the worst hexahedra
 constexpr const char* ImproveMoves = "ImproveMoves";           // int (field): their points' moves kept
+constexpr const char* SmoothSweeps = "SmoothSweeps";           // int (field): sweeps raising the mean
+constexpr const char* SmoothMoves = "SmoothMoves";             // int (field): their moves kept
 constexpr const char* ModelVolume = "ModelVolume";             // double (field): the model's enclosed volume
 constexpr const char* HexMeshVolume = "HexMeshVolume";         // double (field): the hex mesh's
 

@@ -31,6 +31,7 @@ vtkHexTransfer::vtkHexTransfer()
   , RelaxRounds(polycube::kDefaultRelaxRounds)
   , ReshapePasses(polycube::kDefaultReshapePasses)
   , ImproveSweeps(polycube::kDefaultImproveSweeps)
+  , SmoothSweeps(polycube::kDefaultSmoothSweeps)
 {
   this->SetNumberOfInputPorts(3);
   this->SetNumberOfOutputPorts(1);
@@ -40,6 +41,7 @@ polycubeDefineRangeMacro(vtkHexTransfer, UntangleRounds, polycube::HexOnModelRan
 polycubeDefineRangeMacro(vtkHexTransfer, RelaxRounds, polycube::HexOnModelRange::relaxRounds);
 polycubeDefineRangeMacro(vtkHexTransfer, ReshapePasses, polycube::HexOnModelRange::reshapePasses);
 polycubeDefineRangeMacro(vtkHexTransfer, ImproveSweeps, polycube::HexOnModelRange::improveSweeps);
+polycubeDefineRangeMacro(vtkHexTransfer, SmoothSweeps, polycube::HexOnModelRange::smoothSweeps);
 
 void vtkHexTransfer::PrintSelf(ostream& os, vtkIndent indent)
 {
@@ -50,6 +52,7 @@ void vtkHexTransfer::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RelaxRounds: " << this->RelaxRounds << "\n";
   os << indent << "ReshapePasses: " << this->ReshapePasses << "\n";
   os << indent << "ImproveSweeps: " << this->ImproveSweeps << "\n";
+  os << indent << "SmoothSweeps: " << this->SmoothSweeps << "\n";
 }
 
 std::string vtkHexTransfer::FailurePrefix(bool badInput) const
@@ -114,6 +117,7 @@ void vtkHexTransfer::Execute(vtkInformationVector** inputVector, vtkInformationV
   polycube::CheckParameter("RelaxRounds", this->RelaxRounds, polycube::HexOnModelRange::relaxRounds);
   polycube::CheckParameter("ReshapePasses", this->ReshapePasses, polycube::HexOnModelRange::reshapePasses);
   polycube::CheckParameter("ImproveSweeps", this->ImproveSweeps, polycube::HexOnModelRange::improveSweeps);
+  polycube::CheckParameter("SmoothSweeps", this->SmoothSweeps, polycube::HexOnModelRange::smoothSweeps);
   const char* hexWhat = "the hex mesh (input 0, HexGrid's first output)";
   const polycube::HexahedralMesh polycubeSpace = ReadHexahedra(hexData, hexWhat);
   const std::vector<int> pointFace =
@@ -155,8 +159,9 @@ void vtkHexTransfer::Execute(vtkInformationVector** inputVector, vtkInformationV
   options.relaxRounds = this->RelaxRounds;
   options.reshapePasses = this->ReshapePasses;
   options.improveSweeps = this->ImproveSweeps;
-  // Progress: the boundary's rounds, the untangling's, the reshaping's passes, then the improvement's sweeps,
-  // in [0.2, 0.9].
+  options.smoothSweeps = this->SmoothSweeps;
+  // Progress: the boundary's rounds, the untangling's, the reshaping's passes, then the improvement's and the
+  // mean's sweeps, in [0.2, 0.9].
   const polycube::HexOnModel result = polycube::CarryHexMeshToModel(polycubeSpace, onModel, inputs.model, options,
     [this](double fraction, const std::string& text) { this->ReportProgress(0.2 + 0.7 * fraction, text); });
   this->ReportProgress(0.9, polycube::Message("hex mesh on the model: ", result.mesh.hexahedra.size(),
@@ -201,6 +206,8 @@ void vtkHexTransfer::Execute(vtkInformationVector** inputVector, vtkInformationV
   PolycubeVTK::AddFieldDouble(fd, A::UntangledMeanScaledJacobian, result.untangled.mean);
   PolycubeVTK::AddFieldDouble(fd, A::ReshapedMinScaledJacobian, result.reshaped.minimum);
   PolycubeVTK::AddFieldDouble(fd, A::ReshapedMeanScaledJacobian, result.reshaped.mean);
+  PolycubeVTK::AddFieldDouble(fd, A::ImprovedMinScaledJacobian, result.improved.minimum);
+  PolycubeVTK::AddFieldDouble(fd, A::ImprovedMeanScaledJacobian, result.improved.mean);
   PolycubeVTK::AddFieldInts(fd, A::PaddingHexahedra, { result.paddingHexahedra });
   PolycubeVTK::AddFieldInts(fd, A::SlidingPoints, { result.slidingPoints });
   PolycubeVTK::AddFieldInts(fd, A::UntangleRounds, { result.untangleRounds });
@@ -210,6 +217,8 @@ void vtkHexTransfer::Execute(vtkInformationVector** inputVector, vtkInformationV
   PolycubeVTK::AddFieldInts(fd, A::ReshapePasses, { result.reshapePasses });
   PolycubeVTK::AddFieldInts(fd, A::ImproveSweeps, { result.improveSweeps });
   PolycubeVTK::AddFieldInts(fd, A::ImproveMoves, { result.improveMoves });
+  PolycubeVTK::AddFieldInts(fd, A::SmoothSweeps, { result.smoothSweeps });
+  PolycubeVTK::AddFieldInts(fd, A::SmoothMoves, { result.smoothMoves });
   PolycubeVTK::AddFieldDouble(fd, A::ModelVolume, result.modelVolume);
   PolycubeVTK::AddFieldDouble(fd, A::HexMeshVolume, result.hexVolume);
   PolycubeVTK::AddFieldInts(fd, A::ModelUnlocatedPoints, { placed.unlocated });

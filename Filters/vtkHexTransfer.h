@@ -11,17 +11,20 @@
  * the model (RelaxRounds); the inner points are solved for in the model (harmonic,
  * then untangled and shaped by the foldover-free energy against their polycube shapes), the poorest hexahedra's
  * neighbourhood is shaped again with them weighing more (ReshapePasses), then their points are moved one at a
- * time where the worst around them is better (ImproveSweeps; polycube::CarryHexMeshToModel). A hexahedron
- * that stays inverted is an error naming it.
+ * time where the worst around them is better (ImproveSweeps), and every point where the mean around it is
+ * larger, the worst kept (SmoothSweeps; polycube::CarryHexMeshToModel). A hexahedron that stays inverted is an
+ * error naming it.
  *
  * Output port 0: vtkUnstructuredGrid of VTK_HEXAHEDRON cells on the model; cell data BlockId, BlockColor (the
  * polycube's blocks; a padding hexahedron takes the block of the hexahedron it covers), ScaledJacobian,
  * PaddingLayer; field data the input's (NumberOfBlocks, ...) with NumberOfHexahedra recounted,
  * MinScaledJacobian, MeanScaledJacobian, InvertedHexahedra (0), the same three after the harmonic extension
- * (Harmonic...), after the untangling (Untangled...) and after the reshaping (Reshaped...), PaddingHexahedra,
+ * (Harmonic...), after the untangling (Untangled...), after the reshaping (Reshaped...) and after the worst's
+ * improvement (Improved...; min and mean), PaddingHexahedra,
  * SlidingPoints, UntangleRounds, RelaxRounds, RelaxLeastCornerBefore and RelaxLeastCornerAfter (the boundary
  * quads' smallest corner det J, relative to its target, before and after they are evened out), ReshapePasses,
- * ImproveSweeps, ImproveMoves, ModelVolume, HexMeshVolume, ModelUnlocatedPoints and ModelLocationDistance.
+ * ImproveSweeps, ImproveMoves, SmoothSweeps, SmoothMoves, ModelVolume, HexMeshVolume, ModelUnlocatedPoints and
+ * ModelLocationDistance.
  */
 #ifndef vtkHexTransfer_h
 #define vtkHexTransfer_h
@@ -103,6 +106,16 @@ public:
   static double GetImproveSweepsMaxValue();
   ///@}
 
+  ///@{
+  /// Sweeps at most of raising the mean scaled Jacobian after that: every point moves as above, where its
+  /// hexahedra's mean is larger and their smallest no smaller (up to 0.5); it stops once a sweep raises the mean
+  /// by less than 5e-4 (polycube::RaiseMeanScaledJacobian). 0 skips it. Default 20.
+  vtkSetMacro(SmoothSweeps, int);
+  vtkGetMacro(SmoothSweeps, int);
+  static double GetSmoothSweepsMinValue();
+  static double GetSmoothSweepsMaxValue();
+  ///@}
+
 protected:
   vtkHexTransfer();
   ~vtkHexTransfer() override = default;
@@ -118,6 +131,7 @@ protected:
   int RelaxRounds;
   int ReshapePasses;
   int ImproveSweeps;
+  int SmoothSweeps;
 
 private:
   vtkHexTransfer(const vtkHexTransfer&) = delete;

@@ -80,6 +80,12 @@
           hexahedron whose scaled Jacobian is below 0.5 moves (inside, on the model's surface, or along the feature
           it follows) where the worst scaled Jacobian around it is larger, never smaller; 0 skips it.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="SmoothSweeps" command="SetSmoothSweeps" number_of_elements="1" default_values="20">
+        <IntRangeDomain name="range" min="0" max="10000"/>
+        <Documentation>Sweeps at most of raising the mean scaled Jacobian after that: every point moves as above,
+          where its hexahedra's mean is larger and their worst no smaller (counted up to 0.5); a sweep that raises
+          the mean by less than 5e-4 is the last; 0 skips it.</Documentation>
+      </IntVectorProperty>
       <OutputPort name="Hex Mesh on Model" index="0"/>
       <Hints>
         <ShowInMenu category="Polycube Layout"/>

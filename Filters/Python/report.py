@@ -178,6 +178,10 @@ def original_hex_report(hexes, seconds, error=None):
                                                "min_scaled_jacobian_before": value(names.ReshapedMinScaledJacobian),
                                                "mean_scaled_jacobian_before":
                                                    value(names.ReshapedMeanScaledJacobian)},
+                             "raise_mean": {"sweeps": value(names.SmoothSweeps),
+                                            "moves": value(names.SmoothMoves),
+                                            "min_scaled_jacobian_before": value(names.ImprovedMinScaledJacobian),
+                                            "mean_scaled_jacobian_before": value(names.ImprovedMeanScaledJacobian)},
                              "harmonic": {"min_scaled_jacobian": value(names.HarmonicMinScaledJacobian),
                                           "mean_scaled_jacobian": value(names.HarmonicMeanScaledJacobian),
                                           "inverted": value(names.HarmonicInvertedHexahedra)},
@@ -190,13 +194,15 @@ def original_hex_summary(report):
     h = report["original_hex"]
     return ("hex on the original: %d hexahedra (%d padding), %d blocks; scaled Jacobian min %.3f, mean %.3f, %d "
             "inverted (after the harmonic extension: min %.3f, %d inverted; untangled: min %.3f, mean %.3f; reshaped "
-            "around the worst, %d passes: min %.3f); volume %.4g of the model's %.4g (%.3f s)"
+            "around the worst, %d passes: min %.3f; worst improved: min %.3f, mean %.3f; mean raised, %d sweeps); "
+            "volume %.4g of the model's %.4g (%.3f s)"
             % (report["original_hex_cells"], h["padding_hexahedra"], report["original_hex_blocks"],
                report["original_hex_min_scaled_jacobian"], report["original_hex_mean_scaled_jacobian"],
                report["original_hex_inverted"], h["harmonic"]["min_scaled_jacobian"], h["harmonic"]["inverted"],
                h["reshape_worst"]["min_scaled_jacobian_before"], h["reshape_worst"]["mean_scaled_jacobian_before"],
-               h["reshape_worst"]["passes"], h["improve_worst"]["min_scaled_jacobian_before"], h["hex_volume"],
-               h["model_volume"], h["time_s"]))
+               h["reshape_worst"]["passes"], h["improve_worst"]["min_scaled_jacobian_before"],
+               h["raise_mean"]["min_scaled_jacobian_before"], h["raise_mean"]["mean_scaled_jacobian_before"],
+               h["raise_mean"]["sweeps"], h["hex_volume"], h["model_volume"], h["time_s"]))
 
 
 def _distance(report):
@@ -339,7 +345,8 @@ def _original_hex_markdown(report):
             "the padding layer), %d blocks; scaled Jacobian min %.3f, mean %.3f, %d inverted (after the harmonic "
             "extension, before untangling: min %.3f, mean %.3f, %d inverted; %d rounds, %d boundary points slid; "
             "untangled: min %.3f, mean %.3f; reshaped around the worst, %d passes: min %.3f, mean %.3f; then %d "
-            "sweeps improving the worst, %d moves); volume %.6g, the model's %.6g." % (
+            "sweeps improving the worst, %d moves: min %.3f, mean %.3f; then %d sweeps raising the mean, %d moves); "
+            "volume %.6g, the model's %.6g." % (
                 report["original_hex_cells"], hexes["padding_hexahedra"], report["original_hex_blocks"],
                 report["original_hex_min_scaled_jacobian"], report["original_hex_mean_scaled_jacobian"],
                 report["original_hex_inverted"], hexes["harmonic"]["min_scaled_jacobian"],
@@ -348,7 +355,9 @@ def _original_hex_markdown(report):
                 hexes["reshape_worst"]["mean_scaled_jacobian_before"], hexes["reshape_worst"]["passes"],
                 hexes["improve_worst"]["min_scaled_jacobian_before"],
                 hexes["improve_worst"]["mean_scaled_jacobian_before"], hexes["improve_worst"]["sweeps"],
-                hexes["improve_worst"]["moves"], hexes["hex_volume"], hexes["model_volume"])]
+                hexes["improve_worst"]["moves"], hexes["raise_mean"]["min_scaled_jacobian_before"],
+                hexes["raise_mean"]["mean_scaled_jacobian_before"], hexes["raise_mean"]["sweeps"],
+                hexes["raise_mean"]["moves"], hexes["hex_volume"], hexes["model_volume"])]
 
 
 def _hex_markdown(report):

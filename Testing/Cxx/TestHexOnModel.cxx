@@ -230,25 +230,33 @@ TEST(HexOnModel, ACreaseInsideAPolycubeFaceIsWalkedOver)
   EXPECT_EQ(boxEdges, 3);
   EXPECT_EQ(onBoxEdges, 3);
   // Progress: the boundary's rounds first, in the first fifth, then the untangling's, then the reshaping's
-  // passes around the worst, never going back.
+  // passes around the worst, then the sweeps raising the mean, never going back.
   std::vector<std::pair<double, std::string>> steps;
   CarryHexMeshToModel(box, roof, model, {}, [&](double f, const std::string& text) { steps.push_back({ f, text }); });
   ASSERT_GT(steps.size(), 2u);
   EXPECT_NE(steps.front().second.find("evening out"), std::string::npos);
   EXPECT_LE(steps.front().first, 0.2);
   const auto isStage = [&](size_t k, const char* stage) { return steps[k].second.find(stage) != std::string::npos; };
-  size_t lastUntangling = 0, firstReshaping = steps.size();
+  size_t lastUntangling = 0, firstReshaping = steps.size(), lastReshaping = 0, firstRaising = steps.size();
   for (size_t k = 0; k < steps.size(); ++k)
   {
     if (isStage(k, "untangling"))
       lastUntangling = k;
-    if (isStage(k, "reshaping") && firstReshaping == steps.size())
-      firstReshaping = k;
+    if (isStage(k, "reshaping"))
+    {
+      firstReshaping = std::min(firstReshaping, k);
+      lastReshaping = k;
+    }
+    if (isStage(k, "raising the mean"))
+      firstRaising = std::min(firstRaising, k);
   }
   EXPECT_GT(lastUntangling, 0u);
-  EXPECT_TRUE(isStage(steps.size() - 1, "untangling") || isStage(steps.size() - 1, "reshaping"))
+  EXPECT_TRUE(isStage(steps.size() - 1, "untangling") || isStage(steps.size() - 1, "reshaping") ||
+    isStage(steps.size() - 1, "raising the mean"))
     << steps.back().second;
   EXPECT_GT(firstReshaping, lastUntangling);
+  EXPECT_LT(firstRaising, steps.size()); // this roof's mean rises over more than one sweep
+  EXPECT_GT(firstRaising, std::max(lastUntangling, lastReshaping));
   for (size_t k = 0; k < steps.size(); ++k)
   {
     EXPECT_GE(steps[k].first, k > 0 ? steps[k - 1].first : 0.0) << steps[k].second;

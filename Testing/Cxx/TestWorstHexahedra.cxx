@@ -1,6 +1,7 @@
 // The worst hexahedra after the untangling: reshaped around them with their corners weighing more
-// (Volume/WorstHexahedra), then improved point by point (Volume/WorstHexahedra). Each raises the worst, never
-// inverts, moves only what it may and gives the same points twice.
+// (Volume/WorstHexahedra), then improved point by point (Volume/WorstHexahedra); then the mean raised point by
+// point. Each raises the worst (the last, the mean, the worst kept up to 0.5), never inverts, moves only what it
+// may and gives the same points twice.
 #include "Volume/HexQuality.h"
 #include "Volume/HexUntangle.h"
 #include "Volume/ModelSurface.h"
@@ -169,4 +170,72 @@ TEST(WorstReshaping, HeavierHexahedraAreShapedFirst)
   };
   EXPECT_LT(shape(weighted), shape(equal) - 1e-3);
   EXPECT_EQ(MeasureHexQuality(HexahedralMesh{ weighted, box.hexahedra, {} }).inverted, 0);
+}
+
+TEST(MeanRaising, EveryPointMovesForTheMeanAndTheWorstStays)
+{
+  // A box whose inner points are warped by a smooth wave (every hexahedron fair, none a box), with one poor
+  // hexahedron; its top face's middle point slides on the top.
+  const HexahedralMesh box = BoxHexMesh(4, 4, 4);
+  auto id = [](int i, int j, int k) { return i + 5 * (j + 5 * k); };
+  std::vector<Vec3> start = box.points;
+  std::vector<char> movable(box.points.size(), 0);
+  for (int k = 1; k < 4; ++k)
+    for (int j = 1; j < 4; ++j)
+      for (int i = 1; i < 4; ++i)
+      {
+        movable[id(i, j, k)] = 1;
+        Vec3& p = start[id(i, j, k)];
+        p = p + Vec3{ 0.25 * std::sin(1.3 * p[1]), 0.2 * std::sin(0.9 * p[2] + 0.5), 0.15 * std::cos(1.1 * p[0]) };
+      }
+  start[id(1, 1, 1)] = start[id(1, 1, 1)] + Vec3{ 0.2, 0.2, 0.2 };
+  start[id(2, 2, 4)] = { 2.3, 2.2, 4.0 };
+  const ModelSurface surface(BoundarySurface(box, box.points));
+  const std::vector<int> sliding{ id(2, 2, 4) };
+  const HexQuality before = MeasureHexQuality(HexahedralMesh{ start, box.hexahedra, {} });
+  ASSERT_GT(before.minimum, 0.0);
+  ASSERT_LT(before.minimum, kImproveBelow);
+  std::vector<Vec3> at = start;
+  int sweepsReported = 0;
+  double lastMean = before.mean;
+  const MeanRaiseResult result = RaiseMeanScaledJacobian(box, movable, at, 20, &surface, sliding, {},
+    [&](int sweep, double mean) {
+      EXPECT_EQ(sweep, ++sweepsReported);
+      EXPECT_GE(mean, lastMean + kMeanGain); // a sweep that gained less was the last
+      lastMean = mean;
+    });
+  const HexQuality after = MeasureHexQuality(HexahedralMesh{ at, box.hexahedra, {} });
+  EXPECT_DOUBLE_EQ(result.before, before.mean);
+  EXPECT_DOUBLE_EQ(result.after, after.mean);
+  EXPECT_GT(after.mean, before.mean + 0.02) << "from " << before.mean;
+  EXPECT_GE(after.minimum, before.minimum); // the worst never falls, nothing inverts
+  EXPECT_EQ(after.inverted, 0);
+  EXPECT_GT(result.moves, 0);
+  EXPECT_EQ(result.sweeps, sweepsReported + 1);
+  EXPECT_GT(result.sweeps, 1);
+  for (size_t p = 0; p < at.size(); ++p)
+    if (!movable[p] && static_cast<int>(p) != sliding[0])
+      EXPECT_EQ(at[p], start[p]) << "fixed point " << p << " moved";
+  EXPECT_NEAR(at[sliding[0]][2], 4.0, 1e-12) << "the face point left the top face";
+  std::vector<Vec3> again = start;
+  RaiseMeanScaledJacobian(box, movable, again, 20, &surface, sliding);
+  EXPECT_EQ(again, at);
+  std::vector<Vec3> skipped = start;
+  EXPECT_EQ(RaiseMeanScaledJacobian(box, movable, skipped, 0).sweeps, 0);
+  EXPECT_EQ(skipped, start);
+  // The poor hexahedra's displaced point held: it stays, the others mend them around it.
+  std::vector<char> held = movable;
+  held[id(1, 1, 1)] = 0;
+  std::vector<Vec3> around = start;
+  RaiseMeanScaledJacobian(box, held, around, 20, &surface, sliding);
+  const HexQuality aroundHeld = MeasureHexQuality(HexahedralMesh{ around, box.hexahedra, {} });
+  EXPECT_EQ(around[id(1, 1, 1)], start[id(1, 1, 1)]);
+  EXPECT_GE(aroundHeld.minimum, before.minimum);
+  EXPECT_GT(aroundHeld.mean, before.mean);
+  // The box itself: every scaled Jacobian 1, nowhere to go.
+  std::vector<Vec3> exact = box.points;
+  const MeanRaiseResult still = RaiseMeanScaledJacobian(box, movable, exact, 20, &surface, sliding);
+  EXPECT_EQ(still.moves, 0);
+  EXPECT_EQ(still.sweeps, 1);
+  EXPECT_EQ(exact, box.points);
 }

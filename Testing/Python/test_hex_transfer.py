@@ -154,6 +154,25 @@ class HexTransferTest(unittest.TestCase):
                          field(skipped, names.UntangledMinScaledJacobian))
         self.assertEqual(field(skipped, names.InvertedHexahedra), 0)
 
+    def test_the_mean_is_raised_last_the_worst_kept(self):
+        # After the worst are improved (Improved...), the sweeps raising the mean: it rises, the worst does not fall
+        # below the smaller of itself and 0.5.
+        improved_min = field(self.out, names.ImprovedMinScaledJacobian)
+        improved_mean = field(self.out, names.ImprovedMeanScaledJacobian)
+        self.assertGreaterEqual(improved_min, field(self.out, names.ReshapedMinScaledJacobian))
+        self.assertGreaterEqual(field(self.out, names.MinScaledJacobian), min(improved_min, 0.5))
+        self.assertGreater(field(self.out, names.MeanScaledJacobian), improved_mean)
+        self.assertGreater(field(self.out, names.SmoothSweeps), 0)
+        self.assertGreater(field(self.out, names.SmoothMoves), 0)
+        self.assertEqual(self.transfer.GetSmoothSweeps(), 20)
+        self.assertEqual((F.vtkHexTransfer.GetSmoothSweepsMinValue(), F.vtkHexTransfer.GetSmoothSweepsMaxValue()),
+                         (0, 10000))
+        skipped = self.chain.transfer(SmoothSweeps=0).GetOutputDataObject(0)
+        self.assertEqual(field(skipped, names.SmoothSweeps), 0)
+        self.assertEqual(field(skipped, names.MeanScaledJacobian), field(skipped, names.ImprovedMeanScaledJacobian))
+        self.assertEqual(field(skipped, names.ImprovedMeanScaledJacobian), improved_mean)  # the stages before alike
+        self.assertEqual(field(skipped, names.InvertedHexahedra), 0)
+
     def test_fixed_boundary_keeps_the_surface_layout_points(self):
         fixed = self.chain.transfer(SlideBoundary=False, Padding=False).GetOutputDataObject(0)
         self.assertEqual(field(fixed, names.SlidingPoints), 0)
@@ -193,6 +212,7 @@ class HexTransferTest(unittest.TestCase):
         cases.append((self.chain.connected(UntangleRounds=-1), "UntangleRounds"))
         cases.append((self.chain.connected(RelaxRounds=10001), "RelaxRounds"))
         cases.append((self.chain.connected(ReshapePasses=-1), "ReshapePasses"))
+        cases.append((self.chain.connected(SmoothSweeps=10001), "SmoothSweeps"))
         other = F.vtkHexTransfer()  # the model of another polycube
         other.SetInputConnection(self.chain.hexes.GetOutputPort(0))
         fandisk = surface_reader(pair("fandisk")[1])

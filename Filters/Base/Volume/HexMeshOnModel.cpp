@@ -29,6 +29,7 @@ constexpr double kFollowCosine = 0.7071; // a polycube edge and a model feature 
 constexpr double kRelaxProgressShare = 0.2;    // of the progress, for evening out the boundary
 constexpr double kReshapeProgressShare = 0.1;  // for reshaping around the worst hexahedra
 constexpr double kImproveProgressShare = 0.1;  // for improving the worst hexahedra
+constexpr double kSmoothProgressShare = 0.1;   // for raising the mean
 constexpr double kShortestFeatureInSides = 2.0; // the shortest feature curve, in mean boundary quad sides
 
 // Per point: whether it follows the model's sharp feature there, and whether it stays (follows it at a
@@ -132,6 +133,7 @@ HexOnModel CarryHexMeshToModel(const HexahedralMesh& polycubeSpace, const std::v
   CheckParameter("RelaxRounds", options.relaxRounds, HexOnModelRange::relaxRounds);
   CheckParameter("ReshapePasses", options.reshapePasses, HexOnModelRange::reshapePasses);
   CheckParameter("ImproveSweeps", options.improveSweeps, HexOnModelRange::improveSweeps);
+  CheckParameter("SmoothSweeps", options.smoothSweeps, HexOnModelRange::smoothSweeps);
   // The polycube's own hex mesh must be positive (the padding layer is built from it).
   const HexQuality given = MeasureHexQuality(polycubeSpace);
   if (given.inverted > 0)
@@ -205,8 +207,9 @@ HexOnModel CarryHexMeshToModel(const HexahedralMesh& polycubeSpace, const std::v
   const bool relax = surface && options.relaxRounds > 0;
   const double relaxShare = relax ? kRelaxProgressShare : 0.0;
   const double improveShare = options.improveSweeps > 0 ? kImproveProgressShare : 0.0;
+  const double smoothShare = options.smoothSweeps > 0 ? kSmoothProgressShare : 0.0;
   const double reshapeShare = options.reshapePasses > 0 ? kReshapeProgressShare : 0.0;
-  const double untangleShare = 1.0 - relaxShare - reshapeShare - improveShare;
+  const double untangleShare = 1.0 - relaxShare - reshapeShare - improveShare - smoothShare;
   if (relax)
   {
     const int rounds = options.relaxRounds;
@@ -249,7 +252,7 @@ HexOnModel CarryHexMeshToModel(const HexahedralMesh& polycubeSpace, const std::v
   if (options.reshapePasses > 0)
   {
     const int passes = options.reshapePasses;
-    const double start = 1.0 - improveShare - reshapeShare;
+    const double start = 1.0 - smoothShare - improveShare - reshapeShare;
     WorstReshapeResult reshaped = ReshapeAroundWorstHexahedra(reference, movable, scale, result.mesh.points, passes,
       surface.get(), sliding, followsFeature, [&](int pass, double worst) {
         if (progress)
@@ -265,15 +268,31 @@ HexOnModel CarryHexMeshToModel(const HexahedralMesh& polycubeSpace, const std::v
     const WorstImproveResult improved = ImproveWorstHexahedra(reference, movable, result.mesh.points, sweeps,
       surface.get(), sliding, followsFeature, [&](int sweep, double worst) {
         if (progress)
-          progress(1.0 - improveShare + improveShare * sweep / sweeps, Message("improving the worst hexahedra: "
-            "sweep ", sweep, " of at most ", sweeps, ", worst scaled Jacobian ", worst));
+          progress(1.0 - smoothShare - improveShare + improveShare * sweep / sweeps,
+            Message("improving the worst hexahedra: sweep ", sweep, " of at most ", sweeps, ", worst scaled Jacobian ",
+              worst));
       });
     result.improveSweeps = improved.sweeps;
     result.improveMoves = improved.moves;
+    result.improved = MeasureHexQuality(result.mesh);
+  }
+  else
+    result.improved = result.reshaped;
+  if (options.smoothSweeps > 0 && result.improved.inverted == 0) // folded: the error below, said as it is
+  {
+    const int sweeps = options.smoothSweeps;
+    const MeanRaiseResult smoothed = RaiseMeanScaledJacobian(reference, movable, result.mesh.points, sweeps,
+      surface.get(), sliding, followsFeature, [&](int sweep, double mean) {
+        if (progress)
+          progress(1.0 - smoothShare + smoothShare * sweep / sweeps, Message("raising the mean: sweep ", sweep + 1,
+            " of at most ", sweeps, ", mean scaled Jacobian ", mean));
+      });
+    result.smoothSweeps = smoothed.sweeps;
+    result.smoothMoves = smoothed.moves;
     result.quality = MeasureHexQuality(result.mesh);
   }
   else
-    result.quality = result.reshaped;
+    result.quality = result.improved;
   if (result.quality.inverted > 0)
   {
     const int worst = result.quality.worstCell;

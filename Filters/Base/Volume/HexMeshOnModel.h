@@ -4,7 +4,8 @@
 // (Volume/BoundaryRelax), and the inner points are solved for in the model:
 // harmonic, then untangled and shaped by the foldover-free energy against their polycube shapes
 // (Volume/HexUntangle), then the neighbourhood of the worst hexahedra reshaped with them weighing more and
-// the worst improved point by point (Volume/WorstHexahedra). Blocks (the references) come along. A hexahedron
+// the worst improved point by point, then the mean raised point by point (Volume/WorstHexahedra). Blocks (the
+// references) come along. A hexahedron
 // still inverted at the end is an InputError naming it: never a silent result.
 #pragma once
 
@@ -25,12 +26,14 @@ constexpr int kDefaultUntangleRounds = 100;
 constexpr int kDefaultRelaxRounds = 100;
 constexpr int kDefaultReshapePasses = 5;
 constexpr int kDefaultImproveSweeps = 20;
+constexpr int kDefaultSmoothSweeps = 20;
 namespace HexOnModelRange
 {
 constexpr ParameterRange untangleRounds{ 0, 10000 };
 constexpr ParameterRange relaxRounds{ 0, 10000 };
 constexpr ParameterRange reshapePasses{ 0, 1000 };
 constexpr ParameterRange improveSweeps{ 0, 10000 };
+constexpr ParameterRange smoothSweeps{ 0, 10000 };
 }
 
 struct HexOnModelOptions
@@ -50,6 +53,9 @@ struct HexOnModelOptions
   // The most sweeps of moving the poor hexahedra's points after the reshaping (Volume/WorstHexahedra); 0
   // skips it.
   int improveSweeps = kDefaultImproveSweeps;
+  // The most sweeps of moving every point for the mean scaled Jacobian, the worst kept, after that
+  // (Volume/WorstHexahedra), when nothing is inverted; 0 skips it.
+  int smoothSweeps = kDefaultSmoothSweeps;
 };
 
 struct HexOnModel
@@ -58,6 +64,7 @@ struct HexOnModel
   HexQuality harmonic;         // the quality after the harmonic extension (before untangling)
   HexQuality untangled;        // after untangling (before the worst hexahedra are reshaped)
   HexQuality reshaped;         // after reshaping around the worst (before they are improved point by point)
+  HexQuality improved;         // after improving the worst point by point (before the mean is raised)
   HexQuality quality;          // at the end
   int paddingHexahedra = 0;
   int slidingPoints = 0;       // boundary points that slid on the model (the others are at feature corners)
@@ -68,6 +75,8 @@ struct HexOnModel
   int reshapePasses = 0;       // passes reshaping around the worst hexahedra kept (Volume/WorstHexahedra)
   int improveSweeps = 0;       // sweeps improving the worst hexahedra (Volume/WorstHexahedra)
   int improveMoves = 0;        // their points' moves kept
+  int smoothSweeps = 0;        // sweeps raising the mean (Volume/WorstHexahedra)
+  int smoothMoves = 0;         // their moves kept
   double modelVolume = 0;      // enclosed by the model's surface
   double hexVolume = 0;        // enclosed by the hex mesh's boundary quads (each as two triangles)
 };
@@ -76,8 +85,8 @@ struct HexOnModel
 // per point of it, its place on the model (read for the boundary points only, which must be finite);
 // `model`: the model's closed, outward oriented surface (its volume; the boundary slides on it).
 // `progress(fraction, text)`: each round evening out the boundary (the first fifth of [0, 1]), each
-// untangling round, each pass reshaping around the worst hexahedra and each sweep improving them (a tenth
-// each, at the end), with the worst so far.
+// untangling round, each pass reshaping around the worst hexahedra, each sweep improving them and each sweep
+// raising the mean (a tenth each, at the end), with the worst (the mean) so far.
 HexOnModel CarryHexMeshToModel(const HexahedralMesh& polycubeSpace, const std::vector<Vec3>& boundaryOnModel,
   const SurfaceMesh& model, const HexOnModelOptions& options = {},
   const std::function<void(double, const std::string&)>& progress = nullptr);

@@ -1,5 +1,7 @@
 #include "Volume/WorstHexahedra.h"
 
+#include "Common/GraphColoring.h"
+#include "Common/ParallelFor.h"
 #include "Volume/HexQuality.h"
 #include "Volume/HexUntangle.h"
 
@@ -27,6 +29,10 @@ constexpr double kSmallestCounted = 0.02;
 
 constexpr double kFirstStep = 0.25;  // of the point's shortest edge: a quarter, as a sliding point's reach
 constexpr int kHalvings = 6;         // the last step a 256th of the shortest edge
+// Raising the mean wants where a point should go, not the last 256th: on polycube-eval's amogus, 3 halvings (the
+// last step a 32nd) raised the mean as 6 did sweep for sweep (0.9550 against 0.9551 after seven sweeps) in 2.4
+// times less time; 1 raised it less a sweep and stopped at 0.9514.
+constexpr int kMeanHalvings = 3;
 constexpr int kMovesPerStep = 8;     // moves kept at one step before it is halved
 // No edge shorter than this share of its length after the untangling: the scaled Jacobian does not see an
 // edge's length, and sweep after sweep of a quarter of the shortest edge drew two points onto one another (an
@@ -106,6 +112,7 @@ public:
     , Roles(model.size(), Role::Fixed)
     , Elements(model.size(), -1)
     , AtPoint(topology, model.size())
+    , Settled(model.size(), 0)
   {
     ScaledJacobian.resize(topology.hexahedra.size());
     for (size_t h = 0; h < topology.hexahedra.size(); ++h)
@@ -128,7 +135,17 @@ public:
     return sum;
   }
 
-  // One sweep over the points of the hexahedra below kImproveBelow, the worst first; the moves kept.
+  double Mean() const
+  {
+    double sum = 0.0;
+    for (double sj : ScaledJacobian)
+      sum += sj;
+    return ScaledJacobian.empty() ? 0.0 : sum / static_cast<double>(ScaledJacobian.size());
+  }
+
+  // One sweep over the points of the hexahedra below kImproveBelow, the worst first; the moves kept. A point
+  // searched without a move is searched again only once a hexahedron at it has changed: from the same places
+  // the search finds the same nothing, so skipping it changes no result.
   int Sweep()
   {
     std::vector<std::pair<double, int>> order;
@@ -144,8 +161,57 @@ public:
     std::sort(order.begin(), order.end());
     int moves = 0;
     for (const auto& entry : order)
-      moves += Improve(entry.second);
+      if (!Settled[static_cast<size_t>(entry.second)]) // at its turn: a move before it may have unsettled it
+        moves += Search(entry.second, kHalvings);
     return moves;
+  }
+
+  // One sweep over every point that may move, a colour of `colouring` at a time (points of one colour share no
+  // hexahedron, so none's search reads what another's moves: they run side by side, and give the same result
+  // on any number of threads), with kMeanHalvings; the moves kept.
+  int SweepByColour(const std::vector<int>& colouring)
+  {
+    std::vector<std::vector<int>> colours;
+    for (size_t p = 0; p < colouring.size(); ++p)
+      if (Roles[p] != Role::Fixed && AtPoint.first[p] < AtPoint.first[p + 1])
+      {
+        if (colours.size() <= static_cast<size_t>(colouring[p]))
+          colours.resize(static_cast<size_t>(colouring[p]) + 1);
+        colours[static_cast<size_t>(colouring[p])].push_back(static_cast<int>(p));
+      }
+    int moves = 0;
+    for (const std::vector<int>& points : colours)
+    {
+      std::vector<int> moved(points.size(), 0);
+      ParallelFor(points.size(), [&](size_t i) {
+        if (!Settled[static_cast<size_t>(points[i])]) // as Sweep's: an earlier colour's move may have unsettled it
+          moved[i] = Improve(points[i], kMeanHalvings);
+      });
+      for (size_t i = 0; i < points.size(); ++i)
+      {
+        Settled[static_cast<size_t>(points[i])] = 1;
+        if (moved[i] > 0)
+          Unsettle(points[i]);
+        moves += moved[i];
+      }
+    }
+    return moves;
+  }
+
+  // Which points share a hexahedron with which: the graph SweepByColour colours.
+  std::vector<std::vector<int>> Neighbours() const
+  {
+    std::vector<std::vector<int>> neighbours(Model.size());
+    for (size_t p = 0; p < Model.size(); ++p)
+    {
+      for (int k = AtPoint.first[p]; k < AtPoint.first[p + 1]; ++k)
+        for (int q : Topology.hexahedra[static_cast<size_t>(AtPoint.hexahedron[k])])
+          if (q != static_cast<int>(p))
+            neighbours[p].push_back(q);
+      std::sort(neighbours[p].begin(), neighbours[p].end());
+      neighbours[p].erase(std::unique(neighbours[p].begin(), neighbours[p].end()), neighbours[p].end());
+    }
+    return neighbours;
   }
 
 private:
@@ -271,8 +337,28 @@ private:
     }
   }
 
-  // The pattern search at p; the moves kept.
-  int Improve(int p)
+  // The search at p, its points' settling kept.
+  int Search(int p, int halvings)
+  {
+    Settled[static_cast<size_t>(p)] = 1;
+    const int moves = Improve(p, halvings);
+    if (moves > 0)
+      Unsettle(p);
+    return moves;
+  }
+
+  // The points of the hexahedra at p (p among them: its next search starts from a larger step) are to be
+  // searched again.
+  void Unsettle(int p)
+  {
+    for (int k = AtPoint.first[p]; k < AtPoint.first[p + 1]; ++k)
+      for (int q : Topology.hexahedra[static_cast<size_t>(AtPoint.hexahedron[k])])
+        Settled[static_cast<size_t>(q)] = 0;
+  }
+
+  // The pattern search at p, the step halved `halvings` times; the moves kept. It writes p's place and element
+  // and the scaled Jacobians of the hexahedra at p, nothing else.
+  int Improve(int p, int halvings)
   {
     const std::vector<Vec3> directions = Directions(p);
     if (directions.empty())
@@ -280,7 +366,7 @@ private:
     Worth current = WorthAt(p, Model[static_cast<size_t>(p)]);
     double step = kFirstStep * ShortestEdge(p);
     int moves = 0;
-    for (int halving = 0; halving <= kHalvings && step > 0; ++halving, step *= 0.5)
+    for (int halving = 0; halving <= halvings && step > 0; ++halving, step *= 0.5)
       for (int move = 0; move < kMovesPerStep; ++move)
       {
         Worth best = current;
@@ -317,15 +403,14 @@ private:
   std::vector<Role> Roles;
   std::vector<int> Elements; // per point on the surface or a feature: its triangle or feature edge
   const HexahedraAround AtPoint; // the hexahedra at each point
+  std::vector<char> Settled;     // per point: searched without a move, nothing at it changed since
   std::vector<double> ScaledJacobian;
 };
-} // namespace
 
-WorstImproveResult ImproveWorstHexahedra(const HexahedralMesh& topology, const std::vector<char>& movable,
-  std::vector<Vec3>& model, int sweeps, const ModelSurface* surface, const std::vector<int>& sliding,
-  const std::vector<char>& followsFeature, const std::function<void(int, double)>& progress)
+// The roles of the points in a search: inner points in space, sliding ones on the surface or along a feature.
+void SetRoles(WorstFirst& search, const std::vector<char>& movable, const std::vector<Vec3>& model,
+  const ModelSurface* surface, const std::vector<int>& sliding, const std::vector<char>& followsFeature)
 {
-  WorstFirst search(topology, model, surface);
   for (size_t p = 0; p < movable.size(); ++p)
     if (movable[p])
       search.SetRole(static_cast<int>(p), Role::Inner);
@@ -335,6 +420,15 @@ WorstImproveResult ImproveWorstHexahedra(const HexahedralMesh& topology, const s
       const bool follows = followsFeature.empty() || followsFeature[static_cast<size_t>(p)];
       search.SetRole(p, follows && surface->OnFeature(model[static_cast<size_t>(p)]) ? Role::Feature : Role::Surface);
     }
+}
+} // namespace
+
+WorstImproveResult ImproveWorstHexahedra(const HexahedralMesh& topology, const std::vector<char>& movable,
+  std::vector<Vec3>& model, int sweeps, const ModelSurface* surface, const std::vector<int>& sliding,
+  const std::vector<char>& followsFeature, const std::function<void(int, double)>& progress)
+{
+  WorstFirst search(topology, model, surface);
+  SetRoles(search, movable, model, surface, sliding, followsFeature);
   WorstImproveResult result;
   result.before = result.after = search.Worst();
   double shortfall = search.Shortfall();
@@ -350,6 +444,31 @@ WorstImproveResult ImproveWorstHexahedra(const HexahedralMesh& topology, const s
     const bool gained = left < (1.0 - kShortfallGain) * shortfall || worst >= result.after + kWorstGain;
     result.after = worst;
     shortfall = left;
+    if (moves == 0 || !gained)
+      break;
+  }
+  return result;
+}
+
+MeanRaiseResult RaiseMeanScaledJacobian(const HexahedralMesh& topology, const std::vector<char>& movable,
+  std::vector<Vec3>& model, int sweeps, const ModelSurface* surface, const std::vector<int>& sliding,
+  const std::vector<char>& followsFeature, const std::function<void(int, double)>& progress)
+{
+  WorstFirst search(topology, model, surface);
+  SetRoles(search, movable, model, surface, sliding, followsFeature);
+  MeanRaiseResult result;
+  result.before = result.after = search.Mean();
+  const std::vector<int> colouring = sweeps > 0 ? GreedyColoring(search.Neighbours()) : std::vector<int>{};
+  for (int sweep = 0; sweep < sweeps; ++sweep)
+  {
+    if (sweep > 0 && progress)
+      progress(sweep, result.after);
+    const int moves = search.SweepByColour(colouring);
+    const double mean = search.Mean();
+    result.moves += moves;
+    ++result.sweeps;
+    const bool gained = mean >= result.after + kMeanGain;
+    result.after = mean;
     if (moves == 0 || !gained)
       break;
   }

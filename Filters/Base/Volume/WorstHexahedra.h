@@ -1,5 +1,5 @@
-// The worst hexahedra made better after the untangling, in two steps; each keeps a change only when it
-// raises the worst and inverts nothing.
+// The worst hexahedra made better after the untangling, in two steps, each keeping a change only when it
+// raises the worst and inverts nothing; then the mean raised, the worst kept.
 //
 // First their neighbourhood is reshaped (ReshapeAroundWorstHexahedra). The untangling's energy is a sum over
 // every corner, so where a few hexahedra are poor it settles with them poor: their corners are few against the
@@ -21,6 +21,14 @@
 // (counted up to kImproveBelow), or keeps it and raises their mean: so no hexahedron falls below the worst
 // around it before (the mesh's worst never falls, nothing inverts), and a point's good hexahedra give no more
 // than its poor ones need. The worst points go first, in a fixed order (the same input, the same result).
+//
+// Last, the same search at every point (RaiseMeanScaledJacobian), with the same rule for keeping a move: a point
+// whose hexahedra are all above kImproveBelow moves while they stay above it and their mean rises (the mesh's
+// mean rises by as much, over its size); one below, as above (the worst never falls below the smaller of itself
+// and kImproveBelow). The untangling's energy is no measure of the
+// scaled Jacobian, so its shapes leave some of the mean to take (polycube-eval's B40: 0.899 -> 0.919, the worst
+// as it was; BENCHMARKS.md). The points go a colour at a time (points of one colour share no hexahedron), side
+// by side on the machine's cores.
 #pragma once
 
 #include "Mesh/HexahedralMesh.h"
@@ -68,6 +76,26 @@ struct WorstImproveResult
 // kImproveBelow (summed) and raises the worst by less than a thousandth. `progress(sweep, worst)` before each
 // sweep but the first.
 WorstImproveResult ImproveWorstHexahedra(const HexahedralMesh& topology, const std::vector<char>& movable,
+  std::vector<Vec3>& model, int sweeps, const ModelSurface* surface = nullptr, const std::vector<int>& sliding = {},
+  const std::vector<char>& followsFeature = {}, const std::function<void(int, double)>& progress = nullptr);
+
+// A sweep for the mean that raises it by less ends RaiseMeanScaledJacobian: the gains fall sweep after sweep
+// (polycube-eval's amogus, its points in the worst-first order: 0.0021, 0.0015, 0.0011, 0.0008, 0.0007, 0.0006,
+// 0.0006, 0.0005), the last ones a few ten-thousandths of the mean each.
+constexpr double kMeanGain = 5e-4;
+
+struct MeanRaiseResult
+{
+  int sweeps = 0;        // sweeps over every point run
+  int moves = 0;         // moves kept
+  double before = 0.0;   // the mean scaled Jacobian before and after
+  double after = 0.0;
+};
+
+// As ImproveWorstHexahedra's arguments; every point that may move is searched, each sweep, and it stops once a
+// sweep raises the mean by less than kMeanGain or moves nothing. `progress(sweep, mean)` before each
+// sweep but the first.
+MeanRaiseResult RaiseMeanScaledJacobian(const HexahedralMesh& topology, const std::vector<char>& movable,
   std::vector<Vec3>& model, int sweeps, const ModelSurface* surface = nullptr, const std::vector<int>& sliding = {},
   const std::vector<char>& followsFeature = {}, const std::function<void(int, double)>& progress = nullptr);
 
