@@ -16,6 +16,23 @@ using namespace polycube;
 using polycube::testing::BoundarySurface;
 using polycube::testing::BoxHexMesh;
 
+namespace
+{
+// `run(points, most)` (returning the sweeps or passes run) from `start` at `most` gives `at` again; at 0 it
+// runs none and moves nothing.
+template <class Run>
+void ExpectRepeatableAndSkippable(const std::vector<Vec3>& start, const std::vector<Vec3>& at, int most,
+  const Run& run)
+{
+  std::vector<Vec3> again = start;
+  run(again, most);
+  EXPECT_EQ(again, at);
+  std::vector<Vec3> skipped = start;
+  EXPECT_EQ(run(skipped, 0), 0);
+  EXPECT_EQ(skipped, start);
+}
+} // namespace
+
 TEST(WorstHexahedra, PoorHexahedraImproveAndNothingFalls)
 {
   const HexahedralMesh box = BoxHexMesh(4, 4, 4);
@@ -57,12 +74,9 @@ TEST(WorstHexahedra, PoorHexahedraImproveAndNothingFalls)
         EXPECT_GE(Norm(at[hex[n]] - at[hex[c]]), 0.5 * Norm(start[hex[n]] - start[hex[c]]));
   EXPECT_NEAR(at[sliding[0]][2], 4.0, 1e-12) << "the face point left the top face";
   EXPECT_LT(Norm(at[sliding[0]] - Vec3{ 2, 2, 4 }), Norm(start[sliding[0]] - Vec3{ 2, 2, 4 }));
-  std::vector<Vec3> again = start;
-  ImproveWorstHexahedra(box, movable, again, 20, &surface, sliding);
-  EXPECT_EQ(again, at);
-  std::vector<Vec3> skipped = start;
-  EXPECT_EQ(ImproveWorstHexahedra(box, movable, skipped, 0).sweeps, 0);
-  EXPECT_EQ(skipped, start);
+  ExpectRepeatableAndSkippable(start, at, 20, [&](std::vector<Vec3>& points, int sweeps) {
+    return ImproveWorstHexahedra(box, movable, points, sweeps, &surface, sliding).sweeps;
+  });
 }
 
 TEST(WorstReshaping, TheNeighbourhoodOfThePoorMovesTheRestStays)
@@ -121,12 +135,9 @@ TEST(WorstReshaping, TheNeighbourhoodOfThePoorMovesTheRestStays)
   EXPECT_NEAR(at[id(2, 6, 8)][2], 8.0, 1e-12) << "the face point left the top face";
   EXPECT_LT(Norm(at[id(2, 6, 8)] - Vec3{ 2, 6, 8 }), Norm(start[id(2, 6, 8)] - Vec3{ 2, 6, 8 }));
 
-  std::vector<Vec3> again = start;
-  ReshapeAroundWorstHexahedra(box, movable, 1.0, again, 5, &surface, sliding);
-  EXPECT_EQ(again, at) << "not the same points twice";
-  std::vector<Vec3> skipped = start;
-  EXPECT_EQ(ReshapeAroundWorstHexahedra(box, movable, 1.0, skipped, 0).passes, 0);
-  EXPECT_EQ(skipped, start);
+  ExpectRepeatableAndSkippable(start, at, 5, [&](std::vector<Vec3>& points, int passes) {
+    return ReshapeAroundWorstHexahedra(box, movable, 1.0, points, passes, &surface, sliding).passes;
+  });
   std::vector<Vec3> good = box.points; // nothing poor: nothing to do
   const WorstReshapeResult none = ReshapeAroundWorstHexahedra(box, movable, 1.0, good, 5);
   EXPECT_EQ(none.passes, 0);
@@ -217,12 +228,9 @@ TEST(MeanRaising, EveryPointMovesForTheMeanAndTheWorstStays)
     if (!movable[p] && static_cast<int>(p) != sliding[0])
       EXPECT_EQ(at[p], start[p]) << "fixed point " << p << " moved";
   EXPECT_NEAR(at[sliding[0]][2], 4.0, 1e-12) << "the face point left the top face";
-  std::vector<Vec3> again = start;
-  RaiseMeanScaledJacobian(box, movable, again, 20, &surface, sliding);
-  EXPECT_EQ(again, at);
-  std::vector<Vec3> skipped = start;
-  EXPECT_EQ(RaiseMeanScaledJacobian(box, movable, skipped, 0).sweeps, 0);
-  EXPECT_EQ(skipped, start);
+  ExpectRepeatableAndSkippable(start, at, 20, [&](std::vector<Vec3>& points, int sweeps) {
+    return RaiseMeanScaledJacobian(box, movable, points, sweeps, &surface, sliding).sweeps;
+  });
   // The poor hexahedra's displaced point held: it stays, the others mend them around it.
   std::vector<char> held = movable;
   held[id(1, 1, 1)] = 0;
