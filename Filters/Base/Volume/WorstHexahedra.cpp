@@ -166,19 +166,11 @@ public:
     return moves;
   }
 
-  // One sweep over every point that may move, a colour of `colouring` at a time (points of one colour share no
-  // hexahedron, so none's search reads what another's moves: they run side by side, and give the same result
-  // on any number of threads), with kMeanHalvings; the moves kept.
-  int SweepByColour(const std::vector<int>& colouring)
+  // One sweep over every point that may move, a colour class of `colours` (ColourClasses) at a time: points of
+  // one colour share no hexahedron, so none's search reads what another's moves, and they run side by side
+  // (the same result on any number of threads); with kMeanHalvings; the moves kept.
+  int SweepByColour(const std::vector<std::vector<int>>& colours)
   {
-    std::vector<std::vector<int>> colours;
-    for (size_t p = 0; p < colouring.size(); ++p)
-      if (Roles[p] != Role::Fixed && AtPoint.first[p] < AtPoint.first[p + 1])
-      {
-        if (colours.size() <= static_cast<size_t>(colouring[p]))
-          colours.resize(static_cast<size_t>(colouring[p]) + 1);
-        colours[static_cast<size_t>(colouring[p])].push_back(static_cast<int>(p));
-      }
     int moves = 0;
     for (const std::vector<int>& points : colours)
     {
@@ -198,8 +190,9 @@ public:
     return moves;
   }
 
-  // Which points share a hexahedron with which: the graph SweepByColour colours.
-  std::vector<std::vector<int>> Neighbours() const
+  // The points that may move (those of a hexahedron, not fixed), by greedy colour of the graph of points that
+  // share a hexahedron, each colour's in index order: made once, the roles set.
+  std::vector<std::vector<int>> ColourClasses() const
   {
     std::vector<std::vector<int>> neighbours(Model.size());
     for (size_t p = 0; p < Model.size(); ++p)
@@ -211,7 +204,16 @@ public:
       std::sort(neighbours[p].begin(), neighbours[p].end());
       neighbours[p].erase(std::unique(neighbours[p].begin(), neighbours[p].end()), neighbours[p].end());
     }
-    return neighbours;
+    const std::vector<int> colouring = GreedyColoring(neighbours);
+    std::vector<std::vector<int>> colours;
+    for (size_t p = 0; p < colouring.size(); ++p)
+      if (Roles[p] != Role::Fixed && AtPoint.first[p] < AtPoint.first[p + 1])
+      {
+        if (colours.size() <= static_cast<size_t>(colouring[p]))
+          colours.resize(static_cast<size_t>(colouring[p]) + 1);
+        colours[static_cast<size_t>(colouring[p])].push_back(static_cast<int>(p));
+      }
+    return colours;
   }
 
 private:
@@ -458,12 +460,12 @@ MeanRaiseResult RaiseMeanScaledJacobian(const HexahedralMesh& topology, const st
   SetRoles(search, movable, model, surface, sliding, followsFeature);
   MeanRaiseResult result;
   result.before = result.after = search.Mean();
-  const std::vector<int> colouring = sweeps > 0 ? GreedyColoring(search.Neighbours()) : std::vector<int>{};
+  const std::vector<std::vector<int>> colours = sweeps > 0 ? search.ColourClasses() : std::vector<std::vector<int>>{};
   for (int sweep = 0; sweep < sweeps; ++sweep)
   {
     if (sweep > 0 && progress)
       progress(sweep, result.after);
-    const int moves = search.SweepByColour(colouring);
+    const int moves = search.SweepByColour(colours);
     const double mean = search.Mean();
     result.moves += moves;
     ++result.sweeps;
